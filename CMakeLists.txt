@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.25)
+project(voxray VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Photoreal CPU ray tracer for voxel data with surfaces, that measures what it shows")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VOXRAY_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(VOXRAY_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(VOXRAY_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(VOXRAY_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+include(cmake/dependencies.cmake)
+
+# Flags live in interface targets, not in global variables (STYLE habit 14).
+add_library(voxray_flags INTERFACE)
+target_compile_options(voxray_flags INTERFACE -Wall -Wextra -Wno-unused-parameter)
+if(VOXRAY_NATIVE AND NOT VOXRAY_SANITIZE)
+  target_compile_options(voxray_flags INTERFACE -march=native)
+endif()
+if(VOXRAY_SANITIZE)
+  target_compile_options(voxray_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -fno-sanitize-recover=undefined)
+  target_link_options(voxray_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+# libvoxray: every stage. Each src/<module>/CMakeLists.txt adds its own files.
+add_library(voxray_lib STATIC)
+set_target_properties(voxray_lib PROPERTIES OUTPUT_NAME voxray)
+target_include_directories(voxray_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(voxray_lib PUBLIC VOXRAY_VERSION="${PROJECT_VERSION}"
+                           VOXRAY_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(voxray_lib PUBLIC voxray_flags glm::glm TBB::tbb ZLIB::ZLIB
+                      OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
+                      tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+add_subdirectory(src)
+
+add_executable(voxray src/app/main.cpp)
+target_link_libraries(voxray PRIVATE voxray_lib voxray_app CLI11::CLI11)
+
+if(VOXRAY_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VOXRAY_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,46 @@
+# Every dependency is a Debian 12 package; scripts/install-deps.sh installs them. Each
+# find_package fails with the package to install, not with a CMake stack trace.
+function(voxray_require pkg debian)
+  find_package(${pkg} ${ARGN} QUIET)
+  if(NOT ${pkg}_FOUND)
+    message(FATAL_ERROR "voxray needs ${pkg}: install the Debian package '${debian}' "
+                        "(or run scripts/install-deps.sh)")
+  endif()
+endfunction()
+
+voxray_require(glm libglm-dev)
+voxray_require(TBB libtbb-dev)
+voxray_require(ZLIB zlib1g-dev)
+# OIIO's config pulls in Imath's, which names a library only python3-imath ships.
+voxray_require(OpenImageIO "libopenimageio-dev python3-imath")
+# OpenColorIO's config files sit directly in share/cmake (DEBIAN-NOTES).
+voxray_require(OpenColorIO libopencolorio-dev PATHS /usr/share/cmake /usr/lib/x86_64-linux-gnu/cmake)
+voxray_require(tomlplusplus libtomlplusplus-dev)
+voxray_require(nlohmann_json nlohmann-json3-dev)
+voxray_require(CLI11 libcli11-dev)
+if(VOXRAY_BUILD_TESTS)
+  voxray_require(GTest libgtest-dev)
+endif()
+if(VOXRAY_BUILD_BENCH)
+  voxray_require(benchmark libbenchmark-dev)
+endif()
+
+# Two Debian configs name include directories that do not exist, which CMake rejects:
+# OIIO's lists /usr/include/opencv4 (libopenimageio-dev does not depend on OpenCV), and
+# OpenColorIO's, sitting in /usr/share/cmake, computes its prefix as "/" and names /include.
+# Their real headers are in /usr/include, so keep only the directories that exist.
+function(voxray_prune_missing_includes target)
+  get_target_property(dirs ${target} INTERFACE_INCLUDE_DIRECTORIES)
+  if(NOT dirs)
+    return()
+  endif()
+  set(existing)
+  foreach(dir IN LISTS dirs)
+    if(EXISTS "${dir}")
+      list(APPEND existing "${dir}")
+    endif()
+  endforeach()
+  set_target_properties(${target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${existing}")
+endfunction()
+voxray_prune_missing_includes(OpenImageIO::OpenImageIO)
+voxray_prune_missing_includes(OpenColorIO::OpenColorIO)

@@ -1,0 +1,47 @@
+// The film: what the integrator writes per pixel. Colour is scene-linear RGB (linear Rec.709
+// primaries) with straight alpha coverage; AOVs beside it. Conversion to display happens only
+// on output (film/image_output.h), never here (STYLE habit 8).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "voxray/core/math.h"
+
+namespace voxray {
+
+// Which arbitrary output variables a render keeps besides colour. A PNG needs none of them, so
+// the film allocates only what the output asks for ("model no more than a scene needs").
+struct AovSet {
+    bool depth = false;      // camera-ray distance to the first significant hit (mm), inf if none
+    bool normal = false;     // world-space unit normal at that hit, 0 if none
+    bool object_id = false;  // id of the object hit first (0 = background, 1.. = scene objects)
+};
+
+class Film {
+public:
+    Film() = default;
+    Film(int width, int height, AovSet aovs);
+
+    int width() const { return m_width; }
+    int height() const { return m_height; }
+    const AovSet& aovs() const { return m_aovs; }
+    size_t pixel_index(int x, int y) const { return size_t(y) * size_t(m_width) + size_t(x); }
+
+    // Premultiplied scene-linear RGB and alpha (coverage/opacity) in [0,1].
+    std::vector<Vec4f> rgba;
+    std::vector<float> depth;         // empty unless aovs.depth
+    std::vector<Vec3f> normal;        // empty unless aovs.normal
+    std::vector<uint32_t> object_id;  // empty unless aovs.object_id
+    // 1 where the pixel has been rendered; a Ctrl-C'd render saves only those (the rest stays
+    // transparent black) under a ".partial" name.
+    std::vector<uint8_t> done;
+
+    bool complete() const;
+
+private:
+    int m_width = 0, m_height = 0;
+    AovSet m_aovs;
+};
+
+}  // namespace voxray

@@ -1,0 +1,6 @@
+# One folder per pipeline stage; each adds its sources to libvoxray.
+foreach(module core volume classify camera film integrator scene)
+  add_subdirectory(${module})
+endforeach()
+# The CLI's subcommands, kept out of libvoxray so tests link without CLI11 parsing code.
+add_subdirectory(app)

@@ -1,0 +1,3 @@
+# Subcommands; each cmd_*.cpp registers one (include/voxray/app/commands.h).
+add_library(voxray_app STATIC app_placeholder.cpp)
+target_link_libraries(voxray_app PUBLIC voxray_lib CLI11::CLI11)

@@ -1,0 +1,1 @@
+# sources of src/scene are added here

@@ -1,0 +1,3 @@
+target_sources(voxray_lib PRIVATE voxel_type.cpp volume.cpp)
+add_subdirectory(io)
+add_subdirectory(phantom)
