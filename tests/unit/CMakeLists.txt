@@ -1,1 +1,6 @@
-target_sources(voxray_tests PRIVATE core_error_test.cpp volume_grid_test.cpp)
+# One folder per module; each folder's CMakeLists.txt adds its *_test.cpp files to voxray_tests.
+foreach(module core volume io phantom film classify render_core scene app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+target_sources(voxray_tests PRIVATE grid_test.cpp)
