@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <span>
 #include <string>
@@ -50,6 +51,15 @@ public:
 
     std::string name;         // for messages; usually the file name
     std::string value_unit;   // e.g. "HU" when the file says so; may be empty
+    // The world frame the file's geometry is in, as a NRRD space name ("left-posterior-superior",
+    // "right-anterior-superior", "3D-right-handed", ...); empty when the file does not say.
+    // Readers keep the file's own frame (NIfTI is RAS, NRRD/DICOM/ITK often LPS), never convert.
+    std::string space;
+    // Stored-to-physical value mapping the file declares (NIfTI scl_slope/scl_inter): physical
+    // = value_slope * stored + value_intercept. Voxels stay as stored; (1, 0) when none.
+    double value_slope = 1.0, value_intercept = 0.0;
+    // Other facts from the header, for `voxray info` (e.g. "content", "AnatomicalOrientation").
+    std::map<std::string, std::string> metadata;
 
 private:
     GridGeometry m_geometry;
