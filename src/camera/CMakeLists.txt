@@ -1,1 +1,1 @@
-# sources of src/camera are added here
+target_sources(voxray_lib PRIVATE camera.cpp)

@@ -1,1 +1,1 @@
-# sources of src/classify are added here
+target_sources(voxray_lib PRIVATE linear_classification.cpp)

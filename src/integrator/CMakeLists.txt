@@ -1,1 +1,1 @@
-# sources of src/integrator are added here
+target_sources(voxray_lib PRIVATE dvr.cpp make_integrator.cpp render.cpp)

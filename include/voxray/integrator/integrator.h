@@ -1,0 +1,45 @@
+// Integrators turn a camera ray into a pixel sample. The hierarchy is virtual at this coarse
+// grain (one call per ray); inside, each integrator is a template over the voxel type and its
+// stage choices so the per-sample loop has no dispatch (STYLE habit 1).
+//
+// To add an integrator: a new src/integrator/<name>.cpp deriving from Integrator, and one line
+// in make_integrator (src/integrator/make_integrator.cpp).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "voxray/core/math.h"
+#include "voxray/core/rng.h"
+
+namespace voxray {
+
+struct RenderScene;
+
+struct PixelSample {
+    Vec4f rgba{0.f};       // premultiplied scene-linear RGB + alpha
+    float depth = kInfinity;
+    Vec3f normal{0.f};
+    uint32_t object_id = 0;
+};
+
+// Per-thread counters, summed after the frame (STYLE habit 13: nothing shared per sample).
+struct SampleCounters {
+    uint64_t rays = 0;
+    uint64_t volume_samples = 0;     // reconstructions + classifications
+    uint64_t shaded_samples = 0;     // of those, samples that were shaded (gradient computed)
+    uint64_t skipped_cells = 0;      // macrocells skipped as empty
+};
+
+class Integrator {
+public:
+    virtual ~Integrator() = default;
+    virtual const char* name() const = 0;
+    virtual PixelSample trace(const Ray& ray, Rng& rng, SampleCounters& counters) const = 0;
+};
+
+// The integrator the scene's [render] mode names, built for this scene and camera.
+class Camera;
+std::unique_ptr<Integrator> make_integrator(const RenderScene& scene, const Camera& camera);
+
+}  // namespace voxray

@@ -1,0 +1,56 @@
+// A scene built for rendering: volumes loaded, classifiers placed, macrocells computed, camera
+// framed. build_scene() builds only what the SceneDesc uses: no gradient volume (gradients are
+// computed on the fly), no Embree device for a mesh-free scene.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "voxray/camera/camera.h"
+#include "voxray/scene/scene_desc.h"
+#include "voxray/volume/macrocell_grid.h"
+
+namespace voxray {
+
+// One volume with everything the ray caster needs about it.
+struct VolumeObject {
+    std::string name;
+    Volume volume;
+    LinearOpacity opacity;
+    LinearMaterial material;
+    MacrocellGrid macrocells;
+    std::vector<uint8_t> occupied;  // per macrocell: any opacity under this classification?
+    float step_voxels = 0.5f;
+    bool jitter = false;
+    bool shading = true;
+    float termination = 0.99f;
+    float zero_gradient = 0.f;      // |grad f| (world units) below which a sample is unshaded
+    uint32_t object_id = 1;
+};
+
+struct BuildStats {
+    double load_seconds = 0.0;   // reading or generating volumes
+    double build_seconds = 0.0;  // macrocells, classification, camera
+    size_t volume_bytes = 0;
+    size_t acceleration_bytes = 0;
+};
+
+struct RenderScene {
+    SceneDesc desc;
+    CameraDesc camera;  // resolved (auto framing applied)
+    std::vector<VolumeObject> volumes;
+    std::vector<Light> lights;  // resolved defaults; headlights still flagged
+    Bounds3f bounds;            // world bounds of everything renderable
+    BuildStats stats;
+};
+
+RenderScene build_scene(const SceneDesc& desc, const VolumeReadOptions& read_options = {});
+
+// The documented default classification for a volume whose scene gives none, placed on its
+// value range [lo, hi]: transparent below 30% of the range, rising to alpha 0.6 at the top;
+// a neutral bone-white material.
+LinearOpacity default_opacity(double lo, double hi);
+LinearMaterial default_material(double lo, double hi);
+
+}  // namespace voxray

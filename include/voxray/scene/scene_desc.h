@@ -1,0 +1,73 @@
+// What a scene file says, parsed and validated, with defaults filled in; nothing built yet.
+// docs/scene-format.md documents every key; scene/parse_scene.cpp is the only reader.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "voxray/camera/camera.h"
+#include "voxray/classify/linear_material.h"
+#include "voxray/classify/linear_opacity.h"
+#include "voxray/core/error.h"
+#include "voxray/shading/light.h"
+#include "voxray/volume/io/read_volume.h"
+#include "voxray/volume/phantom/phantom.h"
+
+namespace voxray {
+
+struct FilmDesc {
+    int width = 640;
+    int height = 480;
+    int spp = 1;               // samples per pixel (stratified sub-pixel jitter when > 1)
+    uint64_t seed = 1;
+    Vec3f background{0.f};     // scene-linear RGB behind everything
+    bool transparent = false;  // keep alpha instead of compositing over the background
+};
+
+enum class RayMode { dvr };  // more ray-processing modes come with the stage catalogue
+
+struct VolumeDesc {
+    std::string name;
+    SourceLoc loc;                       // where the [[volume]] table starts
+    std::string file;                    // resolved against the scene file's folder
+    std::optional<RawLayout> raw;        // for raw files
+    std::optional<PhantomSpec> phantom;  // instead of a file
+    Vec3d translate{0.0};                // moves the volume in the world (added to its origin)
+    std::string reconstruction = "trilinear";
+    std::string gradient = "central";
+    float step = 0.5f;                   // voxels (of the smallest spacing)
+    bool jitter = false;                 // randomise each ray's first sample within one step
+    bool shading = true;
+    float termination = 0.99f;           // early ray termination at this accumulated opacity
+    // Absent: the documented defaults, placed on the volume's value range when it is loaded.
+    std::optional<LinearOpacity> opacity;
+    std::optional<LinearMaterial> material;
+};
+
+struct RenderDesc {
+    RayMode mode = RayMode::dvr;
+    float aov_threshold = 0.5f;  // depth/normal AOVs are taken where opacity first reaches this
+};
+
+struct SceneDesc {
+    std::string path;  // the scene file, or "<default scene>"
+    FilmDesc film;
+    CameraDesc camera;
+    bool camera_auto = true;  // position/look_at not given: frame the scene's bounds
+    Vec3d auto_view_dir{-0.6, -1.0, -0.45};  // from the eye towards the scene, for auto framing
+    RenderDesc render;
+    std::vector<VolumeDesc> volumes;
+    std::vector<Light> lights;  // empty: one headlight plus a little ambient
+};
+
+// Parses TOML text. `path` names it in messages and anchors relative file paths.
+// `overrides` are "key.path=value" strings applied before validation (--set).
+SceneDesc parse_scene(const std::string& text, const std::string& path,
+                      const std::vector<std::string>& overrides = {});
+SceneDesc load_scene_file(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// The scene `voxray render` draws without arguments; it is embedded in the binary.
+const std::string& default_scene_text();
+
+}  // namespace voxray

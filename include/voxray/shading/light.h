@@ -1,0 +1,25 @@
+// Lights for ray-cast shading. Directional lights are given by the direction the light travels
+// (pbrt's from -> to); a point light by its position. Radiance is colour x intensity.
+#pragma once
+
+#include <vector>
+
+#include "voxray/core/math.h"
+
+namespace voxray {
+
+enum class LightType { directional, point, ambient };
+
+struct Light {
+    LightType type = LightType::directional;
+    Vec3f direction{0.f, 0.f, -1.f};  // directional: travel direction (normalised on load)
+    Vec3f position{0.f};              // point
+    Vec3f color{1.f};
+    float intensity = 1.f;
+    // A light that follows the camera (a headlight): direction = camera forward.
+    bool headlight = false;
+
+    Vec3f radiance() const { return color * intensity; }
+};
+
+}  // namespace voxray

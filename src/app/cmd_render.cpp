@@ -1,0 +1,147 @@
+// voxray render [SCENE] -o OUT: load, build, render, write; Ctrl-C keeps what was rendered.
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "voxray/app/commands.h"
+#include "voxray/core/progress.h"
+#include "voxray/film/image_output.h"
+#include "voxray/integrator/render.h"
+#include "voxray/scene/render_scene.h"
+
+namespace voxray::app {
+
+namespace {
+
+std::atomic<bool> g_cancel{false};
+
+extern "C" void on_sigint(int) {
+    g_cancel.store(true);
+    std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
+}
+
+struct RenderArgs {
+    std::string scene;
+    std::string output = "voxray.png";
+    int width = 0, height = 0, spp = 0, threads = 0;
+    std::vector<std::string> sets;
+    std::string display = "sRGB", view = "Standard";
+    bool stats = false;
+};
+
+double since(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+int run_render(const RenderArgs& args, const GlobalOptions& global) {
+    std::string why;
+    if (!is_supported_image_path(args.output, &why)) throw Error(args.output + ": " + why);
+
+    std::vector<std::string> overrides = args.sets;
+    if (args.width) overrides.push_back("film.width=" + std::to_string(args.width));
+    if (args.height) overrides.push_back("film.height=" + std::to_string(args.height));
+    if (args.spp) overrides.push_back("film.spp=" + std::to_string(args.spp));
+
+    const auto t_parse = std::chrono::steady_clock::now();
+    SceneDesc desc = args.scene.empty() ? parse_scene(default_scene_text(), "<default scene>", overrides)
+                                        : load_scene_file(args.scene, overrides);
+    const double parse_s = since(t_parse);
+    RenderScene scene = build_scene(desc);
+
+    const bool exr = args.output.size() >= 4 && args.output.compare(args.output.size() - 4, 4, ".exr") == 0;
+    AovSet aovs;
+    aovs.depth = aovs.normal = aovs.object_id = exr;  // display images carry no AOVs
+    Film film(desc.film.width, desc.film.height, aovs);
+
+    RenderOptions ropts;
+    ropts.threads = args.threads;
+    ropts.quiet = global.quiet || global.json;
+    ropts.cancel = &g_cancel;
+    g_cancel = false;
+    std::signal(SIGINT, on_sigint);
+    const RenderStats rs = render(scene, film, ropts);
+    std::signal(SIGINT, SIG_DFL);
+
+    OutputOptions oopts;
+    oopts.display = args.display;
+    oopts.view = args.view;
+    const std::string out = rs.cancelled ? partial_path(args.output) : args.output;
+    const auto t_write = std::chrono::steady_clock::now();
+    write_image(film, out, oopts);
+    const double write_s = since(t_write);
+
+    if (rs.cancelled)
+        std::fprintf(stderr, "voxray: interrupted: %d of %d tiles rendered, saved to %s\n", rs.tiles_done,
+                     rs.tiles_total, out.c_str());
+    else if (!global.quiet && !global.json)
+        std::fprintf(stderr, "voxray: wrote %s (%dx%d, %.2fs)\n", out.c_str(), film.width(), film.height(), rs.seconds);
+
+    if (args.stats || global.json) {
+        nlohmann::json j;
+        j["scene"] = desc.path;
+        j["output"] = out;
+        j["complete"] = !rs.cancelled;
+        j["width"] = film.width();
+        j["height"] = film.height();
+        j["spp"] = desc.film.spp;
+        j["threads"] = rs.threads;
+        j["integrator"] = "dvr";
+        j["seconds"] = {{"parse", parse_s}, {"load", scene.stats.load_seconds}, {"build", scene.stats.build_seconds},
+                        {"render", rs.seconds}, {"write", write_s}};
+        j["rays"] = rs.counters.rays;
+        j["volume_samples"] = rs.counters.volume_samples;
+        j["shaded_samples"] = rs.counters.shaded_samples;
+        j["skipped_macrocells"] = rs.counters.skipped_cells;
+        j["rays_per_second"] = rs.seconds > 0 ? double(rs.counters.rays) / rs.seconds : 0.0;
+        j["samples_per_second"] = rs.seconds > 0 ? double(rs.counters.volume_samples) / rs.seconds : 0.0;
+        j["memory_mib"] = {{"peak", peak_memory_mib()},
+                           {"volumes", double(scene.stats.volume_bytes) / (1 << 20)},
+                           {"acceleration", double(scene.stats.acceleration_bytes) / (1 << 20)}};
+        if (global.json) {
+            std::cout << j.dump(2) << "\n";
+        } else {
+            const auto& s = j["seconds"];
+            std::fprintf(stderr,
+                         "phases   parse %.3fs  load %.3fs  build %.3fs  render %.3fs  write %.3fs\n"
+                         "rays     %llu (%.2f M/s)\n"
+                         "samples  %llu (%.1f M/s), shaded %llu, macrocells skipped %llu\n"
+                         "memory   peak %.1f MiB (volumes %.1f MiB, macrocells %.2f MiB)\n",
+                         s["parse"].get<double>(), s["load"].get<double>(), s["build"].get<double>(),
+                         s["render"].get<double>(), s["write"].get<double>(),
+                         (unsigned long long)rs.counters.rays, j["rays_per_second"].get<double>() * 1e-6,
+                         (unsigned long long)rs.counters.volume_samples, j["samples_per_second"].get<double>() * 1e-6,
+                         (unsigned long long)rs.counters.shaded_samples, (unsigned long long)rs.counters.skipped_cells,
+                         j["memory_mib"]["peak"].get<double>(), j["memory_mib"]["volumes"].get<double>(),
+                         j["memory_mib"]["acceleration"].get<double>());
+        }
+    }
+    return rs.cancelled ? 130 : 0;
+}
+
+}  // namespace
+
+Command add_render_command(CLI::App& root, GlobalOptions& global) {
+    auto args = std::make_shared<RenderArgs>();
+    CLI::App* sub = root.add_subcommand("render", "Render a scene (the built-in default scene when none is given)");
+    sub->add_option("scene", args->scene, "Scene file (TOML); see docs/scene-format.md")->check(CLI::ExistingFile);
+    sub->add_option("-o,--output", args->output, "Output image: .png/.tif/.jpg (display-referred) or .exr (linear + AOVs)")
+        ->capture_default_str();
+    sub->add_option("--width", args->width, "Image width in pixels (film.width)")->check(CLI::Range(1, 32768));
+    sub->add_option("--height", args->height, "Image height in pixels (film.height)")->check(CLI::Range(1, 32768));
+    sub->add_option("--spp", args->spp, "Samples per pixel (film.spp)")->check(CLI::Range(1, 65536));
+    sub->add_option("--threads", args->threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 4096));
+    sub->add_option("--set", args->sets, "Override a scene key, e.g. --set film.width=1024 --set volume.step=0.25");
+    sub->add_option("--display", args->display, "OpenColorIO display for .png/.tif/.jpg")->capture_default_str();
+    sub->add_option("--view", args->view, "OpenColorIO view of that display")->capture_default_str();
+    sub->add_flag("--stats", args->stats, "Print the time of each phase, rays, samples and peak memory");
+    sub->add_flag("--json", global.json, "Print the statistics as JSON on stdout");
+    sub->add_flag("-q,--quiet", global.quiet, "No progress output");
+    return Command{sub, [args, &global] { return run_render(*args, global); }};
+}
+
+}  // namespace voxray::app

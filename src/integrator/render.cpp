@@ -1,0 +1,92 @@
+#include "voxray/integrator/render.h"
+
+#include <chrono>
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "voxray/camera/camera.h"
+#include "voxray/core/progress.h"
+
+namespace voxray {
+
+PixelSample render_pixel_sample(const RenderScene& scene, const Camera& camera, const Integrator& integrator,
+                                int x, int y, int sample, SampleCounters& counters) {
+    const FilmDesc& film = scene.desc.film;
+    Rng rng(film.seed, uint64_t(y) * uint64_t(film.width) + uint64_t(x), uint64_t(sample));
+    float jx = 0.5f, jy = 0.5f;
+    if (film.spp > 1) {
+        // Stratified over a sqrt(spp) grid (the last strata wrap when spp is not square).
+        const int n = std::max(1, int(std::sqrt(float(film.spp))));
+        const int sx = sample % n, sy = (sample / n) % n;
+        jx = (float(sx) + rng.uniform()) / float(n);
+        jy = (float(sy) + rng.uniform()) / float(n);
+    }
+    return integrator.trace(camera.generate(float(x) + jx, float(y) + jy), rng, counters);
+}
+
+RenderStats render(const RenderScene& scene, Film& film, const RenderOptions& options) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const FilmDesc& fd = scene.desc.film;
+    const Camera camera(scene.camera, film.width(), film.height());
+    const std::unique_ptr<Integrator> integrator = make_integrator(scene, camera);
+
+    const int ts = options.tile_size;
+    const int tiles_x = (film.width() + ts - 1) / ts, tiles_y = (film.height() + ts - 1) / ts;
+    RenderStats stats;
+    stats.tiles_total = tiles_x * tiles_y;
+    std::atomic<int> tiles_done{0};
+    tbb::enumerable_thread_specific<SampleCounters> counters;
+    Progress progress("render", uint64_t(stats.tiles_total), "tiles", options.quiet);
+    const float inv_spp = 1.f / float(fd.spp);
+
+    tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+    stats.threads = arena.max_concurrency();
+    arena.execute([&] {
+        tbb::parallel_for(tbb::blocked_range<int>(0, stats.tiles_total, 1), [&](const tbb::blocked_range<int>& r) {
+            SampleCounters& local = counters.local();
+            for (int tile = r.begin(); tile != r.end(); ++tile) {
+                if (options.cancel && options.cancel->load(std::memory_order_relaxed)) return;
+                const int x0 = (tile % tiles_x) * ts, y0 = (tile / tiles_x) * ts;
+                const int x1 = std::min(x0 + ts, film.width()), y1 = std::min(y0 + ts, film.height());
+                for (int y = y0; y < y1; ++y)
+                    for (int x = x0; x < x1; ++x) {
+                        Vec4f sum(0.f);
+                        PixelSample first;
+                        for (int s = 0; s < fd.spp; ++s) {
+                            PixelSample ps = render_pixel_sample(scene, camera, *integrator, x, y, s, local);
+                            sum += ps.rgba;
+                            if (s == 0) first = ps;  // AOVs come from the first sample: no averaged ids
+                        }
+                        Vec4f c = sum * inv_spp;
+                        if (!fd.transparent) {
+                            c = Vec4f(Vec3f(c) + (1.f - c.a) * fd.background, 1.f);
+                        }
+                        const size_t i = film.pixel_index(x, y);
+                        film.rgba[i] = c;
+                        if (!film.depth.empty()) film.depth[i] = first.depth;
+                        if (!film.normal.empty()) film.normal[i] = first.normal;
+                        if (!film.object_id.empty()) film.object_id[i] = first.object_id;
+                        film.done[i] = 1;
+                    }
+                tiles_done.fetch_add(1, std::memory_order_relaxed);
+                progress.advance();
+            }
+        });
+    });
+    progress.finish();
+    stats.tiles_done = tiles_done.load();
+    stats.cancelled = stats.tiles_done < stats.tiles_total;
+    for (const SampleCounters& c : counters) {
+        stats.counters.rays += c.rays;
+        stats.counters.volume_samples += c.volume_samples;
+        stats.counters.shaded_samples += c.shaded_samples;
+        stats.counters.skipped_cells += c.skipped_cells;
+    }
+    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return stats;
+}
+
+}  // namespace voxray

@@ -1,0 +1,116 @@
+// SceneDesc -> RenderScene: load what the scene names and build only what it uses.
+#include <chrono>
+
+#include "voxray/scene/render_scene.h"
+
+namespace voxray {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+Volume load_volume(const VolumeDesc& d, const VolumeReadOptions& base) {
+    if (d.phantom) return make_phantom(*d.phantom);
+    VolumeReadOptions opts = base;
+    if (d.raw) opts.raw = d.raw;
+    try {
+        return read_volume(d.file, opts);
+    } catch (const Error& e) {
+        // The reader names the file; say which scene entry asked for it.
+        throw Error(std::string(e.what()) + "\n  (volume '" + d.name + "' at " + d.loc.str() + ")");
+    }
+}
+
+// Frames the bounds from the scene's view direction so that the bounding sphere fits.
+void frame_camera(const SceneDesc& desc, const Bounds3f& bounds, CameraDesc& cam) {
+    const Vec3d center(bounds.center());
+    const double radius = std::max(1e-6, 0.5 * double(glm::length(bounds.extent())));
+    Vec3d dir = glm::normalize(desc.auto_view_dir);
+    if (glm::length(glm::cross(dir, cam.up)) < 1e-6) cam.up = std::abs(dir.z) < 0.9 ? Vec3d(0, 0, 1) : Vec3d(0, 1, 0);
+    const double aspect = double(desc.film.width) / double(desc.film.height);
+    if (cam.projection == Projection::perspective) {
+        double half = 0.5 * cam.fov_deg * kPi / 180.0;
+        if (aspect < 1.0) half = std::atan(std::tan(half) * aspect);  // the narrower side decides
+        cam.position = center - dir * (1.05 * radius / std::sin(half));
+    } else {
+        cam.position = center - dir * (3.0 * radius);
+        if (cam.view_height <= 0.0) cam.view_height = 2.1 * radius / std::min(1.0, aspect);
+    }
+    cam.look_at = center;
+}
+
+}  // namespace
+
+LinearOpacity default_opacity(double lo, double hi) {
+    const float a = float(lo), r = float(std::max(hi - lo, 1e-6));
+    return LinearOpacity({{a, 0.f, 0.f}, {a + 0.3f * r, 0.f, 0.f}, {a + r, 0.6f, 0.f}});
+}
+
+LinearMaterial default_material(double lo, double hi) {
+    const Material bone{Vec3f(0.95f, 0.9f, 0.82f), 0.2f, 0.7f, 0.3f, 20.f};
+    return LinearMaterial({{float(lo), bone, 0.f}, {float(std::max(hi, lo + 1e-6)), bone, 0.f}});
+}
+
+RenderScene build_scene(const SceneDesc& desc, const VolumeReadOptions& read_options) {
+    RenderScene scene;
+    scene.desc = desc;
+    scene.camera = desc.camera;
+    if (desc.volumes.size() > 1)
+        throw Error(desc.volumes[1].loc,
+                    "this version renders one volume per scene; several registered volumes come with multifield "
+                    "classification");
+
+    auto t0 = std::chrono::steady_clock::now();
+    for (const VolumeDesc& d : desc.volumes) {
+        VolumeObject obj;
+        obj.name = d.name;
+        obj.volume = load_volume(d, read_options);
+        obj.volume.geometry().origin += d.translate;
+        obj.volume.update_range();
+        scene.volumes.push_back(std::move(obj));
+    }
+    scene.stats.load_seconds = seconds_since(t0);
+
+    auto t1 = std::chrono::steady_clock::now();
+    for (size_t i = 0; i < scene.volumes.size(); ++i) {
+        const VolumeDesc& d = desc.volumes[i];
+        VolumeObject& obj = scene.volumes[i];
+        const double lo = obj.volume.min_value(), hi = obj.volume.max_value();
+        obj.opacity = d.opacity ? *d.opacity : default_opacity(lo, hi);
+        obj.material = d.material ? *d.material : default_material(lo, hi);
+        obj.step_voxels = d.step;
+        obj.jitter = d.jitter;
+        obj.shading = d.shading;
+        obj.termination = d.termination;
+        obj.object_id = uint32_t(i + 1);
+        // A gradient this small against the data's range per millimetre is numerical noise:
+        // shade such samples as unlit-flat (shading/blinn_phong.h).
+        obj.zero_gradient = float(1e-6 * std::max(hi - lo, 1e-12) / obj.volume.geometry().min_spacing());
+        obj.macrocells = MacrocellGrid(obj.volume);
+        obj.occupied = obj.macrocells.occupancy([&](float a, float b) { return obj.opacity.max_alpha(a, b); });
+        const Bounds3f b = obj.volume.geometry().world_bounds();
+        scene.bounds.expand(b.lo);
+        scene.bounds.expand(b.hi);
+        scene.stats.volume_bytes += obj.volume.size_bytes();
+        scene.stats.acceleration_bytes += obj.macrocells.size_bytes() + obj.occupied.size();
+    }
+
+    scene.lights = desc.lights;
+    if (scene.lights.empty()) {
+        Light head;
+        head.headlight = true;
+        Light ambient;
+        ambient.type = LightType::ambient;
+        ambient.intensity = 1.f;
+        scene.lights = {head, ambient};
+    }
+    if (desc.camera_auto) frame_camera(desc, scene.bounds, scene.camera);
+    else if (scene.camera.projection == Projection::orthographic && scene.camera.view_height <= 0.0)
+        scene.camera.view_height = 1.05 * double(glm::length(scene.bounds.extent()));
+    scene.stats.build_seconds = seconds_since(t1);
+    return scene;
+}
+
+}  // namespace voxray

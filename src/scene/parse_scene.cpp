@@ -1,0 +1,289 @@
+// TOML scene file -> SceneDesc. One function per section; each declares its keys, so unknown
+// keys get a did-you-mean and docs/scene-format.md can be checked against the code.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "overrides.h"
+#include "toml_reader.h"
+#include "voxray/scene/scene_desc.h"
+
+namespace voxray {
+
+using scene::TableReader;
+
+namespace {
+
+std::string resolve_path(const std::string& scene_path, const std::string& file) {
+    namespace fs = std::filesystem;
+    fs::path p(file);
+    if (p.is_absolute() || scene_path.empty() || scene_path.front() == '<') return p.string();
+    return (fs::path(scene_path).parent_path() / p).lexically_normal().string();
+}
+
+void parse_film(TableReader r, FilmDesc& film) {
+    if (auto v = r.integer("width", 1, 1 << 15)) film.width = int(*v);
+    if (auto v = r.integer("height", 1, 1 << 15)) film.height = int(*v);
+    if (auto v = r.integer("spp", 1, 1 << 16)) film.spp = int(*v);
+    if (auto v = r.integer("seed", 0, std::numeric_limits<long long>::max())) film.seed = uint64_t(*v);
+    if (auto v = r.vec3("background", true)) film.background = Vec3f(*v);
+    if (auto v = r.boolean("transparent")) film.transparent = *v;
+    r.finish();
+}
+
+void parse_camera(TableReader r, SceneDesc& scene) {
+    CameraDesc& cam = scene.camera;
+    if (auto v = r.choice("projection", {"perspective", "orthographic"}))
+        cam.projection = *v == "orthographic" ? Projection::orthographic : Projection::perspective;
+    auto position = r.vec3("position");
+    auto look_at = r.vec3("look_at");
+    if (position) cam.position = *position;
+    if (look_at) cam.look_at = *look_at;
+    if (position && look_at && glm::length(*position - *look_at) == 0.0)
+        r.fail("look_at", "must differ from position");
+    scene.camera_auto = !position;
+    if (auto v = r.vec3("up")) {
+        if (glm::length(*v) == 0.0) r.fail("up", "must not be the zero vector");
+        cam.up = *v;
+    }
+    if (auto v = r.vec3("view_dir")) {
+        if (glm::length(*v) == 0.0) r.fail("view_dir", "must not be the zero vector");
+        scene.auto_view_dir = *v;
+    }
+    if (auto v = r.number("fov", 1e-3, 179.0)) cam.fov_deg = *v;
+    if (auto v = r.number("view_height", 1e-9)) cam.view_height = *v;
+    r.finish();
+}
+
+void parse_render(TableReader r, RenderDesc& render) {
+    if (auto v = r.choice("mode", {"dvr"})) render.mode = RayMode::dvr;
+    if (auto v = r.number("aov_threshold", 1e-6, 1.0)) render.aov_threshold = float(*v);
+    r.finish();
+}
+
+RawLayout parse_raw(TableReader r) {
+    RawLayout raw;
+    auto dims = r.numbers("dims", 3, 3);
+    if (!dims) r.fail("dims", "is required for raw files (e.g. dims = [256, 256, 128])");
+    for (int a = 0; a < 3; ++a) {
+        double d = (*dims)[a];
+        if (d < 1 || d > 1e6 || d != std::floor(d)) r.fail("dims", "must be positive whole numbers");
+        raw.dims[a] = int(d);
+    }
+    auto type = r.string("type");
+    if (!type) r.fail("type", "is required for raw files (u8, i8, u16, i16, u32, i32, f32)");
+    auto t = parse_voxel_type(*type);
+    if (!t) {
+        std::vector<std::string> names;
+        for (const char* const* n = voxel_type_names(); *n; ++n) names.emplace_back(*n);
+        std::string hint = did_you_mean(*type, names);
+        r.fail("type", "unknown voxel type \"" + *type + "\"; use u8, i8, u16, i16, u32, i32 or f32" +
+                           (hint.empty() ? "" : " (" + hint + ")"));
+    }
+    raw.type = *t;
+    if (auto v = r.vec3("spacing", true)) {
+        if (!(v->x > 0 && v->y > 0 && v->z > 0)) r.fail("spacing", "must be positive");
+        raw.spacing = *v;
+    }
+    if (auto v = r.vec3("origin")) raw.origin = *v;
+    if (auto v = r.boolean("big_endian")) raw.big_endian = *v;
+    if (auto v = r.integer("header_bytes", 0, std::numeric_limits<long long>::max())) raw.header_bytes = uint64_t(*v);
+    if (auto v = r.boolean("gzip")) raw.gzip = *v;
+    r.finish();
+    return raw;
+}
+
+PhantomSpec parse_phantom(TableReader r) {
+    PhantomSpec spec;
+    auto kind = r.choice("kind", phantom_kind_names());
+    if (!kind) r.fail("kind", "is required: one of sphere, torus, marschner-lobb, shepp-logan");
+    parse_phantom_kind(*kind, spec.kind);
+    if (auto v = r.numbers("dims", 1, 3)) {
+        for (double d : *v)
+            if (d < 1 || d > 4096 || d != std::floor(d)) r.fail("dims", "must be whole numbers in [1, 4096]");
+        spec.dims = v->size() == 1 ? Vec3i(int((*v)[0])) : Vec3i(int((*v)[0]), int((*v)[1]), int((*v)[2]));
+        if (v->size() == 2) r.fail("dims", "give one number or three");
+    }
+    if (auto type = r.string("type")) {
+        auto t = parse_voxel_type(*type);
+        if (!t) r.fail("type", "unknown voxel type \"" + *type + "\"; use u8, i8, u16, i16, u32, i32 or f32");
+        spec.type = *t;
+    }
+    if (auto v = r.vec3("spacing", true)) {
+        if (!(v->x > 0 && v->y > 0 && v->z > 0)) r.fail("spacing", "must be positive");
+        spec.spacing = *v;
+    }
+    if (auto v = r.number("blur", 0.0)) spec.blur_mm = *v;
+    if (auto v = r.number("noise", 0.0)) spec.noise = *v;
+    if (auto v = r.integer("seed", 0, std::numeric_limits<long long>::max())) spec.seed = uint64_t(*v);
+    if (auto v = r.number("background")) spec.background = *v;
+    if (auto v = r.number("material")) spec.material = *v;
+    r.finish();
+    return spec;
+}
+
+LinearOpacity parse_opacity(TableReader r) {
+    r.choice("method", {"linear"});
+    const toml::array* pts = r.array("points");
+    if (!pts) r.fail("points", "is required: e.g. points = [{value = 0, alpha = 0}, {value = 255, alpha = 1}]");
+    std::vector<OpacityPoint> points;
+    int i = 0;
+    for (const toml::node& n : *pts) {
+        ++i;
+        const toml::table* t = n.as_table();
+        if (!t) throw Error(scene::loc_of(n, r.file()), "opacity point " + std::to_string(i) + ": expected a table {value = .., alpha = ..}");
+        TableReader p(*t, r.file(), "opacity point " + std::to_string(i), {"value", "alpha", "p"});
+        OpacityPoint pt;
+        auto value = p.number("value");
+        if (!value) p.fail("value", "is required");
+        pt.value = float(*value);
+        pt.alpha = float(p.number("alpha", 0.0, 1.0).value_or(0.0));
+        pt.p = float(p.number("p", 0.0, 1.0).value_or(0.0));
+        p.finish();
+        if (!points.empty() && !(points.back().value < pt.value))
+            p.fail("value", "values must increase from one point to the next");
+        points.push_back(pt);
+    }
+    if (points.size() < 2) r.fail("points", "needs at least two points");
+    r.finish();
+    return LinearOpacity(points);
+}
+
+LinearMaterial parse_material(TableReader r) {
+    r.choice("method", {"linear"});
+    const toml::array* pts = r.array("points");
+    if (!pts) r.fail("points", "is required: e.g. points = [{value = 0, color = [1, 1, 1]}, ...]");
+    std::vector<MaterialPoint> points;
+    int i = 0;
+    for (const toml::node& n : *pts) {
+        ++i;
+        const toml::table* t = n.as_table();
+        if (!t) throw Error(scene::loc_of(n, r.file()), "material point " + std::to_string(i) + ": expected a table");
+        TableReader p(*t, r.file(), "material point " + std::to_string(i),
+                      {"value", "color", "ambient", "diffuse", "specular", "shininess", "p"});
+        MaterialPoint pt;
+        auto value = p.number("value");
+        if (!value) p.fail("value", "is required");
+        pt.value = float(*value);
+        Material& m = pt.material;
+        m.color = Vec3f(p.vec3("color", true).value_or(Vec3d(1.0)));
+        if (glm::any(glm::lessThan(m.color, Vec3f(0.f)))) p.fail("color", "components must not be negative");
+        m.ambient = float(p.number("ambient", 0.0, 1e3).value_or(0.2));
+        m.diffuse = float(p.number("diffuse", 0.0, 1e3).value_or(0.7));
+        m.specular = float(p.number("specular", 0.0, 1e3).value_or(0.3));
+        m.shininess = float(p.number("shininess", 0.0, 1e4).value_or(20.0));
+        pt.p = float(p.number("p", 0.0, 1.0).value_or(0.0));
+        p.finish();
+        if (!points.empty() && !(points.back().value < pt.value))
+            p.fail("value", "values must increase from one point to the next");
+        points.push_back(pt);
+    }
+    if (points.size() < 2) r.fail("points", "needs at least two points");
+    r.finish();
+    return LinearMaterial(points);
+}
+
+VolumeDesc parse_volume(TableReader r, const std::string& scene_path, int index) {
+    VolumeDesc v;
+    v.loc = r.loc();
+    v.name = r.string("name").value_or("volume" + std::to_string(index));
+    auto file = r.string("file");
+    const toml::table* phantom = r.subtable("phantom");
+    if (file && phantom) r.fail("phantom", "give either file or phantom, not both");
+    if (!file && !phantom) r.fail("file", "a volume needs a file = \"...\" or a [volume.phantom] table");
+    if (file) v.file = resolve_path(scene_path, *file);
+    if (phantom) v.phantom = parse_phantom(TableReader(*phantom, r.file(), "[volume.phantom]", {"kind", "dims", "type", "spacing", "blur", "noise", "seed", "background", "material"}));
+    if (const toml::table* raw = r.subtable("raw"))
+        v.raw = parse_raw(TableReader(*raw, r.file(), "[volume.raw]", {"dims", "type", "spacing", "origin", "big_endian", "header_bytes", "gzip"}));
+    if (auto t = r.vec3("translate")) v.translate = *t;
+    if (auto s = r.choice("reconstruction", {"trilinear"})) v.reconstruction = *s;
+    if (auto s = r.choice("gradient", {"central"})) v.gradient = *s;
+    if (auto s = r.number("step", 1e-3, 64.0)) v.step = float(*s);
+    if (auto s = r.boolean("jitter")) v.jitter = *s;
+    if (auto s = r.boolean("shading")) v.shading = *s;
+    if (auto s = r.number("termination", 0.0, 1.0)) v.termination = float(*s);
+    if (const toml::table* t = r.subtable("opacity"))
+        v.opacity = parse_opacity(TableReader(*t, r.file(), "[volume.opacity]", {"method", "points"}));
+    if (const toml::table* t = r.subtable("material"))
+        v.material = parse_material(TableReader(*t, r.file(), "[volume.material]", {"method", "points"}));
+    r.finish();
+    return v;
+}
+
+Light parse_light(TableReader r) {
+    Light l;
+    auto type = r.choice("type", {"directional", "point", "ambient", "headlight"});
+    std::string t = type.value_or("directional");
+    l.type = t == "point" ? LightType::point : t == "ambient" ? LightType::ambient : LightType::directional;
+    l.headlight = t == "headlight";
+    if (auto d = r.vec3("direction")) {
+        if (glm::length(*d) == 0.0) r.fail("direction", "must not be the zero vector");
+        l.direction = Vec3f(glm::normalize(*d));
+    }
+    if (auto p = r.vec3("position")) l.position = Vec3f(*p);
+    if (l.type == LightType::point && !r.has("position")) r.fail("position", "a point light needs a position");
+    if (auto c = r.vec3("color", true)) l.color = Vec3f(*c);
+    if (auto i = r.number("intensity", 0.0)) l.intensity = float(*i);
+    r.finish();
+    return l;
+}
+
+}  // namespace
+
+SceneDesc parse_scene(const std::string& text, const std::string& path, const std::vector<std::string>& overrides) {
+    toml::table root;
+    try {
+        root = toml::parse(text, std::string_view(path));
+    } catch (const toml::parse_error& e) {
+        const auto& src = e.source();
+        throw Error(SourceLoc{path, int(src.begin.line), int(src.begin.column)}, std::string(e.description()));
+    }
+    for (const std::string& o : overrides) scene::apply_override(root, o);
+
+    SceneDesc scene;
+    scene.path = path;
+    TableReader top(root, path, "scene", {"film", "camera", "render", "volume", "light"});
+    if (const toml::table* t = top.subtable("film"))
+        parse_film(TableReader(*t, path, "[film]", {"width", "height", "spp", "seed", "background", "transparent"}), scene.film);
+    if (const toml::table* t = top.subtable("camera"))
+        parse_camera(TableReader(*t, path, "[camera]", {"projection", "position", "look_at", "up", "view_dir", "fov", "view_height"}), scene);
+    if (const toml::table* t = top.subtable("render"))
+        parse_render(TableReader(*t, path, "[render]", {"mode", "aov_threshold"}), scene.render);
+    if (const toml::array* vols = top.array("volume")) {
+        int i = 0;
+        for (const toml::node& n : *vols) {
+            ++i;
+            const toml::table* t = n.as_table();
+            if (!t) throw Error(scene::loc_of(n, path), "volume: expected [[volume]] tables");
+            scene.volumes.push_back(parse_volume(
+                TableReader(*t, path, "[[volume]] #" + std::to_string(i),
+                            {"name", "file", "phantom", "raw", "translate", "reconstruction", "gradient", "step",
+                             "jitter", "shading", "termination", "opacity", "material"}),
+                path, i));
+        }
+    }
+    if (const toml::array* lights = top.array("light")) {
+        int i = 0;
+        for (const toml::node& n : *lights) {
+            ++i;
+            const toml::table* t = n.as_table();
+            if (!t) throw Error(scene::loc_of(n, path), "light: expected [[light]] tables");
+            scene.lights.push_back(parse_light(TableReader(*t, path, "[[light]] #" + std::to_string(i),
+                                                           {"type", "direction", "position", "color", "intensity"})));
+        }
+    }
+    top.finish();
+    if (scene.volumes.empty()) throw Error(SourceLoc{path, 1, 1}, "the scene has nothing to render: add a [[volume]]");
+    return scene;
+}
+
+SceneDesc load_scene_file(const std::string& path, const std::vector<std::string>& overrides) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(SourceLoc{path}, "cannot open scene file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (text.str().size() > (16u << 20)) throw Error(SourceLoc{path}, "scene file is larger than 16 MiB");
+    return parse_scene(text.str(), path, overrides);
+}
+
+}  // namespace voxray
