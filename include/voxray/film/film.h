@@ -1,5 +1,5 @@
 // The film: what the integrator writes per pixel. Colour is scene-linear RGB (linear Rec.709
-// primaries) with straight alpha coverage; AOVs beside it. Conversion to display happens only
+// primaries), premultiplied by alpha coverage; AOVs beside it. Conversion to display happens only
 // on output (film/image_output.h), never here (STYLE habit 8).
 #pragma once
 

@@ -3,9 +3,20 @@
 //  .exr                  scene-linear half/float RGBA plus AOV layers (depth, normal, object id)
 // Every write goes to a temporary file beside the target and is renamed over it only when
 // complete, so a failed or interrupted write never leaves a half-written image.
+//
+// Alpha. The film is premultiplied. EXR keeps it premultiplied (the OpenEXR convention).
+// PNG and TIFF get straight (unassociated) alpha, the convention of those formats: colour is
+// un-premultiplied in scene-linear, then sent through the display transform, so a half-covered
+// edge pixel has the display colour of the surface, not of the surface darkened by coverage.
+// JPEG has no alpha: the film is composited over black (the premultiplied colour as is).
+//
+// EXR channels (one part; only those the film has): R,G,B,A (half, or float with exr_half
+// off), Z (float, depth in mm, inf = no hit), N.X,N.Y,N.Z (float, world-space unit normal),
+// objectId (uint). The chromaticities attribute says Rec.709 primaries with a D65 white.
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "voxray/film/film.h"
@@ -15,7 +26,9 @@ namespace voxray {
 struct OutputOptions {
     std::string display = "sRGB";    // OCIO display; see list_displays()
     std::string view = "Standard";   // OCIO view of that display
-    int png_bits = 8;                // 8 or 16
+    int png_bits = 8;                // 8 or 16; also used for TIFF
+    int jpeg_quality = 95;           // 1..100
+    bool exr_half = true;            // EXR colour as half (depth, normals, ids are always 32-bit)
 };
 
 // Throws voxray::Error naming the file and what went wrong; the target is untouched then.
@@ -26,9 +39,19 @@ std::string partial_path(const std::string& path);
 
 // True for the extensions write_image understands.
 bool is_supported_image_path(const std::string& path, std::string* why = nullptr);
+// ".png", ".tif", ".tiff", ".jpg", ".jpeg", ".exr"
+const std::vector<std::string>& supported_image_extensions();
 
 // The displays and views of the active OCIO config ($OCIO if set, else voxray's built-in one).
 std::vector<std::string> list_displays();
 std::vector<std::string> list_views(const std::string& display);
+
+// The text of the OCIO config compiled into voxray (src/film/ocio/voxray-config.ocio).
+std::string_view builtin_ocio_config();
+// Where the active config comes from: "built-in" or "$OCIO=<path>".
+std::string active_ocio_config_source();
+// Throws voxray::Error unless display/view exist in the active config (with the names that do,
+// and a did-you-mean); lets a CLI check its options before a long render.
+void check_display_view(const std::string& display, const std::string& view);
 
 }  // namespace voxray

@@ -1,0 +1,89 @@
+// Scene-linear OpenEXR: the film as rendered (premultiplied, linear Rec.709) plus its AOVs as
+// extra channels of one part, each in its own type: colour half (or float), depth and normals
+// float, object ids uint -- so ids and depths survive exactly.
+#include <cstring>
+#include <memory>
+#include <vector>
+
+#include <OpenImageIO/half.h>
+#include <OpenImageIO/imageio.h>
+
+#include "image_writers.h"
+#include "voxray/core/error.h"
+
+namespace voxray::film_detail {
+
+namespace {
+
+struct Channel {
+    std::string name;
+    OIIO::TypeDesc type;
+};
+
+// Append one value of the channel's type to a packed pixel.
+void put(std::byte*& p, OIIO::TypeDesc type, float v) {
+    if (type == OIIO::TypeDesc::HALF) {
+        const half h(v);
+        std::memcpy(p, &h, sizeof h);
+        p += sizeof h;
+    } else {
+        std::memcpy(p, &v, sizeof v);
+        p += sizeof v;
+    }
+}
+
+void put_u32(std::byte*& p, uint32_t v) {
+    std::memcpy(p, &v, sizeof v);
+    p += sizeof v;
+}
+
+}  // namespace
+
+void write_exr(const Film& film, const std::string& path, const OutputOptions& options) {
+    const OIIO::TypeDesc colour = options.exr_half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT;
+    std::vector<Channel> channels = {{"R", colour}, {"G", colour}, {"B", colour}, {"A", colour}};
+    const AovSet& aovs = film.aovs();
+    if (aovs.depth) channels.push_back({"Z", OIIO::TypeDesc::FLOAT});
+    if (aovs.normal)
+        for (const char* n : {"N.X", "N.Y", "N.Z"}) channels.push_back({n, OIIO::TypeDesc::FLOAT});
+    if (aovs.object_id) channels.push_back({"objectId", OIIO::TypeDesc::UINT32});
+
+    OIIO::ImageSpec spec(film.width(), film.height(), int(channels.size()), colour);
+    spec.channelnames.clear();
+    for (const Channel& c : channels) {
+        spec.channelnames.push_back(c.name);
+        spec.channelformats.push_back(c.type);
+    }
+    spec.alpha_channel = 3;
+    spec.z_channel = aovs.depth ? 4 : -1;
+    spec.attribute("compression", "zip");  // lossless, so AOVs read back bit-exact
+    const float chromaticities[8] = {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};
+    spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), chromaticities);
+    spec.attribute("oiio:ColorSpace", "Linear Rec.709 (sRGB)");
+    spec.attribute("Software", "voxray " VOXRAY_VERSION);
+
+    // Packed native per-channel data, as OIIO expects for TypeUnknown.
+    const size_t pixel_bytes = spec.pixel_bytes(true);
+    const size_t n = film.rgba.size();
+    std::vector<std::byte> data(n * pixel_bytes);
+    for (size_t i = 0; i < n; ++i) {
+        std::byte* p = data.data() + i * pixel_bytes;
+        for (int c = 0; c < 4; ++c) put(p, colour, film.rgba[i][c]);
+        if (aovs.depth) put(p, OIIO::TypeDesc::FLOAT, film.depth[i]);
+        if (aovs.normal)
+            for (int c = 0; c < 3; ++c) put(p, OIIO::TypeDesc::FLOAT, film.normal[i][c]);
+        if (aovs.object_id) put_u32(p, film.object_id[i]);
+    }
+
+    std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
+    if (!out) throw Error("OpenImageIO cannot write EXR: " + OIIO::geterror());
+    if (!out->open(path, spec)) throw Error("cannot open for writing: " + out->geterror());
+    if (!out->write_image(OIIO::TypeDesc::UNKNOWN, data.data())) {
+        std::string why = out->geterror();
+        out->close();
+        throw Error("writing pixels failed: " + why);
+    }
+    if (!out->close()) throw Error("finishing the file failed: " + out->geterror());
+}
+
+}  // namespace voxray::film_detail
