@@ -1,1 +1,3 @@
-# benchmarks are added here
+# Benchmarks are programs that print figures (STYLE: speed is a benchmark, not a timed test).
+add_executable(dvr dvr.cpp)
+target_link_libraries(dvr PRIVATE voxray_lib)

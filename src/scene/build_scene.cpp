@@ -41,6 +41,14 @@ void frame_camera(const SceneDesc& desc, const Bounds3f& bounds, CameraDesc& cam
     cam.look_at = center;
 }
 
+// Checked before anything is loaded, so a bad scene fails at once.
+void check_volume_count(const SceneDesc& desc) {
+    if (desc.volumes.size() > 1)
+        throw Error(desc.volumes[1].loc,
+                    "this version renders one volume per scene; several registered volumes come with multifield "
+                    "classification");
+}
+
 }  // namespace
 
 LinearOpacity default_opacity(double lo, double hi) {
@@ -54,24 +62,30 @@ LinearMaterial default_material(double lo, double hi) {
 }
 
 RenderScene build_scene(const SceneDesc& desc, const VolumeReadOptions& read_options) {
+    check_volume_count(desc);
+    auto t0 = std::chrono::steady_clock::now();
+    std::vector<Volume> volumes;
+    for (const VolumeDesc& d : desc.volumes) volumes.push_back(load_volume(d, read_options));
+    const double load_seconds = seconds_since(t0);
+    RenderScene scene = build_scene(desc, std::move(volumes));
+    scene.stats.load_seconds = load_seconds;
+    return scene;
+}
+
+RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
+    if (volumes.size() != desc.volumes.size()) throw Error("build_scene: one volume per [[volume]] entry is needed");
+    check_volume_count(desc);
     RenderScene scene;
     scene.desc = desc;
     scene.camera = desc.camera;
-    if (desc.volumes.size() > 1)
-        throw Error(desc.volumes[1].loc,
-                    "this version renders one volume per scene; several registered volumes come with multifield "
-                    "classification");
-
-    auto t0 = std::chrono::steady_clock::now();
-    for (const VolumeDesc& d : desc.volumes) {
+    for (size_t i = 0; i < volumes.size(); ++i) {
         VolumeObject obj;
-        obj.name = d.name;
-        obj.volume = load_volume(d, read_options);
-        obj.volume.geometry().origin += d.translate;
+        obj.name = desc.volumes[i].name;
+        obj.volume = std::move(volumes[i]);
+        obj.volume.geometry().origin += desc.volumes[i].translate;
         obj.volume.update_range();
         scene.volumes.push_back(std::move(obj));
     }
-    scene.stats.load_seconds = seconds_since(t0);
 
     auto t1 = std::chrono::steady_clock::now();
     for (size_t i = 0; i < scene.volumes.size(); ++i) {

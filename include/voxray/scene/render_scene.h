@@ -46,6 +46,9 @@ struct RenderScene {
 };
 
 RenderScene build_scene(const SceneDesc& desc, const VolumeReadOptions& read_options = {});
+// The same with the volumes already in memory (one per desc.volumes entry, in order), for
+// tests and for analysis commands that render what they computed.
+RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes);
 
 // The documented default classification for a volume whose scene gives none, placed on its
 // value range [lo, hi]: transparent below 30% of the range, rising to alpha 0.6 at the top;

@@ -1,5 +1,6 @@
 // Lights for ray-cast shading. Directional lights are given by the direction the light travels
-// (pbrt's from -> to); a point light by its position. Radiance is colour x intensity.
+// (pbrt's from -> to); a point light by its position, without distance falloff (the ray-casting
+// convention: a point light only changes the light direction). Radiance is colour x intensity.
 #pragma once
 
 #include <vector>

@@ -1,0 +1,124 @@
+// bench/dvr: DVR ray casting speed on a 256^3 CT-like phantom (u8 and u16) at 512x512,
+// composite + Blinn-Phong shading and unshaded, step 0.5 voxel. Prints seconds per frame
+// (median of --frames), samples/s, rays/s and peak memory, as a table and as JSON lines.
+// bench/dvr_vs_vtk.sh runs VTK's CPU ray caster on the very same volumes (--write-raw) and
+// reports the time ratio measured in one run.
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "voxray/core/progress.h"
+#include "voxray/integrator/render.h"
+#include "voxray/scene/render_scene.h"
+
+using namespace voxray;
+
+namespace {
+
+struct Args {
+    int size = 512, dims = 256, frames = 5, threads = 0;
+    std::string write_raw;  // folder: write the phantoms as raw files for the VTK peer
+    bool json = false;
+};
+
+Args parse_args(int argc, char** argv) {
+    Args a;
+    for (int i = 1; i < argc; ++i) {
+        std::string s = argv[i];
+        auto next = [&]() -> std::string {
+            if (i + 1 >= argc) { std::fprintf(stderr, "dvr: %s needs a value\n", s.c_str()); std::exit(2); }
+            return argv[++i];
+        };
+        if (s == "--size") a.size = std::stoi(next());
+        else if (s == "--dims") a.dims = std::stoi(next());
+        else if (s == "--frames") a.frames = std::max(1, std::stoi(next()));
+        else if (s == "--threads") a.threads = std::stoi(next());
+        else if (s == "--write-raw") a.write_raw = next();
+        else if (s == "--json") a.json = true;
+        else { std::fprintf(stderr, "usage: dvr [--size N] [--dims N] [--frames N] [--threads N] [--write-raw DIR] [--json]\n"); std::exit(2); }
+    }
+    return a;
+}
+
+// The same classification as ../shared/tools/vtk_dvr.py's defaults: opacity 0 up to 30% of
+// the range, then a ramp to 0.6; a grey colour ramp 0.2 -> 1; VTK's default Phong coefficients.
+SceneDesc bench_scene(const Args& a, const Volume& v) {
+    SceneDesc d;
+    d.path = "<bench/dvr>";
+    d.film.width = d.film.height = a.size;
+    d.camera.fov_deg = 30.0;
+    d.auto_view_dir = Vec3d(-0.47, -0.81, -0.34);  // azimuth 30, elevation 20 from -y
+    VolumeDesc vd;
+    vd.name = "phantom";
+    vd.step = 0.5f;
+    const float lo = float(v.min_value()), hi = float(v.max_value());
+    vd.opacity = default_opacity(lo, hi);
+    const Material dark{Vec3f(0.2f), 0.f, 0.7f, 0.2f, 10.f}, bright{Vec3f(1.f), 0.f, 0.7f, 0.2f, 10.f};
+    vd.material = LinearMaterial({{lo, dark, 0.f}, {hi, bright, 0.f}});
+    d.volumes.push_back(vd);
+    Light head;
+    head.headlight = true;
+    d.lights.push_back(head);
+    return d;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const Args a = parse_args(argc, argv);
+    if (!a.json)
+        std::printf("bench/dvr: %d^3 Shepp-Logan phantom, %dx%d, step 0.5 voxel, median of %d frames\n", a.dims, a.size,
+                    a.size, a.frames);
+    if (!a.json) std::printf("%-5s %-8s %10s %12s %12s %10s\n", "type", "shading", "s/frame", "Msamples/s", "Mrays/s", "peak MiB");
+    for (VoxelType type : {VoxelType::u8, VoxelType::u16}) {
+        PhantomSpec spec;
+        spec.kind = PhantomKind::shepp_logan;
+        spec.dims = Vec3i(a.dims);
+        spec.type = type;
+        spec.background = 0;
+        spec.material = type == VoxelType::u8 ? 255 : 4000;
+        Volume vol = make_phantom(spec);
+        vol.update_range();
+        if (!a.write_raw.empty()) {
+            const std::string path = a.write_raw + "/phantom_" + voxel_type_name(type) + ".raw";
+            std::ofstream out(path, std::ios::binary);
+            out.write(reinterpret_cast<const char*>(vol.bytes().data()), std::streamsize(vol.size_bytes()));
+            if (!out) { std::fprintf(stderr, "dvr: cannot write %s\n", path.c_str()); return 1; }
+        }
+        for (bool shading : {true, false}) {
+            SceneDesc d = bench_scene(a, vol);
+            d.volumes[0].shading = shading;
+            std::vector<Volume> vols;
+            vols.push_back(vol);
+            RenderScene scene = build_scene(d, std::move(vols));
+            RenderOptions o;
+            o.quiet = true;
+            o.threads = a.threads;
+            std::vector<double> times;
+            RenderStats last;
+            for (int f = 0; f < a.frames + 1; ++f) {
+                Film film(a.size, a.size, AovSet{});
+                last = render(scene, film, o);
+                if (f > 0) times.push_back(last.seconds);  // the first frame warms caches
+            }
+            std::sort(times.begin(), times.end());
+            const double t = times[times.size() / 2];
+            const double msps = double(last.counters.volume_samples) / t * 1e-6;
+            const double mrps = double(last.counters.rays) / t * 1e-6;
+            if (a.json)
+                std::printf("{\"bench\":\"dvr\",\"type\":\"%s\",\"shading\":%s,\"dims\":%d,\"size\":%d,\"step_voxels\":0.5,"
+                            "\"threads\":%d,\"frame_s\":%.4f,\"samples_per_s\":%.0f,\"rays_per_s\":%.0f,\"samples\":%llu,"
+                            "\"peak_mib\":%.1f}\n",
+                            voxel_type_name(type), shading ? "true" : "false", a.dims, a.size, last.threads, t, msps * 1e6,
+                            mrps * 1e6, (unsigned long long)last.counters.volume_samples, peak_memory_mib());
+            else
+                std::printf("%-5s %-8s %10.4f %12.1f %12.2f %10.1f\n", voxel_type_name(type), shading ? "on" : "off", t,
+                            msps, mrps, peak_memory_mib());
+            std::fflush(stdout);
+        }
+    }
+    return 0;
+}

@@ -1,0 +1,143 @@
+// The ray caster against the analytic sphere: silhouette radius, Lambert shading, skipping
+// equivalence, and determinism across thread counts.
+#include <gtest/gtest.h>
+
+#include <tbb/global_control.h>
+
+#include "test_volumes.h"
+#include "voxray/camera/camera.h"
+#include "voxray/integrator/render.h"
+#include "voxray/scene/render_scene.h"
+
+using namespace voxray;
+
+namespace {
+
+constexpr double kRadius = 20.0;  // mm
+constexpr int kImage = 128;
+constexpr double kViewHeight = 64.0;  // mm across the image: 0.5 mm per pixel
+
+// An orthographic view down -z of an opaque-at-the-isosurface sphere lit by a headlight with a
+// purely diffuse white material: the image is cos(angle between normal and view).
+SceneDesc sphere_scene() {
+    SceneDesc d;
+    d.path = "<test>";
+    d.film.width = d.film.height = kImage;
+    d.film.transparent = true;  // alpha stays coverage
+    d.camera.projection = Projection::orthographic;
+    d.camera.position = Vec3d(0, 0, 100);
+    d.camera.look_at = Vec3d(0.0);
+    d.camera.up = Vec3d(0, 1, 0);
+    d.camera.view_height = kViewHeight;
+    d.camera_auto = false;
+    VolumeDesc v;
+    v.name = "sphere";
+    v.step = 0.25f;
+    v.opacity = LinearOpacity({{0.f, 0.f, 0.f}, {45.f, 0.f, 0.f}, {50.f, 1.f, 0.f}, {100.f, 1.f, 0.f}});
+    const Material white{Vec3f(1.f), 0.f, 1.f, 0.f, 1.f};
+    v.material = LinearMaterial({{0.f, white, 0.f}, {100.f, white, 0.f}});
+    d.volumes.push_back(v);
+    Light head;
+    head.headlight = true;
+    d.lights.push_back(head);
+    return d;
+}
+
+Film render_film(const RenderScene& scene, int threads = 0) {
+    Film film(scene.desc.film.width, scene.desc.film.height, AovSet{true, true, true});
+    RenderOptions o;
+    o.quiet = true;
+    o.threads = threads;
+    render(scene, film, o);
+    return film;
+}
+
+}  // namespace
+
+TEST(DvrRender, SphereSilhouetteRadiusWithinHalfAPixel) {
+    std::vector<Volume> vols;
+    vols.push_back(test_fields::sphere_volume(64, 1.0, kRadius, 3.0));
+    RenderScene scene = build_scene(sphere_scene(), std::move(vols));
+    Film film = render_film(scene);
+    double covered = 0;
+    for (const Vec4f& c : film.rgba) covered += c.a;  // alpha is coverage
+    const double radius_px = std::sqrt(covered / kPi);
+    const double expected_px = kRadius / (kViewHeight / kImage);
+    // Tolerance 0.5 px: the partial-volume edge puts the iso-50 surface at r to within the
+    // trilinear reconstruction error, far below a pixel.
+    EXPECT_NEAR(radius_px, expected_px, 0.5) << "silhouette radius " << radius_px << " px, expected " << expected_px;
+}
+
+TEST(DvrRender, SphereShadingFollowsLambertsCosine) {
+    std::vector<Volume> vols;
+    vols.push_back(test_fields::sphere_volume(64, 1.0, kRadius, 3.0));
+    RenderScene scene = build_scene(sphere_scene(), std::move(vols));
+    Film film = render_film(scene);
+    const double px = kViewHeight / kImage;
+    double max_err = 0;
+    int n = 0;
+    for (int x = 0; x < kImage; ++x) {
+        const int y = kImage / 2;
+        const double u = (x + 0.5 - kImage / 2.0) * px, v = (kImage / 2.0 - y - 0.5) * px;
+        const double rho = std::sqrt(u * u + v * v) / kRadius;
+        if (rho > 0.9) continue;  // the rim: coverage and the edge blur dominate
+        const double expected = std::sqrt(1.0 - rho * rho);  // n . l for a headlight
+        const Vec4f c = film.rgba[film.pixel_index(x, y)];
+        max_err = std::max(max_err, std::abs(double(c.r) - expected));
+        ++n;
+    }
+    EXPECT_GT(n, 80);
+    EXPECT_LT(max_err, 0.03) << "max |shade - cos| over the central row";
+    // AOVs: the centre pixel's depth is the distance to the sphere's pole, its normal +z.
+    const size_t centre = film.pixel_index(kImage / 2, kImage / 2);
+    EXPECT_NEAR(film.depth[centre], 100.0 - kRadius, 0.3);
+    EXPECT_GT(film.normal[centre].z, 0.99f);
+    EXPECT_EQ(film.object_id[centre], 1u);
+    EXPECT_EQ(film.object_id[0], 0u);
+}
+
+TEST(DvrRender, EmptySpaceSkippingChangesNothing) {
+    std::vector<Volume> vols;
+    vols.push_back(test_fields::sphere_volume(48, 1.0, 15.0, 3.0, VoxelType::u8));
+    SceneDesc d = sphere_scene();
+    d.volumes[0].opacity = LinearOpacity({{0.f, 0.f, 0.f}, {30.f, 0.f, 0.f}, {100.f, 0.3f, 0.f}});
+    d.camera.projection = Projection::perspective;
+    d.camera.position = Vec3d(30, -60, 40);
+    d.camera.up = Vec3d(0, 0, 1);
+    RenderScene scene = build_scene(d, std::move(vols));
+    Film skipped = render_film(scene);
+    size_t empty = 0;
+    for (uint8_t o : scene.volumes[0].occupied) empty += o == 0;
+    ASSERT_GT(empty, 0u) << "the test needs empty cells to skip";
+    std::fill(scene.volumes[0].occupied.begin(), scene.volumes[0].occupied.end(), 1);
+    Film full = render_film(scene);
+    for (size_t i = 0; i < full.rgba.size(); ++i) ASSERT_EQ(skipped.rgba[i], full.rgba[i]) << "pixel " << i;
+}
+
+TEST(DvrRender, SameImageWhateverTheThreadCount) {
+    std::vector<Volume> vols;
+    vols.push_back(test_fields::sphere_volume(40, 1.0, 12.0, 3.0, VoxelType::u16));
+    SceneDesc d = sphere_scene();
+    d.film.spp = 4;
+    d.volumes[0].jitter = true;
+    d.volumes[0].opacity = LinearOpacity({{0.f, 0.f, 0.f}, {20.f, 0.f, 0.f}, {100.f, 0.2f, 0.f}});
+    RenderScene scene = build_scene(d, std::move(vols));
+    Film one = render_film(scene, 1);
+    Film two = render_film(scene, 2);
+    for (size_t i = 0; i < one.rgba.size(); ++i) ASSERT_EQ(one.rgba[i], two.rgba[i]) << "pixel " << i;
+}
+
+TEST(DvrRender, CameraInsideTheVolumeStillComposites) {
+    std::vector<Volume> vols;
+    vols.push_back(test_fields::sample_field(16, 1.0, VoxelType::f32, [](const Vec3d&) { return 100.0; }));
+    SceneDesc d = sphere_scene();
+    d.camera.projection = Projection::perspective;
+    d.camera.position = Vec3d(0.0);
+    d.camera.look_at = Vec3d(0, 0, -1);
+    d.volumes[0].opacity = LinearOpacity({{0.f, 0.f, 0.f}, {100.f, 0.1f, 0.f}});
+    RenderScene scene = build_scene(d, std::move(vols));
+    Film film = render_film(scene);
+    // Through 7.5 mm of alpha 0.1 per voxel: 1 - 0.9^7.5 = 0.546 (on the optical axis).
+    const float a = film.rgba[film.pixel_index(kImage / 2, kImage / 2)].a;
+    EXPECT_NEAR(a, 1.0 - std::pow(0.9, 7.5), 0.02);
+}
