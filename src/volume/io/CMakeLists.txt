@@ -1,1 +1,17 @@
-# sources of src/volume/io are added here
+# Volume readers and the NRRD writer (include/voxray/volume/io/read_volume.h). Hand-written
+# parsers; NIfTI uses only the header struct of Debian's libnifti2-dev (nifti_reader.cpp says why).
+target_sources(voxray_lib PRIVATE
+  read_volume.cpp
+  data_stream.cpp
+  data_files.cpp
+  text_header.cpp
+  raw_reader.cpp
+  nrrd_header.cpp
+  nrrd_reader.cpp
+  nrrd_writer.cpp
+  metaimage_reader.cpp
+  nifti_reader.cpp
+  tiff_stack_reader.cpp)
+if(NOT EXISTS /usr/include/nifti/nifti1.h)
+  message(FATAL_ERROR "voxray needs <nifti/nifti1.h>: install the Debian package 'libnifti2-dev'")
+endif()

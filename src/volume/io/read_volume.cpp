@@ -1,0 +1,72 @@
+// Format detection and dispatch. Content decides first (magic bytes), then the extension, so a
+// mis-named file still reads and a raw file cannot be mistaken for a header.
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+#include "readers.h"
+
+namespace voxray {
+namespace {
+
+bool ends_with(const std::string& s, const char* suffix) {
+    size_t n = std::strlen(suffix);
+    return s.size() >= n && io::lower(std::string_view(s).substr(s.size() - n)) == suffix;
+}
+
+std::string head_bytes(const std::string& path, size_t n) {
+    std::string out(n, '\0');
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) return {};
+    out.resize(std::fread(out.data(), 1, n, f));
+    std::fclose(f);
+    return out;
+}
+
+bool is_nifti_header(const std::string& b) {
+    if (b.size() < 348) return false;
+    unsigned char s[4];
+    std::memcpy(s, b.data(), 4);
+    bool le = s[0] == 0x5c && s[1] == 0x01 && s[2] == 0 && s[3] == 0;
+    bool be = s[3] == 0x5c && s[2] == 0x01 && s[1] == 0 && s[0] == 0;
+    return (le || be) && (b.compare(344, 4, std::string("n+1\0", 4)) == 0 || b.compare(344, 4, std::string("ni1\0", 4)) == 0);
+}
+
+}  // namespace
+
+VolumeFormat detect_volume_format(const std::string& path, const VolumeReadOptions& options) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec) || path.find('%') != std::string::npos) return VolumeFormat::tiff;
+    std::string b = head_bytes(path, 348);
+    if (b.compare(0, 7, "NRRD000") == 0) return VolumeFormat::nrrd;
+    if (b.compare(0, 4, "II*\0", 4) == 0 || b.compare(0, 4, "MM\0*", 4) == 0) return VolumeFormat::tiff;
+    if (is_nifti_header(b)) return VolumeFormat::nifti;
+    for (const char* key : {"ObjectType", "NDims", "ObjectSubType"})
+        if (b.compare(0, std::strlen(key), key) == 0) return VolumeFormat::metaimage;
+    if (ends_with(path, ".nrrd") || ends_with(path, ".nhdr")) return VolumeFormat::nrrd;
+    if (ends_with(path, ".mha") || ends_with(path, ".mhd")) return VolumeFormat::metaimage;
+    if (ends_with(path, ".nii") || ends_with(path, ".nii.gz")) return VolumeFormat::nifti;
+    if (ends_with(path, ".tif") || ends_with(path, ".tiff")) return VolumeFormat::tiff;
+    if (options.raw || ends_with(path, ".raw") || ends_with(path, ".raw.gz")) return VolumeFormat::raw;
+    throw Error(path + ": cannot tell the volume format (known: .nrrd .nhdr .mha .mhd .nii .nii.gz .tif "
+                       ".tiff, or raw with an explicit layout)");
+}
+
+Volume read_volume(const std::string& path, const VolumeReadOptions& options) {
+    std::error_code ec;
+    if (path.find('%') == std::string::npos && !std::filesystem::exists(path, ec))
+        throw Error(path + ": file does not exist");
+    Volume vol;
+    switch (detect_volume_format(path, options)) {
+        case VolumeFormat::raw: vol = io::read_raw(path, options); break;
+        case VolumeFormat::nrrd: vol = io::read_nrrd(path, options); break;
+        case VolumeFormat::metaimage: vol = io::read_metaimage(path, options); break;
+        case VolumeFormat::nifti: vol = io::read_nifti(path, options); break;
+        case VolumeFormat::tiff: vol = io::read_tiff_stack(path, options); break;
+    }
+    if (vol.name.empty()) vol.name = std::filesystem::path(path).filename().string();
+    vol.update_range();
+    return vol;
+}
+
+}  // namespace voxray
