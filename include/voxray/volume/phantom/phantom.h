@@ -1,5 +1,6 @@
 // Procedural volumes: analytic fields sampled on a grid, for tests, benchmarks and the default
-// scene. Each field is also available as a function so tests can compare against the truth.
+// scene. Each field is also available as a function so tests can compare against the truth
+// (volume/phantom/analytic_fields.h).
 #pragma once
 
 #include <cstdint>
@@ -24,12 +25,30 @@ struct PhantomSpec {
     // (e.g. -1000 and 1000 for a CT-like i16 phantom).
     double background = 0.0;
     double material = 255.0;
+
+    // Sphere radius / torus major radius (ring centre line), mm. 0 = a fraction of the grid:
+    // 0.7 (sphere) or 0.55 (torus) of the smallest half extent min((dims-1)*spacing/2).
+    double radius_mm = 0.0;
+    // Torus tube radius, mm. 0 = 0.2 of the smallest half extent.
+    double minor_radius_mm = 0.0;
+    // Marschner-Lobb parameters (the paper's values by default).
+    double ml_frequency = 6.0;
+    double ml_alpha = 0.25;
+    // Shepp-Logan: the original contrasts (1, -0.98, -0.02, 0.01...) instead of the modified,
+    // higher-contrast ones (1, -0.8, -0.2, 0.1...).
+    bool shepp_logan_original = false;
 };
 
+// Samples the field on the grid (in parallel over slices; the result does not depend on the
+// thread count), adds noise, rounds and clamps to spec.type. Throws voxray::Error for an
+// invalid spec.
 Volume make_phantom(const PhantomSpec& spec);
 
-const char* phantom_kind_name(PhantomKind kind);
+// The grid a spec describes: dims, spacing, origin = -(dims-1)/2 * spacing, identity directions.
+GridGeometry phantom_geometry(const PhantomSpec& spec);
+
+const char* phantom_kind_name(PhantomKind kind);  // "sphere", "torus", "marschner-lobb", "shepp-logan"
 std::vector<std::string> phantom_kind_names();
-bool parse_phantom_kind(const std::string& name, PhantomKind& out);
+bool parse_phantom_kind(const std::string& name, PhantomKind& out);  // also accepts '_' for '-'
 
 }  // namespace voxray

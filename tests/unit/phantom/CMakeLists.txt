@@ -1,0 +1,3 @@
+target_sources(voxray_tests PRIVATE
+  analytic_fields_test.cpp
+  make_phantom_test.cpp)
