@@ -2,6 +2,7 @@
 // clamping to the voxel type once per voxel.
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <string>
 
 #include <tbb/blocked_range.h>
@@ -15,6 +16,12 @@ namespace voxray {
 
 namespace {
 
+std::string num(double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+}
+
 void validate(const PhantomSpec& s) {
     auto fail = [&](const std::string& what) { throw Error(std::string("phantom '") + phantom_kind_name(s.kind) + "': " + what); };
     if (s.dims.x <= 0 || s.dims.y <= 0 || s.dims.z <= 0)
@@ -22,14 +29,14 @@ void validate(const PhantomSpec& s) {
              std::to_string(s.dims.z));
     if (!(s.spacing.x > 0 && s.spacing.y > 0 && s.spacing.z > 0))
         fail("spacing must be positive (mm)");
-    if (!(s.blur_mm >= 0.0) || !std::isfinite(s.blur_mm)) fail("blur must be >= 0 mm, got " + std::to_string(s.blur_mm));
-    if (!(s.noise >= 0.0) || !std::isfinite(s.noise)) fail("noise must be >= 0, got " + std::to_string(s.noise));
+    if (!(s.blur_mm >= 0.0) || !std::isfinite(s.blur_mm)) fail("blur must be >= 0 mm, got " + num(s.blur_mm));
+    if (!(s.noise >= 0.0) || !std::isfinite(s.noise)) fail("noise must be >= 0, got " + num(s.noise));
     if (!std::isfinite(s.background) || !std::isfinite(s.material)) fail("background and material must be finite");
     if (s.radius_mm < 0.0 || s.minor_radius_mm < 0.0) fail("radii must be >= 0 (0 = automatic)");
     const PhantomSpec r = resolve_phantom_defaults(s);
     if (s.kind == PhantomKind::torus && !(r.minor_radius_mm < r.radius_mm))
-        fail("torus tube radius (" + std::to_string(r.minor_radius_mm) + " mm) must be smaller than its ring radius (" +
-             std::to_string(r.radius_mm) + " mm)");
+        fail("torus tube radius (" + num(r.minor_radius_mm) + " mm) must be smaller than its ring radius (" +
+             num(r.radius_mm) + " mm)");
     if (s.kind == PhantomKind::marschner_lobb && !(s.ml_frequency > 0.0 && s.ml_alpha >= 0.0))
         fail("Marschner-Lobb needs frequency > 0 and alpha >= 0");
 }
