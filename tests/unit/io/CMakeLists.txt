@@ -1,1 +1,9 @@
-target_sources(voxray_tests PRIVATE shared_data_test.cpp)
+# Volume readers/writer tests. Every file they read is written by the test itself, except the
+# malformed corpus in tests/data/malformed and the optional /work/shared data test.
+target_sources(voxray_tests PRIVATE
+  nrrd_reader_test.cpp
+  nrrd_writer_test.cpp
+  metaimage_reader_test.cpp
+  nifti_reader_test.cpp
+  raw_tiff_test.cpp
+  shared_data_test.cpp)
