@@ -41,6 +41,28 @@ void frame_camera(const SceneDesc& desc, const Bounds3f& bounds, CameraDesc& cam
     cam.look_at = center;
 }
 
+// World bounds of the macrocells the classification leaves visible, so automatic framing fits
+// what will be seen rather than the whole grid; the whole grid when nothing is visible.
+Bounds3f visible_bounds(const VolumeObject& obj) {
+    const GridGeometry& g = obj.volume.geometry();
+    const Vec3i cells = obj.macrocells.cells();
+    Vec3i lo(INT32_MAX), hi(-1);
+    for (int z = 0; z < cells.z; ++z)
+        for (int y = 0; y < cells.y; ++y)
+            for (int x = 0; x < cells.x; ++x)
+                if (obj.occupied[obj.macrocells.cell_index(x, y, z)]) {
+                    lo = glm::min(lo, Vec3i(x, y, z));
+                    hi = glm::max(hi, Vec3i(x, y, z));
+                }
+    if (hi.x < 0) return g.world_bounds();
+    const double C = MacrocellGrid::kCellSize;
+    const Vec3d ilo = Vec3d(lo) * C, ihi = glm::min(Vec3d(hi + 1) * C, Vec3d(g.dims - 1));
+    Bounds3f b;
+    for (int c = 0; c < 8; ++c)
+        b.expand(Vec3f(g.world_from_index(Vec3d(c & 1 ? ihi.x : ilo.x, c & 2 ? ihi.y : ilo.y, c & 4 ? ihi.z : ilo.z))));
+    return b;
+}
+
 // Checked before anything is loaded, so a bad scene fails at once.
 void check_volume_count(const SceneDesc& desc) {
     if (desc.volumes.size() > 1)
@@ -104,7 +126,7 @@ RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
         obj.zero_gradient = float(1e-6 * std::max(hi - lo, 1e-12) / obj.volume.geometry().min_spacing());
         obj.macrocells = MacrocellGrid(obj.volume);
         obj.occupied = obj.macrocells.occupancy([&](float a, float b) { return obj.opacity.max_alpha(a, b); });
-        const Bounds3f b = obj.volume.geometry().world_bounds();
+        const Bounds3f b = visible_bounds(obj);
         scene.bounds.expand(b.lo);
         scene.bounds.expand(b.hi);
         scene.stats.volume_bytes += obj.volume.size_bytes();

@@ -42,12 +42,25 @@ void apply_override(toml::table& root, const std::string& assignment) {
     std::vector<std::string> path = split_path(key);
     if (path.empty()) throw Error(where, "empty key");
 
+    // The value as TOML if it is one ("1024", "[1, 2, 3]", "true", "\"x\""), else as a string,
+    // so --set volume.file=head.nrrd needs no quotes. Either way it is parsed with the --set
+    // argument as its source, which later errors cite.
+    const std::string source = "--set " + assignment;
     toml::table parsed;
     try {
-        parsed = toml::parse("v = " + value, std::string_view("--set " + assignment));
+        parsed = toml::parse("v = " + value, std::string_view(source));
     } catch (const toml::parse_error&) {
-        parsed = toml::table{};
-        parsed.insert("v", value);
+        std::string quoted = "\"";
+        for (char c : value) {
+            if (c == '"' || c == '\\') quoted += '\\';
+            quoted += c;
+        }
+        quoted += '"';
+        try {
+            parsed = toml::parse("v = " + quoted, std::string_view(source));
+        } catch (const toml::parse_error& e) {
+            throw Error(where, "cannot read the value: " + std::string(e.description()));
+        }
     }
     toml::node* node_value = parsed.get("v");
 
@@ -80,7 +93,7 @@ void apply_override(toml::table& root, const std::string& assignment) {
         if (toml::array* a = cur->as_array(); a && a->size() == 1) target = a->get(0)->as_table();
     }
     if (!target) throw Error(where, "cannot set '" + path.back() + "' here");
-    target->insert_or_assign(path.back(), *node_value);
+    target->insert_or_assign(path.back(), std::move(*node_value));  // a move keeps the source region
 }
 
 }  // namespace voxray::scene

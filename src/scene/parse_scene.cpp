@@ -98,7 +98,9 @@ PhantomSpec parse_phantom(TableReader r) {
     auto kind = r.choice("kind", phantom_kind_names());
     if (!kind) r.fail("kind", "is required: one of sphere, torus, marschner-lobb, shepp-logan");
     parse_phantom_kind(*kind, spec.kind);
-    if (auto v = r.numbers("dims", 1, 3)) {
+    if (r.has("dims") && r.table().get("dims")->is_integer()) {
+        spec.dims = Vec3i(int(*r.integer("dims", 1, 4096)));
+    } else if (auto v = r.numbers("dims", 1, 3)) {
         for (double d : *v)
             if (d < 1 || d > 4096 || d != std::floor(d)) r.fail("dims", "must be whole numbers in [1, 4096]");
         spec.dims = v->size() == 1 ? Vec3i(int((*v)[0])) : Vec3i(int((*v)[0]), int((*v)[1]), int((*v)[2]));

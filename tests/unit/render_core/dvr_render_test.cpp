@@ -86,7 +86,7 @@ TEST(DvrRender, SphereShadingFollowsLambertsCosine) {
         max_err = std::max(max_err, std::abs(double(c.r) - expected));
         ++n;
     }
-    EXPECT_GT(n, 80);
+    EXPECT_GT(n, 60);  // 72 pixels of the row lie within 0.9 r
     EXPECT_LT(max_err, 0.03) << "max |shade - cos| over the central row";
     // AOVs: the centre pixel's depth is the distance to the sphere's pole, its normal +z.
     const size_t centre = film.pixel_index(kImage / 2, kImage / 2);
