@@ -184,6 +184,34 @@ void swap_bytes(std::span<std::byte> data, size_t element_size) {
         std::reverse(data.begin() + ptrdiff_t(i), data.begin() + ptrdiff_t(i + element_size));
 }
 
+void check_payload_fits(const PayloadSpec& spec, uint64_t bytes) {
+    if (spec.parts.empty()) return;
+    const uint64_t share = bytes / spec.parts.size();
+    for (const PayloadPart& part : spec.parts) {
+        uint64_t size = file_size_or_throw(part.path, part.named_at);
+        // Every skipped line is at least one byte.
+        uint64_t start = part.offset + part.line_skip;
+        if (start > size || start < part.offset)
+            throw Error(at_byte(part.path, size), "data truncated: the file ends before its data starts");
+        uint64_t avail = size - start;
+        Compression c = spec.compression;
+        if (c == Compression::automatic) c = has_gzip_magic(part.path) ? Compression::deflate : Compression::none;
+        if (c == Compression::none) {
+            uint64_t need = share + (part.data_at_end ? 0 : part.byte_skip);
+            if (need < share || avail < need)
+                throw Error(at_byte(part.path, size), "data truncated: need " + bytes_str(need) +
+                                                          " after byte " + std::to_string(start) + ", the file has " +
+                                                          bytes_str(avail));
+        } else {
+            constexpr uint64_t kMaxRatio = 1032;
+            uint64_t need = share + part.byte_skip;
+            if (need >= share && avail < (uint64_t(1) << 50) && avail * kMaxRatio + 4096 < need)
+                throw Error(at_byte(part.path, size), "decompressed data too short: " + bytes_str(avail) +
+                                                          " of compressed data cannot hold " + bytes_str(need));
+        }
+    }
+}
+
 void read_payload(const PayloadSpec& spec, std::span<std::byte> out) {
     const size_t parts = spec.parts.size();
     if (parts == 0 || out.size() % parts != 0 || (out.size() / parts) % spec.element_size != 0)

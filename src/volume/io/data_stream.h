@@ -43,6 +43,11 @@ struct PayloadSpec {
     bool allow_trailing = true;      // uncompressed: bytes after the payload are not an error
 };
 
+// Checks, before the volume is allocated, that the files can hold `bytes`: every file exists,
+// uncompressed files are long enough, and compressed ones are not so small that even deflate's
+// best ratio (1032:1) could not give `bytes`. Throws like read_payload.
+void check_payload_fits(const PayloadSpec& spec, uint64_t bytes);
+
 // Fills `out` exactly or throws voxray::Error naming the file and byte offset: missing file,
 // truncated data, corrupt or too short/too long compressed stream.
 void read_payload(const PayloadSpec& spec, std::span<std::byte> out);

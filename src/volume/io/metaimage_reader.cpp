@@ -210,6 +210,7 @@ Volume read_metaimage(const std::string& path, const VolumeReadOptions& options)
         p.data_at_end = header_size == -1;
     }
 
+    check_payload_fits(spec, bytes);
     Volume vol = allocate_volume(dims, vt, options, h.loc(ds.line, ds.col));
     g.dims = vol.dims();
     vol.geometry() = g;

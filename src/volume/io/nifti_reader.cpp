@@ -108,7 +108,7 @@ void sform_geometry(const std::string& path, const nifti_1_header& h, GridGeomet
 }  // namespace
 
 Volume read_nifti(const std::string& path, const VolumeReadOptions& options) {
-    uint64_t file_size = file_size_or_throw(path, SourceLoc{path});
+    file_size_or_throw(path, SourceLoc{path});
     nifti_1_header h{};
     {
         // gzread reads plain files too, so one path serves .nii and .nii.gz.
@@ -204,9 +204,8 @@ Volume read_nifti(const std::string& path, const VolumeReadOptions& options) {
     spec.compression = Compression::automatic;
     spec.element_size = voxel_size(*type);
     spec.swap_bytes = spec.element_size > 1 && swapped;
-    (void)bytes;
-    (void)file_size;
 
+    check_payload_fits(spec, bytes);
     Volume vol = allocate_volume(dims, *type, options, SourceLoc{path, 0, 0, (long long)dim_at});
     g.dims = vol.dims();
     vol.geometry() = g;

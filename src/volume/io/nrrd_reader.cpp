@@ -90,6 +90,7 @@ Volume read_nrrd(const std::string& path, const VolumeReadOptions& options) {
         p.data_at_end = hdr.byte_skip == -1;
     }
 
+    check_payload_fits(spec, bytes);
     Volume vol = allocate_volume(dims, hdr.type, options, sizes_loc);
     GridGeometry g = nrrd_geometry(hdr);
     g.dims = vol.dims();

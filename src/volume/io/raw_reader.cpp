@@ -41,6 +41,7 @@ Volume read_raw(const std::string& path, const VolumeReadOptions& options) {
     spec.swap_bytes = spec.element_size > 1 && layout.big_endian != host_is_big_endian();
     spec.allow_trailing = false;
 
+    check_payload_fits(spec, bytes);
     Volume vol = allocate_volume(dims, layout.type, options, here);
     vol.geometry().spacing = layout.spacing;
     vol.geometry().origin = layout.origin;

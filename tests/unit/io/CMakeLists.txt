@@ -6,4 +6,5 @@ target_sources(voxray_tests PRIVATE
   metaimage_reader_test.cpp
   nifti_reader_test.cpp
   raw_tiff_test.cpp
+  malformed_corpus_test.cpp
   shared_data_test.cpp)
