@@ -1,0 +1,213 @@
+// voxray info FILE: what a volume file holds -- format, grid, index<->world geometry, space,
+// value statistics and memory -- as text or JSON. Raw files need their layout on the command
+// line. Meshes go to info_mesh(), a hook the mesh-diagnostics work replaces.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "voxray/app/commands.h"
+#include "voxray/core/error.h"
+#include "voxray/volume/io/read_volume.h"
+
+namespace voxray::app {
+
+// Mesh files (.stl/.obj/.ply). Not implemented yet: the mesh issue replaces this body.
+int info_mesh(const std::string& path, const GlobalOptions& global) {
+    (void)global;
+    std::fprintf(stderr, "voxray: error: %s: mesh diagnostics are not implemented yet\n", path.c_str());
+    return 2;
+}
+
+namespace {
+
+struct InfoArgs {
+    std::string file;
+    std::string dims, type, spacing = "1", origin = "0";
+    bool big_endian = false;
+    uint64_t header_bytes = 0;
+};
+
+template <class T> glm::vec<3, T> parse_triple(const std::string& text, const char* what) {
+    std::string s = text;
+    for (char& c : s)
+        if (c == ',' || c == 'x' || c == 'X') c = ' ';
+    std::istringstream in(s);
+    std::vector<T> v;
+    T x;
+    while (in >> x) v.push_back(x);
+    if (!in.eof() || (v.size() != 1 && v.size() != 3))
+        throw Error(std::string(what) + ": expected N or X,Y,Z, got '" + text + "'");
+    return v.size() == 1 ? glm::vec<3, T>(v[0]) : glm::vec<3, T>(v[0], v[1], v[2]);
+}
+
+const char* format_name(VolumeFormat f) {
+    switch (f) {
+        case VolumeFormat::raw: return "raw";
+        case VolumeFormat::nrrd: return "NRRD";
+        case VolumeFormat::metaimage: return "MetaImage";
+        case VolumeFormat::nifti: return "NIfTI-1";
+        case VolumeFormat::tiff: return "TIFF stack";
+    }
+    return "?";
+}
+
+// Value statistics from one pass: a 16-bin histogram for display and a fine one (65536 bins over
+// [min, max]) for percentiles -- exact for integer volumes whose range is under 65536 values.
+struct Stats {
+    std::vector<uint64_t> coarse = std::vector<uint64_t>(16);
+    double p01 = 0, p50 = 0, p99 = 0;
+    uint64_t counted = 0;
+};
+
+Stats compute_stats(const Volume& v) {
+    Stats s;
+    const double lo = v.min_value(), hi = v.max_value();
+    const bool integral = v.type() != VoxelType::f32;
+    const size_t nfine = integral && hi - lo < 65536 ? size_t(hi - lo) + 1 : 65536;
+    const double fine_w = integral && nfine == size_t(hi - lo) + 1 ? 1.0 : std::max((hi - lo) / double(nfine), 1e-300);
+    std::vector<uint64_t> fine(nfine);
+    visit_voxel_type(v.type(), [&](auto t) {
+        using T = decltype(t);
+        const T* p = v.data<T>();
+        for (uint64_t i = 0, n = v.voxel_count(); i < n; ++i) {
+            double x = double(p[i]);
+            if (std::isnan(x)) continue;
+            size_t f = std::min(nfine - 1, size_t((x - lo) / fine_w));
+            ++fine[f];
+            size_t c = hi > lo ? std::min<size_t>(15, size_t((x - lo) / (hi - lo) * 16.0)) : 0;
+            ++s.coarse[c];
+            ++s.counted;
+        }
+    });
+    auto pct = [&](double q) {
+        uint64_t target = uint64_t(std::ceil(q * double(s.counted)));
+        uint64_t acc = 0;
+        for (size_t b = 0; b < nfine; ++b) {
+            acc += fine[b];
+            if (acc >= std::max<uint64_t>(target, 1)) return integral && fine_w == 1.0 ? lo + double(b) : lo + (b + 0.5) * fine_w;
+        }
+        return hi;
+    };
+    s.p01 = pct(0.01), s.p50 = pct(0.50), s.p99 = pct(0.99);
+    return s;
+}
+
+nlohmann::json describe(const Volume& v, const std::string& path, VolumeFormat format, const Stats& s) {
+    const GridGeometry& g = v.geometry();
+    nlohmann::json j;
+    j["file"] = path;
+    j["format"] = format_name(format);
+    j["dims"] = {g.dims.x, g.dims.y, g.dims.z};
+    j["voxels"] = v.voxel_count();
+    j["type"] = voxel_type_name(v.type());
+    j["spacing_mm"] = {g.spacing.x, g.spacing.y, g.spacing.z};
+    j["origin_mm"] = {g.origin.x, g.origin.y, g.origin.z};
+    j["direction_columns"] = nlohmann::json::array();
+    for (int c = 0; c < 3; ++c) j["direction_columns"].push_back({g.direction[c].x, g.direction[c].y, g.direction[c].z});
+    j["space"] = v.space;
+    Bounds3f b = g.world_bounds();
+    j["world_bounds_mm"] = {{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}};
+    j["min"] = v.min_value();
+    j["max"] = v.max_value();
+    j["nan_count"] = v.nan_count();
+    j["percentiles"] = {{"p1", s.p01}, {"p50", s.p50}, {"p99", s.p99}};
+    j["histogram16"] = s.coarse;
+    j["value_slope"] = v.value_slope;
+    j["value_intercept"] = v.value_intercept;
+    j["bytes"] = v.size_bytes();
+    j["metadata"] = v.metadata;
+    return j;
+}
+
+void print_text(const nlohmann::json& j, const Volume& v, const Stats& s) {
+    const GridGeometry& g = v.geometry();
+    std::printf("file:        %s\n", j["file"].get<std::string>().c_str());
+    std::printf("format:      %s\n", j["format"].get<std::string>().c_str());
+    std::printf("dimensions:  %d x %d x %d (%llu voxels)\n", g.dims.x, g.dims.y, g.dims.z,
+                (unsigned long long)v.voxel_count());
+    std::printf("voxel type:  %s\n", voxel_type_name(v.type()));
+    std::printf("spacing:     %.9g %.9g %.9g mm\n", g.spacing.x, g.spacing.y, g.spacing.z);
+    std::printf("origin:      %.9g %.9g %.9g mm (centre of voxel 0,0,0)\n", g.origin.x, g.origin.y, g.origin.z);
+    std::printf("direction:   columns are the i, j, k axes in world\n");
+    for (int r = 0; r < 3; ++r)
+        std::printf("             [ %9.6f %9.6f %9.6f ]\n", g.direction[0][r], g.direction[1][r], g.direction[2][r]);
+    std::printf("space:       %s\n", v.space.empty() ? "(not given)" : v.space.c_str());
+    Bounds3f b = g.world_bounds();
+    std::printf("world box:   (%.6g, %.6g, %.6g) .. (%.6g, %.6g, %.6g) mm\n", b.lo.x, b.lo.y, b.lo.z, b.hi.x, b.hi.y, b.hi.z);
+    std::printf("value range: %.9g .. %.9g\n", v.min_value(), v.max_value());
+    std::printf("NaN voxels:  %llu\n", (unsigned long long)v.nan_count());
+    if (v.value_slope != 1.0 || v.value_intercept != 0.0)
+        std::printf("value scale: physical = %.9g * stored + %.9g (voxels kept as stored)\n", v.value_slope, v.value_intercept);
+    std::printf("percentiles: p1 %.6g  p50 %.6g  p99 %.6g\n", s.p01, s.p50, s.p99);
+    std::printf("histogram:   16 bins over the value range\n");
+    const uint64_t peak = std::max<uint64_t>(1, *std::max_element(s.coarse.begin(), s.coarse.end()));
+    const double lo = v.min_value(), w = (v.max_value() - lo) / 16.0;
+    for (size_t i = 0; i < 16; ++i) {
+        int bar = int(std::lround(40.0 * double(s.coarse[i]) / double(peak)));
+        std::printf("  %12.6g .. %-12.6g %6.2f%% %s\n", lo + w * double(i), lo + w * double(i + 1),
+                    s.counted ? 100.0 * double(s.coarse[i]) / double(s.counted) : 0.0, std::string(size_t(bar), '#').c_str());
+    }
+    std::printf("memory:      %.2f MiB\n", double(v.size_bytes()) / (1024.0 * 1024.0));
+    for (const auto& [k, val] : v.metadata) std::printf("%-12s %s\n", (k + ":").c_str(), val.c_str());
+}
+
+bool is_mesh(const std::string& path) {
+    std::string p = path;
+    std::transform(p.begin(), p.end(), p.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    for (const char* ext : {".stl", ".obj", ".ply", ".stl.gz", ".obj.gz", ".ply.gz"}) {
+        std::string e(ext);
+        if (p.size() >= e.size() && p.compare(p.size() - e.size(), e.size(), e) == 0) return true;
+    }
+    return false;
+}
+
+int run_info(const InfoArgs& args, const GlobalOptions& global) {
+    if (is_mesh(args.file)) return info_mesh(args.file, global);
+    VolumeReadOptions options;
+    if (!args.dims.empty() || !args.type.empty()) {
+        if (args.dims.empty() || args.type.empty()) throw Error("raw volumes need both --dims and --type");
+        RawLayout l;
+        l.dims = parse_triple<int>(args.dims, "--dims");
+        auto t = parse_voxel_type(args.type);
+        if (!t) throw Error("--type: unknown voxel type '" + args.type + "' (u8, i8, u16, i16, u32, i32, f32)");
+        l.type = *t;
+        l.spacing = parse_triple<double>(args.spacing, "--spacing");
+        l.origin = parse_triple<double>(args.origin, "--origin");
+        l.big_endian = args.big_endian;
+        l.header_bytes = args.header_bytes;
+        options.raw = l;
+    }
+    const VolumeFormat format = detect_volume_format(args.file, options);
+    const Volume v = read_volume(args.file, options);
+    const Stats s = compute_stats(v);
+    const nlohmann::json j = describe(v, args.file, format, s);
+    if (global.json)
+        std::cout << j.dump(2) << "\n";
+    else
+        print_text(j, v, s);
+    return 0;
+}
+
+}  // namespace
+
+Command add_info_command(CLI::App& root, GlobalOptions& global) {
+    auto args = std::make_shared<InfoArgs>();
+    CLI::App* sub = root.add_subcommand("info", "Describe a volume file: grid, geometry, space, value statistics");
+    sub->add_option("file", args->file, "Volume (.nrrd .nhdr .mha .mhd .nii .nii.gz .tif, raw) or mesh")->required();
+    sub->add_option("--dims", args->dims, "Raw only: samples per axis, X,Y,Z");
+    sub->add_option("--type", args->type, "Raw only: voxel type u8, i8, u16, i16, u32, i32, f32");
+    sub->add_option("--spacing", args->spacing, "Raw/TIFF: spacing in mm, S or SX,SY,SZ")->capture_default_str();
+    sub->add_option("--origin", args->origin, "Raw/TIFF: world position of voxel 0,0,0 in mm")->capture_default_str();
+    sub->add_flag("--big-endian", args->big_endian, "Raw only: voxels are big-endian");
+    sub->add_option("--header-bytes", args->header_bytes, "Raw only: bytes to skip before the first voxel");
+    sub->add_flag("--json", global.json, "Print the description as JSON on stdout");
+    return Command{sub, [args, &global] { return run_info(*args, global); }};
+}
+
+}  // namespace voxray::app
