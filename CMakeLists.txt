@@ -35,6 +35,13 @@ if(VOXRAY_SANITIZE)
                          -fno-sanitize-recover=undefined)
   target_link_options(voxray_flags INTERFACE -fsanitize=address,undefined)
 endif()
+if(VOXRAY_FUZZ)
+  # Coverage for libFuzzer plus ASan/UBSan on every library object; the fuzzers themselves link
+  # -fsanitize=fuzzer (tests/fuzz). UB aborts so that the fuzzer reports it as a crash.
+  target_compile_options(voxray_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  target_link_options(voxray_flags INTERFACE -fsanitize=address,undefined)
+endif()
 
 # libvoxray: every stage. Each src/<module>/CMakeLists.txt adds its own files.
 add_library(voxray_lib STATIC)

@@ -1,0 +1,50 @@
+# libFuzzer targets (configure with clang and -DVOXRAY_FUZZ=ON; scripts/run-fuzzers.sh does it).
+# The top-level CMakeLists compiles everything with -fsanitize=fuzzer-no-link,address,undefined
+# when VOXRAY_FUZZ is on; here each fuzzer links with -fsanitize=fuzzer,address,undefined.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "VOXRAY_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ "
+                      "-DCMAKE_C_COMPILER=clang, or run scripts/run-fuzzers.sh")
+endif()
+
+# Only what the volume readers need, so a fuzz build does not compile the whole renderer:
+# src/core, src/volume and src/volume/io (taken from voxray_lib's own source list).
+get_target_property(_voxray_sources voxray_lib SOURCES)
+set(_fuzz_sources)
+foreach(_src IN LISTS _voxray_sources)
+  # src/volume/*.cpp (not its subfolders) so that whatever Volume is built from comes along;
+  # objects a fuzzer does not use are never linked.
+  if(_src MATCHES "/src/(core|volume|volume/io)/[^/]+\\.cpp$")
+    list(APPEND _fuzz_sources ${_src})
+  endif()
+endforeach()
+add_library(voxray_fuzz_lib STATIC ${_fuzz_sources})
+target_include_directories(voxray_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(voxray_fuzz_lib PUBLIC VOXRAY_VERSION="${PROJECT_VERSION}"
+                           VOXRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(voxray_fuzz_lib PUBLIC voxray_flags glm::glm TBB::tbb ZLIB::ZLIB OpenImageIO::OpenImageIO
+                      nlohmann_json::nlohmann_json)
+
+add_custom_target(voxray_fuzzers)
+set_property(GLOBAL PROPERTY VOXRAY_FUZZERS "")
+
+# voxray_add_fuzzer(name source [LIBS lib...]): one libFuzzer executable. LIBS defaults to the
+# small reader library; a fuzzer of other stages passes LIBS voxray_lib. Every fuzzer is built
+# by the voxray_fuzzers target and run by scripts/run-fuzzers.sh.
+function(voxray_add_fuzzer name source)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  if(NOT ARG_LIBS)
+    set(ARG_LIBS voxray_fuzz_lib)
+  endif()
+  add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  add_dependencies(voxray_fuzzers ${name})
+  set_property(GLOBAL APPEND PROPERTY VOXRAY_FUZZERS ${name})
+endfunction()
+
+voxray_add_fuzzer(fuzz_nrrd fuzz_nrrd.cpp)
+voxray_add_fuzzer(fuzz_metaimage fuzz_metaimage.cpp)
+voxray_add_fuzzer(fuzz_nifti fuzz_nifti.cpp)
+voxray_add_fuzzer(fuzz_raw fuzz_raw.cpp)
+voxray_add_fuzzer(fuzz_tiff fuzz_tiff.cpp)
