@@ -4,6 +4,7 @@
 // bench/dvr_vs_vtk.sh runs VTK's CPU ray caster on the very same volumes (--write-raw) and
 // reports the time ratio measured in one run.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -49,8 +50,16 @@ SceneDesc bench_scene(const Args& a, const Volume& v) {
     SceneDesc d;
     d.path = "<bench/dvr>";
     d.film.width = d.film.height = a.size;
+    // VTK's camera in vtk_dvr.py: ResetCamera (the bounding sphere of the whole grid fills the
+    // 30 degree view: distance r / sin 15 deg) from +z with +y up, then Azimuth(30), Elevation(20).
+    const Bounds3f b = v.geometry().world_bounds();
+    const double r = 0.5 * double(glm::length(b.extent()));
+    const Vec3d to_eye(std::sin(kPi / 6) * std::cos(kPi / 9), std::sin(kPi / 9), std::cos(kPi / 6) * std::cos(kPi / 9));
     d.camera.fov_deg = 30.0;
-    d.auto_view_dir = Vec3d(-0.47, -0.81, -0.34);  // azimuth 30, elevation 20 from -y
+    d.camera.look_at = Vec3d(b.center());
+    d.camera.position = d.camera.look_at + to_eye * (r / std::sin(kPi / 12));
+    d.camera.up = Vec3d(0, 1, 0);
+    d.camera_auto = false;
     VolumeDesc vd;
     vd.name = "phantom";
     vd.step = 0.5f;

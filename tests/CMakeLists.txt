@@ -4,4 +4,5 @@ target_link_libraries(voxray_tests PRIVATE voxray_lib GTest::gtest_main)
 target_compile_definitions(voxray_tests PRIVATE VOXRAY_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # One folder per module; each adds its test files to voxray_tests.
 add_subdirectory(unit)
+add_subdirectory(render)
 gtest_discover_tests(voxray_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -20,7 +20,7 @@ Bounds3f GridGeometry::world_bounds() const {
 Volume::Volume(const GridGeometry& geometry, VoxelType type) : m_geometry(geometry), m_type(type) {
     if (geometry.dims.x <= 0 || geometry.dims.y <= 0 || geometry.dims.z <= 0)
         throw Error("volume dimensions must be positive");
-    m_bytes.resize(size_t(geometry.voxel_count()) * voxel_size(type));
+    m_bytes = VoxelBuffer(size_t(geometry.voxel_count()) * voxel_size(type));
 }
 
 double Volume::value(int i, int j, int k) const {

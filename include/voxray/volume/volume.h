@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "voxray/volume/grid_geometry.h"
+#include "voxray/volume/voxel_buffer.h"
 #include "voxray/volume/voxel_type.h"
 
 namespace voxray {
@@ -30,8 +31,8 @@ public:
     uint64_t voxel_count() const { return m_geometry.voxel_count(); }
     size_t size_bytes() const { return m_bytes.size(); }
 
-    std::span<std::byte> bytes() { return m_bytes; }
-    std::span<const std::byte> bytes() const { return m_bytes; }
+    std::span<std::byte> bytes() { return {m_bytes.data(), m_bytes.size()}; }
+    std::span<const std::byte> bytes() const { return {m_bytes.data(), m_bytes.size()}; }
     template <class T> T* data() { return reinterpret_cast<T*>(m_bytes.data()); }
     template <class T> const T* data() const { return reinterpret_cast<const T*>(m_bytes.data()); }
 
@@ -64,7 +65,7 @@ public:
 private:
     GridGeometry m_geometry;
     VoxelType m_type = VoxelType::u8;
-    std::vector<std::byte> m_bytes;
+    VoxelBuffer m_bytes;
     double m_min = 0.0, m_max = 0.0;
     uint64_t m_nan_count = 0;
 };
