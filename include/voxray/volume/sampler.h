@@ -48,6 +48,9 @@ public:
     // The voxel gradients interpolated trilinearly to p.
     Vec3f gradient(const Vec3f& p) const {
         Corner c = corner(p);
+        // Away from the faces every central difference has both neighbours: no branches.
+        if (c.i >= 1 && c.i + 2 < m_nx && c.j >= 1 && c.j + 2 < m_ny && c.k >= 1 && c.k + 2 < m_nz)
+            return interior_gradient(c);
         const int i0 = c.i, j0 = c.j, k0 = c.k;
         const int i1 = i0 + (c.dx ? 1 : 0), j1 = j0 + (c.dy ? 1 : 0), k1 = k0 + (c.dz ? 1 : 0);
         Vec3f g000 = voxel_gradient(i0, j0, k0), g100 = voxel_gradient(i1, j0, k0);
@@ -60,6 +63,31 @@ public:
     }
 
 private:
+    struct Corner;
+
+    // Central differences of the 2x2x2 cell's voxels along one axis (stride `along`), blended
+    // along that axis by `f_along` and bilinearly over the other two (offsets o1, o2, weights
+    // f1, f2). 4 loads per row, 4 rows.
+    float axis_gradient(const T* d, ptrdiff_t along, float f_along, ptrdiff_t o1, float f1, ptrdiff_t o2, float f2) const {
+        float g[2][2];
+        for (int b = 0; b < 2; ++b)
+            for (int a = 0; a < 2; ++a) {
+                const T* r = d + a * o1 + b * o2;
+                const float g0 = 0.5f * (float(r[along]) - float(r[-along]));
+                const float g1 = 0.5f * (float(r[2 * along]) - float(r[0]));
+                g[b][a] = g0 + f_along * (g1 - g0);
+            }
+        return lerp(lerp(g[0][0], g[0][1], f1), lerp(g[1][0], g[1][1], f1), f2);
+    }
+
+    Vec3f interior_gradient(const Corner& c) const {
+        const T* d = m_data + c.base;
+        const ptrdiff_t sx = 1, sy = ptrdiff_t(m_sy), sz = ptrdiff_t(m_sz);
+        return Vec3f(axis_gradient(d, sx, c.f.x, sy, c.f.y, sz, c.f.z),
+                     axis_gradient(d, sy, c.f.y, sx, c.f.x, sz, c.f.z),
+                     axis_gradient(d, sz, c.f.z, sx, c.f.x, sy, c.f.y));
+    }
+
     struct Corner {
         int i, j, k;
         size_t base, dx, dy, dz;  // offsets to the +1 neighbours (0 on a one-voxel axis)

@@ -102,3 +102,36 @@ TEST(MacrocellGrid, CellsBoundEveryTrilinearSampleAndIgnoreNan) {
         }
     EXPECT_FALSE(std::isnan(mc.min(0)));
 }
+
+TEST(Sampler, GradientIsTheTrilinearBlendOfVoxelGradientsEverywhere) {
+    // Interior points take a branch-free path, points near the faces the general one: both must
+    // equal the blend of voxel_gradient computed here by hand.
+    GridGeometry g;
+    g.dims = {7, 6, 5};
+    Volume v(g, VoxelType::i16);
+    uint64_t h = 12345;
+    for (int k = 0; k < 5; ++k)
+        for (int j = 0; j < 6; ++j)
+            for (int i = 0; i < 7; ++i) {
+                h = h * 6364136223846793005ull + 1442695040888963407ull;
+                v.set_value(i, j, k, double(int(h >> 52) - 2048));
+            }
+    Sampler<int16_t> s(v);
+    for (int n = 0; n < 500; ++n) {
+        h = h * 6364136223846793005ull + 1442695040888963407ull;
+        const Vec3f p(float((h >> 20) % 6000) / 1000.f, float((h >> 34) % 5000) / 1000.f, float((h >> 48) % 4000) / 1000.f);
+        const Vec3i c = glm::min(Vec3i(p), g.dims - 2);
+        const Vec3f f = p - Vec3f(c);
+        Vec3f expected(0.f);
+        for (int dz = 0; dz < 2; ++dz)
+            for (int dy = 0; dy < 2; ++dy)
+                for (int dx = 0; dx < 2; ++dx) {
+                    const float w = (dx ? f.x : 1 - f.x) * (dy ? f.y : 1 - f.y) * (dz ? f.z : 1 - f.z);
+                    expected += w * s.voxel_gradient(c.x + dx, c.y + dy, c.z + dz);
+                }
+        const Vec3f got = s.gradient(p);
+        ASSERT_NEAR(got.x, expected.x, 1e-2) << p.x << "," << p.y << "," << p.z;
+        ASSERT_NEAR(got.y, expected.y, 1e-2);
+        ASSERT_NEAR(got.z, expected.z, 1e-2);
+    }
+}
