@@ -47,11 +47,19 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
     if (args.height) overrides.push_back("film.height=" + std::to_string(args.height));
     if (args.spp) overrides.push_back("film.spp=" + std::to_string(args.spp));
 
+    // Ctrl-C from here on stops cleanly: before rendering nothing is written, during rendering
+    // the finished tiles are saved under a .partial name.
+    g_cancel = false;
+    std::signal(SIGINT, on_sigint);
     const auto t_parse = std::chrono::steady_clock::now();
     SceneDesc desc = args.scene.empty() ? parse_scene(default_scene_text(), "<default scene>", overrides)
                                         : load_scene_file(args.scene, overrides);
     const double parse_s = since(t_parse);
     RenderScene scene = build_scene(desc);
+    if (g_cancel) {
+        std::fprintf(stderr, "voxray: interrupted before rendering; nothing written\n");
+        return 130;
+    }
 
     const bool exr = args.output.size() >= 4 && args.output.compare(args.output.size() - 4, 4, ".exr") == 0;
     AovSet aovs;
@@ -62,8 +70,6 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
     ropts.threads = args.threads;
     ropts.quiet = global.quiet || global.json;
     ropts.cancel = &g_cancel;
-    g_cancel = false;
-    std::signal(SIGINT, on_sigint);
     const RenderStats rs = render(scene, film, ropts);
     std::signal(SIGINT, SIG_DFL);
 

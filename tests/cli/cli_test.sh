@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# End-to-end checks of the voxray binary as a user runs it: help, version, the default render,
+# error exits with file:line:col, --json, and Ctrl-C keeping a .partial image.
+#   tests/cli/cli_test.sh VOXRAY_BINARY
+set -uo pipefail
+voxray=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+pass=0 fail=0
+check() {  # check NAME COMMAND...: the command must succeed
+  local name=$1; shift
+  if "$@" >"$work/out" 2>"$work/err"; then pass=$((pass + 1)); else
+    fail=$((fail + 1)); echo "FAIL: $name"; sed 's/^/  /' "$work/out" "$work/err" | head -20; fi
+}
+
+check "--version prints the version" bash -c "'$voxray' --version | grep -q '^voxray [0-9]'"
+check "--help lists the subcommands" bash -c "'$voxray' --help | grep -q render && '$voxray' --help | grep -q info"
+check "render --help documents --set" bash -c "'$voxray' render --help | grep -q -- '--set'"
+check "render with no arguments writes voxray.png" bash -c "'$voxray' render -q --width 64 --height 48 && test -s voxray.png"
+check "the PNG is a 64x48 image" bash -c "python3 - <<'PY'
+import struct
+d = open('voxray.png', 'rb').read(32)
+assert d[:8] == b'\x89PNG\r\n\x1a\n', d[:8]
+w, h = struct.unpack('>II', d[16:24])
+assert (w, h) == (64, 48), (w, h)
+PY"
+check "EXR output" bash -c "'$voxray' render -q --width 32 --height 24 -o out.exr && test -s out.exr"
+check "--json prints the phases" bash -c "'$voxray' render --width 32 --height 24 -o j.png --json | python3 -c '
+import json, sys
+j = json.load(sys.stdin)
+assert j[\"complete\"] and j[\"rays\"] == 32 * 24, j
+assert set(j[\"seconds\"]) == {\"parse\", \"load\", \"build\", \"render\", \"write\"}, j
+assert j[\"memory_mib\"][\"peak\"] > 0
+'"
+printf '[film]\nwidht = 3\n' > bad.toml
+check "a bad scene exits 1 with file:line:col and a suggestion" bash -c "
+  ! '$voxray' render bad.toml -o bad.png 2> err.txt && grep -q 'bad.toml:2:1: .*did you mean .width.' err.txt && test ! -e bad.png"
+check "an unknown --set key is an error" bash -c "
+  ! '$voxray' render --set film.hieght=3 -o x.png 2> err.txt && grep -q \"did you mean 'height'\" err.txt && test ! -e x.png"
+check "an unsupported output type is refused before rendering" bash -c "
+  ! '$voxray' render -o out.bmp 2> err.txt && grep -q 'use one of .png' err.txt && test ! -e out.bmp"
+echo keep > keep.png
+check "a failed render leaves an existing output untouched" bash -c "! '$voxray' render bad.toml -o keep.png 2>/dev/null; grep -q keep keep.png"
+# Ctrl-C: a large render is interrupted; what was rendered is saved as .partial, nothing else.
+check "Ctrl-C saves a .partial image and exits 130" bash -c "
+  '$voxray' render --width 2000 --height 2000 --spp 16 -q -o big.png & pid=\$!
+  sleep 3; kill -INT \$pid; wait \$pid; rc=\$?
+  test \$rc -eq 130 && test -s big.partial.png && test ! -e big.png"
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
