@@ -17,7 +17,7 @@ namespace voxray::fuzz {
 
 // The cap keeps libFuzzer's own 2 GB malloc limit out of reach: a header that asks for more
 // must be refused by the reader, not by the fuzzer.
-constexpr uint64_t kFuzzMemoryCap = uint64_t(64) << 20;
+constexpr uint64_t kFuzzMemoryCap = uint64_t(8) << 20;
 
 inline std::string scratch_path(const char* name) {
     static const std::string dir = [] {
