@@ -5,6 +5,17 @@
 // Every reader validates the header before allocating: dims x type size must fit the file and
 // VolumeReadOptions::memory_cap_bytes. Errors are voxray::Error with file:line:col for text
 // headers and file (byte N) for binary ones. Voxels keep their native type.
+//
+// Choices (details in each src/volume/io/*_reader.cpp):
+// - 2-D NRRD/MetaImage images read as one slice (dims z = 1); 4-D and multi-channel are refused.
+// - NRRD: an unknown field is an error with "did you mean" (the spec says so); key:=value pairs
+//   go to Volume::metadata. MetaImage: unknown keys are user fields (as in MetaIO) and kept in
+//   metadata, unless within edit distance 2 of a known key -- then a typo error.
+// - Volume::space keeps the file's own frame (NIfTI: right-anterior-superior; MetaImage: ITK's
+//   left-posterior-superior; NRRD: its "space"), never converted.
+// - NIfTI scl_slope/scl_inter are recorded in Volume::value_slope/value_intercept; voxels stay.
+// - Compressed payloads are inflated straight into the volume; data that decompresses shorter
+//   or longer than the header says is an error.
 #pragma once
 
 #include <cstdint>
