@@ -83,7 +83,8 @@ std::function<FieldSample(const Vec3d&)> phantom_field(const PhantomSpec& spec_i
             return [ml](const Vec3d& p) { return marschner_lobb_field(p, ml); };
         }
         case PhantomKind::shepp_logan: {
-            const SheppLoganParams sl{half_extent(spec), spec.shepp_logan_original, spec.background, spec.material};
+            const SheppLoganParams sl{half_extent(spec), spec.shepp_logan_original, spec.background, spec.material,
+                                      spec.blur_mm};
             return [sl](const Vec3d& p) { return shepp_logan_field(p, sl); };
         }
     }

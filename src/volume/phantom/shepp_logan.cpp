@@ -56,16 +56,35 @@ std::span<const SheppLoganEllipsoid> shepp_logan_ellipsoids(bool original_contra
 FieldSample shepp_logan_field(const Vec3d& p, const SheppLoganParams& params) {
     const Vec3d u = p / params.half_extent_mm;
     double density = 0.0;
+    Vec3d gradient(0.0);
     for (const SheppLoganEllipsoid& e : shepp_logan_ellipsoids(params.original_contrast)) {
         // Rotation about the ellipsoid's own centre (as Kak & Slaney do in 2-D). phantom3d
         // rotates before subtracting the centre, which moves ellipsoids 3 and 4 by about 0.07;
         // the others are unrotated and agree exactly.
         Vec3d q = u - Vec3d(e.x0, e.y0, e.z0);
-        if (e.phi != 0.0 || e.theta != 0.0 || e.psi != 0.0) q = euler_rotation(e.phi, e.theta, e.psi) * q;
-        const Vec3d s = q / Vec3d(e.a, e.b, e.c);
-        if (glm::dot(s, s) <= 1.0) density += e.density;
+        const bool rotated = e.phi != 0.0 || e.theta != 0.0 || e.psi != 0.0;
+        const Mat3d rot = rotated ? euler_rotation(e.phi, e.theta, e.psi) : Mat3d(1.0);
+        q = rot * q;
+        const Vec3d axes(e.a, e.b, e.c);
+        const Vec3d s = q / axes;
+        if (params.blur_mm <= 0.0) {
+            if (glm::dot(s, s) <= 1.0) density += e.density;
+            continue;
+        }
+        const double rho = glm::length(s);
+        if (rho < 1e-12) {  // the centre: deep inside every ellipsoid large enough to matter
+            density += e.density;
+            continue;
+        }
+        // grad_p rho = (R^T (s / (rho axes))) / half_extent, componentwise.
+        const Vec3d grad_rho = (glm::transpose(rot) * (s / (rho * axes))) / params.half_extent_mm;
+        const double g = glm::length(grad_rho);
+        const double d = (rho - 1.0) / g;
+        density += e.density * edge_profile(d, params.blur_mm);
+        gradient += e.density * edge_profile_derivative(d, params.blur_mm) * grad_rho / g;
     }
-    return {params.background + (params.material - params.background) * density, Vec3d(0.0)};
+    const double range = params.material - params.background;
+    return {params.background + range * density, range * gradient};
 }
 
 }  // namespace voxray

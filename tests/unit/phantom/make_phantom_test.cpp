@@ -83,8 +83,28 @@ TEST(MakePhantom, SheppLoganCentreVoxel) {
     PhantomSpec spec;
     spec.kind = PhantomKind::shepp_logan;
     spec.dims = Vec3i(33);
+    spec.blur_mm = 0.0;  // the table itself; on this coarse grid a 1 mm blur reaches the centre
     const Volume v = make_phantom(spec);
     EXPECT_EQ(v.value(16, 16, 16), std::round(255.0 * (1 - 0.8)));
+}
+
+TEST(MakePhantom, BlurredSheppLoganKeepsTheTableAwayFromEdgesAndIsSmoothAcrossThem) {
+    SheppLoganParams sharp{Vec3d(80.0), false, 0.0, 1000.0, 0.0};
+    SheppLoganParams soft = sharp;
+    soft.blur_mm = 0.8;
+    // Inside the brain, millimetres from every edge: the same value.
+    const Vec3d deep(0.0, -0.3 * 80.0, -0.35 * 80.0);
+    EXPECT_NEAR(shepp_logan_field(deep, soft).value, shepp_logan_field(deep, sharp).value, 1e-6);
+    // Across the skull's outer surface along x (a = 0.69): the blurred value passes 500 at the
+    // surface and changes by less than 40% of the step per 0.5 mm.
+    const double x_surface = 0.69 * 80.0;
+    EXPECT_NEAR(shepp_logan_field(Vec3d(x_surface, 0, 0), soft).value, 500.0, 5.0);
+    double prev = shepp_logan_field(Vec3d(x_surface - 3.0, 0, 0), soft).value;
+    for (double x = x_surface - 2.5; x <= x_surface + 3.0; x += 0.5) {
+        const double v = shepp_logan_field(Vec3d(x, 0, 0), soft).value;
+        EXPECT_LT(std::abs(v - prev), 400.0) << x;
+        prev = v;
+    }
 }
 
 TEST(MakePhantom, DeterministicAcrossThreadCounts) {

@@ -74,9 +74,16 @@ struct SheppLoganParams {
     bool original_contrast = false;
     double background = 0.0;
     double material = 1.0;
+    // Partial-volume edge (mm, Gaussian sigma) of every ellipsoid; 0 keeps the table's sharp,
+    // piecewise-constant phantom. Sharp edges sampled on a grid are staircases that shading
+    // turns into terraces; a blur of about a voxel makes the phantom look like a CT scan.
+    double blur_mm = 0.0;
 };
-// Piecewise constant: background + (material - background) * (sum of the densities of the
-// ellipsoids containing p). The gradient is 0 (it is a distribution on the surfaces).
+// background + (material - background) * sum of density_i * w_i(p), with w_i the indicator of
+// ellipsoid i (blur 0; the gradient is then 0, a distribution on the surfaces) or Phi(-d_i/blur)
+// of the first-order signed distance d_i = (rho - 1) / |grad rho| to it, rho being the
+// ellipsoid's normalised radius. The gradient of the blurred field is the first-order one,
+// sum density_i Phi'(d_i) grad rho / |grad rho|: exact on spheres, approximate elsewhere.
 FieldSample shepp_logan_field(const Vec3d& p, const SheppLoganParams& params);
 
 // The field a phantom spec describes, defaults resolved (radii), before noise and quantisation.

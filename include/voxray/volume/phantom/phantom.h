@@ -18,7 +18,7 @@ struct PhantomSpec {
     Vec3i dims{64};
     VoxelType type = VoxelType::u8;
     Vec3d spacing{1.0};     // mm; the phantom is centred on the world origin
-    double blur_mm = 1.0;   // sphere/torus: width of the partial-volume edge (Gaussian sigma)
+    double blur_mm = 1.0;   // width of the partial-volume edges (Gaussian sigma, mm); 0 = sharp
     double noise = 0.0;     // std. dev. of additive Gaussian noise, in output units
     uint64_t seed = 1;
     // The output range: background maps to `background`, material to `material`
