@@ -6,3 +6,7 @@ target_compile_definitions(voxray_tests PRIVATE VOXRAY_TEST_DATA_DIR="${CMAKE_CU
 add_subdirectory(unit)
 add_subdirectory(render)
 gtest_discover_tests(voxray_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The binary end to end, as a user runs it.
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:voxray>)
+set_tests_properties(cli PROPERTIES TIMEOUT 300)
