@@ -43,7 +43,8 @@ public:
         // direction is unit length.
         const Vec3f o = m_index_from_world * (ray.origin - m_world_origin);
         const Vec3f d = m_index_from_world * ray.dir;
-        const Interval iv = intersect(m_box, Ray{o, d}, 0.f, kInfinity);
+        Interval iv = intersect(m_box, Ray{o, d}, 0.f, kInfinity);
+        for (const ClipPlane& plane : m_obj.clip_planes) clip(iv, ray, plane);
         if (iv.empty()) return out;
 
         const float jitter = m_obj.jitter ? rng.uniform() : 0.f;
@@ -122,6 +123,19 @@ public:
     }
 
 private:
+    // Keeps the part of iv on the plane's kept side (normal . (x - point) <= 0).
+    static void clip(Interval& iv, const Ray& ray, const ClipPlane& plane) {
+        const float dist = glm::dot(plane.normal, ray.origin - plane.point);
+        const float denom = glm::dot(plane.normal, ray.dir);
+        if (denom == 0.f) {
+            if (dist > 0.f) iv = Interval{};
+            return;
+        }
+        const float t = -dist / denom;
+        if (denom > 0.f) iv.t1 = std::min(iv.t1, t);  // heading into the cut-away side
+        else iv.t0 = std::max(iv.t0, t);
+    }
+
     const VolumeObject& m_obj;
     Sampler<T> m_sampler;
     float m_aov_threshold;

@@ -23,20 +23,31 @@ Volume load_volume(const VolumeDesc& d, const VolumeReadOptions& base) {
     }
 }
 
-// Frames the bounds from the scene's view direction so that the bounding sphere fits.
+// Frames the bounds from the scene's view direction: the closest eye (perspective) or the
+// smallest view (orthographic) that keeps all eight corners of the box in the image, plus 5%.
 void frame_camera(const SceneDesc& desc, const Bounds3f& bounds, CameraDesc& cam) {
     const Vec3d center(bounds.center());
-    const double radius = std::max(1e-6, 0.5 * double(glm::length(bounds.extent())));
-    Vec3d dir = glm::normalize(desc.auto_view_dir);
-    if (glm::length(glm::cross(dir, cam.up)) < 1e-6) cam.up = std::abs(dir.z) < 0.9 ? Vec3d(0, 0, 1) : Vec3d(0, 1, 0);
+    const Vec3d forward = glm::normalize(desc.auto_view_dir);
+    if (glm::length(glm::cross(forward, cam.up)) < 1e-6) cam.up = std::abs(forward.z) < 0.9 ? Vec3d(0, 0, 1) : Vec3d(0, 1, 0);
+    const Vec3d right = glm::normalize(glm::cross(forward, cam.up));
+    const Vec3d up = glm::cross(right, forward);
     const double aspect = double(desc.film.width) / double(desc.film.height);
+    const double tan_h = std::tan(0.5 * cam.fov_deg * kPi / 180.0), tan_w = tan_h * aspect;
+    double distance = 1e-6, half_h = 1e-6;
+    for (int c = 0; c < 8; ++c) {
+        const Vec3d corner(c & 1 ? bounds.hi.x : bounds.lo.x, c & 2 ? bounds.hi.y : bounds.lo.y,
+                           c & 4 ? bounds.hi.z : bounds.lo.z);
+        const Vec3d r = corner - center;
+        const double x = std::abs(glm::dot(r, right)), y = std::abs(glm::dot(r, up)), z = glm::dot(r, forward);
+        distance = std::max({distance, x / tan_w - z, y / tan_h - z});
+        half_h = std::max({half_h, y, x / aspect});
+    }
+    const double radius = 0.5 * double(glm::length(bounds.extent()));
     if (cam.projection == Projection::perspective) {
-        double half = 0.5 * cam.fov_deg * kPi / 180.0;
-        if (aspect < 1.0) half = std::atan(std::tan(half) * aspect);  // the narrower side decides
-        cam.position = center - dir * (1.05 * radius / std::sin(half));
+        cam.position = center - forward * (1.05 * distance);
     } else {
-        cam.position = center - dir * (3.0 * radius);
-        if (cam.view_height <= 0.0) cam.view_height = 2.1 * radius / std::min(1.0, aspect);
+        cam.position = center - forward * (3.0 * radius + 1.0);
+        if (cam.view_height <= 0.0) cam.view_height = 2.1 * half_h;
     }
     cam.look_at = center;
 }
@@ -120,6 +131,7 @@ RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
         obj.jitter = d.jitter;
         obj.shading = d.shading;
         obj.termination = d.termination;
+        obj.clip_planes = d.clip_planes;
         obj.object_id = uint32_t(i + 1);
         // A gradient this small against the data's range per millimetre is numerical noise:
         // shade such samples as unlit-flat (shading/blinn_phong.h).

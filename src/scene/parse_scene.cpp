@@ -204,6 +204,23 @@ VolumeDesc parse_volume(TableReader r, const std::string& scene_path, int index)
     if (auto s = r.boolean("jitter")) v.jitter = *s;
     if (auto s = r.boolean("shading")) v.shading = *s;
     if (auto s = r.number("termination", 0.0, 1.0)) v.termination = float(*s);
+    if (const toml::array* planes = r.array("clip")) {
+        int i = 0;
+        for (const toml::node& n : *planes) {
+            ++i;
+            const toml::table* t = n.as_table();
+            if (!t) throw Error(scene::loc_of(n, r.file()), "clip plane " + std::to_string(i) + ": expected a table {point = [..], normal = [..]}");
+            TableReader c(*t, r.file(), "clip plane " + std::to_string(i), {"point", "normal"});
+            ClipPlane plane;
+            if (auto pt = c.vec3("point")) plane.point = Vec3f(*pt);
+            auto normal = c.vec3("normal");
+            if (!normal) c.fail("normal", "is required: the direction of the side that is cut away");
+            if (glm::length(*normal) == 0.0) c.fail("normal", "must not be the zero vector");
+            plane.normal = Vec3f(glm::normalize(*normal));
+            c.finish();
+            v.clip_planes.push_back(plane);
+        }
+    }
     if (const toml::table* t = r.subtable("opacity"))
         v.opacity = parse_opacity(TableReader(*t, r.file(), "[volume.opacity]", {"method", "points"}));
     if (const toml::table* t = r.subtable("material"))
@@ -260,7 +277,7 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
             scene.volumes.push_back(parse_volume(
                 TableReader(*t, path, "[[volume]] #" + std::to_string(i),
                             {"name", "file", "phantom", "raw", "translate", "reconstruction", "gradient", "step",
-                             "jitter", "shading", "termination", "opacity", "material"}),
+                             "jitter", "shading", "termination", "clip", "opacity", "material"}),
                 path, i));
         }
     }

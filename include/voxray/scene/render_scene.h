@@ -25,6 +25,7 @@ struct VolumeObject {
     bool jitter = false;
     bool shading = true;
     float termination = 0.99f;
+    std::vector<ClipPlane> clip_planes;
     float zero_gradient = 0.f;      // |grad f| (world units) below which a sample is unshaded
     uint32_t object_id = 1;
 };

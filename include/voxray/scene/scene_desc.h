@@ -25,7 +25,13 @@ struct FilmDesc {
     bool transparent = false;  // keep alpha instead of compositing over the background
 };
 
-enum class RayMode { dvr };  // more ray-processing modes come with the stage catalogue
+enum class RayMode { dvr };
+
+// A clipping plane: the half-space on the side `normal` points to is cut away.
+struct ClipPlane {
+    Vec3f point{0.f};
+    Vec3f normal{0.f, 0.f, 1.f};  // unit length after parsing
+};  // more ray-processing modes come with the stage catalogue
 
 struct VolumeDesc {
     std::string name;
@@ -40,6 +46,7 @@ struct VolumeDesc {
     bool jitter = false;                 // randomise each ray's first sample within one step
     bool shading = true;
     float termination = 0.99f;           // early ray termination at this accumulated opacity
+    std::vector<ClipPlane> clip_planes;  // cut-aways of this volume
     // Absent: the documented defaults, placed on the volume's value range when it is loaded.
     std::optional<LinearOpacity> opacity;
     std::optional<LinearMaterial> material;
