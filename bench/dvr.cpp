@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "voxray/core/progress.h"
+#include "voxray/film/image_output.h"
 #include "voxray/integrator/render.h"
 #include "voxray/scene/render_scene.h"
 
@@ -22,6 +23,7 @@ namespace {
 struct Args {
     int size = 512, dims = 256, frames = 5, threads = 0;
     std::string write_raw;  // folder: write the phantoms as raw files for the VTK peer
+    std::string images;     // folder: save the last frame of each configuration as PNG
     bool json = false;
 };
 
@@ -38,8 +40,9 @@ Args parse_args(int argc, char** argv) {
         else if (s == "--frames") a.frames = std::max(1, std::stoi(next()));
         else if (s == "--threads") a.threads = std::stoi(next());
         else if (s == "--write-raw") a.write_raw = next();
+        else if (s == "--images") a.images = next();
         else if (s == "--json") a.json = true;
-        else { std::fprintf(stderr, "usage: dvr [--size N] [--dims N] [--frames N] [--threads N] [--write-raw DIR] [--json]\n"); std::exit(2); }
+        else { std::fprintf(stderr, "usage: dvr [--size N] [--dims N] [--frames N] [--threads N] [--write-raw DIR] [--images DIR] [--json]\n"); std::exit(2); }
     }
     return a;
 }
@@ -108,11 +111,13 @@ int main(int argc, char** argv) {
             o.threads = a.threads;
             std::vector<double> times;
             RenderStats last;
+            Film film(a.size, a.size, AovSet{});
             for (int f = 0; f < a.frames + 1; ++f) {
-                Film film(a.size, a.size, AovSet{});
                 last = render(scene, film, o);
                 if (f > 0) times.push_back(last.seconds);  // the first frame warms caches
             }
+            if (!a.images.empty())
+                write_image(film, a.images + "/voxray_" + voxel_type_name(type) + (shading ? "_shaded" : "") + ".png", {});
             std::sort(times.begin(), times.end());
             const double t = times[times.size() / 2];
             const double msps = double(last.counters.volume_samples) / t * 1e-6;

@@ -11,6 +11,7 @@ namespace voxray {
 inline float correct_opacity(float alpha, float step_voxels) {
     if (alpha >= 1.f) return 1.f;
     if (step_voxels == 1.f) return alpha;
+    if (step_voxels == 0.5f) return 1.f - std::sqrt(1.f - alpha);  // the default step, 3x cheaper
     return 1.f - std::exp2(std::log2(1.f - alpha) * step_voxels);
 }
 
