@@ -33,6 +33,9 @@ const SceneCase kScenes[] = {
 
 std::string source_dir() { return VOXRAY_SOURCE_DIR; }
 
+// Lets gtest print a case by its scene name rather than its bytes.
+[[maybe_unused]] void PrintTo(const SceneCase& c, std::ostream* os) { *os << c.scene; }
+
 class SceneRegression : public ::testing::TestWithParam<SceneCase> {};
 
 }  // namespace
