@@ -126,7 +126,7 @@ Command add_make_phantom_command(CLI::App& root, GlobalOptions& global) {
     sub->add_option("--radius", s.radius_mm, "Sphere radius / torus ring radius, mm (0 = fit the grid)")
         ->capture_default_str();
     sub->add_option("--minor-radius", s.minor_radius_mm, "Torus tube radius, mm (0 = fit the grid)")->capture_default_str();
-    sub->add_option("--blur", s.blur_mm, "Sphere/torus edge width (Gaussian sigma), mm; 0 = hard edge")
+    sub->add_option("--blur", s.blur_mm, "Partial-volume edge width (Gaussian sigma), mm; 0 = hard edge")
         ->capture_default_str();
     sub->add_option("--noise", s.noise, "Std. dev. of additive Gaussian noise, output units")->capture_default_str();
     sub->add_option("--seed", s.seed, "Noise seed (same seed, same volume, any thread count)")->capture_default_str();

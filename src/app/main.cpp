@@ -17,13 +17,9 @@ int main(int argc, char** argv) {
     GlobalOptions global;
     std::vector<Command> commands = {
         add_render_command(app, global),
+        add_info_command(app, global),
+        add_make_phantom_command(app, global),
     };
-#ifdef VOXRAY_HAVE_INFO
-    commands.push_back(add_info_command(app, global));
-#endif
-#ifdef VOXRAY_HAVE_MAKE_PHANTOM
-    commands.push_back(add_make_phantom_command(app, global));
-#endif
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
