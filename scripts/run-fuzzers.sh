@@ -34,6 +34,8 @@ for name in "${fuzzers[@]}"; do
   mkdir -p "$corpus"
   extra=()
   [ -d "$seeds/$name" ] && extra+=("$seeds/$name")
+  # The scene parser starts from the example scenes and the malformed-scene corpus.
+  [ "$name" = fuzz_scene ] && extra+=(scenes tests/data/malformed-scenes)
   # The first folder collects new inputs; the others are read-only seeds.
   echo "== $name for ${seconds}s"
   if ! "$exe" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 \

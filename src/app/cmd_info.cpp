@@ -31,6 +31,7 @@ struct InfoArgs {
     std::string dims, type, spacing = "1", origin = "0";
     bool big_endian = false;
     uint64_t header_bytes = 0;
+    double max_memory_gib = 16.0;
 };
 
 template <class T> glm::vec<3, T> parse_triple(const std::string& text, const char* what) {
@@ -170,6 +171,7 @@ bool is_mesh(const std::string& path) {
 int run_info(const InfoArgs& args, const GlobalOptions& global) {
     if (is_mesh(args.file)) return info_mesh(args.file, global);
     VolumeReadOptions options;
+    options.memory_cap_bytes = uint64_t(args.max_memory_gib * double(1ull << 30));
     if (!args.dims.empty() || !args.type.empty()) {
         if (args.dims.empty() || args.type.empty()) throw Error("raw volumes need both --dims and --type");
         RawLayout l;
@@ -206,6 +208,8 @@ Command add_info_command(CLI::App& root, GlobalOptions& global) {
     sub->add_option("--origin", args->origin, "Raw/TIFF: world position of voxel 0,0,0 in mm")->capture_default_str();
     sub->add_flag("--big-endian", args->big_endian, "Raw only: voxels are big-endian");
     sub->add_option("--header-bytes", args->header_bytes, "Raw only: bytes to skip before the first voxel");
+    sub->add_option("--max-memory", args->max_memory_gib, "Refuse volumes larger than this many GiB")
+        ->check(CLI::PositiveNumber)->capture_default_str();
     sub->add_flag("--json", global.json, "Print the description as JSON on stdout");
     return Command{sub, [args, &global] { return run_info(*args, global); }};
 }

@@ -32,6 +32,7 @@ struct RenderArgs {
     std::vector<std::string> sets;
     std::string display = "sRGB", view = "Standard";
     bool stats = false;
+    double max_memory_gib = 16.0;
 };
 
 double since(std::chrono::steady_clock::time_point t) {
@@ -55,7 +56,9 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
     SceneDesc desc = args.scene.empty() ? parse_scene(default_scene_text(), "<default scene>", overrides)
                                         : load_scene_file(args.scene, overrides);
     const double parse_s = since(t_parse);
-    RenderScene scene = build_scene(desc);
+    VolumeReadOptions read_options;
+    read_options.memory_cap_bytes = uint64_t(args.max_memory_gib * double(1ull << 30));
+    RenderScene scene = build_scene(desc, read_options);
     if (g_cancel) {
         std::fprintf(stderr, "voxray: interrupted before rendering; nothing written\n");
         return 130;
@@ -144,6 +147,8 @@ Command add_render_command(CLI::App& root, GlobalOptions& global) {
     sub->add_option("--set", args->sets, "Override a scene key, e.g. --set film.width=1024 --set volume.step=0.25");
     sub->add_option("--display", args->display, "OpenColorIO display for .png/.tif/.jpg")->capture_default_str();
     sub->add_option("--view", args->view, "OpenColorIO view of that display")->capture_default_str();
+    sub->add_option("--max-memory", args->max_memory_gib, "Refuse volumes larger than this many GiB")
+        ->check(CLI::PositiveNumber)->capture_default_str();
     sub->add_flag("--stats", args->stats, "Print the time of each phase, rays, samples and peak memory");
     sub->add_flag("--json", global.json, "Print the statistics as JSON on stdout");
     sub->add_flag("-q,--quiet", global.quiet, "No progress output");

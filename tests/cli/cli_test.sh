@@ -40,11 +40,23 @@ check "an unknown --set key is an error" bash -c "
   ! '$voxray' render --set film.hieght=3 -o x.png 2> err.txt && grep -q \"did you mean 'height'\" err.txt && test ! -e x.png"
 check "an unsupported output type is refused before rendering" bash -c "
   ! '$voxray' render -o out.bmp 2> err.txt && grep -q 'use one of .png' err.txt && test ! -e out.bmp"
+"$voxray" make-phantom sphere --dims 40 --type u16 -q -o sphere.nrrd
+check "make-phantom writes a NRRD that info reads" bash -c "'$voxray' info sphere.nrrd --json | python3 -c '
+import json, sys
+j = json.load(sys.stdin)
+assert j[\"dims\"] == [40, 40, 40] and j[\"type\"] == \"u16\", j
+'"
+check "--max-memory refuses a volume larger than the cap, naming the file" bash -c "
+  ! '$voxray' info sphere.nrrd --max-memory 0.0000001 2> err.txt && grep -q 'sphere.nrrd' err.txt"
+printf '[[volume]]\nfile = "sphere.nrrd"\n' > sphere.toml
+check "a scene renders a volume file relative to itself" bash -c "mkdir -p sub && cp sphere.toml sub/ && cp sphere.nrrd sub/ && '$voxray' render sub/sphere.toml -q --width 32 --height 32 -o s.png && test -s s.png"
 echo keep > keep.png
 check "a failed render leaves an existing output untouched" bash -c "! '$voxray' render bad.toml -o keep.png 2>/dev/null; grep -q keep keep.png"
 # Ctrl-C: a large render is interrupted; what was rendered is saved as .partial, nothing else.
+# A tiny volume (loads at once, even under ASan) in a huge image (renders for long).
+printf '[film]\nwidth = 3000\nheight = 3000\nspp = 16\n[[volume]]\nphantom = { kind = "sphere", dims = 24 }\n' > slow.toml
 check "Ctrl-C saves a .partial image and exits 130" bash -c "
-  '$voxray' render --width 2000 --height 2000 --spp 16 -q -o big.png & pid=\$!
+  '$voxray' render slow.toml -q -o big.png & pid=\$!
   sleep 3; kill -INT \$pid; wait \$pid; rc=\$?
   test \$rc -eq 130 && test -s big.partial.png && test ! -e big.png"
 

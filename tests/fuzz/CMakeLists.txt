@@ -48,3 +48,17 @@ voxray_add_fuzzer(fuzz_metaimage fuzz_metaimage.cpp)
 voxray_add_fuzzer(fuzz_nifti fuzz_nifti.cpp)
 voxray_add_fuzzer(fuzz_raw fuzz_raw.cpp)
 voxray_add_fuzzer(fuzz_tiff fuzz_tiff.cpp)
+
+# The scene parser: its own small library (scene parsing, classification, phantom specs) so the
+# fuzz build still compiles no renderer.
+set(_scene_sources)
+foreach(_src IN LISTS _voxray_sources)
+  if(_src MATCHES "/src/scene/(toml_reader|overrides|parse_scene|default_scene)\\.cpp$"
+     OR _src MATCHES "/src/(classify|volume/phantom)/[^/]+\\.cpp$")
+    list(APPEND _scene_sources ${_src})
+  endif()
+endforeach()
+add_library(voxray_fuzz_scene_lib STATIC ${_scene_sources})
+target_include_directories(voxray_fuzz_scene_lib PRIVATE ${PROJECT_BINARY_DIR}/src/scene/generated)
+target_link_libraries(voxray_fuzz_scene_lib PUBLIC voxray_fuzz_lib tomlplusplus::tomlplusplus)
+voxray_add_fuzzer(fuzz_scene fuzz_scene.cpp LIBS voxray_fuzz_scene_lib)
