@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "voxray/app/commands.h"
+#include "option_values.h"
 #include "voxray/core/error.h"
 #include "voxray/volume/io/read_volume.h"
 #include "voxray/volume/phantom/analytic_fields.h"
@@ -29,19 +30,6 @@ struct MakePhantomArgs {
     bool no_gzip = false;
 };
 
-// "N" or "X,Y,Z" (also "XxYxZ") -> three numbers; `what` names the option in errors.
-template <class T> glm::vec<3, T> parse_triple(const std::string& text, const char* what) {
-    std::string s = text;
-    for (char& c : s)
-        if (c == ',' || c == 'x' || c == 'X') c = ' ';
-    std::istringstream in(s);
-    std::vector<T> v;
-    T x;
-    while (in >> x) v.push_back(x);
-    if (!in.eof() || (v.size() != 1 && v.size() != 3))
-        throw Error(std::string(what) + ": expected N or X,Y,Z, got '" + text + "'");
-    return v.size() == 1 ? glm::vec<3, T>(v[0]) : glm::vec<3, T>(v[0], v[1], v[2]);
-}
 
 PhantomSpec spec_from(const MakePhantomArgs& args) {
     PhantomSpec spec = args.spec;
