@@ -48,6 +48,8 @@ public:
         if (iv.empty()) return out;
 
         const float jitter = m_obj.jitter ? rng.uniform() : 0.f;
+        // Counted in registers, stored once per ray.
+        uint64_t samples = 0, shaded = 0, skipped = 0;
         ShadingContext ctx{-ray.dir, m_lights.data(), int(m_lights.size()), m_ambient};
         Vec3f color(0.f);
         float alpha = 0.f;
@@ -84,7 +86,7 @@ public:
                     k_next = k + 1;
                     const Vec3f p = o + t * d;
                     const float f = m_sampler.value(p);
-                    ++counters.volume_samples;
+                    ++samples;
                     float a = m_obj.opacity(f);
                     if (a <= 0.f) continue;
                     a = correct_opacity(a, m_obj.step_voxels);
@@ -94,7 +96,7 @@ public:
                     const bool need_gradient = m_obj.shading || (!aov_set && alpha + (1.f - alpha) * a >= m_aov_threshold);
                     if (need_gradient) gradient = m_gradient_to_world * m_sampler.gradient(p);
                     if (m_obj.shading) {
-                        ++counters.shaded_samples;
+                        ++shaded;
                         c = shade_blinn_phong(m, gradient, m_obj.zero_gradient, ray.at(t), ctx);
                     }
                     color += (1.f - alpha) * a * c;
@@ -109,7 +111,7 @@ public:
                     if (alpha >= m_obj.termination) goto done;
                 }
             } else {
-                ++counters.skipped_cells;
+                ++skipped;
             }
             if (last) break;
             cell[axis] += step[axis];
@@ -118,6 +120,9 @@ public:
             t_max[axis] += t_delta[axis];
         }
     done:
+        counters.volume_samples += samples;
+        counters.shaded_samples += shaded;
+        counters.skipped_cells += skipped;
         out.rgba = Vec4f(color, alpha);
         return out;
     }
