@@ -1,1 +1,1 @@
-target_sources(voxray_lib PRIVATE linear_classification.cpp)
+target_sources(voxray_lib PRIVATE linear_classification.cpp parse_classifiers.cpp)

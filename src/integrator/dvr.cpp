@@ -17,7 +17,8 @@ template <class T>
 class DvrIntegrator final : public Integrator {
 public:
     DvrIntegrator(const VolumeObject& obj, const std::vector<Light>& lights, const Vec3f& camera_forward, float aov_threshold)
-        : m_obj(obj), m_sampler(obj.volume), m_aov_threshold(aov_threshold) {
+        : m_obj(obj), m_sampler(obj.volume), m_aov_threshold(aov_threshold),
+          m_classifier_needs_gradient(obj.opacity.needs_gradient()) {
         const GridGeometry& g = obj.volume.geometry();
         const Mat3d a = g.world_from_index_linear();
         m_index_from_world = glm::mat3(glm::inverse(a));
@@ -87,14 +88,24 @@ public:
                     const Vec3f p = o + t * d;
                     const float f = m_sampler.value(p);
                     ++samples;
-                    float a = m_obj.opacity(f);
+                    // Gradient-dependent classifiers need |grad f| first; the others get it
+                    // only when the sample turns out visible.
+                    Vec3f gradient(0.f);
+                    bool have_gradient = false;
+                    float a;
+                    if (m_classifier_needs_gradient) {
+                        gradient = m_gradient_to_world * m_sampler.gradient(p);
+                        have_gradient = true;
+                        a = m_obj.opacity(f, glm::length(gradient) * m_obj.gradient_normalisation);
+                    } else {
+                        a = m_obj.opacity(f, 0.f);
+                    }
                     if (a <= 0.f) continue;
                     a = correct_opacity(a, m_obj.step_voxels);
                     const Material m = m_obj.material(f);
                     Vec3f c = m.color;
-                    Vec3f gradient(0.f);
                     const bool need_gradient = m_obj.shading || (!aov_set && alpha + (1.f - alpha) * a >= m_aov_threshold);
-                    if (need_gradient) gradient = m_gradient_to_world * m_sampler.gradient(p);
+                    if (need_gradient && !have_gradient) gradient = m_gradient_to_world * m_sampler.gradient(p);
                     if (m_obj.shading) {
                         ++shaded;
                         c = shade_blinn_phong(m, gradient, m_obj.zero_gradient, ray.at(t), ctx);
@@ -144,6 +155,7 @@ private:
     const VolumeObject& m_obj;
     Sampler<T> m_sampler;
     float m_aov_threshold;
+    bool m_classifier_needs_gradient;
     glm::mat3 m_index_from_world, m_gradient_to_world;
     Vec3f m_world_origin;
     float m_dt;

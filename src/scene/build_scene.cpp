@@ -2,6 +2,7 @@
 #include <chrono>
 
 #include "voxray/scene/render_scene.h"
+#include "voxray/volume/gradient_statistics.h"
 
 namespace voxray {
 
@@ -136,6 +137,10 @@ RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
         // A gradient this small against the data's range per millimetre is numerical noise:
         // shade such samples as unlit-flat (shading/blinn_phong.h).
         obj.zero_gradient = float(1e-6 * std::max(hi - lo, 1e-12) / obj.volume.geometry().min_spacing());
+        if (obj.opacity.needs_gradient()) {
+            const double g = max_gradient_magnitude(obj.volume);
+            obj.gradient_normalisation = g > 0.0 ? float(1.0 / g) : 0.f;
+        }
         obj.macrocells = MacrocellGrid(obj.volume);
         obj.occupied = obj.macrocells.occupancy([&](float a, float b) { return obj.opacity.max_alpha(a, b); });
         const Bounds3f b = visible_bounds(obj);

@@ -5,7 +5,8 @@
 #include <sstream>
 
 #include "overrides.h"
-#include "toml_reader.h"
+#include "voxray/classify/parse_classifiers.h"
+#include "voxray/scene/toml_reader.h"
 #include "voxray/scene/scene_desc.h"
 
 namespace voxray {
@@ -124,61 +125,6 @@ PhantomSpec parse_phantom(TableReader r) {
     return spec;
 }
 
-// The control points of a classifier: an array of tables with strictly increasing `value`,
-// each read by `read_point` (which fills everything but the value).
-template <class Point, class ReadPoint>
-std::vector<Point> parse_points(TableReader& r, const std::string& what, std::vector<std::string> keys,
-                                const char* example, ReadPoint&& read_point) {
-    r.choice("method", {"linear"});
-    const toml::array* pts = r.array("points");
-    if (!pts) r.fail("points", std::string("is required: e.g. ") + example);
-    std::vector<Point> points;
-    int i = 0;
-    for (const toml::node& n : *pts) {
-        const std::string where = what + " point " + std::to_string(++i);
-        const toml::table* t = n.as_table();
-        if (!t) throw Error(scene::loc_of(n, r.file()), where + ": expected a table {value = .., ...}");
-        TableReader p(*t, r.file(), where, keys);
-        Point pt;
-        auto value = p.number("value");
-        if (!value) p.fail("value", "is required");
-        pt.value = float(*value);
-        read_point(p, pt);
-        p.finish();
-        if (!points.empty() && !(points.back().value < pt.value))
-            p.fail("value", "values must increase from one point to the next");
-        points.push_back(pt);
-    }
-    if (points.size() < 2) r.fail("points", "needs at least two points");
-    r.finish();
-    return points;
-}
-
-LinearOpacity parse_opacity(TableReader r) {
-    return LinearOpacity(parse_points<OpacityPoint>(
-        r, "opacity", {"value", "alpha", "p"}, "points = [{value = 0, alpha = 0}, {value = 255, alpha = 1}]",
-        [](TableReader& p, OpacityPoint& pt) {
-            pt.alpha = float(p.number("alpha", 0.0, 1.0).value_or(0.0));
-            pt.p = float(p.number("p", 0.0, 1.0).value_or(0.0));
-        }));
-}
-
-LinearMaterial parse_material(TableReader r) {
-    return LinearMaterial(parse_points<MaterialPoint>(
-        r, "material", {"value", "color", "ambient", "diffuse", "specular", "shininess", "p"},
-        "points = [{value = 0, color = [1, 1, 1]}, {value = 255, color = [1, 0.9, 0.8]}]",
-        [](TableReader& p, MaterialPoint& pt) {
-            Material& m = pt.material;
-            m.color = Vec3f(p.vec3("color", true).value_or(Vec3d(1.0)));
-            if (glm::any(glm::lessThan(m.color, Vec3f(0.f)))) p.fail("color", "components must not be negative");
-            m.ambient = float(p.number("ambient", 0.0, 1e3).value_or(0.2));
-            m.diffuse = float(p.number("diffuse", 0.0, 1e3).value_or(0.7));
-            m.specular = float(p.number("specular", 0.0, 1e3).value_or(0.3));
-            m.shininess = float(p.number("shininess", 0.0, 1e4).value_or(20.0));
-            pt.p = float(p.number("p", 0.0, 1.0).value_or(0.0));
-        }));
-}
-
 VolumeDesc parse_volume(TableReader r, const std::string& scene_path, int index) {
     VolumeDesc v;
     v.loc = r.loc();
@@ -192,8 +138,8 @@ VolumeDesc parse_volume(TableReader r, const std::string& scene_path, int index)
     if (const toml::table* raw = r.subtable("raw"))
         v.raw = parse_raw(TableReader(*raw, r.file(), "[volume.raw]", {"dims", "type", "spacing", "origin", "big_endian", "header_bytes", "gzip"}));
     if (auto t = r.vec3("translate")) v.translate = *t;
-    if (auto s = r.choice("reconstruction", {"trilinear"})) v.reconstruction = *s;
-    if (auto s = r.choice("gradient", {"central"})) v.gradient = *s;
+    if (auto s = r.choice("reconstruction", {"trilinear"})) parse_reconstruction(*s, v.sampling.reconstruction);
+    if (auto s = r.choice("gradient", {"central"})) parse_gradient_estimator(*s, v.sampling.gradient);
     if (auto s = r.number("step", 1e-3, 64.0)) v.step = float(*s);
     if (auto s = r.boolean("jitter")) v.jitter = *s;
     if (auto s = r.boolean("shading")) v.shading = *s;
@@ -215,10 +161,8 @@ VolumeDesc parse_volume(TableReader r, const std::string& scene_path, int index)
             v.clip_planes.push_back(plane);
         }
     }
-    if (const toml::table* t = r.subtable("opacity"))
-        v.opacity = parse_opacity(TableReader(*t, r.file(), "[volume.opacity]", {"method", "points"}));
-    if (const toml::table* t = r.subtable("material"))
-        v.material = parse_material(TableReader(*t, r.file(), "[volume.material]", {"method", "points"}));
+    if (const toml::table* t = r.subtable("opacity")) v.opacity = parse_opacity_classifier(*t, r.file());
+    if (const toml::table* t = r.subtable("material")) v.material = parse_material_classifier(*t, r.file());
     r.finish();
     return v;
 }

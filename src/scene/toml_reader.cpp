@@ -1,4 +1,4 @@
-#include "toml_reader.h"
+#include "voxray/scene/toml_reader.h"
 
 #include <algorithm>
 #include <cmath>

@@ -17,7 +17,7 @@ namespace voxray {
 struct VolumeObject {
     std::string name;
     Volume volume;
-    LinearOpacity opacity;
+    OpacityClassifier opacity;
     LinearMaterial material;
     MacrocellGrid macrocells;
     std::vector<uint8_t> occupied;  // per macrocell: any opacity under this classification?
@@ -27,6 +27,9 @@ struct VolumeObject {
     float termination = 0.99f;
     std::vector<ClipPlane> clip_planes;
     float zero_gradient = 0.f;      // |grad f| (world units) below which a sample is unshaded
+    // 1 / the largest voxel gradient magnitude (world units): classifiers see |grad f| scaled
+    // into [0, 1] (seed 003 §4.1). Computed only when the classifier needs the gradient.
+    float gradient_normalisation = 0.f;
     uint32_t object_id = 1;
 };
 

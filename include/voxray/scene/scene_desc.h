@@ -8,11 +8,12 @@
 
 #include "voxray/camera/camera.h"
 #include "voxray/classify/linear_material.h"
-#include "voxray/classify/linear_opacity.h"
+#include "voxray/classify/opacity_classifier.h"
 #include "voxray/core/error.h"
 #include "voxray/shading/light.h"
 #include "voxray/volume/io/read_volume.h"
 #include "voxray/volume/phantom/phantom.h"
+#include "voxray/volume/sampling.h"
 
 namespace voxray {
 
@@ -40,15 +41,14 @@ struct VolumeDesc {
     std::optional<RawLayout> raw;        // for raw files
     std::optional<PhantomSpec> phantom;  // instead of a file
     Vec3d translate{0.0};                // moves the volume in the world (added to its origin)
-    std::string reconstruction = "trilinear";
-    std::string gradient = "central";
+    SamplingDesc sampling;               // reconstruction filter and gradient estimator
     float step = 0.5f;                   // voxels (of the smallest spacing)
     bool jitter = false;                 // randomise each ray's first sample within one step
     bool shading = true;
     float termination = 0.99f;           // early ray termination at this accumulated opacity
     std::vector<ClipPlane> clip_planes;  // cut-aways of this volume
     // Absent: the documented defaults, placed on the volume's value range when it is loaded.
-    std::optional<LinearOpacity> opacity;
+    std::optional<OpacityClassifier> opacity;
     std::optional<LinearMaterial> material;
 };
 
