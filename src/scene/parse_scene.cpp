@@ -7,6 +7,7 @@
 #include "overrides.h"
 #include "voxray/classify/parse_classifiers.h"
 #include "voxray/scene/toml_reader.h"
+#include "voxray/volume/parse_sampling.h"
 #include "voxray/scene/scene_desc.h"
 
 namespace voxray {
@@ -14,6 +15,11 @@ namespace voxray {
 using scene::TableReader;
 
 namespace {
+
+std::vector<std::string> with_keys(std::vector<std::string> keys, const std::vector<std::string>& more) {
+    keys.insert(keys.end(), more.begin(), more.end());
+    return keys;
+}
 
 std::string resolve_path(const std::string& scene_path, const std::string& file) {
     namespace fs = std::filesystem;
@@ -56,11 +62,6 @@ void parse_camera(TableReader r, SceneDesc& scene) {
     r.finish();
 }
 
-void parse_render(TableReader r, RenderDesc& render) {
-    if (auto v = r.choice("mode", {"dvr"})) render.mode = RayMode::dvr;
-    if (auto v = r.number("aov_threshold", 1e-6, 1.0)) render.aov_threshold = float(*v);
-    r.finish();
-}
 
 RawLayout parse_raw(TableReader r) {
     RawLayout raw;
@@ -138,8 +139,7 @@ VolumeDesc parse_volume(TableReader r, const std::string& scene_path, int index)
     if (const toml::table* raw = r.subtable("raw"))
         v.raw = parse_raw(TableReader(*raw, r.file(), "[volume.raw]", {"dims", "type", "spacing", "origin", "big_endian", "header_bytes", "gzip"}));
     if (auto t = r.vec3("translate")) v.translate = *t;
-    if (auto s = r.choice("reconstruction", {"trilinear"})) parse_reconstruction(*s, v.sampling.reconstruction);
-    if (auto s = r.choice("gradient", {"central"})) parse_gradient_estimator(*s, v.sampling.gradient);
+    v.sampling = parse_sampling_desc(r);
     if (auto s = r.number("step", 1e-3, 64.0)) v.step = float(*s);
     if (auto s = r.boolean("jitter")) v.jitter = *s;
     if (auto s = r.boolean("shading")) v.shading = *s;
@@ -205,7 +205,7 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
     if (const toml::table* t = top.subtable("camera"))
         parse_camera(TableReader(*t, path, "[camera]", {"projection", "position", "look_at", "up", "view_dir", "fov", "view_height"}), scene);
     if (const toml::table* t = top.subtable("render"))
-        parse_render(TableReader(*t, path, "[render]", {"mode", "aov_threshold"}), scene.render);
+        scene.render = parse_render_desc(*t, path);
     if (const toml::array* vols = top.array("volume")) {
         int i = 0;
         for (const toml::node& n : *vols) {
@@ -214,8 +214,9 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
             if (!t) throw Error(scene::loc_of(n, path), "volume: expected [[volume]] tables");
             scene.volumes.push_back(parse_volume(
                 TableReader(*t, path, "[[volume]] #" + std::to_string(i),
-                            {"name", "file", "phantom", "raw", "translate", "reconstruction", "gradient", "step",
-                             "jitter", "shading", "termination", "clip", "opacity", "material"}),
+                            with_keys({"name", "file", "phantom", "raw", "translate", "step", "jitter", "shading",
+                                       "termination", "clip", "opacity", "material"},
+                                      sampling_keys())),
                 path, i));
         }
     }

@@ -10,6 +10,7 @@
 #include "voxray/classify/linear_material.h"
 #include "voxray/classify/opacity_classifier.h"
 #include "voxray/core/error.h"
+#include "voxray/integrator/render_desc.h"
 #include "voxray/shading/light.h"
 #include "voxray/volume/io/read_volume.h"
 #include "voxray/volume/phantom/phantom.h"
@@ -25,8 +26,6 @@ struct FilmDesc {
     Vec3f background{0.f};     // scene-linear RGB behind everything
     bool transparent = false;  // keep alpha instead of compositing over the background
 };
-
-enum class RayMode { dvr };
 
 // A clipping plane: the half-space on the side `normal` points to is cut away.
 struct ClipPlane {
@@ -52,10 +51,6 @@ struct VolumeDesc {
     std::optional<LinearMaterial> material;
 };
 
-struct RenderDesc {
-    RayMode mode = RayMode::dvr;
-    float aov_threshold = 0.5f;  // depth/normal AOVs are taken where opacity first reaches this
-};
 
 struct SceneDesc {
     std::string path;  // the scene file, or "<default scene>"
