@@ -17,7 +17,7 @@ template <class T>
 class DvrIntegrator final : public Integrator {
 public:
     DvrIntegrator(const VolumeObject& obj, const std::vector<Light>& lights, const Vec3f& camera_forward, float aov_threshold)
-        : m_obj(obj), m_sampler(obj.volume), m_aov_threshold(aov_threshold),
+        : m_obj(obj), m_sampler(obj.volume, obj.sampling, obj.sampling_data.get()), m_aov_threshold(aov_threshold),
           m_classifier_needs_gradient(obj.opacity.needs_gradient()) {
         const GridGeometry& g = obj.volume.geometry();
         const Mat3d a = g.world_from_index_linear();

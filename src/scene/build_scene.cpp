@@ -132,6 +132,8 @@ RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
         obj.jitter = d.jitter;
         obj.shading = d.shading;
         obj.termination = d.termination;
+        obj.sampling = d.sampling;
+        obj.sampling_data = prepare_sampling(obj.volume, obj.sampling);
         obj.clip_planes = d.clip_planes;
         obj.object_id = uint32_t(i + 1);
         // A gradient this small against the data's range per millimetre is numerical noise:

@@ -14,6 +14,10 @@ bool parse_name(const std::vector<std::string>& names, const std::string& name, 
 }
 }  // namespace
 
+std::shared_ptr<const SamplingData> prepare_sampling(const Volume&, const SamplingDesc&) {
+    return nullptr;  // trilinear + central differences on the fly need nothing precomputed
+}
+
 const std::vector<std::string>& reconstruction_names() {
     static const std::vector<std::string> names{"nearest", "trilinear", "tricubic-bspline", "catmull-rom"};
     return names;

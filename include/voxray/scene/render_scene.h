@@ -19,6 +19,8 @@ struct VolumeObject {
     Volume volume;
     OpacityClassifier opacity;
     LinearMaterial material;
+    SamplingDesc sampling;
+    std::shared_ptr<const SamplingData> sampling_data;  // what prepare_sampling precomputed
     MacrocellGrid macrocells;
     std::vector<uint8_t> occupied;  // per macrocell: any opacity under this classification?
     float step_voxels = 0.5f;

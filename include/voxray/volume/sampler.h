@@ -12,14 +12,17 @@
 #include <cmath>
 
 #include "voxray/core/math.h"
+#include "voxray/volume/sampling.h"
 #include "voxray/volume/volume.h"
 
 namespace voxray {
 
+struct SamplingData {};
+
 template <class T>
 class Sampler {
 public:
-    explicit Sampler(const Volume& v)
+    explicit Sampler(const Volume& v, const SamplingDesc& desc = {}, const SamplingData* data = nullptr)
         : m_data(v.data<T>()), m_nx(v.dims().x), m_ny(v.dims().y), m_nz(v.dims().z),
           m_sy(size_t(v.dims().x)), m_sz(size_t(v.dims().x) * size_t(v.dims().y)) {}
 

@@ -3,6 +3,7 @@
 // per sample (STYLE habit 1); a scene that does not choose a costly one never runs its code.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,12 @@ struct SamplingDesc {
     GradientEstimator gradient = GradientEstimator::central;
     bool gradient_cache = false;  // precompute a gradient volume instead of estimating on the fly
 };
+
+// What a sampling choice needs precomputed once per volume (prefiltered B-spline coefficients,
+// a gradient volume); nothing for the on-the-fly choices. Defined with the sampler.
+struct SamplingData;
+class Volume;
+std::shared_ptr<const SamplingData> prepare_sampling(const Volume& volume, const SamplingDesc& desc);
 
 // Scene names ("nearest", "trilinear", "tricubic-bspline", "catmull-rom"; "central",
 // "intermediate", "sobel", "filter") and back.
