@@ -34,11 +34,11 @@ std::string did_you_mean(std::string_view unknown, const std::vector<std::string
     const std::string* best = nullptr;
     int best_d = 1 << 30;
     for (const auto& k : known) {
-        int d = edit_distance(unknown, k);
-        bool prefix = unknown.size() >= 3 && k.compare(0, 3, unknown.substr(0, 3)) == 0;
-        if (d <= 2 || prefix) {
-            if (!prefix) d += 0;
-            if (d < best_d) { best_d = d; best = &k; }
+        const int d = edit_distance(unknown, k);
+        const bool prefix = unknown.size() >= 3 && k.compare(0, 3, unknown.substr(0, 3)) == 0;
+        if ((d <= 2 || prefix) && d < best_d) {
+            best_d = d;
+            best = &k;
         }
     }
     return best ? "did you mean '" + *best + "'?" : std::string();
