@@ -1,1 +1,2 @@
-target_sources(voxray_lib PRIVATE dvr.cpp make_integrator.cpp render.cpp parse_render.cpp)
+target_sources(voxray_lib PRIVATE dvr.cpp mip.cpp minip.cpp sum.cpp average.cpp isosurface.cpp make_integrator.cpp render.cpp
+            parse_render.cpp)

@@ -1,10 +1,12 @@
 // Direct volume rendering by ray casting (seed 003 §4.5): front-to-back compositing of
-// classified, shaded samples at a fixed step, with opacity correction, early ray termination
-// and empty-space skipping over the macrocell grid.
+// classified, shaded samples at a fixed step, with opacity correction, early ray termination,
+// empty-space skipping over the macrocell grid (ray_march.h) and optional depth cueing.
 #include "dvr.h"
 
 #include <cmath>
 
+#include "ray_march.h"
+#include "voxray/integrator/depth_cue.h"
 #include "voxray/integrator/opacity_correction.h"
 #include "voxray/shading/blinn_phong.h"
 #include "voxray/volume/sampler.h"
@@ -16,152 +18,83 @@ namespace {
 template <class T>
 class DvrIntegrator final : public Integrator {
 public:
-    DvrIntegrator(const VolumeObject& obj, const std::vector<Light>& lights, const Vec3f& camera_forward, float aov_threshold)
-        : m_obj(obj), m_sampler(obj.volume, obj.sampling, obj.sampling_data.get()), m_aov_threshold(aov_threshold),
-          m_classifier_needs_gradient(obj.opacity.needs_gradient()) {
-        const GridGeometry& g = obj.volume.geometry();
-        const Mat3d a = g.world_from_index_linear();
-        m_index_from_world = glm::mat3(glm::inverse(a));
-        m_world_origin = Vec3f(g.origin);
-        // grad_world = A^-T grad_index (the gradient is a covector).
-        m_gradient_to_world = glm::mat3(glm::transpose(glm::inverse(a)));
-        m_dt = float(obj.step_voxels * g.min_spacing());
-        m_box = Bounds3f{Vec3f(0.f), Vec3f(g.dims - 1)};
-        for (const Light& l : lights) {
-            if (l.type == LightType::ambient) { m_ambient += l.radiance(); continue; }
-            Light resolved = l;
-            if (l.headlight) { resolved.type = LightType::directional; resolved.direction = camera_forward; }
-            m_lights.push_back(resolved);
-        }
-    }
+    DvrIntegrator(const VolumeObject& obj, const RenderScene& scene, const Vec3f& camera_forward)
+        : m_obj(obj), m_frame(obj), m_sampler(obj.volume, obj.sampling, obj.sampling_data.get()),
+          m_aov_threshold(scene.desc.render.aov_threshold), m_classifier_needs_gradient(obj.opacity.needs_gradient()),
+          m_lights(resolve_lights(scene.lights, camera_forward)), m_cue(scene.desc.render.depth_cue),
+          m_background(scene.desc.film.background) {}
 
     const char* name() const override { return "dvr"; }
 
     PixelSample trace(const Ray& ray, Rng& rng, SampleCounters& counters) const override {
         PixelSample out;
         ++counters.rays;
-        // The ray in continuous index space; t stays in world millimetres because the world
-        // direction is unit length.
-        const Vec3f o = m_index_from_world * (ray.origin - m_world_origin);
-        const Vec3f d = m_index_from_world * ray.dir;
-        Interval iv = intersect(m_box, Ray{o, d}, 0.f, kInfinity);
-        for (const ClipPlane& plane : m_obj.clip_planes) clip(iv, ray, plane);
-        if (iv.empty()) return out;
+        const IndexRay r = to_index_ray(m_obj, m_frame, ray);
+        if (r.iv.empty()) return out;
 
         const float jitter = m_obj.jitter ? rng.uniform() : 0.f;
         // Counted in registers, stored once per ray.
-        uint64_t samples = 0, shaded = 0, skipped = 0;
-        ShadingContext ctx{-ray.dir, m_lights.data(), int(m_lights.size()), m_ambient};
+        uint64_t samples = 0, shaded = 0;
+        ShadingContext ctx{-ray.dir, m_lights.lights.data(), int(m_lights.lights.size()), m_lights.ambient};
         Vec3f color(0.f);
         float alpha = 0.f;
         bool aov_set = false;
+        const bool cue = m_cue.mode != DepthCueMode::none;
 
-        // Amanatides-Woo walk over macrocells; samples sit on the global grid t_k = (k + jitter) dt
-        // so that skipping a cell never shifts the samples of the next one.
-        const float C = float(MacrocellGrid::kCellSize);
-        const Vec3i cells = m_obj.macrocells.cells();
-        const Vec3f p0 = o + iv.t0 * d;
-        Vec3i cell, step;
-        Vec3f t_max, t_delta;
-        for (int a = 0; a < 3; ++a) {
-            cell[a] = std::clamp(int(std::floor(p0[a] / C)), 0, cells[a] - 1);
-            if (d[a] > 0.f) {
-                step[a] = 1; t_max[a] = (float(cell[a] + 1) * C - o[a]) / d[a]; t_delta[a] = C / d[a];
-            } else if (d[a] < 0.f) {
-                step[a] = -1; t_max[a] = (float(cell[a]) * C - o[a]) / d[a]; t_delta[a] = -C / d[a];
+        auto visit = [&](size_t cell, float, float) { return m_obj.occupied[cell] != 0; };
+        auto sample = [&](float t, const Vec3f& p) {
+            const float f = m_sampler.value(p);
+            ++samples;
+            // Gradient-dependent classifiers need |grad f| first; the others get it only when
+            // the sample turns out visible.
+            Vec3f gradient(0.f);
+            bool have_gradient = false;
+            float a;
+            if (m_classifier_needs_gradient) {
+                gradient = m_frame.gradient_to_world * m_sampler.gradient(p);
+                have_gradient = true;
+                a = m_obj.opacity(f, glm::length(gradient) * m_obj.gradient_normalisation);
             } else {
-                step[a] = 0; t_max[a] = kInfinity; t_delta[a] = kInfinity;
+                a = m_obj.opacity(f, 0.f);
             }
-        }
-        long long k_next = (long long)std::ceil(iv.t0 / m_dt - jitter);
-        float t_enter = iv.t0;
-        while (t_enter <= iv.t1) {
-            const int axis = t_max.x < t_max.y ? (t_max.x < t_max.z ? 0 : 2) : (t_max.y < t_max.z ? 1 : 2);
-            const float t_exit = std::min(t_max[axis], iv.t1);
-            const bool last = t_max[axis] >= iv.t1;
-            if (m_obj.occupied[m_obj.macrocells.cell_index(cell.x, cell.y, cell.z)]) {
-                long long k = std::max(k_next, (long long)std::ceil(t_enter / m_dt - jitter));
-                for (;; ++k) {
-                    const float t = (float(k) + jitter) * m_dt;
-                    if (t > t_exit || (!last && t == t_exit)) break;
-                    k_next = k + 1;
-                    const Vec3f p = o + t * d;
-                    const float f = m_sampler.value(p);
-                    ++samples;
-                    // Gradient-dependent classifiers need |grad f| first; the others get it
-                    // only when the sample turns out visible.
-                    Vec3f gradient(0.f);
-                    bool have_gradient = false;
-                    float a;
-                    if (m_classifier_needs_gradient) {
-                        gradient = m_gradient_to_world * m_sampler.gradient(p);
-                        have_gradient = true;
-                        a = m_obj.opacity(f, glm::length(gradient) * m_obj.gradient_normalisation);
-                    } else {
-                        a = m_obj.opacity(f, 0.f);
-                    }
-                    if (a <= 0.f) continue;
-                    a = correct_opacity(a, m_obj.step_voxels);
-                    const Material m = m_obj.material(f);
-                    Vec3f c = m.color;
-                    const bool need_gradient = m_obj.shading || (!aov_set && alpha + (1.f - alpha) * a >= m_aov_threshold);
-                    if (need_gradient && !have_gradient) gradient = m_gradient_to_world * m_sampler.gradient(p);
-                    if (m_obj.shading) {
-                        ++shaded;
-                        c = shade_blinn_phong(m, gradient, m_obj.zero_gradient, ray.at(t), ctx);
-                    }
-                    color += (1.f - alpha) * a * c;
-                    alpha += (1.f - alpha) * a;
-                    if (!aov_set && alpha >= m_aov_threshold) {
-                        aov_set = true;
-                        out.depth = t;
-                        const float g = glm::length(gradient);
-                        out.normal = g > m_obj.zero_gradient ? -gradient / g : Vec3f(0.f);
-                        out.object_id = m_obj.object_id;
-                    }
-                    if (alpha >= m_obj.termination) goto done;
-                }
-            } else {
-                ++skipped;
+            if (a <= 0.f) return true;
+            a = correct_opacity(a, m_obj.step_voxels);
+            const Material m = m_obj.material(f);
+            Vec3f c = m.color;
+            const bool need_gradient = m_obj.shading || (!aov_set && alpha + (1.f - alpha) * a >= m_aov_threshold);
+            if (need_gradient && !have_gradient) gradient = m_frame.gradient_to_world * m_sampler.gradient(p);
+            if (m_obj.shading) {
+                ++shaded;
+                c = shade_blinn_phong(m, gradient, m_obj.zero_gradient, ray.at(t), ctx);
             }
-            if (last) break;
-            cell[axis] += step[axis];
-            if (cell[axis] < 0 || cell[axis] >= cells[axis]) break;
-            t_enter = t_exit;
-            t_max[axis] += t_delta[axis];
-        }
-    done:
+            if (cue) c = apply_depth_cue(m_cue, m_background, c, t);
+            color += (1.f - alpha) * a * c;
+            alpha += (1.f - alpha) * a;
+            if (!aov_set && alpha >= m_aov_threshold) {
+                aov_set = true;
+                out.depth = t;
+                const float g = glm::length(gradient);
+                out.normal = g > m_obj.zero_gradient ? -gradient / g : Vec3f(0.f);
+                out.object_id = m_obj.object_id;
+            }
+            return alpha < m_obj.termination;
+        };
+        counters.skipped_cells += march_ray(m_obj.macrocells, r, m_frame.dt, jitter, visit, sample);
         counters.volume_samples += samples;
         counters.shaded_samples += shaded;
-        counters.skipped_cells += skipped;
         out.rgba = Vec4f(color, alpha);
         return out;
     }
 
 private:
-    // Keeps the part of iv on the plane's kept side (normal . (x - point) <= 0).
-    static void clip(Interval& iv, const Ray& ray, const ClipPlane& plane) {
-        const float dist = glm::dot(plane.normal, ray.origin - plane.point);
-        const float denom = glm::dot(plane.normal, ray.dir);
-        if (denom == 0.f) {
-            if (dist > 0.f) iv = Interval{};
-            return;
-        }
-        const float t = -dist / denom;
-        if (denom > 0.f) iv.t1 = std::min(iv.t1, t);  // heading into the cut-away side
-        else iv.t0 = std::max(iv.t0, t);
-    }
-
     const VolumeObject& m_obj;
+    VolumeFrame m_frame;
     Sampler<T> m_sampler;
     float m_aov_threshold;
     bool m_classifier_needs_gradient;
-    glm::mat3 m_index_from_world, m_gradient_to_world;
-    Vec3f m_world_origin;
-    float m_dt;
-    Bounds3f m_box;
-    std::vector<Light> m_lights;
-    Vec3f m_ambient{0.f};
+    ResolvedLights m_lights;
+    DepthCueDesc m_cue;
+    Vec3f m_background;
 };
 
 }  // namespace
@@ -170,7 +103,7 @@ std::unique_ptr<Integrator> make_dvr_integrator(const RenderScene& scene, const 
     const VolumeObject& obj = scene.volumes.front();
     return visit_voxel_type(obj.volume.type(), [&](auto tag) -> std::unique_ptr<Integrator> {
         using T = decltype(tag);
-        return std::make_unique<DvrIntegrator<T>>(obj, scene.lights, camera.forward(), scene.desc.render.aov_threshold);
+        return std::make_unique<DvrIntegrator<T>>(obj, scene, camera.forward());
     });
 }
 

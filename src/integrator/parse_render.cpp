@@ -5,11 +5,51 @@
 
 namespace voxray {
 
+namespace {
+
+DepthCueDesc parse_depth_cue(const toml::table& table, const std::string& file) {
+    scene::TableReader r(table, file, "[render].depth_cue", {"mode", "density", "start", "end"});
+    DepthCueDesc cue;
+    if (auto v = r.choice("mode", {"none", "exponential", "linear"}))
+        cue.mode = *v == "exponential" ? DepthCueMode::exponential : *v == "linear" ? DepthCueMode::linear : DepthCueMode::none;
+    if (auto v = r.number("density", 0.0, 1e6)) cue.density = float(*v);
+    if (auto v = r.number("start", 0.0)) cue.start = float(*v);
+    if (auto v = r.number("end", 0.0)) cue.end = float(*v);
+    if (cue.mode == DepthCueMode::linear && !(cue.end > cue.start))
+        r.fail("end", "must be greater than start (" + std::to_string(cue.start) + "), got " + std::to_string(cue.end));
+    r.finish();
+    return cue;
+}
+
+}  // namespace
+
 RenderDesc parse_render_desc(const toml::table& table, const std::string& file) {
-    scene::TableReader r(table, file, "[render]", {"mode", "aov_threshold"});
+    scene::TableReader r(table, file, "[render]",
+                         {"mode", "aov_threshold", "colour", "window", "normalisation", "iso", "refinement",
+                          "refine_steps", "depth_cue"});
     RenderDesc render;
-    if (auto v = r.choice("mode", {"dvr"})) render.mode = RayMode::dvr;
+    if (auto v = r.choice("mode", {"dvr", "mip", "minip", "sum", "average", "isosurface"})) {
+        const std::string& m = *v;
+        render.mode = m == "mip" ? RayMode::mip : m == "minip" ? RayMode::minip : m == "sum" ? RayMode::sum
+                    : m == "average" ? RayMode::average : m == "isosurface" ? RayMode::isosurface : RayMode::dvr;
+    }
     if (auto v = r.number("aov_threshold", 1e-6, 1.0)) render.aov_threshold = float(*v);
+    if (auto v = r.choice("colour", {"window", "classified"}))
+        render.colour = *v == "classified" ? ProjectionColour::classified : ProjectionColour::window;
+    if (auto v = r.numbers("window", 2, 2)) {
+        if (!((*v)[1] > (*v)[0]))
+            r.fail("window", "must be [lo, hi] with hi > lo, got [" + std::to_string((*v)[0]) + ", " +
+                                 std::to_string((*v)[1]) + "]");
+        render.window_lo = float((*v)[0]);
+        render.window_hi = float((*v)[1]);
+    }
+    if (auto v = r.choice("normalisation", {"none", "length", "max"}))
+        render.normalisation = *v == "none" ? SumNormalisation::none : *v == "max" ? SumNormalisation::max : SumNormalisation::length;
+    if (auto v = r.number("iso")) { render.iso = float(*v); render.iso_set = true; }
+    if (auto v = r.choice("refinement", {"none", "bisection", "secant"}))
+        render.refinement = *v == "none" ? Refinement::none : *v == "bisection" ? Refinement::bisection : Refinement::secant;
+    if (auto v = r.integer("refine_steps", 0, 64)) render.refine_steps = int(*v);
+    if (const toml::table* cue = r.subtable("depth_cue")) render.depth_cue = parse_depth_cue(*cue, file);
     r.finish();
     return render;
 }

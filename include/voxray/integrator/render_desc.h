@@ -1,17 +1,50 @@
-// What the scene's [render] table chooses: the ray-processing stage (seed 003 §4.5-4.9).
+// What the scene's [render] table chooses: the ray-processing stage (seed 003 §4.5-4.9) and
+// depth cueing (§4.6). docs/scene-format.md (## [render]) documents every key.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <toml++/toml.h>
 
 namespace voxray {
 
-enum class RayMode { dvr };  // the ray-processing modes; docs/scene-format.md lists them
+// The ray-processing modes, one file each in src/integrator/.
+enum class RayMode { dvr, mip, minip, sum, average, isosurface };
+
+// How the projection modes (mip, minip, average) turn their value into a colour: a grey ramp
+// over `window`, or the volume's classification of the value.
+enum class ProjectionColour { window, classified };
+
+// Sum projection: the integral of f along the ray (value x mm), optionally divided by the path
+// length through the volume or by the longest possible path (the grid's diagonal).
+enum class SumNormalisation { none, length, max };
+
+// Isosurface root refinement between the two samples that bracket the crossing (Hadwiger et al.).
+enum class Refinement { none, bisection, secant };
+
+enum class DepthCueMode { none, exponential, linear };
+
+struct DepthCueDesc {
+    DepthCueMode mode = DepthCueMode::none;
+    float density = 0.01f;  // exponential: per mm beyond `start`
+    float start = 0.f;      // mm from the camera where the fog begins
+    float end = 1000.f;     // linear: mm where only the background is left
+};
 
 struct RenderDesc {
     RayMode mode = RayMode::dvr;
     float aov_threshold = 0.5f;  // depth/normal AOVs are taken where opacity first reaches this
+    ProjectionColour colour = ProjectionColour::window;
+    // Grey ramp [lo, hi] -> [0, 1]; absent: the volume's value range (for sum with
+    // normalisation "none": that range times the grid diagonal in mm).
+    std::optional<float> window_lo, window_hi;
+    SumNormalisation normalisation = SumNormalisation::length;
+    float iso = 0.f;
+    bool iso_set = false;  // absent: the middle of the volume's value range
+    Refinement refinement = Refinement::secant;
+    int refine_steps = 4;
+    DepthCueDesc depth_cue;
 };
 
 // [render] -> RenderDesc; errors cite file:line:col (src/integrator/parse_render.cpp).

@@ -1,0 +1,16 @@
+// Factories of the ray-processing modes other than DVR (dvr.h); make_integrator picks one.
+#pragma once
+
+#include "voxray/camera/camera.h"
+#include "voxray/integrator/integrator.h"
+#include "voxray/scene/render_scene.h"
+
+namespace voxray {
+
+std::unique_ptr<Integrator> make_mip_integrator(const RenderScene& scene, const Camera& camera);
+std::unique_ptr<Integrator> make_minip_integrator(const RenderScene& scene, const Camera& camera);
+std::unique_ptr<Integrator> make_sum_integrator(const RenderScene& scene, const Camera& camera);
+std::unique_ptr<Integrator> make_average_integrator(const RenderScene& scene, const Camera& camera);
+std::unique_ptr<Integrator> make_isosurface_integrator(const RenderScene& scene, const Camera& camera);
+
+}  // namespace voxray
