@@ -2,6 +2,11 @@
 
 #include <algorithm>
 
+#include <tbb/parallel_for.h>
+
+#include "voxray/volume/bspline_prefilter.h"
+#include "voxray/volume/sampler.h"
+
 namespace voxray {
 
 namespace {
@@ -14,8 +19,26 @@ bool parse_name(const std::vector<std::string>& names, const std::string& name, 
 }
 }  // namespace
 
-std::shared_ptr<const SamplingData> prepare_sampling(const Volume&, const SamplingDesc&) {
-    return nullptr;  // trilinear + central differences on the fly need nothing precomputed
+std::shared_ptr<const SamplingData> prepare_sampling(const Volume& volume, const SamplingDesc& desc) {
+    const bool coefficients = desc.reconstruction == Reconstruction::tricubic_bspline && desc.prefilter;
+    const bool gradients = desc.gradient_cache && desc.gradient != GradientEstimator::filter_derivative;
+    if (!coefficients && !gradients) return nullptr;  // on-the-fly choices need nothing precomputed
+    auto data = std::make_shared<SamplingData>();
+    if (coefficients) data->coefficients = bspline_coefficients(volume);
+    if (gradients) {
+        // The voxel estimator itself, once per voxel; gradient(p) then only blends.
+        const Vec3i d = volume.dims();
+        data->gradients.resize(size_t(volume.voxel_count()));
+        visit_voxel_type(volume.type(), [&](auto tag) {
+            using T = decltype(tag);
+            const Sampler<T> s(volume, desc);
+            tbb::parallel_for(0, d.z, [&](int k) {
+                for (int j = 0; j < d.y; ++j)
+                    for (int i = 0; i < d.x; ++i) data->gradients[volume.index(i, j, k)] = s.voxel_gradient(i, j, k);
+            });
+        });
+    }
+    return data;
 }
 
 const std::vector<std::string>& reconstruction_names() {
