@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
         add_render_command(app, global),
         add_info_command(app, global),
         add_make_phantom_command(app, global),
+        add_sweep_command(app, global),
     };
     try {
         app.parse(argc, argv);

@@ -24,5 +24,6 @@ struct GlobalOptions {
 Command add_render_command(CLI::App& root, GlobalOptions& global);
 Command add_info_command(CLI::App& root, GlobalOptions& global);
 Command add_make_phantom_command(CLI::App& root, GlobalOptions& global);
+Command add_sweep_command(CLI::App& root, GlobalOptions& global);
 
 }  // namespace voxray::app
