@@ -1,6 +1,7 @@
 // bench/dvr: DVR ray casting speed on a 256^3 CT-like phantom (u8 and u16) at 512x512,
 // composite + Blinn-Phong shading and unshaded, step 0.5 voxel. Prints seconds per frame
-// (median of --frames), samples/s, rays/s and peak memory, as a table and as JSON lines.
+// (median of --frames), samples/s, rays/s and peak memory, as a table and as JSON lines; then
+// one row per ray-processing mode (mip, minip, sum, average, isosurface) as a ratio to DVR.
 // bench/dvr_vs_vtk.sh runs VTK's CPU ray caster on the very same volumes (--write-raw) and
 // reports the time ratio measured in one run.
 #include <algorithm>
@@ -77,6 +78,51 @@ SceneDesc bench_scene(const Args& a, const Volume& v) {
     return d;
 }
 
+// Median seconds per frame over a.frames frames after one warm-up frame.
+double median_frame_seconds(const RenderScene& scene, const Args& a, Film& film, RenderStats& last) {
+    RenderOptions o;
+    o.quiet = true;
+    o.threads = a.threads;
+    std::vector<double> times;
+    for (int f = 0; f < a.frames + 1; ++f) {
+        last = render(scene, film, o);
+        if (f > 0) times.push_back(last.seconds);  // the first frame warms caches
+    }
+    std::sort(times.begin(), times.end());
+    return times[times.size() / 2];
+}
+
+// One row per ray-processing mode on the u8 phantom, as a ratio to DVR measured in the same
+// run. The isosurface sits at the classifier's half-opacity value (40% of the range).
+void bench_modes(const Args& a, const Volume& vol) {
+    const std::pair<const char*, RayMode> modes[] = {{"dvr", RayMode::dvr}, {"mip", RayMode::mip},
+                                                     {"minip", RayMode::minip}, {"sum", RayMode::sum},
+                                                     {"average", RayMode::average}, {"isosurface", RayMode::isosurface}};
+    if (!a.json) std::printf("\nray modes (u8, shaded where the mode shades)\n%-11s %10s %10s %12s\n", "mode", "s/frame", "vs dvr", "Msamples/s");
+    double dvr_s = 0;
+    for (const auto& [name, mode] : modes) {
+        SceneDesc d = bench_scene(a, vol);
+        d.render.mode = mode;
+        d.render.iso = float(vol.min_value() + 0.4 * (vol.max_value() - vol.min_value()));
+        d.render.iso_set = true;
+        std::vector<Volume> vols;
+        vols.push_back(vol);
+        RenderScene scene = build_scene(d, std::move(vols));
+        Film film(a.size, a.size, AovSet{});
+        RenderStats last;
+        const double t = median_frame_seconds(scene, a, film, last);
+        if (mode == RayMode::dvr) dvr_s = t;
+        const double msps = double(last.counters.volume_samples) / t * 1e-6;
+        if (a.json)
+            std::printf("{\"bench\":\"dvr_modes\",\"mode\":\"%s\",\"dims\":%d,\"size\":%d,\"frame_s\":%.4f,"
+                        "\"ratio_to_dvr\":%.3f,\"samples_per_s\":%.0f}\n",
+                        name, a.dims, a.size, t, t / dvr_s, msps * 1e6);
+        else
+            std::printf("%-11s %10.4f %10.2f %12.1f\n", name, t, t / dvr_s, msps);
+        std::fflush(stdout);
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -85,6 +131,7 @@ int main(int argc, char** argv) {
         std::printf("bench/dvr: %d^3 Shepp-Logan phantom, %dx%d, step 0.5 voxel, median of %d frames\n", a.dims, a.size,
                     a.size, a.frames);
     if (!a.json) std::printf("%-5s %-8s %10s %12s %12s %10s\n", "type", "shading", "s/frame", "Msamples/s", "Mrays/s", "peak MiB");
+    Volume modes_volume;
     for (VoxelType type : {VoxelType::u8, VoxelType::u16}) {
         PhantomSpec spec;
         spec.kind = PhantomKind::shepp_logan;
@@ -106,20 +153,11 @@ int main(int argc, char** argv) {
             std::vector<Volume> vols;
             vols.push_back(vol);
             RenderScene scene = build_scene(d, std::move(vols));
-            RenderOptions o;
-            o.quiet = true;
-            o.threads = a.threads;
-            std::vector<double> times;
             RenderStats last;
             Film film(a.size, a.size, AovSet{});
-            for (int f = 0; f < a.frames + 1; ++f) {
-                last = render(scene, film, o);
-                if (f > 0) times.push_back(last.seconds);  // the first frame warms caches
-            }
+            const double t = median_frame_seconds(scene, a, film, last);
             if (!a.images.empty())
                 write_image(film, a.images + "/voxray_" + voxel_type_name(type) + (shading ? "_shaded" : "") + ".png", {});
-            std::sort(times.begin(), times.end());
-            const double t = times[times.size() / 2];
             const double msps = double(last.counters.volume_samples) / t * 1e-6;
             const double mrps = double(last.counters.rays) / t * 1e-6;
             if (a.json)
@@ -133,6 +171,8 @@ int main(int argc, char** argv) {
                             msps, mrps, peak_memory_mib());
             std::fflush(stdout);
         }
+        if (type == VoxelType::u8) modes_volume = vol;
     }
+    bench_modes(a, modes_volume);
     return 0;
 }
