@@ -78,3 +78,16 @@ TEST(FailureRegions, TinyAndConstantVolumesGiveFiniteValuesAndZeroGradient) {
                 }
     }
 }
+
+TEST(FailureRegions, NanVoxelsStayLocalToTheirCells) {
+    // A NaN voxel poisons exactly the samples whose filter support reaches it, nothing farther.
+    const Volume v = field_volume({12, 12, 12}, [](int i, int j, int k) {
+        return (i == 6 && j == 6 && k == 6) ? std::nanf("") : 1.f;
+    });
+    for (Reconstruction r : {Reconstruction::nearest, Reconstruction::trilinear, Reconstruction::catmull_rom,
+                             Reconstruction::tricubic_bspline}) {
+        Sampler<float> s(v, desc(r));
+        EXPECT_TRUE(std::isnan(s.value(Vec3f(6.f, 6.f, 6.f)))) << name_of(r);
+        EXPECT_NEAR(s.value(Vec3f(2.5f, 2.5f, 2.5f)), 1.f, 1e-6f) << name_of(r);  // cubic weights sum to 1 within rounding
+    }
+}

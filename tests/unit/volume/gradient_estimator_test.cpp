@@ -129,3 +129,28 @@ TEST(GradientEstimator, NothingIsPreparedForOnTheFlyChoices) {
     for (Reconstruction r : k_all) EXPECT_EQ(prepare_sampling(v, desc(r)), nullptr) << name_of(r);
     EXPECT_EQ(prepare_sampling(v, desc(Reconstruction::trilinear, GradientEstimator::sobel)), nullptr);
 }
+
+TEST(GradientEstimator, SobelSeedKernelAsPrintedVersusAsUsed) {
+    // Seed 003 §4.1.3 prints the z kernel's cross-axis weights per x slice as
+    // {2,3,2}, {3,6,3}, {2,3,3}: the last slice breaks the mirror symmetry of the first and
+    // sums to 27 instead of 26 (DESIGN "known slips"). We implement the symmetric reading.
+    const float printed[3][3] = {{2, 3, 2}, {3, 6, 3}, {2, 3, 3}};
+    const float used[3][3] = {{2, 3, 2}, {3, 6, 3}, {2, 3, 2}};
+    float printed_asymmetry = 0.f, used_asymmetry = 0.f, used_sum = 0.f;
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+            printed_asymmetry += std::abs(printed[a][b] - printed[2 - a][2 - b]);
+            used_asymmetry += std::abs(used[a][b] - used[2 - a][2 - b]);
+            used_sum += used[a][b];
+        }
+    EXPECT_GT(printed_asymmetry, 0.f);
+    EXPECT_EQ(used_asymmetry, 0.f);
+    // As used, the x slices' weights in the sampler are the same as `used`: the impulse
+    // response of sobel_gradient(...).z across (x, y) is proportional to it.
+    const int c = 2;
+    const Volume v = field_volume({5, 5, 5}, [&](int i, int j, int k) { return float(i == c && j == c && k == c); });
+    Sampler<float> s(v, desc(Reconstruction::trilinear, GradientEstimator::sobel));
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+            EXPECT_FLOAT_EQ(s.sobel_gradient(c + a - 1, c + b - 1, c - 1).z, used[a][b] / (2.f * used_sum));
+}
