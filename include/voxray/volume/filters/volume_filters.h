@@ -18,15 +18,10 @@
 #include <vector>
 
 #include "voxray/scene/toml_reader.h"
+#include "voxray/volume/filters/filter_desc.h"
 #include "voxray/volume/volume.h"
 
 namespace voxray {
-
-struct FilterDesc {
-    enum class Kind { median, gaussian } kind = Kind::median;
-    int radius = 1;      // median: 1 (3^3) or 2 (5^3)
-    double sigma = 1.0;  // gaussian: voxels, in [0.1, 16]
-};
 
 // Applies the filters in order and returns the filtered volume (geometry, name and metadata
 // copied; range updated). Throws voxray::Error for a radius other than 1 or 2 or a sigma out of
