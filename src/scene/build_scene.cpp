@@ -2,6 +2,7 @@
 #include <chrono>
 
 #include "voxray/scene/render_scene.h"
+#include "voxray/volume/filters/volume_filters.h"
 #include "voxray/volume/gradient_statistics.h"
 
 namespace voxray {
@@ -85,14 +86,23 @@ void check_volume_count(const SceneDesc& desc) {
 
 }  // namespace
 
+namespace {
+// The width the default classifiers spread over: the value range, or for a constant volume a
+// width still resolvable in float at that value (so their points increase strictly).
+float default_width(float lo, float hi) {
+    return std::max(hi - lo, std::max(1.f, std::abs(lo)) * 1e-3f);
+}
+}  // namespace
+
 LinearOpacity default_opacity(double lo, double hi) {
-    const float a = float(lo), r = float(std::max(hi - lo, 1e-6));
+    const float a = float(lo), r = default_width(float(lo), float(hi));
     return LinearOpacity({{a, 0.f, 0.f}, {a + 0.3f * r, 0.f, 0.f}, {a + r, 0.6f, 0.f}});
 }
 
 LinearMaterial default_material(double lo, double hi) {
     const Material bone{Vec3f(0.95f, 0.9f, 0.82f), 0.2f, 0.7f, 0.3f, 20.f};
-    return LinearMaterial({{float(lo), bone, 0.f}, {float(std::max(hi, lo + 1e-6)), bone, 0.f}});
+    const float a = float(lo);
+    return LinearMaterial({{a, bone, 0.f}, {a + default_width(a, float(hi)), bone, 0.f}});
 }
 
 RenderScene build_scene(const SceneDesc& desc, const VolumeReadOptions& read_options) {
@@ -116,6 +126,7 @@ RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
         VolumeObject obj;
         obj.name = desc.volumes[i].name;
         obj.volume = std::move(volumes[i]);
+        if (!desc.volumes[i].filters.empty()) obj.volume = apply_filters(obj.volume, desc.volumes[i].filters);
         obj.volume.geometry().origin += desc.volumes[i].translate;
         obj.volume.update_range();
         scene.volumes.push_back(std::move(obj));
@@ -142,6 +153,8 @@ RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
         if (obj.opacity.needs_gradient()) {
             const double g = max_gradient_magnitude(obj.volume);
             obj.gradient_normalisation = g > 0.0 ? float(1.0 / g) : 0.f;
+            // The Levoy isovalue classifier's thickness is in voxels: give it value per voxel.
+            obj.opacity.set_gradient_max(float(g * obj.volume.geometry().min_spacing()));
         }
         obj.macrocells = MacrocellGrid(obj.volume);
         obj.occupied = obj.macrocells.occupancy([&](float a, float b) { return obj.opacity.max_alpha(a, b); });

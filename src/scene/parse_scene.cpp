@@ -7,6 +7,7 @@
 #include "overrides.h"
 #include "voxray/classify/parse_classifiers.h"
 #include "voxray/scene/toml_reader.h"
+#include "voxray/volume/filters/volume_filters.h"
 #include "voxray/volume/parse_sampling.h"
 #include "voxray/scene/scene_desc.h"
 
@@ -140,6 +141,7 @@ VolumeDesc parse_volume(TableReader r, const std::string& scene_path, int index)
         v.raw = parse_raw(TableReader(*raw, r.file(), "[volume.raw]", {"dims", "type", "spacing", "origin", "big_endian", "header_bytes", "gzip"}));
     if (auto t = r.vec3("translate")) v.translate = *t;
     v.sampling = parse_sampling_desc(r);
+    v.filters = parse_filters(r);
     if (auto s = r.number("step", 1e-3, 64.0)) v.step = float(*s);
     if (auto s = r.boolean("jitter")) v.jitter = *s;
     if (auto s = r.boolean("shading")) v.shading = *s;
@@ -216,7 +218,7 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
                 TableReader(*t, path, "[[volume]] #" + std::to_string(i),
                             with_keys({"name", "file", "phantom", "raw", "translate", "step", "jitter", "shading",
                                        "termination", "clip", "opacity", "material"},
-                                      sampling_keys())),
+                                      with_keys(sampling_keys(), filter_keys()))),
                 path, i));
         }
     }

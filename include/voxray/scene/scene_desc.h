@@ -14,6 +14,7 @@
 #include "voxray/shading/light.h"
 #include "voxray/volume/io/read_volume.h"
 #include "voxray/volume/phantom/phantom.h"
+#include "voxray/volume/filters/filter_desc.h"
 #include "voxray/volume/sampling.h"
 
 namespace voxray {
@@ -41,6 +42,7 @@ struct VolumeDesc {
     std::optional<PhantomSpec> phantom;  // instead of a file
     Vec3d translate{0.0};                // moves the volume in the world (added to its origin)
     SamplingDesc sampling;               // reconstruction filter and gradient estimator
+    std::vector<FilterDesc> filters;     // manipulation stage, applied in order on load
     float step = 0.5f;                   // voxels (of the smallest spacing)
     bool jitter = false;                 // randomise each ray's first sample within one step
     bool shading = true;
