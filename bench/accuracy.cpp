@@ -21,6 +21,9 @@
 #include <string>
 #include <vector>
 
+#include "voxray/film/film.h"
+#include "voxray/integrator/render.h"
+#include "voxray/scene/render_scene.h"
 #include "voxray/volume/phantom/analytic_fields.h"
 #include "voxray/volume/phantom/phantom.h"
 #include "voxray/volume/sampler.h"
@@ -161,6 +164,73 @@ void report_field(std::ostream& md, const Field& f, int n) {
     md << "\n(" << n << " points; gradient angles over the " << "points with |grad| ≥ 10% of the maximum.)\n";
 }
 
+// Isosurface position (issue 3): the first-hit isosurface mode on the voxelized sphere, its
+// depth AOV against the exact ray-sphere distance, per reconstruction filter and refinement.
+void report_isosurface(std::ostringstream& md) {
+    PhantomSpec spec;
+    spec.kind = PhantomKind::sphere;
+    spec.dims = Vec3i(64);
+    spec.type = VoxelType::f32;
+    spec.blur_mm = 1.0;
+    spec.material = 1.0;
+    const double r = resolve_phantom_defaults(spec).radius_mm;
+    const Volume volume = make_phantom(spec);
+    const int size = 128;
+    const double view = 2.0 * r * 1.1, z_eye = 100.0;
+    md << "\n## Isosurface position\n\n"
+       << "First-hit isosurface (`[render] mode = \"isosurface\"`, iso = 0.5) on the sphere above, orthographic "
+       << size << "² view down −z, step 0.5 voxel: |depth − exact ray–sphere distance| in voxels over the pixels "
+       << "whose ray hits the sphere at less than 80° incidence.\n\n"
+       << "| reconstruction | refinement | mean error (voxels) | max error (voxels) |\n|---|---|---|---|\n";
+    for (Reconstruction recon : {Reconstruction::nearest, Reconstruction::trilinear, Reconstruction::tricubic_bspline,
+                                 Reconstruction::catmull_rom}) {
+        for (const auto& [refine_name, refine] :
+             {std::pair{"none", Refinement::none}, {"bisection", Refinement::bisection}, {"secant", Refinement::secant}}) {
+            SceneDesc d;
+            d.path = "<accuracy>";
+            d.film.width = d.film.height = size;
+            d.film.transparent = true;
+            d.camera.projection = Projection::orthographic;
+            d.camera.position = Vec3d(0, 0, z_eye);
+            d.camera.look_at = Vec3d(0.0);
+            d.camera.up = Vec3d(0, 1, 0);
+            d.camera.view_height = view;
+            d.camera_auto = false;
+            d.render.mode = RayMode::isosurface;
+            d.render.iso = 0.5f;
+            d.render.iso_set = true;
+            d.render.refinement = refine;
+            VolumeDesc vd;
+            vd.step = 0.5f;
+            vd.sampling.reconstruction = recon;
+            d.volumes.push_back(vd);
+            std::vector<Volume> vols{volume};
+            const RenderScene scene = build_scene(d, std::move(vols));
+            Film film(size, size, AovSet{true, false, false});
+            RenderOptions o;
+            o.quiet = true;
+            render(scene, film, o);
+            double sum = 0.0, worst = 0.0;
+            int n = 0;
+            for (int y = 0; y < size; ++y)
+                for (int x = 0; x < size; ++x) {
+                    const double u = (x + 0.5 - size / 2.0) * view / size, v = (size / 2.0 - y - 0.5) * view / size;
+                    const double rho2 = (u * u + v * v) / (r * r);
+                    if (rho2 > std::pow(std::sin(80.0 * kPi / 180.0), 2)) continue;
+                    const double exact = z_eye - r * std::sqrt(1.0 - rho2);
+                    const double depth = film.depth[film.pixel_index(x, y)];
+                    const double e = std::isfinite(depth) ? std::abs(depth - exact) : 1e9;
+                    sum += e;
+                    worst = std::max(worst, e);
+                    ++n;
+                }
+            char row[160];
+            std::snprintf(row, sizeof row, "| %s | %s | %.4f | %.4f |\n", name_of(recon), refine_name, sum / n, worst);
+            md << row;
+        }
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -210,6 +280,7 @@ int main(int argc, char** argv) {
           "Voxel estimators (central, intermediate, sobel) are blended trilinearly whatever the reconstruction; "
           "\"filter\" is the analytic derivative of the named reconstruction filter (nearest has none).\n";
     for (const Field& f : fields) report_field(md, f, n);
+    report_isosurface(md);
     md << "\n## Reading the tables\n\n"
           "- Intermediate differences f(x+1) − f(x) estimate the derivative half a voxel ahead of the voxel they "
           "are stored at, so blending them trilinearly shifts the gradient field by half a voxel: the largest "

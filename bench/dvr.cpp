@@ -123,6 +123,51 @@ void bench_modes(const Args& a, const Volume& vol) {
     }
 }
 
+// One row per reconstruction filter and per gradient estimator (shaded DVR on the u8 phantom),
+// as a ratio to trilinear + central differences measured in the same run (issue 3).
+void bench_stages(const Args& a, const Volume& vol) {
+    struct Stage { const char* name; SamplingDesc sampling; };
+    std::vector<Stage> stages;
+    for (Reconstruction r : {Reconstruction::trilinear, Reconstruction::nearest, Reconstruction::tricubic_bspline,
+                             Reconstruction::catmull_rom}) {
+        SamplingDesc s;
+        s.reconstruction = r;
+        stages.push_back({name_of(r), s});
+    }
+    SamplingDesc pre;
+    pre.reconstruction = Reconstruction::tricubic_bspline;
+    pre.prefilter = true;
+    stages.push_back({"tricubic-bspline+prefilter", pre});
+    for (GradientEstimator g : {GradientEstimator::intermediate, GradientEstimator::sobel, GradientEstimator::filter_derivative}) {
+        SamplingDesc s;
+        s.gradient = g;
+        stages.push_back({name_of(g), s});
+    }
+    SamplingDesc sobel_cache;
+    sobel_cache.gradient = GradientEstimator::sobel;
+    sobel_cache.gradient_cache = true;
+    stages.push_back({"sobel+cache", sobel_cache});
+    if (!a.json) std::printf("\nstages (u8, shaded DVR)\n%-27s %10s %16s\n", "stage", "s/frame", "vs trilinear+central");
+    double base_s = 0.0;
+    for (const Stage& st : stages) {
+        SceneDesc d = bench_scene(a, vol);
+        d.volumes[0].sampling = st.sampling;
+        std::vector<Volume> vols;
+        vols.push_back(vol);
+        RenderScene scene = build_scene(d, std::move(vols));
+        RenderStats last;
+        Film film(a.size, a.size, AovSet{});
+        const double t = median_frame_seconds(scene, a, film, last);
+        if (base_s == 0.0) base_s = t;
+        if (a.json)
+            std::printf("{\"bench\":\"dvr_stages\",\"stage\":\"%s\",\"frame_s\":%.4f,\"ratio\":%.3f}\n", st.name, t,
+                        t / base_s);
+        else
+            std::printf("%-27s %10.4f %16.2f\n", st.name, t, t / base_s);
+        std::fflush(stdout);
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -174,5 +219,6 @@ int main(int argc, char** argv) {
         if (type == VoxelType::u8) modes_volume = vol;
     }
     bench_modes(a, modes_volume);
+    bench_stages(a, modes_volume);
     return 0;
 }

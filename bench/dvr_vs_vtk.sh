@@ -26,7 +26,7 @@ for t in u8 u16; do
 done
 /usr/bin/python3 - "$tmp/voxray.jsonl" "$tmp/vtk.jsonl" <<'PY'
 import json, sys
-vox = [json.loads(l) for l in open(sys.argv[1])]
+vox = [v for v in (json.loads(l) for l in open(sys.argv[1])) if v.get("bench") == "dvr"]
 vtk = [json.loads(l) for l in open(sys.argv[2])]
 print("256^3 Shepp-Logan phantom, 512x512, sample distance 0.5 voxel, %d threads, median of 5 frames" % vox[0]["threads"])
 print("%-5s %-8s %12s %12s %14s" % ("type", "shading", "voxray s", "VTK s", "VTK / voxray"))
