@@ -50,6 +50,15 @@ check "--max-memory refuses a volume larger than the cap, naming the file" bash 
   ! '$voxray' info sphere.nrrd --max-memory 0.0000001 2> err.txt && grep -q 'sphere.nrrd' err.txt"
 printf '[[volume]]\nfile = "sphere.nrrd"\n' > sphere.toml
 check "a scene renders a volume file relative to itself" bash -c "mkdir -p sub && cp sphere.toml sub/ && cp sphere.nrrd sub/ && '$voxray' render sub/sphere.toml -q --width 32 --height 32 -o s.png && test -s s.png"
+printf '[film]\nwidth = 32\nheight = 32\n[[volume]]\nphantom = { kind = "sphere", dims = 24 }\n' > tiny.toml
+check "sweep writes results.csv, results.json and pareto.svg" bash -c "
+  '$voxray' sweep tiny.toml --vary volume.step=0.5,1 --vary volume.gradient=central,sobel --repeats 1 -o sw -q &&
+  test \$(wc -l < sw/results.csv) -eq 5 && head -1 sw/results.csv | grep -q '^settings,seconds,rmse' &&
+  python3 -c 'import json; r = json.load(open(\"sw/results.json\")); assert len(r[\"points\"]) == 4, r' &&
+  grep -q '<svg' sw/pareto.svg"
+check "sweep against a given reference EXR" bash -c "
+  '$voxray' render tiny.toml -q -o ref.exr && '$voxray' sweep tiny.toml --vary volume.step=0.25,2 --repeats 1 --reference ref.exr -o sw2 -q &&
+  test \$(wc -l < sw2/results.csv) -eq 3"
 echo keep > keep.png
 check "a failed render leaves an existing output untouched" bash -c "! '$voxray' render bad.toml -o keep.png 2>/dev/null; grep -q keep keep.png"
 # Ctrl-C: a large render is interrupted; what was rendered is saved as .partial, nothing else.
