@@ -151,7 +151,7 @@ RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
         // shade such samples as unlit-flat (shading/blinn_phong.h).
         obj.zero_gradient = float(1e-6 * std::max(hi - lo, 1e-12) / obj.volume.geometry().min_spacing());
         if (obj.opacity.needs_gradient()) {
-            const double g = max_gradient_magnitude(obj.volume);
+            const double g = max_gradient_magnitude(obj.volume, obj.sampling, obj.sampling_data.get());
             obj.gradient_normalisation = g > 0.0 ? float(1.0 / g) : 0.f;
             // The Levoy isovalue classifier's thickness is in voxels: give it value per voxel.
             obj.opacity.set_gradient_max(float(g * obj.volume.geometry().min_spacing()));

@@ -7,12 +7,12 @@
 
 namespace voxray {
 
-double max_gradient_magnitude(const Volume& volume) {
+double max_gradient_magnitude(const Volume& volume, const SamplingDesc& sampling, const SamplingData* data) {
     const Vec3i d = volume.dims();
     const glm::mat3 to_world = glm::mat3(glm::transpose(glm::inverse(volume.geometry().world_from_index_linear())));
     return visit_voxel_type(volume.type(), [&](auto tag) {
         using T = decltype(tag);
-        const Sampler<T> s(volume);
+        const Sampler<T> s(volume, sampling, data);
         return tbb::parallel_reduce(
             tbb::blocked_range<int>(0, d.z), 0.0,
             [&](const tbb::blocked_range<int>& r, double best) {
