@@ -181,7 +181,8 @@ void report_isosurface(std::ostringstream& md) {
        << "First-hit isosurface (`[render] mode = \"isosurface\"`, iso = 0.5) on the sphere above, orthographic "
        << size << "² view down −z, step 0.5 voxel: |depth − exact ray–sphere distance| in voxels over the pixels "
        << "whose ray hits the sphere at less than 80° incidence.\n\n"
-       << "| reconstruction | refinement | mean error (voxels) | max error (voxels) |\n|---|---|---|---|\n";
+       << "Rays that find no crossing although they hit the true sphere are counted as misses, not averaged in.\n\n"
+       << "| reconstruction | refinement | mean error (voxels) | max error (voxels) | misses |\n|---|---|---|---|---|\n";
     for (Reconstruction recon : {Reconstruction::nearest, Reconstruction::trilinear, Reconstruction::tricubic_bspline,
                                  Reconstruction::catmull_rom}) {
         for (const auto& [refine_name, refine] :
@@ -211,7 +212,7 @@ void report_isosurface(std::ostringstream& md) {
             o.quiet = true;
             render(scene, film, o);
             double sum = 0.0, worst = 0.0;
-            int n = 0;
+            int n = 0, misses = 0;
             for (int y = 0; y < size; ++y)
                 for (int x = 0; x < size; ++x) {
                     const double u = (x + 0.5 - size / 2.0) * view / size, v = (size / 2.0 - y - 0.5) * view / size;
@@ -219,13 +220,18 @@ void report_isosurface(std::ostringstream& md) {
                     if (rho2 > std::pow(std::sin(80.0 * kPi / 180.0), 2)) continue;
                     const double exact = z_eye - r * std::sqrt(1.0 - rho2);
                     const double depth = film.depth[film.pixel_index(x, y)];
-                    const double e = std::isfinite(depth) ? std::abs(depth - exact) : 1e9;
+                    if (!std::isfinite(depth)) {
+                        ++misses;
+                        continue;
+                    }
+                    const double e = std::abs(depth - exact);
                     sum += e;
                     worst = std::max(worst, e);
                     ++n;
                 }
-            char row[160];
-            std::snprintf(row, sizeof row, "| %s | %s | %.4f | %.4f |\n", name_of(recon), refine_name, sum / n, worst);
+            char row[200];
+            std::snprintf(row, sizeof row, "| %s | %s | %.4f | %.4f | %d of %d |\n", name_of(recon), refine_name,
+                          n ? sum / n : 0.0, worst, misses, n + misses);
             md << row;
         }
     }
