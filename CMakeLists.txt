@@ -51,7 +51,8 @@ target_compile_definitions(voxray_lib PUBLIC VOXRAY_VERSION="${PROJECT_VERSION}"
                            VOXRAY_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(voxray_lib PUBLIC voxray_flags glm::glm TBB::tbb ZLIB::ZLIB
                       OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
-                      tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+                      tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+                      embree tinyobjloader::tinyobjloader voxray_lib3mf)
 add_subdirectory(src)
 
 add_executable(voxray src/app/main.cpp)

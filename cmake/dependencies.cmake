@@ -18,6 +18,18 @@ voxray_require(OpenColorIO libopencolorio-dev PATHS /usr/share/cmake /usr/lib/x8
 voxray_require(tomlplusplus libtomlplusplus-dev)
 voxray_require(nlohmann_json nlohmann-json3-dev)
 voxray_require(CLI11 libcli11-dev)
+voxray_require(embree libembree-dev 3)
+voxray_require(tinyobjloader libtinyobjloader-dev)
+# lib3mf ships only a pkg-config file, and that names -lzip, which only libzip-dev provides
+# (lib3MF.so links libzip itself): find the library and header folder directly.
+find_library(LIB3MF_LIBRARY NAMES 3MF)
+find_path(LIB3MF_INCLUDE_DIR NAMES Model/COM/NMR_DLLInterfaces.h PATHS /usr/include/lib3mf)
+if(NOT LIB3MF_LIBRARY OR NOT LIB3MF_INCLUDE_DIR)
+  message(FATAL_ERROR "voxray needs lib3mf: install the Debian package 'lib3mf-dev' (or run scripts/install-deps.sh)")
+endif()
+add_library(voxray_lib3mf INTERFACE)
+target_link_libraries(voxray_lib3mf INTERFACE ${LIB3MF_LIBRARY})
+target_include_directories(voxray_lib3mf SYSTEM INTERFACE ${LIB3MF_INCLUDE_DIR})
 if(VOXRAY_BUILD_TESTS)
   voxray_require(GTest libgtest-dev)
 endif()

@@ -1,0 +1,33 @@
+// A short list of spans with inline storage: most rays see a few spans per operand, and a ray
+// query must not allocate.
+#pragma once
+
+#include <vector>
+
+#include "voxray/csg/span.h"
+
+namespace voxray {
+
+class SpanList {
+public:
+    static constexpr int kInline = 8;
+
+    void clear() { m_size = 0; m_overflow.clear(); }
+    size_t size() const { return m_size; }
+    bool empty() const { return m_size == 0; }
+    void push_back(const Span& s) {
+        if (m_size < kInline) m_inline[m_size] = s;
+        else m_overflow.push_back(s);
+        ++m_size;
+    }
+    Span& operator[](size_t i) { return i < kInline ? m_inline[i] : m_overflow[i - kInline]; }
+    const Span& operator[](size_t i) const { return i < kInline ? m_inline[i] : m_overflow[i - kInline]; }
+    Span& back() { return (*this)[m_size - 1]; }
+
+private:
+    Span m_inline[kInline];
+    std::vector<Span> m_overflow;
+    size_t m_size = 0;
+};
+
+}  // namespace voxray

@@ -1,0 +1,1 @@
+# CSG primitives, span lists and boolean combination.

@@ -1,0 +1,1 @@
+# Meshes and CSG solids to volumes.
