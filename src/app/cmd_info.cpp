@@ -14,15 +14,77 @@
 #include "voxray/app/commands.h"
 #include "option_values.h"
 #include "voxray/core/error.h"
+#include "voxray/mesh/mesh_diagnostics.h"
+#include "voxray/mesh/read_mesh.h"
 #include "voxray/volume/io/read_volume.h"
 
 namespace voxray::app {
 
-// Mesh files (.stl/.obj/.ply). Not implemented yet: the mesh issue replaces this body.
-int info_mesh(const std::string& path, const GlobalOptions& global) {
-    (void)global;
-    std::fprintf(stderr, "voxray: error: %s: mesh diagnostics are not implemented yet\n", path.c_str());
-    return 2;
+// Mesh files (.stl .obj .ply .3mf, also gzipped): format and every diagnostic. A readable mesh
+// with defects exits 0 -- the diagnostics are the answer; an unreadable file throws (exit 1).
+int info_mesh(const std::string& path, double weld_tolerance_mm, const GlobalOptions& global) {
+    const MeshFile file = read_mesh(path);
+    const MeshDiagnostics d = diagnose_mesh(file.mesh, float(weld_tolerance_mm));
+    const Bounds3f& b = d.bounds;
+    const bool has_bounds = !b.empty();
+    nlohmann::json j;
+    j["file"] = path;
+    j["format"] = mesh_format_name(file.format);
+    j["triangles"] = d.triangles;
+    j["input_vertices"] = d.input_vertices;
+    j["welded_vertices"] = d.welded_vertices;
+    j["unused_vertices"] = d.unused_vertices;
+    j["non_finite_vertices"] = d.non_finite_vertices;
+    j["weld_tolerance_mm"] = d.weld_tolerance_mm;
+    j["weld_tolerance_default"] = d.weld_tolerance_default;
+    j["bounds_mm"] = has_bounds ? nlohmann::json{{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}} : nlohmann::json();
+    j["index_degenerate_triangles"] = d.index_degenerate_triangles;
+    j["zero_area_triangles"] = d.zero_area_triangles;
+    j["zero_area_rule"] = "area <= 0.5 x longest edge x weld tolerance";
+    j["duplicate_triangles"] = d.duplicate_triangles;
+    j["edges"] = d.edges;
+    j["boundary_edges"] = d.boundary_edges;
+    j["holes"] = d.holes;
+    j["non_manifold_edges"] = d.non_manifold_edges;
+    j["misoriented_edges"] = d.misoriented_edges;
+    j["components"] = d.components;
+    j["closed"] = d.closed;
+    j["signed_volume_mm3"] = d.signed_volume_mm3;
+    j["volume_meaningful"] = d.closed && d.misoriented_edges == 0;
+    j["area_mm2"] = d.area_mm2;
+    j["bytes"] = file.mesh.size_bytes();
+    j["problems"] = d.problems;
+    j["warnings"] = file.warnings;
+    if (global.json) {
+        std::cout << j.dump(2) << "\n";
+        return 0;
+    }
+    std::printf("file:        %s\n", path.c_str());
+    std::printf("format:      %s\n", mesh_format_name(file.format));
+    std::printf("triangles:   %zu\n", d.triangles);
+    std::printf("vertices:    %zu in the file (bit-identical points merged), %zu after welding at %.3g mm%s\n",
+                d.input_vertices, d.welded_vertices, double(d.weld_tolerance_mm),
+                d.weld_tolerance_default ? " (default: 1e-5 x bounding-box diagonal)" : "");
+    if (d.unused_vertices) std::printf("unused:      %zu vertices no triangle uses\n", d.unused_vertices);
+    if (has_bounds)
+        std::printf("bounds:      (%.6g, %.6g, %.6g) .. (%.6g, %.6g, %.6g) mm\n", b.lo.x, b.lo.y, b.lo.z, b.hi.x, b.hi.y, b.hi.z);
+    std::printf("degenerate:  %zu with two corners welded together, %zu zero-area (area <= 0.5 x longest edge x %.3g mm)\n",
+                d.index_degenerate_triangles, d.zero_area_triangles, double(d.weld_tolerance_mm));
+    std::printf("duplicates:  %zu triangles\n", d.duplicate_triangles);
+    std::printf("edges:       %zu: %zu boundary (%zu holes), %zu non-manifold, %zu misoriented\n", d.edges,
+                d.boundary_edges, d.holes, d.non_manifold_edges, d.misoriented_edges);
+    std::printf("components:  %zu\n", d.components);
+    std::printf("closed:      %s\n", d.closed ? "yes" : "no");
+    std::printf("volume:      %.9g mm^3%s\n", d.signed_volume_mm3,
+                d.closed && d.misoriented_edges == 0 ? "" : " (not meaningful: the mesh is not a closed, consistently oriented surface)");
+    std::printf("area:        %.9g mm^2\n", d.area_mm2);
+    std::printf("memory:      %.2f MiB\n", double(file.mesh.size_bytes()) / (1024.0 * 1024.0));
+    for (const std::string& w : file.warnings) std::printf("warning:     %s\n", w.c_str());
+    if (d.problems.empty())
+        std::printf("problems:    none\n");
+    else
+        for (const std::string& p : d.problems) std::printf("problem:     %s\n", p.c_str());
+    return 0;
 }
 
 namespace {
@@ -33,6 +95,7 @@ struct InfoArgs {
     bool big_endian = false;
     uint64_t header_bytes = 0;
     double max_memory_gib = 16.0;
+    double weld_tolerance_mm = 0;  // meshes: 0 = 1e-5 x bounding-box diagonal
 };
 
 
@@ -150,7 +213,7 @@ void print_text(const nlohmann::json& j, const Volume& v, const Stats& s) {
 bool is_mesh(const std::string& path) {
     std::string p = path;
     std::transform(p.begin(), p.end(), p.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    for (const char* ext : {".stl", ".obj", ".ply", ".stl.gz", ".obj.gz", ".ply.gz"}) {
+    for (const char* ext : {".stl", ".obj", ".ply", ".3mf", ".stl.gz", ".obj.gz", ".ply.gz", ".3mf.gz"}) {
         std::string e(ext);
         if (p.size() >= e.size() && p.compare(p.size() - e.size(), e.size(), e) == 0) return true;
     }
@@ -158,7 +221,7 @@ bool is_mesh(const std::string& path) {
 }
 
 int run_info(const InfoArgs& args, const GlobalOptions& global) {
-    if (is_mesh(args.file)) return info_mesh(args.file, global);
+    if (is_mesh(args.file)) return info_mesh(args.file, args.weld_tolerance_mm, global);
     VolumeReadOptions options;
     options.memory_cap_bytes = uint64_t(args.max_memory_gib * double(1ull << 30));
     if (!args.dims.empty() || !args.type.empty()) {
@@ -199,6 +262,9 @@ Command add_info_command(CLI::App& root, GlobalOptions& global) {
     sub->add_option("--header-bytes", args->header_bytes, "Raw only: bytes to skip before the first voxel");
     sub->add_option("--max-memory", args->max_memory_gib, "Refuse volumes larger than this many GiB")
         ->check(CLI::PositiveNumber)->capture_default_str();
+    sub->add_option("--weld-tolerance", args->weld_tolerance_mm,
+                    "Meshes: weld points closer than this many mm (default 1e-5 x bounding-box diagonal)")
+        ->check(CLI::NonNegativeNumber);
     sub->add_flag("--json", global.json, "Print the description as JSON on stdout");
     return Command{sub, [args, &global] { return run_info(*args, global); }};
 }

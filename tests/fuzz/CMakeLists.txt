@@ -63,3 +63,12 @@ add_library(voxray_fuzz_scene_lib STATIC ${_scene_sources})
 target_include_directories(voxray_fuzz_scene_lib PRIVATE ${PROJECT_BINARY_DIR}/src/scene/generated)
 target_link_libraries(voxray_fuzz_scene_lib PUBLIC voxray_fuzz_lib tomlplusplus::tomlplusplus)
 voxray_add_fuzzer(fuzz_scene fuzz_scene.cpp LIBS voxray_fuzz_scene_lib)
+
+# The mesh readers: src/core and src/mesh, with the libraries the readers use (OBJ, 3MF, gzip).
+set(_mesh_sources ${_voxray_sources})
+list(FILTER _mesh_sources INCLUDE REGEX "/src/(core|mesh)/[^/]+\\.cpp$")
+add_library(voxray_fuzz_mesh_lib STATIC ${_mesh_sources})
+target_include_directories(voxray_fuzz_mesh_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(voxray_fuzz_mesh_lib PUBLIC voxray_flags glm::glm TBB::tbb ZLIB::ZLIB
+                      tinyobjloader::tinyobjloader voxray_lib3mf)
+voxray_add_fuzzer(fuzz_mesh fuzz_mesh.cpp LIBS voxray_fuzz_mesh_lib)
