@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
         add_info_command(app, global),
         add_make_phantom_command(app, global),
         add_sweep_command(app, global),
+        add_voxelize_command(app, global),
     };
     try {
         app.parse(argc, argv);

@@ -25,8 +25,9 @@ struct CsgTorus { Vec3f center{0.f}; Vec3f axis{0.f, 0.f, 1.f}; float major = 1.
 // The solid side is where dot(normal, x - point) <= 0 (normal points out of the material).
 struct CsgHalfSpace { Vec3f point{0.f}; Vec3f normal{0.f, 0.f, 1.f}; };
 // A closed triangle mesh operand: an index into the solid's mesh list (loaded by build_scene,
-// traced through Embree). `file` is kept for messages.
-struct CsgMeshRef { uint32_t mesh = 0; std::string file; };
+// traced through Embree). `file` is kept for messages; `mm_per_unit` is the file's `units`
+// (scene::parse_units), for the loader to apply: CsgSolid works in the scaled mesh.
+struct CsgMeshRef { uint32_t mesh = 0; std::string file; double mm_per_unit = 1.0; };
 
 using CsgPrimitive = std::variant<CsgSphere, CsgBox, CsgCylinder, CsgCone, CsgTorus, CsgHalfSpace, CsgMeshRef>;
 

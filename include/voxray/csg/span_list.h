@@ -23,6 +23,11 @@ public:
     Span& operator[](size_t i) { return i < kInline ? m_inline[i] : m_overflow[i - kInline]; }
     const Span& operator[](size_t i) const { return i < kInline ? m_inline[i] : m_overflow[i - kInline]; }
     Span& back() { return (*this)[m_size - 1]; }
+    const Span& back() const { return (*this)[m_size - 1]; }
+    void pop_back() {
+        if (m_size > kInline) m_overflow.pop_back();
+        --m_size;
+    }
 
 private:
     Span m_inline[kInline];

@@ -1,0 +1,349 @@
+// CsgSolid: the tree flattened into arrays, a world box per node for culling, and ray queries
+// by span-list combination (span_ops.cpp) of the primitives' spans (primitives/*.cpp).
+#include "voxray/csg/csg_solid.h"
+
+#include <variant>
+
+#include "primitives/primitive.h"
+#include "span_ops.h"
+
+namespace voxray {
+
+using csg::BoxD;
+using csg::LineD;
+
+namespace {
+
+struct Leaf {
+    CsgPrimitive primitive;
+    bool has_transform = false;
+    Mat4d object_from_world{1.0};
+    Mat3d normal_to_world{1.0};  // the inverse transpose of world_from_object's linear part
+};
+
+struct FlatNode {
+    bool is_leaf = true;
+    CsgOp op = CsgOp::union_;
+    uint32_t leaf = 0;                         // leaves
+    uint32_t child_begin = 0, child_end = 0;   // inner nodes: into Impl::children
+    bool bounded = false;
+    Bounds3f bounds;                           // world, padded; meaningful when bounded
+    BoxD box;                                  // world, exact (double), when bounded
+};
+
+struct Query {
+    Ray ray;
+    Vec3d o, d;
+    float eps;
+};
+
+const char* kind_of(const CsgPrimitive& p) {
+    static const char* names[] = {"sphere", "box", "cylinder", "cone", "torus", "half-space", "mesh"};
+    return names[p.index()];
+}
+
+bool finite(const BoxD& b) {
+    for (int a = 0; a < 3; ++a)
+        if (!std::isfinite(b.lo[a]) || !std::isfinite(b.hi[a])) return false;
+    return true;
+}
+
+BoxD transformed(const BoxD& b, const Mat4d& m) {
+    BoxD out{Vec3d(std::numeric_limits<double>::infinity()), Vec3d(-std::numeric_limits<double>::infinity())};
+    for (int i = 0; i < 8; ++i) {
+        const Vec3d c((i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y, (i & 4) ? b.hi.z : b.lo.z);
+        const Vec3d w = Vec3d(m * glm::dvec4(c, 1.0));
+        out.lo = glm::min(out.lo, w);
+        out.hi = glm::max(out.hi, w);
+    }
+    return out;
+}
+
+// Rounded outwards with room to spare, so that the float slab test never culls a ray that
+// touches the exact box.
+Bounds3f padded(const BoxD& b) {
+    double m = 0.0;
+    for (int a = 0; a < 3; ++a) m = std::max({m, std::abs(b.lo[a]), std::abs(b.hi[a]), b.hi[a] - b.lo[a]});
+    const double pad = 1e-5 * m + 1e-30;
+    return Bounds3f{Vec3f(b.lo - pad), Vec3f(b.hi + pad)};
+}
+
+}  // namespace
+
+struct CsgSolid::Impl {
+    std::vector<FlatNode> nodes;
+    std::vector<uint32_t> children;
+    std::vector<Leaf> leaves;
+    std::vector<CsgOperandInfo> infos;
+    std::vector<SourceLoc> node_locs;
+    const MeshSpanTracer* meshes = nullptr;
+    float scale = 0.f;  // the largest |coordinate| of the solid's box
+
+    uint32_t flatten(const CsgNode& n, const Mat4d& world_from_parent, bool parent_transformed);
+    BoxD leaf_box(const Leaf& leaf, const Mat4d& world_from_object, const SourceLoc& loc) const;
+    [[noreturn]] void unbounded(uint32_t node) const;
+
+    bool hits(uint32_t node, const Query& q, float t0, float t1) const {
+        const FlatNode& n = nodes[node];
+        return !n.bounded || !intersect(n.bounds, q.ray, t0, t1).empty();
+    }
+    void leaf_spans(const Leaf& leaf, uint32_t index, const Query& q, float t0, float t1, SpanList& out) const;
+    void eval(uint32_t node, const Query& q, float t0, float t1, SpanList& out) const;
+};
+
+BoxD CsgSolid::Impl::leaf_box(const Leaf& leaf, const Mat4d& world_from_object, const SourceLoc& loc) const {
+    BoxD box = std::visit(
+        [&](const auto& p) -> BoxD {
+            using T = std::decay_t<decltype(p)>;
+            if constexpr (std::is_same_v<T, CsgMeshRef>) {
+                const Bounds3f b = meshes->bounds(p.mesh);
+                if (b.empty()) throw Error(loc, "mesh " + p.file + " is empty");
+                return BoxD{Vec3d(b.lo), Vec3d(b.hi)};
+            } else {
+                return csg::bounds(p);
+            }
+        },
+        leaf.primitive);
+    if (!finite(box)) return box;
+    return leaf.has_transform ? transformed(box, world_from_object) : box;
+}
+
+uint32_t CsgSolid::Impl::flatten(const CsgNode& n, const Mat4d& world_from_parent, bool parent_transformed) {
+    const bool transformed_here = parent_transformed || n.has_transform;
+    const Mat4d world_from_node = n.has_transform ? world_from_parent * n.world_from_object : world_from_parent;
+    if (n.has_transform && std::abs(glm::determinant(Mat3d(n.world_from_object))) < 1e-300)
+        throw Error(n.loc, "the CSG node's transform is singular");
+    const uint32_t index = uint32_t(nodes.size());
+    nodes.emplace_back();
+    node_locs.push_back(n.loc);
+    FlatNode flat;
+    if (n.is_leaf) {
+        Leaf leaf;
+        leaf.primitive = n.primitive;
+        std::visit(
+            [&](const auto& p) {
+                using T = std::decay_t<decltype(p)>;
+                if constexpr (std::is_same_v<T, CsgMeshRef>) {
+                    if (!meshes) throw Error(n.loc, "mesh " + p.file + ": a CSG mesh operand needs a MeshSpanTracer");
+                } else if (auto bad = csg::validate(p)) {
+                    throw Error(n.loc, std::string(kind_of(n.primitive)) + " " + bad->key + ": " + bad->message);
+                }
+            },
+            n.primitive);
+        leaf.has_transform = transformed_here;
+        if (transformed_here) {
+            leaf.object_from_world = glm::inverse(world_from_node);
+            leaf.normal_to_world = glm::transpose(Mat3d(leaf.object_from_world));
+        }
+        flat.leaf = uint32_t(leaves.size());
+        std::string kind = kind_of(n.primitive);
+        if (auto* m = std::get_if<CsgMeshRef>(&n.primitive)) kind += " " + m->file;
+        infos.push_back(CsgOperandInfo{kind, n.loc});
+        leaves.push_back(leaf);
+        flat.box = leaf_box(leaves.back(), world_from_node, n.loc);
+        flat.bounded = finite(flat.box);
+    } else {
+        if (n.children.empty()) throw Error(n.loc, "a CSG operation needs at least one child");
+        flat.is_leaf = false;
+        flat.op = n.op;
+        std::vector<uint32_t> kids;
+        for (const CsgNode& c : n.children) kids.push_back(flatten(c, world_from_node, transformed_here));
+        flat.child_begin = uint32_t(children.size());
+        children.insert(children.end(), kids.begin(), kids.end());
+        flat.child_end = uint32_t(children.size());
+        const FlatNode& first = nodes[kids[0]];
+        if (n.op == CsgOp::difference) {
+            flat.bounded = first.bounded;
+            flat.box = first.box;
+        } else if (n.op == CsgOp::union_) {
+            flat.bounded = true;
+            flat.box = BoxD{Vec3d(std::numeric_limits<double>::infinity()), Vec3d(-std::numeric_limits<double>::infinity())};
+            for (uint32_t k : kids) {
+                flat.bounded = flat.bounded && nodes[k].bounded;
+                flat.box.lo = glm::min(flat.box.lo, nodes[k].box.lo);
+                flat.box.hi = glm::max(flat.box.hi, nodes[k].box.hi);
+            }
+        } else {
+            flat.bounded = false;
+            for (uint32_t k : kids) {
+                if (!nodes[k].bounded) continue;
+                if (!flat.bounded) flat.box = nodes[k].box;
+                flat.box.lo = glm::max(flat.box.lo, nodes[k].box.lo);
+                flat.box.hi = glm::min(flat.box.hi, nodes[k].box.hi);
+                flat.bounded = true;
+            }
+            // Disjoint operands: an empty solid, kept as an empty (inverted) box.
+        }
+    }
+    if (flat.bounded) flat.bounds = padded(flat.box);
+    nodes[index] = flat;
+    return index;
+}
+
+// Names the operand that makes node `node` unbounded: follows the unbounded child down.
+void CsgSolid::Impl::unbounded(uint32_t node) const {
+    uint32_t at = node;
+    while (!nodes[at].is_leaf) {
+        const FlatNode& n = nodes[at];
+        uint32_t next = children[n.child_begin];
+        if (n.op == CsgOp::union_)
+            for (uint32_t i = n.child_begin; i < n.child_end; ++i)
+                if (!nodes[children[i]].bounded) {
+                    next = children[i];
+                    break;
+                }
+        at = next;
+    }
+    throw Error(node_locs[node], "the CSG solid is unbounded: the " + infos[nodes[at].leaf].kind + " at " +
+                                     node_locs[at].str() +
+                                     " must be intersected with, or subtracted from, a bounded operand");
+}
+
+void CsgSolid::Impl::leaf_spans(const Leaf& leaf, uint32_t index, const Query& q, float t0, float t1,
+                                SpanList& out) const {
+    out.clear();
+    LineD line{q.o, q.d};
+    if (leaf.has_transform) {
+        line.o = Vec3d(leaf.object_from_world * glm::dvec4(q.o, 1.0));
+        line.d = Mat3d(leaf.object_from_world) * q.d;  // not normalised: t stays the world t
+    }
+    auto to_world = [&](const Vec3d& n) -> Vec3f {
+        const Vec3d w = leaf.has_transform ? leaf.normal_to_world * n : n;
+        const double len = glm::length(w);
+        return len > 0.0 ? Vec3f(w / len) : Vec3f(0.f);
+    };
+    if (const auto* m = std::get_if<CsgMeshRef>(&leaf.primitive)) {
+        const Ray r = leaf.has_transform ? Ray{Vec3f(line.o), Vec3f(line.d)} : q.ray;
+        meshes->spans(m->mesh, r, t0, t1, out);
+        for (size_t i = 0; i < out.size(); ++i) {
+            Span& s = out[i];
+            s.enter.operand = s.exit.operand = index;
+            if (leaf.has_transform) {
+                s.enter.normal = to_world(Vec3d(s.enter.normal));
+                s.exit.normal = to_world(Vec3d(s.exit.normal));
+            }
+        }
+    } else {
+        csg::PrimSpans ps;
+        std::visit(
+            [&](const auto& p) {
+                if constexpr (!std::is_same_v<std::decay_t<decltype(p)>, CsgMeshRef>) csg::spans(p, line, ps);
+            },
+            leaf.primitive);
+        for (int i = 0; i < ps.n; ++i) {
+            const csg::SpanD& s = ps.s[i];
+            out.push_back(Span{BoundaryHit{float(s.enter.t), to_world(s.enter.normal), index},
+                               BoundaryHit{float(s.exit.t), to_world(s.exit.normal), index}});
+        }
+    }
+    csg::clean(out, q.eps);
+}
+
+void CsgSolid::Impl::eval(uint32_t node, const Query& q, float t0, float t1, SpanList& out) const {
+    const FlatNode& n = nodes[node];
+    if (n.is_leaf) {
+        leaf_spans(leaves[n.leaf], n.leaf, q, t0, t1, out);
+        return;
+    }
+    out.clear();
+    SpanList tmp, spare;
+    SpanList* acc = &out;
+    SpanList* next = &spare;
+    uint32_t i = n.child_begin;
+    if (n.op == CsgOp::union_) {
+        for (; i < n.child_end && acc->empty(); ++i)
+            if (hits(children[i], q, t0, t1)) eval(children[i], q, t0, t1, *acc);
+    } else if (hits(children[i], q, t0, t1)) {
+        eval(children[i++], q, t0, t1, *acc);
+    } else {
+        return;
+    }
+    for (; i < n.child_end && !acc->empty(); ++i) {
+        const uint32_t c = children[i];
+        // Only where the result so far is can an intersected or subtracted child matter.
+        float w0 = t0, w1 = t1;
+        if (n.op != CsgOp::union_) {
+            w0 = std::max(t0, (*acc)[0].enter.t - q.eps);
+            w1 = std::min(t1, acc->back().exit.t + q.eps);
+        }
+        if (!hits(c, q, w0, w1)) {
+            if (n.op == CsgOp::intersection) acc->clear();
+            continue;
+        }
+        eval(c, q, w0, w1, tmp);
+        if (tmp.empty()) {
+            if (n.op == CsgOp::intersection) acc->clear();
+            continue;
+        }
+        csg::combine(n.op, *acc, tmp, *next);
+        csg::clean(*next, q.eps);
+        std::swap(acc, next);
+    }
+    if (acc != &out) out = *acc;
+}
+
+CsgSolid::CsgSolid(const CsgNode& root, const MeshSpanTracer* meshes) {
+    auto impl = std::make_shared<Impl>();
+    impl->meshes = meshes;
+    impl->flatten(root, Mat4d(1.0), false);
+    if (!impl->nodes[0].bounded) impl->unbounded(0);
+    const BoxD& b = impl->nodes[0].box;
+    impl->scale = float(std::max({std::abs(b.lo.x), std::abs(b.lo.y), std::abs(b.lo.z), std::abs(b.hi.x),
+                                  std::abs(b.hi.y), std::abs(b.hi.z)}));
+    if (!std::isfinite(impl->scale)) impl->scale = 0.f;  // an empty intersection
+    m_impl = std::move(impl);
+}
+
+Bounds3f CsgSolid::bounds() const {
+    const FlatNode& root = m_impl->nodes[0];
+    if (root.box.lo.x > root.box.hi.x || root.box.lo.y > root.box.hi.y || root.box.lo.z > root.box.hi.z) return {};
+    return Bounds3f{Vec3f(root.box.lo), Vec3f(root.box.hi)};
+}
+
+float CsgSolid::epsilon(const Ray& ray) const {
+    const Vec3f a = glm::abs(ray.origin);
+    return kRelEpsilon * (std::max({a.x, a.y, a.z}) + m_impl->scale);
+}
+
+void CsgSolid::spans(const Ray& ray, float tmin, float tmax, SpanList& out) const {
+    out.clear();
+    const Query q{ray, Vec3d(ray.origin), Vec3d(ray.dir), epsilon(ray)};
+    if (!m_impl->hits(0, q, tmin, tmax)) return;
+    m_impl->eval(0, q, tmin, tmax, out);
+    size_t m = 0;  // keep what overlaps [tmin, tmax]
+    for (size_t i = 0; i < out.size(); ++i)
+        if (out[i].exit.t >= tmin && out[i].enter.t <= tmax) out[m++] = out[i];
+    while (out.size() > m) out.pop_back();
+}
+
+bool CsgSolid::first_boundary(const Ray& ray, float tmin, float tmax, BoundaryHit& hit) const {
+    SpanList s;
+    spans(ray, tmin, tmax, s);
+    for (size_t i = 0; i < s.size(); ++i) {
+        if (s[i].enter.t > tmin && s[i].enter.t <= tmax) {
+            hit = s[i].enter;
+            return true;
+        }
+        if (s[i].exit.t > tmin && s[i].exit.t <= tmax) {
+            hit = s[i].exit;
+            return true;
+        }
+    }
+    return false;
+}
+
+bool CsgSolid::contains(const Vec3f& p) const {
+    // Along a line through p in a direction no axis-aligned face or axis lies in.
+    const Ray ray{p, glm::normalize(Vec3f(0.5773f, 0.6164f, 0.5358f))};
+    SpanList s;
+    spans(ray, 0.f, 0.f, s);
+    for (size_t i = 0; i < s.size(); ++i)
+        if (s[i].enter.t <= 0.f && s[i].exit.t >= 0.f) return true;
+    return false;
+}
+
+size_t CsgSolid::operand_count() const { return m_impl->infos.size(); }
+
+const CsgOperandInfo& CsgSolid::operand(uint32_t i) const { return m_impl->infos.at(i); }
+
+}  // namespace voxray

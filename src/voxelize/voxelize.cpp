@@ -1,0 +1,412 @@
+// Voxelization by rows of rays (seed 003 §3.1). Every voxel lies on exactly one lattice line per
+// direction; each line is one ray whose inside spans classify (binary, sdf sign) or cover
+// (antialiased) the voxels along it. Lines of one direction touch disjoint voxels, so they run in
+// parallel without locks; directions run one after the other.
+#include "voxray/voxelize/voxelize.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <sstream>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "voxray/core/error.h"
+#include "voxray/core/progress.h"
+#include "voxray/csg/csg_solid.h"
+#include "voxray/surface/mesh_bvh.h"
+#include "voxray/surface/mesh_span_tracer.h"
+
+namespace voxray {
+
+namespace {
+
+// The solid's spans along a ray's line overlapping [tmin, tmax], sorted and disjoint.
+using LineTracer = std::function<void(const Ray& ray, float tmin, float tmax, std::vector<Span>& out)>;
+
+constexpr int kMaxDirections = 7;
+// x, y, z first (antialiased coverage uses those), then the lattice diagonals.
+const Vec3i kLatticeDirections[kMaxDirections] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0},
+                                                  {0, 1, 1}, {1, 0, 1}, {1, 1, 1}};
+
+struct Line {
+    Vec3i start;
+    int length;  // voxels start + n * dir, 0 <= n < length
+};
+
+// Every lattice line of direction v through the grid, by its first voxel (the voxel whose
+// predecessor start - v lies outside the grid).
+std::vector<Line> lattice_lines(const Vec3i& dims, const Vec3i& v) {
+    std::vector<Line> lines;
+    auto length_from = [&](const Vec3i& p) {
+        int n = std::numeric_limits<int>::max();
+        for (int a = 0; a < 3; ++a)
+            if (v[a]) n = std::min(n, dims[a] - p[a]);
+        return n;
+    };
+    for (int k = 0; k < dims.z; ++k)
+        for (int j = 0; j < dims.y; ++j) {
+            const bool face = (v.z && k == 0) || (v.y && j == 0);
+            if (face) {
+                for (int i = 0; i < dims.x; ++i) lines.push_back(Line{{i, j, k}, length_from({i, j, k})});
+            } else if (v.x) {
+                lines.push_back(Line{{0, j, k}, length_from({0, j, k})});
+            }
+        }
+    return lines;
+}
+
+size_t linear_index(const Vec3i& dims, const Vec3i& p) {
+    return (size_t(p.z) * size_t(dims.y) + size_t(p.y)) * size_t(dims.x) + size_t(p.x);
+}
+
+int axis_directions(const VoxelizeOptions& o) { return std::min(o.directions, 3); }
+
+void validate(const VoxelizeOptions& o) {
+    if (!(o.spacing > 0.0) || !std::isfinite(o.spacing))
+        throw Error("voxelize: spacing must be a positive number of mm, got " + std::to_string(o.spacing));
+    if (o.directions < 1 || o.directions > kMaxDirections || o.directions % 2 == 0)
+        throw Error("voxelize: directions must be odd, 1..7 (for a majority vote), got " + std::to_string(o.directions));
+    if (o.supersample < 1 || o.supersample > 64)
+        throw Error("voxelize: supersample must be 1..64 sub-rows per axis, got " + std::to_string(o.supersample));
+    if (o.padding < 0) throw Error("voxelize: padding must be >= 0 voxels, got " + std::to_string(o.padding));
+    if (!(o.sdf_band >= 0.f)) throw Error("voxelize: sdf band must be >= 0 mm");
+}
+
+struct Job {
+    const GridGeometry& grid;
+    const VoxelizeOptions& options;
+    const LineTracer& trace;
+    Progress& progress;
+    std::atomic<uint64_t>& rays;
+};
+
+// Ray along lattice direction v from the centre of voxel `start` (plus a world offset), and the
+// t step from one voxel centre to the next.
+Ray line_ray(const GridGeometry& g, const Vec3i& start, const Vec3i& v, const Vec3d& offset, float& step) {
+    const Vec3d d = g.world_from_index_linear() * Vec3d(v);
+    step = float(glm::length(d));
+    return Ray{Vec3f(g.world_from_index(Vec3d(start)) + offset), Vec3f(glm::normalize(d))};
+}
+
+// votes[voxel] += 1 where the voxel centre is inside, for every lattice line of direction v.
+void vote_direction(const Job& job, const Vec3i& v, std::vector<uint8_t>& votes) {
+    const std::vector<Line> lines = lattice_lines(job.grid.dims, v);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, lines.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
+        std::vector<Span> spans;
+        for (size_t l = r.begin(); l != r.end(); ++l) {
+            const Line& line = lines[l];
+            float step;
+            const Ray ray = line_ray(job.grid, line.start, v, Vec3d(0.0), step);
+            job.trace(ray, -step, float(line.length) * step, spans);
+            size_t s = 0;
+            for (int n = 0; n < line.length && s < spans.size(); ++n) {
+                const float t = float(n) * step;
+                while (s < spans.size() && spans[s].exit.t < t) ++s;
+                if (s < spans.size() && spans[s].enter.t <= t) ++votes[linear_index(job.grid.dims, line.start + n * v)];
+            }
+        }
+        job.rays.fetch_add(r.size(), std::memory_order_relaxed);
+        job.progress.advance(r.size());
+    });
+}
+
+// cov[voxel] = the fraction of the voxel's cube inside, exact along axis a, sampled by k x k
+// sub-rows across it.
+void cover_axis(const Job& job, int a, std::vector<float>& cov) {
+    const Vec3i v = kLatticeDirections[a];
+    const std::vector<Line> lines = lattice_lines(job.grid.dims, v);
+    const int k = job.options.supersample;
+    const int u = (a + 1) % 3, w = (a + 2) % 3;
+    const double h = job.options.spacing;
+    const float weight = 1.f / float(k * k);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, lines.size(), 4), [&](const tbb::blocked_range<size_t>& r) {
+        std::vector<Span> spans;
+        for (size_t l = r.begin(); l != r.end(); ++l) {
+            const Line& line = lines[l];
+            const size_t base = linear_index(job.grid.dims, line.start);
+            const size_t stride = a == 0 ? 1 : a == 1 ? size_t(job.grid.dims.x) : size_t(job.grid.dims.x) * job.grid.dims.y;
+            for (int su = 0; su < k; ++su)
+                for (int sw = 0; sw < k; ++sw) {
+                    Vec3d offset(0.0);
+                    offset[u] = ((su + 0.5) / k - 0.5) * h;
+                    offset[w] = ((sw + 0.5) / k - 0.5) * h;
+                    float step;
+                    const Ray ray = line_ray(job.grid, line.start, v, offset, step);
+                    const float lo = -0.5f * step, hi = (float(line.length) - 0.5f) * step;
+                    job.trace(ray, lo, hi, spans);
+                    for (const Span& s : spans) {
+                        // Voxel n covers [(n - 1/2) step, (n + 1/2) step].
+                        const float t0 = std::max(s.enter.t, lo), t1 = std::min(s.exit.t, hi);
+                        if (!(t0 < t1)) continue;
+                        const int n0 = std::max(0, int(std::floor(t0 / step + 0.5f)));
+                        const int n1 = std::min(line.length - 1, int(std::floor(t1 / step + 0.5f)));
+                        for (int n = n0; n <= n1; ++n) {
+                            const float c0 = std::max(t0, (float(n) - 0.5f) * step);
+                            const float c1 = std::min(t1, (float(n) + 0.5f) * step);
+                            if (c1 > c0) cov[base + size_t(n) * stride] += weight * (c1 - c0) / step;
+                        }
+                    }
+                }
+        }
+        job.rays.fetch_add(r.size() * size_t(k * k), std::memory_order_relaxed);
+        job.progress.advance(r.size());
+    });
+}
+
+// Robust combination of the per-axis coverage estimates, step 1: their mean when they agree
+// (within 0.25: they differ only by sub-row sampling), their median when one axis saw something
+// the others did not (rows through a hole or a flipped patch).
+constexpr float kDisagreement = 0.25f;
+float robust_mean(const float* c, int n) {
+    if (n == 1) return c[0];
+    const float lo = std::min({c[0], c[1], c[2]}), hi = std::max({c[0], c[1], c[2]});
+    if (hi - lo <= kDisagreement) return (c[0] + c[1] + c[2]) / 3.f;
+    return c[0] + c[1] + c[2] - lo - hi;
+}
+
+// Step 2, where the axes agree: the row along axis a is exact where the surface is perpendicular
+// to a and errs (by sub-row quantization) as the surface tilts towards it, so weight each axis
+// estimate by n_a^2, n the unit gradient of the step-1 field (central differences). A box's faces
+// come out exact; a sphere's coverage gets the best axis at every point.
+void weight_by_normal(const Vec3i& dims, const std::vector<std::vector<float>>& cov, const std::vector<float>& mean,
+                      std::vector<float>& out) {
+    tbb::parallel_for(tbb::blocked_range<int>(0, dims.z), [&](const tbb::blocked_range<int>& r) {
+        const size_t sx = 1, sy = size_t(dims.x), sz = size_t(dims.x) * dims.y;
+        for (int k = r.begin(); k != r.end(); ++k)
+            for (int j = 0; j < dims.y; ++j)
+                for (int i = 0; i < dims.x; ++i) {
+                    const size_t idx = linear_index(dims, {i, j, k});
+                    const float c[3] = {cov[0][idx], cov[1][idx], cov[2][idx]};
+                    const float lo = std::min({c[0], c[1], c[2]}), hi = std::max({c[0], c[1], c[2]});
+                    out[idx] = mean[idx];
+                    if (hi - lo > kDisagreement || hi - lo == 0.f) continue;
+                    auto at = [&](int di, int dj, int dk, size_t off, bool plus) {
+                        const int ii = i + di, jj = j + dj, kk = k + dk;
+                        if (ii < 0 || jj < 0 || kk < 0 || ii >= dims.x || jj >= dims.y || kk >= dims.z) return 0.f;
+                        return plus ? mean[idx + off] : mean[idx - off];
+                    };
+                    const Vec3f g(at(1, 0, 0, sx, true) - at(-1, 0, 0, sx, false),
+                                  at(0, 1, 0, sy, true) - at(0, -1, 0, sy, false),
+                                  at(0, 0, 1, sz, true) - at(0, 0, -1, sz, false));
+                    const float g2 = glm::dot(g, g);
+                    if (!(g2 > 0.f)) continue;
+                    out[idx] = (g.x * g.x * c[0] + g.y * g.y * c[1] + g.z * g.z * c[2]) / g2;
+                }
+    });
+}
+
+std::string describe(const std::string& what, const VoxelizeOptions& o, float band) {
+    std::ostringstream s;
+    s << "voxray voxelize " << what << ": ";
+    switch (o.mode) {
+        case VoxelizeMode::binary: s << "binary occupancy, 1 = voxel centre inside"; break;
+        case VoxelizeMode::antialiased:
+            s << "coverage, fraction of the voxel inside" << (o.coverage_u8 ? " x 255" : "") << ", " << o.supersample
+              << "x" << o.supersample << " sub-rows";
+            break;
+        case VoxelizeMode::sdf: s << "signed distance in mm, negative inside, clamped to +-" << band << " mm"; break;
+    }
+    s << ", spacing " << o.spacing << " mm, "
+      << (o.mode == VoxelizeMode::antialiased ? axis_directions(o) : o.directions) << " directions";
+    return s.str();
+}
+
+using DistanceQuery = std::function<float(const Vec3f& p, float band)>;  // unsigned, <= band
+
+Volume voxelize(const Bounds3f& bounds, const LineTracer& trace, const DistanceQuery* distance,
+                const std::string& what, const VoxelizeOptions& options, VoxelizeStats* stats_out) {
+    const auto t_start = std::chrono::steady_clock::now();
+    const GridGeometry grid = voxelize_grid(bounds, options);  // validates, checks memory
+    const uint64_t count = grid.voxel_count();
+    const Vec3i dims = grid.dims;
+    const double h = options.spacing;
+    const float band = options.sdf_band > 0.f ? options.sdf_band : float(4.0 * h);
+
+    const bool aa = options.mode == VoxelizeMode::antialiased;
+    const int ndir = aa ? axis_directions(options) : options.directions;
+    uint64_t work = 0;
+    for (int d = 0; d < ndir; ++d) work += lattice_lines(dims, kLatticeDirections[d]).size();
+    if (options.mode == VoxelizeMode::sdf) work += uint64_t(dims.z);
+    Progress progress("voxelize", work, "rows", options.quiet);
+    std::atomic<uint64_t> rays{0};
+    const Job job{grid, options, trace, progress, rays};
+
+    VoxelizeStats stats;
+    stats.dims = dims;
+    stats.voxels = count;
+    Volume volume;
+    if (aa) {
+        std::vector<std::vector<float>> cov(ndir);
+        for (int a = 0; a < ndir; ++a) {
+            cov[a].assign(count, 0.f);
+            cover_axis(job, a, cov[a]);
+        }
+        std::vector<float> combined(count);
+        uint64_t disputed = 0;
+        for (uint64_t i = 0; i < count; ++i) {
+            float c[3];
+            for (int a = 0; a < ndir; ++a) c[a] = cov[a][i];
+            combined[i] = robust_mean(c, ndir);
+            if (ndir == 3 && std::max({c[0], c[1], c[2]}) - std::min({c[0], c[1], c[2]}) > kDisagreement) ++disputed;
+        }
+        if (ndir == 3) {
+            std::vector<float> out(count);
+            weight_by_normal(dims, cov, combined, out);
+            combined.swap(out);
+        }
+        cov.clear();
+        volume = Volume(grid, options.coverage_u8 ? VoxelType::u8 : VoxelType::f32);
+        double sum = 0.0;
+        uint64_t inside = 0;
+        for (uint64_t i = 0; i < count; ++i) {
+            const float value = std::clamp(combined[i], 0.f, 1.f);
+            sum += value;
+            inside += value >= 0.5f;
+            if (options.coverage_u8) volume.data<uint8_t>()[i] = uint8_t(std::lround(255.f * value));
+            else volume.data<float>()[i] = value;
+        }
+        stats.inside_voxels = inside;
+        stats.disputed_voxels = disputed;
+        stats.inside_volume_mm3 = sum * h * h * h;
+    } else {
+        std::vector<uint8_t> votes(count, 0);
+        for (int d = 0; d < ndir; ++d) vote_direction(job, kLatticeDirections[d], votes);
+        const int majority = ndir / 2 + 1;
+        uint64_t inside = 0, disputed = 0;
+        for (uint64_t i = 0; i < count; ++i) {
+            inside += votes[i] >= majority;
+            disputed += votes[i] != 0 && votes[i] != ndir;
+        }
+        stats.inside_voxels = inside;
+        stats.disputed_voxels = disputed;
+        stats.inside_volume_mm3 = double(inside) * h * h * h;
+        if (options.mode == VoxelizeMode::binary) {
+            volume = Volume(grid, VoxelType::u8);
+            uint8_t* out = volume.data<uint8_t>();
+            for (uint64_t i = 0; i < count; ++i) out[i] = votes[i] >= majority ? 1 : 0;
+        } else {
+            if (!distance) throw Error("voxelize: no distance query for " + what);
+            volume = Volume(grid, VoxelType::f32);
+            float* out = volume.data<float>();
+            tbb::parallel_for(tbb::blocked_range<int>(0, dims.z), [&](const tbb::blocked_range<int>& r) {
+                for (int k = r.begin(); k != r.end(); ++k) {
+                    for (int j = 0; j < dims.y; ++j)
+                        for (int i = 0; i < dims.x; ++i) {
+                            const size_t idx = linear_index(dims, {i, j, k});
+                            const float d = std::min((*distance)(Vec3f(grid.world_from_index(Vec3d(i, j, k))), band), band);
+                            out[idx] = votes[idx] >= majority ? -d : d;
+                        }
+                    progress.advance();
+                }
+            });
+        }
+    }
+    progress.finish();
+    volume.name = what;
+    volume.metadata["content"] = describe(what, options, band);
+    if (options.mode == VoxelizeMode::sdf) volume.value_unit = "mm";
+    volume.update_range();
+    stats.rays = rays.load();
+    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    if (stats_out) *stats_out = stats;
+    return volume;
+}
+
+}  // namespace
+
+const char* voxelize_mode_name(VoxelizeMode m) {
+    switch (m) {
+        case VoxelizeMode::binary: return "binary";
+        case VoxelizeMode::antialiased: return "antialiased";
+        case VoxelizeMode::sdf: return "sdf";
+    }
+    return "binary";
+}
+
+bool parse_voxelize_mode(const std::string& name, VoxelizeMode& out) {
+    for (VoxelizeMode m : {VoxelizeMode::binary, VoxelizeMode::antialiased, VoxelizeMode::sdf})
+        if (name == voxelize_mode_name(m)) {
+            out = m;
+            return true;
+        }
+    return false;
+}
+
+uint64_t voxelize_memory_bytes(const GridGeometry& grid, const VoxelizeOptions& o) {
+    const uint64_t n = grid.voxel_count();
+    switch (o.mode) {
+        case VoxelizeMode::binary: return n * 2;  // votes + u8 output
+        case VoxelizeMode::sdf: return n * 5;     // votes + f32 output
+        case VoxelizeMode::antialiased: {
+            // Per-axis estimates + their combination (+ the normal-weighted one), freed before the
+            // output is allocated beside the combination.
+            const uint64_t axes = uint64_t(axis_directions(o));
+            return std::max(n * 4 * (axes + 1 + (axes == 3 ? 1 : 0)), n * 4 + n * (o.coverage_u8 ? 1 : 4));
+        }
+    }
+    return n;
+}
+
+GridGeometry voxelize_grid(const Bounds3f& bounds, const VoxelizeOptions& options) {
+    validate(options);
+    const Vec3f ext = bounds.extent();
+    if (bounds.empty() || !std::isfinite(ext.x) || !std::isfinite(ext.y) || !std::isfinite(ext.z))
+        throw Error("voxelize: the solid's bounds are empty or not finite");
+    const double h = options.spacing;
+    GridGeometry g;
+    g.spacing = Vec3d(h);
+    double total = 1.0;
+    for (int a = 0; a < 3; ++a) {
+        // floor(extent / h) + 2 samples span more than the extent, by at most one voxel, so that
+        // (centred) the outermost centres never lie on the bounds: an axis-aligned face whose
+        // extent is a multiple of h sits half a voxel from the centres, not in a row's plane.
+        const double n = std::floor(double(ext[a]) / h) + 2.0 + 2.0 * options.padding;
+        if (n > 1e6) throw Error("voxelize: " + std::to_string(n) + " voxels along one axis at spacing " +
+                                 std::to_string(h) + " mm; use a coarser spacing");
+        g.dims[a] = int(n);
+        total *= n;
+        g.origin[a] = double(bounds.center()[a]) - 0.5 * (n - 1.0) * h;
+    }
+    const uint64_t need = total > 1e18 ? UINT64_MAX : voxelize_memory_bytes(g, options);
+    if (need > options.max_memory_bytes) {
+        std::ostringstream s;
+        s << "voxelize: a " << g.dims.x << "x" << g.dims.y << "x" << g.dims.z << " grid at spacing " << h << " mm needs "
+          << double(need) / (1 << 20) << " MiB for " << voxelize_mode_name(options.mode) << ", over the limit of "
+          << double(options.max_memory_bytes) / (1 << 20) << " MiB; use a coarser spacing or raise the limit";
+        throw Error(s.str());
+    }
+    return g;
+}
+
+Volume voxelize_mesh(const MeshBvh& mesh, const VoxelizeOptions& options, VoxelizeStats* stats) {
+    const LineTracer trace = [&mesh](const Ray& ray, float tmin, float tmax, std::vector<Span>& out) {
+        mesh_spans(mesh, ray, tmin, tmax, out);
+    };
+    const DistanceQuery distance = [&mesh](const Vec3f& p, float band) {
+        ClosestPoint cp;
+        return mesh.closest_point(p, band, cp) ? cp.distance : band;
+    };
+    const std::string what = mesh.mesh().name.empty() ? std::string("mesh") : mesh.mesh().name;
+    if (mesh.mesh().triangles.empty()) throw Error("voxelize: " + what + " has no triangles");
+    return voxelize(mesh.bounds(), trace, &distance, what, options, stats);
+}
+
+Volume voxelize_csg(const CsgSolid& solid, const VoxelizeOptions& options, VoxelizeStats* stats) {
+    if (options.mode == VoxelizeMode::sdf)
+        throw Error("voxelize: sdf mode is not supported for CSG solids yet (no closest-point query for CSG); "
+                    "use --mode binary or antialiased");
+    const LineTracer trace = [&solid](const Ray& ray, float tmin, float tmax, std::vector<Span>& out) {
+        thread_local SpanList list;
+        list.clear();
+        solid.spans(ray, tmin, tmax, list);
+        out.clear();
+        for (size_t i = 0; i < list.size(); ++i) out.push_back(list[i]);
+    };
+    return voxelize(solid.bounds(), trace, nullptr, "CSG solid", options, stats);
+}
+
+}  // namespace voxray

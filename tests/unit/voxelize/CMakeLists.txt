@@ -1,0 +1,1 @@
+target_sources(voxray_tests PRIVATE voxelize_test.cpp)
