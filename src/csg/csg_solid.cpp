@@ -27,9 +27,23 @@ struct FlatNode {
     uint32_t leaf = 0;                         // leaves
     uint32_t child_begin = 0, child_end = 0;   // inner nodes: into Impl::children
     bool bounded = false;
-    Bounds3f bounds;                           // world, padded; meaningful when bounded
+    Bounds3f bounds{Vec3f(-kInfinity), Vec3f(kInfinity)};  // world, padded
     BoxD box;                                  // world, exact (double), when bounded
+    // Unions and differences of many operands: a BVH over the children after the first (a
+    // difference) or all of them (a union), so that a ray visits only the operands it meets
+    // (the csg50 plate: one of 49 cylinders). kNone when the children are few.
+    uint32_t bvh = kNone;
+    static constexpr uint32_t kNone = ~0u;
 };
+
+// A node of a children's BVH: inner nodes have `count` 0 and the children `left`, `right`;
+// leaves hold Impl::bvh_items[left, left + count).
+struct BvhNode {
+    Bounds3f bounds;
+    uint32_t left = 0, right = 0, count = 0;
+};
+
+constexpr size_t kBvhMinChildren = 4;
 
 struct Query {
     Ray ray;
@@ -76,10 +90,13 @@ struct CsgSolid::Impl {
     std::vector<Leaf> leaves;
     std::vector<CsgOperandInfo> infos;
     std::vector<SourceLoc> node_locs;
+    std::vector<BvhNode> bvh_nodes;
+    std::vector<uint32_t> bvh_items;  // flat node indices
     const MeshSpanTracer* meshes = nullptr;
     float scale = 0.f;  // the largest |coordinate| of the solid's box
 
     uint32_t flatten(const CsgNode& n, const Mat4d& world_from_parent, bool parent_transformed);
+    uint32_t build_bvh(std::vector<uint32_t>& items, size_t begin, size_t end);
     BoxD leaf_box(const Leaf& leaf, const Mat4d& world_from_object, const SourceLoc& loc) const;
     [[noreturn]] void unbounded(uint32_t node) const;
 
@@ -176,8 +193,45 @@ uint32_t CsgSolid::Impl::flatten(const CsgNode& n, const Mat4d& world_from_paren
         }
     }
     if (flat.bounded) flat.bounds = padded(flat.box);
+    if (!n.is_leaf && n.op != CsgOp::intersection) {
+        const uint32_t skip = n.op == CsgOp::difference ? 1 : 0;
+        std::vector<uint32_t> items(children.begin() + flat.child_begin + skip, children.begin() + flat.child_end);
+        bool all_bounded = true;
+        for (uint32_t k : items) all_bounded = all_bounded && nodes[k].bounded;
+        if (all_bounded && items.size() >= kBvhMinChildren) flat.bvh = build_bvh(items, 0, items.size());
+    }
     nodes[index] = flat;
     return index;
+}
+
+// Median split on the longest axis of the boxes' centres, two operands a leaf.
+uint32_t CsgSolid::Impl::build_bvh(std::vector<uint32_t>& items, size_t begin, size_t end) {
+    const uint32_t at = uint32_t(bvh_nodes.size());
+    bvh_nodes.emplace_back();
+    BvhNode b;
+    Bounds3f centres;
+    for (size_t i = begin; i < end; ++i) {
+        const Bounds3f& nb = nodes[items[i]].bounds;
+        b.bounds.expand(nb.lo);
+        b.bounds.expand(nb.hi);
+        centres.expand(nb.center());
+    }
+    if (end - begin <= 2) {
+        b.left = uint32_t(bvh_items.size());
+        b.count = uint32_t(end - begin);
+        bvh_items.insert(bvh_items.end(), items.begin() + begin, items.begin() + end);
+    } else {
+        const Vec3f ext = centres.extent();
+        const int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : ext.y >= ext.z ? 1 : 2;
+        const size_t mid = (begin + end) / 2;
+        std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end, [&](uint32_t x, uint32_t y) {
+            return nodes[x].bounds.center()[axis] < nodes[y].bounds.center()[axis];
+        });
+        b.left = build_bvh(items, begin, mid);
+        b.right = build_bvh(items, mid, end);
+    }
+    bvh_nodes[at] = b;
+    return at;
 }
 
 // Names the operand that makes node `node` unbounded: follows the unbounded child down.
@@ -249,35 +303,57 @@ void CsgSolid::Impl::eval(uint32_t node, const Query& q, float t0, float t1, Spa
     SpanList tmp, spare;
     SpanList* acc = &out;
     SpanList* next = &spare;
-    uint32_t i = n.child_begin;
-    if (n.op == CsgOp::union_) {
-        for (; i < n.child_end && acc->empty(); ++i)
-            if (hits(children[i], q, t0, t1)) eval(children[i], q, t0, t1, *acc);
-    } else if (hits(children[i], q, t0, t1)) {
-        eval(children[i++], q, t0, t1, *acc);
-    } else {
-        return;
-    }
-    for (; i < n.child_end && !acc->empty(); ++i) {
-        const uint32_t c = children[i];
+    bool done = false;  // an intersection or difference with nothing left
+    // Combines child c into the result so far.
+    auto process = [&](uint32_t c) {
+        if (n.op == CsgOp::union_ && acc->empty()) {
+            if (hits(c, q, t0, t1)) eval(c, q, t0, t1, *acc);
+            return;
+        }
         // Only where the result so far is can an intersected or subtracted child matter.
         float w0 = t0, w1 = t1;
         if (n.op != CsgOp::union_) {
             w0 = std::max(t0, (*acc)[0].enter.t - q.eps);
             w1 = std::min(t1, acc->back().exit.t + q.eps);
         }
-        if (!hits(c, q, w0, w1)) {
-            if (n.op == CsgOp::intersection) acc->clear();
-            continue;
-        }
-        eval(c, q, w0, w1, tmp);
+        if (hits(c, q, w0, w1)) eval(c, q, w0, w1, tmp);
+        else tmp.clear();
         if (tmp.empty()) {
             if (n.op == CsgOp::intersection) acc->clear();
-            continue;
+        } else {
+            csg::combine(n.op, *acc, tmp, *next);
+            csg::clean(*next, q.eps);
+            std::swap(acc, next);
         }
-        csg::combine(n.op, *acc, tmp, *next);
-        csg::clean(*next, q.eps);
-        std::swap(acc, next);
+        done = n.op != CsgOp::union_ && acc->empty();
+    };
+    uint32_t i = n.child_begin;
+    if (n.op != CsgOp::union_) {
+        if (!hits(children[i], q, t0, t1)) return;
+        eval(children[i++], q, t0, t1, *acc);
+        done = acc->empty();
+    }
+    if (n.bvh == FlatNode::kNone) {
+        for (; i < n.child_end && !done; ++i) process(children[i]);
+    } else {
+        uint32_t stack[64];
+        int top = 0;
+        stack[top++] = n.bvh;
+        while (top > 0 && !done) {
+            const BvhNode& b = bvh_nodes[stack[--top]];
+            float w0 = t0, w1 = t1;
+            if (n.op == CsgOp::difference) {
+                w0 = std::max(t0, (*acc)[0].enter.t - q.eps);
+                w1 = std::min(t1, acc->back().exit.t + q.eps);
+            }
+            if (intersect(b.bounds, q.ray, w0, w1).empty()) continue;
+            if (b.count == 0) {
+                stack[top++] = b.right;
+                stack[top++] = b.left;
+            } else {
+                for (uint32_t k = 0; k < b.count && !done; ++k) process(bvh_items[b.left + k]);
+            }
+        }
     }
     if (acc != &out) out = *acc;
 }

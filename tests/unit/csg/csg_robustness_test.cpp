@@ -18,6 +18,11 @@ void expect_normal(const Vec3f& n, const Vec3f& want) {
     EXPECT_NEAR(n.z, want.z, 1e-5f);
 }
 
+void expect_hit(const BoundaryHit& h, float t, const Vec3f& normal, float tol = kTol) {
+    EXPECT_NEAR(h.t, t, tol);
+    expect_normal(h.normal, normal);
+}
+
 // The list of spans as "[t0, t1]" pairs, for messages.
 std::string dump(const SpanList& s) {
     std::string out;
@@ -44,17 +49,14 @@ TEST(CsgRobustness, BoxMinusBoxSharingThreeFacesAlongX) {
     // faces at x = 1 leave no sliver.
     SpanList sp = spans_of(s, ray({-1.f, 0.5f, 0.5f}, {1, 0, 0}));
     ASSERT_EQ(sp.size(), 1u) << dump(sp);
-    EXPECT_NEAR(sp[0].enter.t, 1.f, kTol);
-    expect_normal(sp[0].enter.normal, {-1, 0, 0});
+    expect_hit(sp[0].enter, 1.f, {-1, 0, 0});
     EXPECT_EQ(sp[0].enter.operand, 0u);
-    EXPECT_NEAR(sp[0].exit.t, 1.5f, kTol);
-    expect_normal(sp[0].exit.normal, {1, 0, 0});
+    expect_hit(sp[0].exit, 1.5f, {1, 0, 0});
     EXPECT_EQ(sp[0].exit.operand, 1u);
     // -x: first boundary is the cut face x = 0.5 at t = 1.5.
     BoundaryHit h;
     ASSERT_TRUE(s.first_boundary(ray({2.f, 0.5f, 0.5f}, {-1, 0, 0}), 0.f, kInfinity, h));
-    EXPECT_NEAR(h.t, 1.5f, kTol);
-    expect_normal(h.normal, {1, 0, 0});
+    expect_hit(h, 1.5f, {1, 0, 0});
 }
 
 TEST(CsgRobustness, BoxMinusBoxCoincidentFacesGiveNoSlivers) {
@@ -70,10 +72,8 @@ TEST(CsgRobustness, BoxMinusBoxCoincidentFacesGiveNoSlivers) {
     // In the kept half: the full thickness.
     SpanList sp = spans_of(s, ray({0.25f, 0.5f, -1.f}, {0, 0, 1}));
     ASSERT_EQ(sp.size(), 1u) << dump(sp);
-    EXPECT_NEAR(sp[0].enter.t, 1.f, kTol);
-    expect_normal(sp[0].enter.normal, {0, 0, -1});
-    EXPECT_NEAR(sp[0].exit.t, 2.f, kTol);
-    expect_normal(sp[0].exit.normal, {0, 0, 1});
+    expect_hit(sp[0].enter, 1.f, {0, 0, -1});
+    expect_hit(sp[0].exit, 2.f, {0, 0, 1});
 }
 
 TEST(CsgRobustness, BoxMinusCylinderWithCapsExactlyOnTheFaces) {
@@ -90,20 +90,15 @@ TEST(CsgRobustness, BoxMinusCylinderWithCapsExactlyOnTheFaces) {
         }
         SpanList sp = spans_of(s, ray({1.5f, 0.f, -5.f}, {0, 0, 1}));
         ASSERT_EQ(sp.size(), 1u) << dump(sp);
-        EXPECT_NEAR(sp[0].enter.t, 3.f, kTol);
-        expect_normal(sp[0].enter.normal, {0, 0, -1});
+        expect_hit(sp[0].enter, 3.f, {0, 0, -1});
         // Across the hole: in at x = -2, out at the hole x = -1 (cylinder normal flipped), in
         // again at x = 1, out at x = 2.
         sp = spans_of(s, ray({-5.f, 0.f, 0.5f}, {1, 0, 0}));
         ASSERT_EQ(sp.size(), 2u) << dump(sp);
-        EXPECT_NEAR(sp[0].enter.t, 3.f, kTol);
-        expect_normal(sp[0].enter.normal, {-1, 0, 0});
-        EXPECT_NEAR(sp[0].exit.t, 4.f, kTol);
-        expect_normal(sp[0].exit.normal, {1, 0, 0});
-        EXPECT_NEAR(sp[1].enter.t, 6.f, kTol);
-        expect_normal(sp[1].enter.normal, {-1, 0, 0});
-        EXPECT_NEAR(sp[1].exit.t, 7.f, kTol);
-        expect_normal(sp[1].exit.normal, {1, 0, 0});
+        expect_hit(sp[0].enter, 3.f, {-1, 0, 0});
+        expect_hit(sp[0].exit, 4.f, {1, 0, 0});
+        expect_hit(sp[1].enter, 6.f, {-1, 0, 0});
+        expect_hit(sp[1].exit, 7.f, {1, 0, 0});
     }
 }
 
@@ -128,11 +123,9 @@ TEST(CsgRobustness, UnionOfBoxesSharingAFaceHasNoInternalBoundary) {
     const CsgSolid s(node(CsgOp::union_, {leaf(box(Vec3f(0.f), Vec3f(1.f))), leaf(box({1.f, 0.f, 0.f}, {2.f, 1.f, 1.f}))}));
     SpanList sp = spans_of(s, ray({-1.f, 0.3f, 0.6f}, {1, 0, 0}));
     ASSERT_EQ(sp.size(), 1u) << dump(sp);
-    EXPECT_NEAR(sp[0].enter.t, 1.f, kTol);
-    expect_normal(sp[0].enter.normal, {-1, 0, 0});
+    expect_hit(sp[0].enter, 1.f, {-1, 0, 0});
     EXPECT_EQ(sp[0].enter.operand, 0u);
-    EXPECT_NEAR(sp[0].exit.t, 3.f, kTol);
-    expect_normal(sp[0].exit.normal, {1, 0, 0});
+    expect_hit(sp[0].exit, 3.f, {1, 0, 0});
     EXPECT_EQ(sp[0].exit.operand, 1u);
     sp = spans_of(s, ray({3.f, 0.3f, 0.6f}, {-1, 0, 0}));
     ASSERT_EQ(sp.size(), 1u) << dump(sp);
@@ -141,8 +134,7 @@ TEST(CsgRobustness, UnionOfBoxesSharingAFaceHasNoInternalBoundary) {
     // Starting on the shared face, inside: the first boundary is the far face.
     BoundaryHit h;
     ASSERT_TRUE(s.first_boundary(ray({1.f, 0.5f, 0.5f}, {1, 0, 0}), 0.f, kInfinity, h));
-    EXPECT_NEAR(h.t, 1.f, kTol);
-    expect_normal(h.normal, {1, 0, 0});
+    expect_hit(h, 1.f, {1, 0, 0});
     // An oblique ray crossing the shared face.
     const Vec3f d = glm::normalize(Vec3f(1.f, 0.2f, 0.1f));
     sp = spans_of(s, Ray{Vec3f(-1.f, 0.3f, 0.4f), d});
@@ -164,8 +156,7 @@ TEST(CsgRobustness, IntersectionSharingAFaceIsEmptyOverlapIsExact) {
                                 {leaf(box(Vec3f(0.f), Vec3f(1.f))), leaf(box({0.5f, 0.f, 0.f}, {1.5f, 1.f, 1.f}))}));
     SpanList sp = spans_of(overlap, ray({-1.f, 0.5f, 0.5f}, {1, 0, 0}));
     ASSERT_EQ(sp.size(), 1u) << dump(sp);
-    EXPECT_NEAR(sp[0].enter.t, 1.5f, kTol);
-    expect_normal(sp[0].enter.normal, {-1, 0, 0});
+    expect_hit(sp[0].enter, 1.5f, {-1, 0, 0});
     EXPECT_EQ(sp[0].enter.operand, 1u);
     EXPECT_NEAR(sp[0].exit.t, 2.f, kTol);
     EXPECT_EQ(sp[0].exit.operand, 0u);
@@ -229,8 +220,7 @@ TEST(CsgRobustness, RaysThroughBoxEdgesAndVertices) {
     EXPECT_NEAR(sp[0].exit.t - sp[0].enter.t, 1e-4f * std::sqrt(2.f), 1e-6f);
     // Along an edge, inside the faces' planes: the box is closed, so the edge is a hit.
     ASSERT_TRUE(s.first_boundary(ray({-1.f, 0.f, 0.f}, {1, 0, 0}), 0.f, kInfinity, h));
-    EXPECT_NEAR(h.t, 1.f, kTol);
-    expect_normal(h.normal, {-1, 0, 0});
+    expect_hit(h, 1.f, {-1, 0, 0});
 }
 
 TEST(CsgRobustness, RayStartingInsideASolid) {
@@ -241,8 +231,7 @@ TEST(CsgRobustness, RayStartingInsideASolid) {
     EXPECT_NEAR(sp[0].enter.t, -0.5f, kTol);  // behind the origin
     BoundaryHit h;
     ASSERT_TRUE(s.first_boundary(r, 0.f, kInfinity, h));
-    EXPECT_NEAR(h.t, 0.5f, kTol);
-    expect_normal(h.normal, {1, 0, 0});
+    expect_hit(h, 0.5f, {1, 0, 0});
     EXPECT_TRUE(s.contains(Vec3f(0.5f)));
     EXPECT_FALSE(s.contains(Vec3f(1.5f, 0.5f, 0.5f)));
 }
@@ -253,14 +242,12 @@ TEST(CsgRobustness, RayStartingInsideASubtractedRegion) {
     EXPECT_TRUE(s.contains(Vec3f(1.5f, 0.f, 0.f)));
     BoundaryHit h;
     ASSERT_TRUE(s.first_boundary(ray(Vec3f(0.f), {1, 0, 0}), 0.f, kInfinity, h));
-    EXPECT_NEAR(h.t, 1.f, kTol);
-    expect_normal(h.normal, {-1, 0, 0});  // the sphere's normal, flipped: out of the material
+    expect_hit(h, 1.f, {-1, 0, 0});  // the sphere's normal, flipped: out of the material
     EXPECT_EQ(h.operand, 1u);
     SpanList sp = spans_of(s, ray(Vec3f(0.f), {0, 1, 0}), 0.f, kInfinity);
     ASSERT_EQ(sp.size(), 1u) << dump(sp);
     EXPECT_NEAR(sp[0].enter.t, 1.f, kTol);
-    EXPECT_NEAR(sp[0].exit.t, 2.f, kTol);
-    expect_normal(sp[0].exit.normal, {0, 1, 0});
+    expect_hit(sp[0].exit, 2.f, {0, 1, 0});
 }
 
 TEST(CsgRobustness, ThinSphericalShellIsHitOnAllFourFaces) {
@@ -268,14 +255,10 @@ TEST(CsgRobustness, ThinSphericalShellIsHitOnAllFourFaces) {
     const CsgSolid s(node(CsgOp::difference, {leaf(CsgSphere{Vec3f(0.f), 1.f}), leaf(CsgSphere{Vec3f(0.f), 1.f - w})}));
     SpanList sp = spans_of(s, ray({0.f, 0.f, -5.f}, {0, 0, 1}));
     ASSERT_EQ(sp.size(), 2u) << dump(sp);
-    EXPECT_NEAR(sp[0].enter.t, 4.f, 1e-6f);
-    expect_normal(sp[0].enter.normal, {0, 0, -1});
-    EXPECT_NEAR(sp[0].exit.t, 4.f + w, 1e-6f);
-    expect_normal(sp[0].exit.normal, {0, 0, 1});
-    EXPECT_NEAR(sp[1].enter.t, 6.f - w, 1e-6f);
-    expect_normal(sp[1].enter.normal, {0, 0, -1});
-    EXPECT_NEAR(sp[1].exit.t, 6.f, 1e-6f);
-    expect_normal(sp[1].exit.normal, {0, 0, 1});
+    expect_hit(sp[0].enter, 4.f, {0, 0, -1}, 1e-6f);
+    expect_hit(sp[0].exit, 4.f + w, {0, 0, 1}, 1e-6f);
+    expect_hit(sp[1].enter, 6.f - w, {0, 0, -1}, 1e-6f);
+    expect_hit(sp[1].exit, 6.f, {0, 0, 1}, 1e-6f);
     // An oblique ray through the wall off-centre still sees both faces.
     const Ray r = ray({0.5f, 0.2f, -5.f}, {0, 0, 1});
     sp = spans_of(s, r);
@@ -290,8 +273,7 @@ TEST(CsgRobustness, ThinPlateFromBoxMinusBox) {
     SpanList sp = spans_of(s, ray({0.5f, 0.5f, -1.f}, {0, 0, 1}));
     ASSERT_EQ(sp.size(), 1u) << dump(sp);
     EXPECT_NEAR(sp[0].enter.t, 1.f, 1e-6f);
-    EXPECT_NEAR(sp[0].exit.t, 1.f + 1e-4f, 1e-6f);
-    expect_normal(sp[0].exit.normal, {0, 0, 1});
+    expect_hit(sp[0].exit, 1.f + 1e-4f, {0, 0, 1}, 1e-6f);
 }
 
 TEST(CsgRobustness, HalfSpaceCutThroughABoxFace) {
@@ -299,8 +281,7 @@ TEST(CsgRobustness, HalfSpaceCutThroughABoxFace) {
     const CsgSolid s(node(CsgOp::intersection, {leaf(box(Vec3f(0.f), Vec3f(1.f))), leaf(CsgHalfSpace{Vec3f(1.f), {1, 0, 0}})}));
     SpanList sp = spans_of(s, ray({-1.f, 0.5f, 0.5f}, {1, 0, 0}));
     ASSERT_EQ(sp.size(), 1u) << dump(sp);
-    EXPECT_NEAR(sp[0].exit.t, 2.f, kTol);
-    expect_normal(sp[0].exit.normal, {1, 0, 0});
+    expect_hit(sp[0].exit, 2.f, {1, 0, 0});
     const CsgSolid cut(node(CsgOp::difference, {leaf(box(Vec3f(0.f), Vec3f(1.f))), leaf(CsgHalfSpace{Vec3f(0.f), {-1, 0, 0}})}));
     sp = spans_of(cut, ray({-1.f, 0.5f, 0.5f}, {1, 0, 0}));
     EXPECT_TRUE(sp.empty()) << dump(sp);

@@ -123,6 +123,41 @@ TEST(CsgSolid, SpansAreClippedToTheQueryRange) {
     EXPECT_FALSE(s.first_boundary(ray({-5.f, 0.f, 0.f}, {1, 0, 0}), 0.f, 3.5f, h));
 }
 
+TEST(CsgSolid, ManyOperandsThroughTheChildBvhMatchNestedPairs) {
+    // 24 spheres in a union and subtracted from a box: flat nodes use a BVH over their
+    // children, nested binary nodes do not; both must give the same spans.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-1.f, 1.f);
+    std::vector<CsgNode> flat_union, flat_diff{leaf(box(Vec3f(-3.f), Vec3f(3.f)))};
+    CsgNode nested_union, nested_diff = leaf(box(Vec3f(-3.f), Vec3f(3.f)));
+    for (int i = 0; i < 24; ++i) {
+        const CsgSphere s{Vec3f(u(rng), u(rng), u(rng)) * 3.f, 0.3f + 0.5f * std::abs(u(rng))};
+        flat_union.push_back(leaf(s));
+        flat_diff.push_back(leaf(s));
+        nested_union = i == 0 ? leaf(s) : node(CsgOp::union_, {nested_union, leaf(s)});
+        nested_diff = node(CsgOp::difference, {nested_diff, leaf(s)});
+    }
+    const CsgSolid a(node(CsgOp::union_, flat_union)), b(nested_union);
+    const CsgSolid c(node(CsgOp::difference, flat_diff)), d(nested_diff);
+    int spans = 0;
+    for (int i = 0; i < 3000; ++i) {
+        const Ray r{Vec3f(u(rng), u(rng), u(rng)) * 5.f, glm::normalize(Vec3f(u(rng), u(rng), u(rng)))};
+        for (const auto& [x, y] : {std::pair{&a, &b}, std::pair{&c, &d}}) {
+            SpanList sx, sy;
+            x->spans(r, -kInfinity, kInfinity, sx);
+            y->spans(r, -kInfinity, kInfinity, sy);
+            ASSERT_EQ(sx.size(), sy.size()) << "ray " << i;
+            for (size_t k = 0; k < sx.size(); ++k) {
+                EXPECT_EQ(sx[k].enter.t, sy[k].enter.t);
+                EXPECT_EQ(sx[k].exit.t, sy[k].exit.t);
+                EXPECT_EQ(sx[k].enter.operand, sy[k].enter.operand);
+            }
+            spans += int(sx.size());
+        }
+    }
+    EXPECT_GT(spans, 3000);
+}
+
 TEST(CsgMesh, MeshCubeOperandMatchesTheBoxPrimitive) {
     BruteMeshTracer tracer;
     tracer.meshes.push_back(cube_mesh(Vec3f(-0.5f), Vec3f(0.5f, 0.5f, 3.f)));
