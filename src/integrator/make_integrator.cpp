@@ -1,9 +1,11 @@
 #include "dvr.h"
+#include "hybrid.h"
 #include "modes.h"
 
 namespace voxray {
 
 std::unique_ptr<Integrator> make_integrator(const RenderScene& scene, const Camera& camera) {
+    if (needs_hybrid_integrator(scene)) return make_hybrid_integrator(scene, camera);
     switch (scene.desc.render.mode) {
         case RayMode::dvr: return make_dvr_integrator(scene, camera);
         case RayMode::mip: return make_mip_integrator(scene, camera);

@@ -26,7 +26,7 @@ DepthCueDesc parse_depth_cue(const toml::table& table, const std::string& file) 
 RenderDesc parse_render_desc(const toml::table& table, const std::string& file) {
     scene::TableReader r(table, file, "[render]",
                          {"mode", "aov_threshold", "colour", "window", "normalisation", "iso", "refinement",
-                          "refine_steps", "depth_cue"});
+                          "refine_steps", "depth_cue", "shadows"});
     RenderDesc render;
     if (auto v = r.choice("mode", {"dvr", "mip", "minip", "sum", "average", "isosurface"})) {
         const std::string& m = *v;
@@ -50,6 +50,7 @@ RenderDesc parse_render_desc(const toml::table& table, const std::string& file) 
         render.refinement = *v == "none" ? Refinement::none : *v == "bisection" ? Refinement::bisection : Refinement::secant;
     if (auto v = r.integer("refine_steps", 0, 64)) render.refine_steps = int(*v);
     if (const toml::table* cue = r.subtable("depth_cue")) render.depth_cue = parse_depth_cue(*cue, file);
+    if (auto v = r.boolean("shadows")) render.shadows = *v;
     r.finish();
     return render;
 }

@@ -1,6 +1,8 @@
 #include "voxray/integrator/render.h"
 
 #include <chrono>
+#include <cmath>
+#include <new>
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
@@ -12,10 +14,10 @@
 
 namespace voxray {
 
-PixelSample render_pixel_sample(const RenderScene& scene, const Camera& camera, const Integrator& integrator,
-                                int x, int y, int sample, SampleCounters& counters) {
-    const FilmDesc& film = scene.desc.film;
-    Rng rng(film.seed, uint64_t(y) * uint64_t(film.width) + uint64_t(x), uint64_t(sample));
+namespace {
+
+// The camera ray of pixel (x, y), sample `sample`, drawing the sub-pixel offset from `rng`.
+Ray camera_ray(const FilmDesc& film, const Camera& camera, int x, int y, int sample, Rng& rng) {
     float jx = 0.5f, jy = 0.5f;
     if (film.spp > 1) {
         // Stratified over a sqrt(spp) grid (the last strata wrap when spp is not square).
@@ -24,7 +26,21 @@ PixelSample render_pixel_sample(const RenderScene& scene, const Camera& camera, 
         jx = (float(sx) + rng.uniform()) / float(n);
         jy = (float(sy) + rng.uniform()) / float(n);
     }
-    return integrator.trace(camera.generate(float(x) + jx, float(y) + jy), rng, counters);
+    return camera.generate(float(x) + jx, float(y) + jy);
+}
+
+Rng pixel_rng(const FilmDesc& film, int x, int y, int sample) {
+    return Rng(film.seed, uint64_t(y) * uint64_t(film.width) + uint64_t(x), uint64_t(sample));
+}
+
+}  // namespace
+
+PixelSample render_pixel_sample(const RenderScene& scene, const Camera& camera, const Integrator& integrator,
+                                int x, int y, int sample, SampleCounters& counters) {
+    const FilmDesc& film = scene.desc.film;
+    Rng rng = pixel_rng(film, x, y, sample);
+    const Ray ray = camera_ray(film, camera, x, y, sample, rng);
+    return integrator.trace(ray, rng, counters);
 }
 
 RenderStats render(const RenderScene& scene, Film& film, const RenderOptions& options) {
@@ -51,25 +67,42 @@ RenderStats render(const RenderScene& scene, Film& film, const RenderOptions& op
                 if (options.cancel && options.cancel->load(std::memory_order_relaxed)) return;
                 const int x0 = (tile % tiles_x) * ts, y0 = (tile / tiles_x) * ts;
                 const int x1 = std::min(x0 + ts, film.width()), y1 = std::min(y0 + ts, film.height());
-                for (int y = y0; y < y1; ++y)
-                    for (int x = x0; x < x1; ++x) {
-                        Vec4f sum(0.f);
-                        PixelSample first;
+                // 4x4 pixel blocks, one packet per block and sample.
+                for (int by = y0; by < y1; by += 4)
+                    for (int bx = x0; bx < x1; bx += 4) {
+                        const int bw = std::min(4, x1 - bx), bh = std::min(4, y1 - by);
+                        const int n = bw * bh;
+                        Vec4f sum[RayPacket::kSize];
+                        PixelSample first[RayPacket::kSize], out[RayPacket::kSize];
+                        for (int i = 0; i < n; ++i) sum[i] = Vec4f(0.f);
                         for (int s = 0; s < fd.spp; ++s) {
-                            PixelSample ps = render_pixel_sample(scene, camera, *integrator, x, y, s, local);
-                            sum += ps.rgba;
-                            if (s == 0) first = ps;  // AOVs come from the first sample: no averaged ids
+                            RayPacket packet;
+                            alignas(Rng) unsigned char rng_storage[RayPacket::kSize * sizeof(Rng)];
+                            Rng* rngs = reinterpret_cast<Rng*>(rng_storage);
+                            packet.count = n;
+                            for (int i = 0; i < n; ++i) {
+                                const int x = bx + i % bw, y = by + i / bw;
+                                Rng* rng = new (&rngs[i]) Rng(pixel_rng(fd, x, y, s));
+                                packet.rays[i] = camera_ray(fd, camera, x, y, s, *rng);
+                                packet.rngs[i] = rng;
+                            }
+                            integrator->trace_packet(packet, out, local);
+                            for (int i = 0; i < n; ++i) {
+                                sum[i] += out[i].rgba;
+                                if (s == 0) first[i] = out[i];  // AOVs come from the first sample: no averaged ids
+                            }
                         }
-                        Vec4f c = sum * inv_spp;
-                        if (!fd.transparent) {
-                            c = Vec4f(Vec3f(c) + (1.f - c.a) * fd.background, 1.f);
+                        for (int i = 0; i < n; ++i) {
+                            const int x = bx + i % bw, y = by + i / bw;
+                            Vec4f c = sum[i] * inv_spp;
+                            if (!fd.transparent) c = Vec4f(Vec3f(c) + (1.f - c.a) * fd.background, 1.f);
+                            const size_t idx = film.pixel_index(x, y);
+                            film.rgba[idx] = c;
+                            if (!film.depth.empty()) film.depth[idx] = first[i].depth;
+                            if (!film.normal.empty()) film.normal[idx] = first[i].normal;
+                            if (!film.object_id.empty()) film.object_id[idx] = first[i].object_id;
+                            film.done[idx] = 1;
                         }
-                        const size_t i = film.pixel_index(x, y);
-                        film.rgba[i] = c;
-                        if (!film.depth.empty()) film.depth[i] = first.depth;
-                        if (!film.normal.empty()) film.normal[i] = first.normal;
-                        if (!film.object_id.empty()) film.object_id[i] = first.object_id;
-                        film.done[i] = 1;
                     }
                 tiles_done.fetch_add(1, std::memory_order_relaxed);
                 progress.advance();

@@ -1,6 +1,7 @@
 // SceneDesc -> RenderScene: load what the scene names and build only what it uses.
 #include <chrono>
 
+#include "build_surfaces.h"
 #include "voxray/scene/render_scene.h"
 #include "voxray/volume/filters/volume_filters.h"
 #include "voxray/volume/gradient_statistics.h"
@@ -163,6 +164,14 @@ RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
         scene.bounds.expand(b.hi);
         scene.stats.volume_bytes += obj.volume.size_bytes();
         scene.stats.acceleration_bytes += obj.macrocells.size_bytes() + obj.occupied.size();
+    }
+
+    if (desc.has_surfaces()) {
+        scene.surfaces = build_surfaces(desc, uint32_t(scene.volumes.size() + 1), scene.warnings);
+        scene.bounds.expand(scene.surfaces.bounds().lo);
+        scene.bounds.expand(scene.surfaces.bounds().hi);
+        for (const SurfaceObject& o : scene.surfaces.objects())
+            if (o.mesh) scene.stats.acceleration_bytes += o.mesh->mesh().size_bytes();
     }
 
     scene.lights = desc.lights;

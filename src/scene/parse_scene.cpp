@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "overrides.h"
+#include "parse_surfaces.h"
 #include "voxray/classify/parse_classifiers.h"
 #include "voxray/scene/toml_reader.h"
 #include "voxray/volume/filters/volume_filters.h"
@@ -27,6 +28,19 @@ std::string resolve_path(const std::string& scene_path, const std::string& file)
     fs::path p(file);
     if (p.is_absolute() || scene_path.empty() || scene_path.front() == '<') return p.string();
     return (fs::path(scene_path).parent_path() / p).lexically_normal().string();
+}
+
+// Calls f(table, 1-based index) for each table of the array `key` ([[key]] sections).
+template <class F>
+void for_each_table(TableReader& top, const char* key, F&& f) {
+    const toml::array* arr = top.array(key);
+    if (!arr) return;
+    int i = 0;
+    for (const toml::node& n : *arr) {
+        const toml::table* t = n.as_table();
+        if (!t) throw Error(scene::loc_of(n, top.file()), std::string(key) + ": expected [[" + key + "]] tables");
+        f(*t, ++i);
+    }
 }
 
 void parse_film(TableReader r, FilmDesc& film) {
@@ -201,7 +215,7 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
 
     SceneDesc scene;
     scene.path = path;
-    TableReader top(root, path, "scene", {"film", "camera", "render", "volume", "light"});
+    TableReader top(root, path, "scene", {"film", "camera", "render", "volume", "light", "mesh", "csg", "clip"});
     if (const toml::table* t = top.subtable("film"))
         parse_film(TableReader(*t, path, "[film]", {"width", "height", "spp", "seed", "background", "transparent"}), scene.film);
     if (const toml::table* t = top.subtable("camera"))
@@ -232,8 +246,20 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
                                                            {"type", "direction", "position", "color", "intensity"})));
         }
     }
+    const std::string scene_dir =
+        path.empty() || path.front() == '<' ? std::string() : std::filesystem::path(path).parent_path().string();
+    for_each_table(top, "mesh", [&](const toml::table& t, int i) {
+        scene.meshes.push_back(scene::parse_mesh(TableReader(t, path, "[[mesh]] #" + std::to_string(i), scene::mesh_keys()), scene_dir, i));
+    });
+    for_each_table(top, "csg", [&](const toml::table& t, int i) {
+        scene.solids.push_back(scene::parse_csg_solid(TableReader(t, path, "[[csg]] #" + std::to_string(i), scene::csg_keys()), scene_dir, i));
+    });
+    for_each_table(top, "clip", [&](const toml::table& t, int i) {
+        scene.clips.push_back(scene::parse_clip(TableReader(t, path, "[[clip]] #" + std::to_string(i), scene::clip_keys())));
+    });
     top.finish();
-    if (scene.volumes.empty()) throw Error(SourceLoc{path, 1, 1}, "the scene has nothing to render: add a [[volume]]");
+    if (scene.volumes.empty() && !scene.has_surfaces())
+        throw Error(SourceLoc{path, 1, 1}, "the scene has nothing to render: add a [[volume]], [[mesh]] or [[csg]]");
     return scene;
 }
 

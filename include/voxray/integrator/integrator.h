@@ -31,11 +31,24 @@ struct SampleCounters {
     uint64_t skipped_cells = 0;      // macrocells skipped as empty
 };
 
+// Up to 16 coherent camera rays (a 4x4 pixel block, one sample each), each with its own Rng.
+struct RayPacket {
+    static constexpr int kSize = 16;
+    int count = 0;
+    Ray rays[kSize];
+    Rng* rngs[kSize];
+};
+
 class Integrator {
 public:
     virtual ~Integrator() = default;
     virtual const char* name() const = 0;
     virtual PixelSample trace(const Ray& ray, Rng& rng, SampleCounters& counters) const = 0;
+    // A packet of camera rays; integrators that trace surfaces use Embree's packet traversal
+    // for the first hit. The default traces each ray alone (same result, same Rng use).
+    virtual void trace_packet(const RayPacket& packet, PixelSample* out, SampleCounters& counters) const {
+        for (int i = 0; i < packet.count; ++i) out[i] = trace(packet.rays[i], *packet.rngs[i], counters);
+    }
 };
 
 // The integrator the scene's [render] mode names, built for this scene and camera.

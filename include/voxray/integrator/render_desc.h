@@ -45,6 +45,9 @@ struct RenderDesc {
     Refinement refinement = Refinement::secant;
     int refine_steps = 4;
     DepthCueDesc depth_cue;
+    // Surfaces shadow the volume and each other, and the volume attenuates light to surfaces
+    // (scenes with surfaces only; directional and point lights).
+    bool shadows = true;
 };
 
 // [render] -> RenderDesc; errors cite file:line:col (src/integrator/parse_render.cpp).

@@ -9,6 +9,7 @@
 
 #include "voxray/camera/camera.h"
 #include "voxray/scene/scene_desc.h"
+#include "voxray/surface/surface_scene.h"
 #include "voxray/volume/macrocell_grid.h"
 
 namespace voxray {
@@ -47,6 +48,8 @@ struct RenderScene {
     CameraDesc camera;  // resolved (auto framing applied)
     std::vector<VolumeObject> volumes;
     std::vector<Light> lights;  // resolved defaults; headlights still flagged
+    SurfaceScene surfaces;      // meshes and CSG solids; empty (no Embree) for a mesh-free scene
+    std::vector<std::string> warnings;  // what loaded but is suspect (e.g. an open mesh)
     Bounds3f bounds;            // world bounds of everything renderable
     BuildStats stats;
 };

@@ -9,9 +9,11 @@
 #include "voxray/camera/camera.h"
 #include "voxray/classify/linear_material.h"
 #include "voxray/classify/opacity_classifier.h"
+#include "voxray/csg/csg_tree.h"
 #include "voxray/core/error.h"
 #include "voxray/integrator/render_desc.h"
 #include "voxray/shading/light.h"
+#include "voxray/shading/surface_material.h"
 #include "voxray/volume/io/read_volume.h"
 #include "voxray/volume/phantom/phantom.h"
 #include "voxray/volume/filters/filter_desc.h"
@@ -54,6 +56,41 @@ struct VolumeDesc {
 };
 
 
+// A triangle mesh in the scene ([[mesh]]): file, units and placement, how it looks.
+struct MeshDesc {
+    std::string name;
+    SourceLoc loc;
+    std::string file;                 // resolved against the scene file's folder
+    double mm_per_unit = 1.0;         // units = "mm" | "cm" | "m" | "in"
+    Mat4d world_from_object{1.0};     // after the unit scale
+    SurfaceMaterial material;
+    bool clip = true;                 // scene [[clip]]s that apply to surfaces cut this mesh
+};
+
+// A CSG solid ([[csg]]): a tree of primitives and closed meshes (csg/csg_tree.h).
+struct CsgDesc {
+    std::string name;
+    SourceLoc loc;
+    CsgNode tree;
+    std::vector<std::string> mesh_files;  // the tree's mesh operands, resolved paths
+    SurfaceMaterial material;
+    bool clip = true;
+};
+
+// A scene-wide cut-away ([[clip]]): a plane (the side `normal` points to is cut away) or a box
+// (its inside is cut away, or with keep = "inside" everything outside it). Volumes are always
+// cut; surfaces when `surfaces = true`. Shadow rays are cut too: what is clipped casts nothing.
+enum class ClipShape { plane, box };
+struct ClipDesc {
+    SourceLoc loc;
+    ClipShape shape = ClipShape::plane;
+    Vec3f point{0.f}, normal{0.f, 0.f, 1.f};  // plane
+    Bounds3f box;                             // box
+    bool keep_inside = false;                 // box: keep the inside instead of cutting it away
+    bool volumes = true;
+    bool surfaces = false;
+};
+
 struct SceneDesc {
     std::string path;  // the scene file, or "<default scene>"
     FilmDesc film;
@@ -63,6 +100,10 @@ struct SceneDesc {
     RenderDesc render;
     std::vector<VolumeDesc> volumes;
     std::vector<Light> lights;  // empty: one headlight plus a little ambient
+    std::vector<MeshDesc> meshes;
+    std::vector<CsgDesc> solids;
+    std::vector<ClipDesc> clips;
+    bool has_surfaces() const { return !meshes.empty() || !solids.empty(); }
 };
 
 // Parses TOML text. `path` names it in messages and anchors relative file paths.

@@ -18,6 +18,7 @@ struct ShadingContext {
     const Light* lights;      // resolved: headlights already point along the view
     int light_count;
     Vec3f ambient_light{0.f}; // sum of ambient lights' radiance
+    const float* visibility = nullptr;  // per light: transmittance to the point (shadows), or null
 };
 
 inline Vec3f shade_blinn_phong(const Material& m, const Vec3f& gradient_world, float zero_gradient,
@@ -31,6 +32,10 @@ inline Vec3f shade_blinn_phong(const Material& m, const Vec3f& gradient_world, f
         const Light& light = ctx.lights[i];
         Vec3f to_light;
         Vec3f radiance = light.radiance();
+        if (ctx.visibility) {
+            if (ctx.visibility[i] <= 0.f) continue;
+            radiance *= ctx.visibility[i];
+        }
         if (light.type == LightType::point) {
             Vec3f d = light.position - position;
             float dist2 = glm::dot(d, d);

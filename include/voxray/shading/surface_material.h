@@ -1,0 +1,29 @@
+// How a mesh or CSG surface looks: Blinn-Phong (the ray caster's model, seed 003 §4.4) or a
+// simple physically based model (Lambert + GGX microfacet specular with Schlick Fresnel), with
+// an opacity for translucent surfaces composited with the volume around them.
+#pragma once
+
+#include "voxray/core/math.h"
+#include "voxray/shading/blinn_phong.h"
+
+namespace voxray {
+
+enum class SurfaceModel { blinn_phong, pbr };
+
+struct SurfaceMaterial {
+    SurfaceModel model = SurfaceModel::blinn_phong;
+    Vec3f color{0.8f, 0.8f, 0.8f};  // diffuse albedo (linear RGB)
+    float opacity = 1.f;            // 1: opaque; below 1 the surface is composited like a sample
+    // Blinn-Phong
+    float ambient = 0.15f, diffuse = 0.8f, specular = 0.25f, shininess = 40.f;
+    // pbr
+    float roughness = 0.4f;         // GGX alpha = roughness^2
+    float metallic = 0.f;           // 0: dielectric with F0 = 0.04; 1: F0 = color
+};
+
+// Radiance leaving a surface point towards the viewer. `normal` faces the viewer (the caller
+// flips it); `visibility[i]` is the light's transmittance to the point (shadows), or null.
+Vec3f shade_surface(const SurfaceMaterial& m, const Vec3f& normal, const Vec3f& position,
+                    const ShadingContext& ctx, const float* visibility);
+
+}  // namespace voxray

@@ -1,0 +1,145 @@
+// The DVR compositing loop (seed 003 §4.5) over one segment of a ray, shared by the volume-only
+// DVR integrator (the whole ray is one segment) and the hybrid integrator (the ray is cut into
+// segments at surface hits). Samples lie on the global grid of ray_march.h, so cutting a ray at
+// a surface never moves a sample. `Visibility` gives per-light transmittance at a sample (shadows
+// from surfaces) or nothing; it is a template parameter so the volume-only path pays nothing.
+#pragma once
+
+#include <cmath>
+
+#include "ray_march.h"
+#include "voxray/integrator/depth_cue.h"
+#include "voxray/integrator/integrator.h"
+#include "voxray/integrator/opacity_correction.h"
+#include "voxray/shading/blinn_phong.h"
+#include "voxray/volume/sampler.h"
+
+namespace voxray {
+
+// What a ray has accumulated so far, front to back (premultiplied colour).
+struct CompositeState {
+    Vec3f color{0.f};
+    float alpha = 0.f;
+    bool aov_set = false;
+};
+
+// Visibility policy of the volume-only path: no shadows.
+struct NoShadows {
+    const float* operator()(const Vec3f&) const { return nullptr; }
+};
+
+template <class T>
+class DvrMarcher {
+public:
+    DvrMarcher(const VolumeObject& obj, const RenderScene& scene, const Vec3f& camera_forward)
+        : m_obj(obj), m_frame(obj), m_sampler(obj.volume, obj.sampling, obj.sampling_data.get()),
+          m_aov_threshold(scene.desc.render.aov_threshold), m_classifier_needs_gradient(obj.opacity.needs_gradient()),
+          m_lights(resolve_lights(scene.lights, camera_forward)), m_cue(scene.desc.render.depth_cue),
+          m_background(scene.desc.film.background) {}
+
+    const ResolvedLights& lights() const { return m_lights; }
+    const VolumeObject& object() const { return m_obj; }
+    float termination() const { return m_obj.termination; }
+
+    // The ray in the volume's index space, clipped to the grid and the volume's own clip planes.
+    IndexRay index_ray(const Ray& ray) const { return to_index_ray(m_obj, m_frame, ray); }
+
+    // Composites the samples with t in [seg.t0, seg.t1] (and inside r.iv) into `st`. Returns
+    // false once the ray is terminated (accumulated opacity reached the termination threshold).
+    template <class Visibility>
+    bool integrate(const Ray& ray, const IndexRay& r, Interval seg, float jitter, CompositeState& st, PixelSample& out,
+                   SampleCounters& counters, const Visibility& visibility) const {
+        IndexRay part = r;
+        part.iv.t0 = std::max(r.iv.t0, seg.t0);
+        part.iv.t1 = std::min(r.iv.t1, seg.t1);
+        if (part.iv.empty()) return st.alpha < m_obj.termination;
+        uint64_t samples = 0, shaded = 0;
+        ShadingContext ctx{-ray.dir, m_lights.lights.data(), int(m_lights.lights.size()), m_lights.ambient};
+        const bool cue = m_cue.mode != DepthCueMode::none;
+        bool alive = true;
+
+        auto visit = [&](size_t cell, float, float) { return m_obj.occupied[cell] != 0; };
+        auto sample = [&](float t, const Vec3f& p) {
+            const float f = m_sampler.value(p);
+            ++samples;
+            // Gradient-dependent classifiers need |grad f| first; the others get it only when
+            // the sample turns out visible.
+            Vec3f gradient(0.f);
+            bool have_gradient = false;
+            float a;
+            if (m_classifier_needs_gradient) {
+                gradient = m_frame.gradient_to_world * m_sampler.gradient(p);
+                have_gradient = true;
+                a = m_obj.opacity(f, glm::length(gradient) * m_obj.gradient_normalisation);
+            } else {
+                a = m_obj.opacity(f, 0.f);
+            }
+            if (a <= 0.f) return true;
+            a = correct_opacity(a, m_obj.step_voxels);
+            const Material m = m_obj.material(f);
+            Vec3f c = m.color;
+            const bool need_gradient = m_obj.shading || (!st.aov_set && st.alpha + (1.f - st.alpha) * a >= m_aov_threshold);
+            if (need_gradient && !have_gradient) gradient = m_frame.gradient_to_world * m_sampler.gradient(p);
+            if (m_obj.shading) {
+                ++shaded;
+                const Vec3f world = ray.at(t);
+                ctx.visibility = visibility(world);
+                c = shade_blinn_phong(m, gradient, m_obj.zero_gradient, world, ctx);
+            }
+            if (cue) c = apply_depth_cue(m_cue, m_background, c, t);
+            st.color += (1.f - st.alpha) * a * c;
+            st.alpha += (1.f - st.alpha) * a;
+            if (!st.aov_set && st.alpha >= m_aov_threshold) {
+                st.aov_set = true;
+                out.depth = t;
+                const float g = glm::length(gradient);
+                out.normal = g > m_obj.zero_gradient ? -gradient / g : Vec3f(0.f);
+                out.object_id = m_obj.object_id;
+            }
+            alive = st.alpha < m_obj.termination;
+            return alive;
+        };
+        counters.skipped_cells += march_ray(m_obj.macrocells, part, m_frame.dt, jitter, visit, sample);
+        counters.volume_samples += samples;
+        counters.shaded_samples += shaded;
+        return alive;
+    }
+
+    // Light transmitted through the classified volume along [seg.t0, seg.t1] of a shadow ray:
+    // prod(1 - alpha) of the opacity-corrected samples, stopped once below 1 %.
+    float transmittance(const IndexRay& r, Interval seg, SampleCounters& counters) const {
+        IndexRay part = r;
+        part.iv.t0 = std::max(r.iv.t0, seg.t0);
+        part.iv.t1 = std::min(r.iv.t1, seg.t1);
+        if (part.iv.empty()) return 1.f;
+        float transmitted = 1.f;
+        uint64_t samples = 0;
+        auto visit = [&](size_t cell, float, float) { return m_obj.occupied[cell] != 0; };
+        auto sample = [&](float, const Vec3f& p) {
+            const float f = m_sampler.value(p);
+            ++samples;
+            float a = m_classifier_needs_gradient
+                          ? m_obj.opacity(f, glm::length(m_frame.gradient_to_world * m_sampler.gradient(p)) *
+                                                 m_obj.gradient_normalisation)
+                          : m_obj.opacity(f, 0.f);
+            if (a <= 0.f) return true;
+            transmitted *= 1.f - correct_opacity(a, m_obj.step_voxels);
+            return transmitted > 0.01f;
+        };
+        counters.skipped_cells += march_ray(m_obj.macrocells, part, m_frame.dt, 0.f, visit, sample);
+        counters.volume_samples += samples;
+        return transmitted > 0.01f ? transmitted : 0.f;
+    }
+
+private:
+    const VolumeObject& m_obj;
+    VolumeFrame m_frame;
+    Sampler<T> m_sampler;
+    float m_aov_threshold;
+    bool m_classifier_needs_gradient;
+    ResolvedLights m_lights;
+    DepthCueDesc m_cue;
+    Vec3f m_background;
+};
+
+}  // namespace voxray

@@ -1,0 +1,99 @@
+// The scene's meshes and CSG solids -> one SurfaceScene. A mesh file named twice is read and
+// built once and instanced twice; CSG mesh operands are read in millimetres (their units
+// applied) and traced through their own MeshBvh.
+#include "build_surfaces.h"
+
+#include <map>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "voxray/mesh/read_mesh.h"
+#include "voxray/surface/mesh_span_tracer.h"
+
+namespace voxray {
+
+namespace {
+
+std::shared_ptr<TriangleMesh> load_mesh(const std::string& file, const std::string& what, const SourceLoc& loc,
+                                        std::vector<std::string>& warnings) {
+    try {
+        MeshFile f = read_mesh(file);
+        for (const std::string& w : f.warnings) warnings.push_back(file + ": " + w);
+        if (f.mesh.triangles.empty()) throw Error(SourceLoc{file}, "the mesh has no triangles");
+        return std::make_shared<TriangleMesh>(std::move(f.mesh));
+    } catch (const Error& e) {
+        throw Error(std::string(e.what()) + "\n  (" + what + " at " + loc.str() + ")");
+    }
+}
+
+Bounds3f transformed_bounds(const Bounds3f& b, const Mat4d& m) {
+    Bounds3f out;
+    for (int c = 0; c < 8; ++c) {
+        const Vec3d p(c & 1 ? b.hi.x : b.lo.x, c & 2 ? b.hi.y : b.lo.y, c & 4 ? b.hi.z : b.lo.z);
+        out.expand(Vec3f(Vec3d(m * glm::dvec4(p, 1.0))));
+    }
+    return out;
+}
+
+// Units of each mesh operand, from the tree's leaves.
+void collect_units(const CsgNode& node, std::vector<double>& units) {
+    if (node.is_leaf) {
+        if (const auto* ref = std::get_if<CsgMeshRef>(&node.primitive)) {
+            if (ref->mesh >= units.size()) units.resize(ref->mesh + 1, 1.0);
+            units[ref->mesh] = ref->mm_per_unit;
+        }
+        return;
+    }
+    for (const CsgNode& c : node.children) collect_units(c, units);
+}
+
+struct SolidWithMeshes {
+    std::shared_ptr<MeshOperandTracer> tracer;
+    std::shared_ptr<CsgSolid> solid;
+};
+
+}  // namespace
+
+SurfaceScene build_surfaces(const SceneDesc& desc, uint32_t first_object_id, std::vector<std::string>& warnings) {
+    std::vector<SurfaceObject> objects;
+    std::map<std::string, std::shared_ptr<const MeshBvh>> built;  // by file: instanced, not rebuilt
+    uint32_t id = first_object_id;
+    for (const MeshDesc& m : desc.meshes) {
+        std::shared_ptr<const MeshBvh>& bvh = built[m.file];
+        if (!bvh) bvh = std::make_shared<MeshBvh>(load_mesh(m.file, "mesh '" + m.name + "'", m.loc, warnings));
+        SurfaceObject o;
+        o.name = m.name;
+        o.material = m.material;
+        o.clip = m.clip;
+        o.object_id = id++;
+        o.mesh = bvh;
+        o.world_from_object = m.world_from_object * glm::scale(Mat4d(1.0), Vec3d(m.mm_per_unit));
+        o.bounds = transformed_bounds(bvh->bounds(), o.world_from_object);
+        objects.push_back(std::move(o));
+    }
+    for (const CsgDesc& c : desc.solids) {
+        std::vector<double> units(c.mesh_files.size(), 1.0);
+        collect_units(c.tree, units);
+        auto tracer = std::make_shared<MeshOperandTracer>();
+        for (size_t i = 0; i < c.mesh_files.size(); ++i) {
+            std::shared_ptr<TriangleMesh> mesh =
+                load_mesh(c.mesh_files[i], "mesh operand of CSG solid '" + c.name + "'", c.loc, warnings);
+            if (units[i] != 1.0)
+                for (Vec3f& p : mesh->positions) p *= float(units[i]);
+            tracer->add(std::make_shared<MeshBvh>(std::move(mesh)));
+        }
+        auto solid = std::make_shared<CsgSolid>(c.tree, tracer.get());
+        SurfaceObject o;
+        o.name = c.name;
+        o.material = c.material;
+        o.clip = c.clip;
+        o.object_id = id++;
+        // The solid keeps a raw pointer to its tracer: tie their lifetimes together.
+        o.solid = std::shared_ptr<const CsgSolid>(solid.get(), [solid, tracer](const CsgSolid*) {});
+        o.bounds = solid->bounds();
+        objects.push_back(std::move(o));
+    }
+    return SurfaceScene(std::move(objects), desc.clips);
+}
+
+}  // namespace voxray

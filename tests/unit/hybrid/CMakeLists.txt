@@ -1,0 +1,1 @@
+target_sources(voxray_tests PRIVATE hybrid_compositing_test.cpp shadows_test.cpp)
