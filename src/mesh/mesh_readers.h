@@ -30,6 +30,13 @@ inline SourceLoc at_line(const std::string& name, int line, int col = 0) {
     return loc;
 }
 
+// A decimal number as text ("+1.5e3", "nan" and "inf" too). Values beyond double's range come
+// back as +-inf, those below it as 0 -- never left unset, as std::from_chars leaves them.
+bool parse_number(std::string_view word, double& value);
+
+// A coordinate as float; throws at `loc` when it is finite but beyond float's range.
+float coordinate_as_float(double v, const SourceLoc& loc);
+
 // Throws at `loc` when `bytes` (what the reader is about to allocate) exceeds the cap.
 void check_memory(uint64_t bytes, const MeshReadOptions& options, const SourceLoc& loc, const std::string& what);
 

@@ -180,12 +180,22 @@ public:
         }
         return 0;
     }
-    // Where the value about to be read starts (ASCII: after leading blanks).
-    SourceLoc loc() {
-        if (m_enc != Encoding::ascii) return at_byte(m_name, m_pos);
-        skip_space();
-        return at_line(m_name, m_line, int(m_pos - m_line_start) + 1);
+    // Where the value about to be read starts (ASCII: after leading blanks); cheap to take, turned
+    // into a SourceLoc only for a message.
+    struct Mark {
+        size_t pos;
+        int line;
+        size_t line_start;
+    };
+    Mark mark() {
+        if (m_enc == Encoding::ascii) skip_space();
+        return {m_pos, m_line, m_line_start};
     }
+    SourceLoc loc(const Mark& m) const {
+        if (m_enc != Encoding::ascii) return at_byte(m_name, m.pos);
+        return at_line(m_name, m.line, int(m.pos - m.line_start) + 1);
+    }
+    SourceLoc loc() { return loc(mark()); }
     uint64_t remaining() const { return m_b.size() - m_pos; }
 
 private:
@@ -199,19 +209,15 @@ private:
         }
     }
     double ascii_value(PlyType t) {
-        SourceLoc at = loc();
+        const Mark at = mark();
         size_t start = m_pos;
         while (m_pos < m_b.size() && !std::isspace((unsigned char)m_b[m_pos])) ++m_pos;
         std::string_view w = m_b.substr(start, m_pos - start);
-        if (w.empty()) throw Error(at, "PLY data ends early: expected a value");
+        if (w.empty()) throw Error(loc(at), "PLY data ends early: expected a value");
         double v = 0;
-        const char* first = w.data();
-        if (*first == '+') ++first;
-        auto [p, ec] = std::from_chars(first, w.data() + w.size(), v);
-        if (p != w.data() + w.size() || (ec != std::errc() && ec != std::errc::result_out_of_range))
-            throw Error(at, "expected a number, got '" + std::string(w.substr(0, 40)) + "'");
+        if (!parse_number(w, v)) throw Error(loc(at), "expected a number, got '" + std::string(w.substr(0, 40)) + "'");
         if (t != PlyType::f32 && t != PlyType::f64 && v != std::floor(v))
-            throw Error(at, "expected an integer, got '" + std::string(w.substr(0, 40)) + "'");
+            throw Error(loc(at), "expected an integer, got '" + std::string(w.substr(0, 40)) + "'");
         return v;
     }
 
@@ -281,9 +287,12 @@ void read_ply(std::string_view b, const std::string& name, const MeshReadOptions
                         for (uint64_t k = 0; k < uint64_t(n); ++k) in.value(prop.type);
                         continue;
                     }
-                    double x = in.value(prop.type);
+                    const auto at = in.mark();
+                    const double x = in.value(prop.type);
                     for (int a = 0; a < 3; ++a)
-                        if (int(i) == axis[a]) p[a] = float(x);
+                        if (int(i) == axis[a])
+                            p[a] = std::fabs(x) <= double(std::numeric_limits<float>::max()) ? float(x)
+                                                                                             : coordinate_as_float(x, in.loc(at));
                 }
                 vertex_map.push_back(merge.add(p));
             }
@@ -307,18 +316,18 @@ void read_ply(std::string_view b, const std::string& name, const MeshReadOptions
                         in.value(prop.type);
                         continue;
                     }
-                    SourceLoc at = in.loc();
+                    const auto at = in.mark();
                     double n = in.value(prop.count_type);
                     if (!(n >= 0 && n <= double(in.remaining())))
-                        throw Error(at, "face " + std::to_string(f) + " has " + std::to_string((long long)n) +
+                        throw Error(in.loc(at), "face " + std::to_string(f) + " has " + std::to_string((long long)n) +
                                             " corners, more than the file can hold");
                     poly.clear();
                     for (uint64_t k = 0; k < uint64_t(n); ++k) {
-                        SourceLoc vat = in.loc();
+                        const auto vat = in.mark();
                         double idx = in.value(prop.type);
                         if (int(i) != list) continue;
                         if (!(idx >= 0 && idx < double(vertex_map.size())))
-                            throw Error(vat, "face " + std::to_string(f) + " refers to vertex " +
+                            throw Error(in.loc(vat), "face " + std::to_string(f) + " refers to vertex " +
                                                  std::to_string((long long)idx) + ", but there are only " +
                                                  std::to_string(vertex_map.size()) + " vertices");
                         poly.push_back(vertex_map[size_t(idx)]);
@@ -330,7 +339,7 @@ void read_ply(std::string_view b, const std::string& name, const MeshReadOptions
                     }
                     for (size_t k = 2; k < poly.size(); ++k) {
                         if (mesh.triangles.size() == mesh.triangles.capacity())
-                            check_memory(mesh.size_bytes() * 2, options, at, "the faces' triangles");
+                            check_memory(mesh.size_bytes() * 2, options, in.loc(at), "the faces' triangles");
                         mesh.triangles.push_back({poly[0], poly[k - 1], poly[k]});
                     }
                 }

@@ -3,6 +3,9 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -31,6 +34,29 @@ void check_memory(uint64_t bytes, const MeshReadOptions& options, const SourceLo
         (options.max_memory_bytes != 0 && bytes > options.max_memory_bytes))
         throw Error(loc, what + " need " + std::to_string(bytes) + " bytes, more than the memory limit of " +
                              std::to_string(options.max_memory_bytes) + " bytes");
+}
+
+bool parse_number(std::string_view word, double& value) {
+    if (word.empty()) return false;
+    if (word[0] == '+') word.remove_prefix(1);
+    auto [ptr, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
+    if (ptr != word.data() + word.size() || word.empty()) return false;
+    if (ec == std::errc::result_out_of_range) {
+        const std::string copy(word);
+        value = std::strtod(copy.c_str(), nullptr);  // +-HUGE_VAL on overflow, 0 or denormal below
+    } else if (ec != std::errc()) {
+        return false;
+    }
+    return true;
+}
+
+float coordinate_as_float(double v, const SourceLoc& loc) {
+    if (std::isfinite(v) && std::fabs(v) > double(std::numeric_limits<float>::max())) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.6g", v);
+        throw Error(loc, std::string("coordinate ") + text + " is beyond the range of a 32-bit float");
+    }
+    return float(v);
 }
 
 uint32_t VertexMerger::add(const Vec3f& p) {

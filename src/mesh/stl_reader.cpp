@@ -76,14 +76,10 @@ public:
     }
     float number(const char* what) {
         Token t = next();
-        float v = 0;
-        const char* first = t.word.data();
-        const char* last = first + t.word.size();
-        if (!t.word.empty() && *first == '+') ++first;
-        auto [ptr, ec] = std::from_chars(first, last, v);
-        if (t.word.empty() || ptr != last || (ec != std::errc() && ec != std::errc::result_out_of_range))
+        double v = 0;
+        if (!parse_number(t.word, v))
             throw Error(loc(t), std::string("expected a number (") + what + "), got " + shown(t));
-        return v;
+        return coordinate_as_float(v, loc(t));
     }
     static std::string shown(const Token& t) {
         if (t.word.empty()) return "the end of the file";

@@ -85,6 +85,17 @@ TEST(MeshMalformed, PlyCountLargerThanFile) {
     EXPECT_CONTAINS(error_reading(list, "list.ply"), "face 0 has 2147483647 corners, more than the file can hold");
 }
 
+TEST(MeshMalformed, CoordinatesBeyondFloat) {
+    std::string stl = "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 1e39\n";
+    EXPECT_CONTAINS(error_reading(stl, "big.stl"), "big.stl:5:12: coordinate 1e+39 is beyond the range of a 32-bit float");
+    std::string ply = "ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nproperty double y\nproperty double z\n"
+                      "end_header\n0 -1e400 0\n";
+    // Beyond double too: read as -inf, which a float holds (the diagnostics count it as non-finite).
+    EXPECT_EQ(error_reading(ply, "inf.ply"), "");
+    ply.replace(ply.find("-1e400"), 6, "-1e300");
+    EXPECT_CONTAINS(error_reading(ply, "big.ply"), "big.ply:8:3: coordinate -1e+300 is beyond");
+}
+
 TEST(MeshMalformed, PlyHeaderErrors) {
     EXPECT_CONTAINS(error_reading("ply\nformat binary_middle_endian 1.0\nend_header\n", "f.ply"),
                     "f.ply:2:8: unknown PLY format 'binary_middle_endian'");
