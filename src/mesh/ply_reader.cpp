@@ -6,6 +6,7 @@
 #include <bit>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <vector>
@@ -229,6 +230,14 @@ private:
     size_t m_line_start;
 };
 
+// A value read as double, for messages: whole numbers exactly, others (or huge ones) as %g.
+std::string number_text(double v) {
+    if (std::fabs(v) < 9e15 && v == std::floor(v)) return std::to_string((long long)v);
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", v);
+    return text;
+}
+
 // The fewest bytes one element can take: fixed-size properties, and lists with no entries.
 uint64_t min_element_bytes(const PlyElement& e, Encoding enc) {
     uint64_t n = 0;
@@ -283,7 +292,7 @@ void read_ply(std::string_view b, const std::string& name, const MeshReadOptions
                     if (prop.is_list) {
                         SourceLoc at = in.loc();
                         double n = in.value(prop.count_type);
-                        if (!(n >= 0 && n <= double(in.remaining()))) throw Error(at, "list length " + std::to_string(n) + " does not fit the file");
+                        if (!(n >= 0 && n <= double(in.remaining()))) throw Error(at, "list length " + number_text(n) + " does not fit the file");
                         for (uint64_t k = 0; k < uint64_t(n); ++k) in.value(prop.type);
                         continue;
                     }
@@ -319,7 +328,7 @@ void read_ply(std::string_view b, const std::string& name, const MeshReadOptions
                     const auto at = in.mark();
                     double n = in.value(prop.count_type);
                     if (!(n >= 0 && n <= double(in.remaining())))
-                        throw Error(in.loc(at), "face " + std::to_string(f) + " has " + std::to_string((long long)n) +
+                        throw Error(in.loc(at), "face " + std::to_string(f) + " has " + number_text(n) +
                                             " corners, more than the file can hold");
                     poly.clear();
                     for (uint64_t k = 0; k < uint64_t(n); ++k) {
@@ -328,7 +337,7 @@ void read_ply(std::string_view b, const std::string& name, const MeshReadOptions
                         if (int(i) != list) continue;
                         if (!(idx >= 0 && idx < double(vertex_map.size())))
                             throw Error(in.loc(vat), "face " + std::to_string(f) + " refers to vertex " +
-                                                 std::to_string((long long)idx) + ", but there are only " +
+                                                 number_text(idx) + ", but there are only " +
                                                  std::to_string(vertex_map.size()) + " vertices");
                         poly.push_back(vertex_map[size_t(idx)]);
                     }

@@ -83,6 +83,10 @@ TEST(MeshMalformed, PlyCountLargerThanFile) {
                        "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n" +
                        std::string(36, '\0') + "\xff\xff\xff\x7f";
     EXPECT_CONTAINS(error_reading(list, "list.ply"), "face 0 has 2147483647 corners, more than the file can hold");
+    // Found by fuzz_mesh: an ASCII count far beyond long long once reached a cast for the message.
+    std::string huge = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                       "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n4.9e98 0 1 2\n";
+    EXPECT_CONTAINS(error_reading(huge, "huge.ply"), "huge.ply:13:1: face 0 has 4.9e+98 corners");
 }
 
 TEST(MeshMalformed, CoordinatesBeyondFloat) {
