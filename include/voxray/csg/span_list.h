@@ -12,16 +12,26 @@ class SpanList {
 public:
     static constexpr int kInline = 8;
 
+    SpanList() {}  // the inline storage is left uninitialised: a query makes a few lists per node
+    SpanList(const SpanList& o) { *this = o; }
+    SpanList& operator=(const SpanList& o) {
+        if (this == &o) return *this;
+        m_size = o.m_size;
+        for (size_t i = 0; i < m_size && i < kInline; ++i) m_store.inline_[i] = o.m_store.inline_[i];
+        m_overflow = o.m_overflow;
+        return *this;
+    }
+
     void clear() { m_size = 0; m_overflow.clear(); }
     size_t size() const { return m_size; }
     bool empty() const { return m_size == 0; }
     void push_back(const Span& s) {
-        if (m_size < kInline) m_inline[m_size] = s;
+        if (m_size < kInline) m_store.inline_[m_size] = s;
         else m_overflow.push_back(s);
         ++m_size;
     }
-    Span& operator[](size_t i) { return i < kInline ? m_inline[i] : m_overflow[i - kInline]; }
-    const Span& operator[](size_t i) const { return i < kInline ? m_inline[i] : m_overflow[i - kInline]; }
+    Span& operator[](size_t i) { return i < kInline ? m_store.inline_[i] : m_overflow[i - kInline]; }
+    const Span& operator[](size_t i) const { return i < kInline ? m_store.inline_[i] : m_overflow[i - kInline]; }
     Span& back() { return (*this)[m_size - 1]; }
     const Span& back() const { return (*this)[m_size - 1]; }
     void pop_back() {
@@ -30,7 +40,10 @@ public:
     }
 
 private:
-    Span m_inline[kInline];
+    union Store {
+        Store() {}
+        Span inline_[kInline];
+    } m_store;
     std::vector<Span> m_overflow;
     size_t m_size = 0;
 };

@@ -282,4 +282,19 @@ TEST(CsgPerf, Csg50PlateNsPerRay) {
     const double ns_spans =
         std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t1).count() / rays.size();
     std::printf("[ csg50 ] spans(): %.1f ns/ray (%zu spans)\n", ns_spans, count);
+    // The same plate as a chain of 49 binary differences, which has no BVH to skip cylinders
+    // with: the ratio to it says what the culling buys, whatever the machine's load.
+    CsgNode chain = plate.tree.children[0];
+    for (size_t i = 1; i < plate.tree.children.size(); ++i) chain = node(CsgOp::difference, {chain, plate.tree.children[i]});
+    const CsgSolid linear(chain);
+    const auto t2 = std::chrono::steady_clock::now();
+    int hits_linear = 0;
+    for (const Ray& r : rays) {
+        BoundaryHit h;
+        hits_linear += linear.first_boundary(r, 0.f, kInfinity, h);
+    }
+    const double ns_linear =
+        std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t2).count() / rays.size();
+    std::printf("[ csg50 ] as 49 nested binary differences (no BVH): %.1f ns/ray\n", ns_linear);
+    EXPECT_EQ(hits_linear * repeats, hits);
 }
