@@ -138,7 +138,7 @@ Command add_voxelize_command(CLI::App& root, GlobalOptions& global) {
         ->required();
     sub->add_option("-o,--output", args->output, "Output volume (.nrrd)")->required();
     sub->add_option("--spacing", o.spacing, "Voxel spacing, mm")->required();
-    sub->add_option("--mode", args->mode, "binary | antialiased | sdf (sdf: meshes only)")->capture_default_str();
+    sub->add_option("--mode", args->mode, "binary | antialiased | sdf (signed distance, negative inside)")->capture_default_str();
     sub->add_option("--directions", o.directions, "Ray directions voted over (odd, 1..7)")->capture_default_str();
     sub->add_option("--supersample", o.supersample, "Antialiased: sub-rows per voxel per axis")->capture_default_str();
     sub->add_flag("--u8", o.coverage_u8, "Antialiased: store coverage as u8 0..255 instead of f32");

@@ -1,2 +1,2 @@
 # Meshes and CSG solids to volumes.
-target_sources(voxray_lib PRIVATE voxelize.cpp)
+target_sources(voxray_lib PRIVATE voxelize.cpp voxelize_mode.cpp)

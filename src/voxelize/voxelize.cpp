@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include "voxray/core/error.h"
@@ -92,16 +93,30 @@ Ray line_ray(const GridGeometry& g, const Vec3i& start, const Vec3i& v, const Ve
     return Ray{Vec3f(g.world_from_index(Vec3d(start)) + offset), Vec3f(glm::normalize(d))};
 }
 
-// votes[voxel] += 1 where the voxel centre is inside, for every lattice line of direction v.
-void vote_direction(const Job& job, const Vec3i& v, std::vector<uint8_t>& votes) {
+// A point of the solid's boundary where a row crossed it, with the outward normal there.
+struct SurfaceSample {
+    Vec3f point;
+    Vec3f normal;
+};
+using SampleSink = tbb::enumerable_thread_specific<std::vector<SurfaceSample>>;
+
+// votes[voxel] += 1 where the voxel centre is inside, for every lattice line of direction v;
+// with `samples`, also every boundary crossing inside the grid.
+void vote_direction(const Job& job, const Vec3i& v, std::vector<uint8_t>& votes, SampleSink* samples = nullptr) {
     const std::vector<Line> lines = lattice_lines(job.grid.dims, v);
     tbb::parallel_for(tbb::blocked_range<size_t>(0, lines.size(), 16), [&](const tbb::blocked_range<size_t>& r) {
         std::vector<Span> spans;
+        std::vector<SurfaceSample>* sink = samples ? &samples->local() : nullptr;
         for (size_t l = r.begin(); l != r.end(); ++l) {
             const Line& line = lines[l];
             float step;
             const Ray ray = line_ray(job.grid, line.start, v, Vec3d(0.0), step);
             job.trace(ray, -step, float(line.length) * step, spans);
+            if (sink)
+                for (const Span& sp : spans)
+                    for (const BoundaryHit& b : {sp.enter, sp.exit})
+                        if (std::isfinite(b.t) && b.t >= -step && b.t <= float(line.length) * step)
+                            sink->push_back(SurfaceSample{ray.at(b.t), b.normal});
             size_t s = 0;
             for (int n = 0; n < line.length && s < spans.size(); ++n) {
                 const float t = float(n) * step;
@@ -199,7 +214,7 @@ void weight_by_normal(const Vec3i& dims, const std::vector<std::vector<float>>& 
     });
 }
 
-std::string describe(const std::string& what, const VoxelizeOptions& o, float band) {
+std::string describe(const std::string& what, const VoxelizeOptions& o, float band, bool closest_point) {
     std::ostringstream s;
     s << "voxray voxelize " << what << ": ";
     switch (o.mode) {
@@ -208,7 +223,10 @@ std::string describe(const std::string& what, const VoxelizeOptions& o, float ba
             s << "coverage, fraction of the voxel inside" << (o.coverage_u8 ? " x 255" : "") << ", " << o.supersample
               << "x" << o.supersample << " sub-rows";
             break;
-        case VoxelizeMode::sdf: s << "signed distance in mm, negative inside, clamped to +-" << band << " mm"; break;
+        case VoxelizeMode::sdf:
+            s << "signed distance in mm, negative inside, clamped to +-" << band << " mm"
+              << (closest_point ? "" : ", to the tangent planes at the rows' boundary crossings");
+            break;
     }
     s << ", spacing " << o.spacing << " mm, "
       << (o.mode == VoxelizeMode::antialiased ? axis_directions(o) : o.directions) << " directions";
@@ -216,6 +234,67 @@ std::string describe(const std::string& what, const VoxelizeOptions& o, float ba
 }
 
 using DistanceQuery = std::function<float(const Vec3f& p, float band)>;  // unsigned, <= band
+
+// Unsigned distance from every voxel centre to the boundary samples the axis rows found, for
+// solids without a closest-point query (CSG). The rows through voxel centres along x, y and z
+// cross the boundary at least once per h^2 of its area, so the nearest sample lies within about
+// h/2 of the true closest point; the distance is then taken to that sample's tangent plane
+// (exact for planes, off by ~l^2/(2R) for a surface of curvature radius R and lateral offset l),
+// or to the sample itself where the plane's foot point is more than one voxel from it (edges and
+// corners, where the tangent plane would underestimate). Values beyond `band` are `band`.
+// Works per z slice over the samples whose cell lies within the band: cost ~ samples x band^3.
+void sample_distances(const GridGeometry& grid, float band, SampleSink& sink, Progress& progress, float* out) {
+    std::vector<SurfaceSample> samples;
+    for (auto& local : sink) samples.insert(samples.end(), local.begin(), local.end());
+    const Vec3i dims = grid.dims;
+    const double h = grid.spacing.x;
+    const int R = int(std::ceil(band / h)) + 1;
+    std::vector<std::vector<uint32_t>> by_slice(size_t(dims.z));
+    std::vector<Vec3i> cell(samples.size());
+    for (size_t s = 0; s < samples.size(); ++s) {
+        const Vec3d x = grid.index_from_world(Vec3d(samples[s].point));
+        cell[s] = Vec3i(glm::round(x));
+        const int k = std::clamp(cell[s].z, 0, dims.z - 1);
+        by_slice[size_t(k)].push_back(uint32_t(s));
+    }
+    tbb::parallel_for(tbb::blocked_range<int>(0, dims.z), [&](const tbb::blocked_range<int>& r) {
+        const size_t slice = size_t(dims.x) * dims.y;
+        std::vector<float> best_d2(slice);
+        std::vector<uint32_t> best(slice);
+        for (int k = r.begin(); k != r.end(); ++k) {
+            std::fill(best_d2.begin(), best_d2.end(), kInfinity);
+            for (int kk = std::max(0, k - R); kk <= std::min(dims.z - 1, k + R); ++kk)
+                for (uint32_t s : by_slice[size_t(kk)]) {
+                    const Vec3i c = cell[s];
+                    for (int j = std::max(0, c.y - R); j <= std::min(dims.y - 1, c.y + R); ++j)
+                        for (int i = std::max(0, c.x - R); i <= std::min(dims.x - 1, c.x + R); ++i) {
+                            const Vec3f d = Vec3f(grid.world_from_index(Vec3d(i, j, k))) - samples[s].point;
+                            const float d2 = glm::dot(d, d);
+                            const size_t idx = size_t(j) * dims.x + size_t(i);
+                            if (d2 < best_d2[idx]) best_d2[idx] = d2, best[idx] = s;
+                        }
+                }
+            for (int j = 0; j < dims.y; ++j)
+                for (int i = 0; i < dims.x; ++i) {
+                    const size_t idx = size_t(j) * dims.x + size_t(i);
+                    float dist = band;
+                    if (best_d2[idx] < kInfinity) {
+                        const SurfaceSample& s = samples[best[idx]];
+                        const float point_d = std::sqrt(best_d2[idx]);
+                        const Vec3f d = Vec3f(grid.world_from_index(Vec3d(i, j, k))) - s.point;
+                        const float plane_d = std::abs(glm::dot(d, s.normal));
+                        const float lateral2 = std::max(0.f, best_d2[idx] - plane_d * plane_d);
+                        // Distance to a disc of radius ~h/sqrt(2) around the sample in its tangent
+                        // plane (the patch of boundary this crossing stands for).
+                        const float over = std::max(0.f, std::sqrt(lateral2) - 0.71f * float(h));
+                        dist = std::min({band, point_d, std::sqrt(plane_d * plane_d + over * over)});
+                    }
+                    out[size_t(k) * slice + idx] = dist;
+                }
+            progress.advance();
+        }
+    });
+}
 
 Volume voxelize(const Bounds3f& bounds, const LineTracer& trace, const DistanceQuery* distance,
                 const std::string& what, const VoxelizeOptions& options, VoxelizeStats* stats_out) {
@@ -274,7 +353,10 @@ Volume voxelize(const Bounds3f& bounds, const LineTracer& trace, const DistanceQ
         stats.inside_volume_mm3 = sum * h * h * h;
     } else {
         std::vector<uint8_t> votes(count, 0);
-        for (int d = 0; d < ndir; ++d) vote_direction(job, kLatticeDirections[d], votes);
+        SampleSink samples;
+        const bool sample_surface = options.mode == VoxelizeMode::sdf && !distance;
+        for (int d = 0; d < ndir; ++d)
+            vote_direction(job, kLatticeDirections[d], votes, sample_surface && d < 3 ? &samples : nullptr);
         const int majority = ndir / 2 + 1;
         uint64_t inside = 0, disputed = 0;
         for (uint64_t i = 0; i < count; ++i) {
@@ -289,25 +371,31 @@ Volume voxelize(const Bounds3f& bounds, const LineTracer& trace, const DistanceQ
             uint8_t* out = volume.data<uint8_t>();
             for (uint64_t i = 0; i < count; ++i) out[i] = votes[i] >= majority ? 1 : 0;
         } else {
-            if (!distance) throw Error("voxelize: no distance query for " + what);
             volume = Volume(grid, VoxelType::f32);
             float* out = volume.data<float>();
-            tbb::parallel_for(tbb::blocked_range<int>(0, dims.z), [&](const tbb::blocked_range<int>& r) {
-                for (int k = r.begin(); k != r.end(); ++k) {
-                    for (int j = 0; j < dims.y; ++j)
-                        for (int i = 0; i < dims.x; ++i) {
-                            const size_t idx = linear_index(dims, {i, j, k});
-                            const float d = std::min((*distance)(Vec3f(grid.world_from_index(Vec3d(i, j, k))), band), band);
-                            out[idx] = votes[idx] >= majority ? -d : d;
-                        }
-                    progress.advance();
-                }
-            });
+            if (sample_surface) {
+                sample_distances(grid, band, samples, progress, out);
+                for (uint64_t i = 0; i < count; ++i)
+                    if (votes[i] >= majority) out[i] = -out[i];
+            } else {
+                tbb::parallel_for(tbb::blocked_range<int>(0, dims.z), [&](const tbb::blocked_range<int>& r) {
+                    for (int k = r.begin(); k != r.end(); ++k) {
+                        for (int j = 0; j < dims.y; ++j)
+                            for (int i = 0; i < dims.x; ++i) {
+                                const size_t idx = linear_index(dims, {i, j, k});
+                                const Vec3f p(grid.world_from_index(Vec3d(i, j, k)));
+                                const float d = std::min((*distance)(p, band), band);
+                                out[idx] = votes[idx] >= majority ? -d : d;
+                            }
+                        progress.advance();
+                    }
+                });
+            }
         }
     }
     progress.finish();
     volume.name = what;
-    volume.metadata["content"] = describe(what, options, band);
+    volume.metadata["content"] = describe(what, options, band, distance != nullptr);
     if (options.mode == VoxelizeMode::sdf) volume.value_unit = "mm";
     volume.update_range();
     stats.rays = rays.load();
@@ -317,24 +405,6 @@ Volume voxelize(const Bounds3f& bounds, const LineTracer& trace, const DistanceQ
 }
 
 }  // namespace
-
-const char* voxelize_mode_name(VoxelizeMode m) {
-    switch (m) {
-        case VoxelizeMode::binary: return "binary";
-        case VoxelizeMode::antialiased: return "antialiased";
-        case VoxelizeMode::sdf: return "sdf";
-    }
-    return "binary";
-}
-
-bool parse_voxelize_mode(const std::string& name, VoxelizeMode& out) {
-    for (VoxelizeMode m : {VoxelizeMode::binary, VoxelizeMode::antialiased, VoxelizeMode::sdf})
-        if (name == voxelize_mode_name(m)) {
-            out = m;
-            return true;
-        }
-    return false;
-}
 
 uint64_t voxelize_memory_bytes(const GridGeometry& grid, const VoxelizeOptions& o) {
     const uint64_t n = grid.voxel_count();
@@ -396,9 +466,6 @@ Volume voxelize_mesh(const MeshBvh& mesh, const VoxelizeOptions& options, Voxeli
 }
 
 Volume voxelize_csg(const CsgSolid& solid, const VoxelizeOptions& options, VoxelizeStats* stats) {
-    if (options.mode == VoxelizeMode::sdf)
-        throw Error("voxelize: sdf mode is not supported for CSG solids yet (no closest-point query for CSG); "
-                    "use --mode binary or antialiased");
     const LineTracer trace = [&solid](const Ray& ray, float tmin, float tmax, std::vector<Span>& out) {
         thread_local SpanList list;
         list.clear();

@@ -21,7 +21,8 @@ class CsgSolid;
 enum class VoxelizeMode {
     binary,       // u8: 1 where the voxel centre is inside (majority vote), else 0
     antialiased,  // f32 (or u8 0..255): the fraction of the voxel's cube inside the solid
-    sdf,          // f32: signed distance in mm, negative inside, clamped to +-sdf_band
+    sdf,          // f32: signed distance in mm, negative inside, clamped to +-sdf_band (the NRRD
+                  // "content" field says so)
 };
 const char* voxelize_mode_name(VoxelizeMode m);
 bool parse_voxelize_mode(const std::string& name, VoxelizeMode& out);
@@ -67,8 +68,10 @@ uint64_t voxelize_memory_bytes(const GridGeometry& grid, const VoxelizeOptions& 
 // volume's metadata "content" states the mode and, for sdf, "negative inside".
 Volume voxelize_mesh(const MeshBvh& mesh, const VoxelizeOptions& options, VoxelizeStats* stats = nullptr);
 
-// Voxelizes a CSG solid: binary and antialiased. SDF is not supported for CSG solids yet (there
-// is no closest-point query for them): throws voxray::Error saying so.
+// Voxelizes a CSG solid. CSG has no closest-point query, so its sdf is the distance to the
+// tangent planes at the nearest boundary crossings of the x, y and z rows (near-exact within a
+// voxel of the surface, exact for planes; see sample_distances in src/voxelize/voxelize.cpp); the
+// sign is the majority vote as for meshes.
 Volume voxelize_csg(const CsgSolid& solid, const VoxelizeOptions& options, VoxelizeStats* stats = nullptr);
 
 }  // namespace voxray

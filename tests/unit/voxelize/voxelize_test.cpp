@@ -323,8 +323,62 @@ TEST(VoxelizeCsg, SphereBinaryAndAntialiasedVolume) {
     EXPECT_LT(err_bin, 2.0 * std::pow(1.0 / r, 1.5));
     EXPECT_LT(err_aa, 0.001);
     EXPECT_LT(err_aa, err_bin);
+}
+
+// CSG has no closest-point query: its sdf comes from the rows' boundary crossings and their
+// tangent planes. Against |p - c| - r for a sphere and the exact box distance (edges, corners).
+TEST(VoxelizeCsg, SignedDistanceFromRowCrossings) {
+    const float r = 10.f;
+    const Vec3f c(0.37f, -0.21f, 0.11f);
+    const CsgNode sphere_root = csg_sphere(c, r);
+    const CsgSolid sphere(sphere_root);
+    CsgNode box_root;
+    const Vec3f lo(-3.1f, -2.2f, -1.7f), hi(2.9f, 2.4f, 1.3f);
+    box_root.primitive = CsgBox{lo, hi};
+    const CsgSolid box(box_root);
+    VoxelizeOptions o;
+    o.spacing = 1.0;
     o.mode = VoxelizeMode::sdf;
-    EXPECT_THROW(voxelize_csg(solid, o), Error);
+    o.sdf_band = 3.f;
+    auto box_distance = [&](const Vec3d& p) {
+        const Vec3d q = glm::abs(p - Vec3d(0.5f * (lo + hi))) - Vec3d(0.5f * (hi - lo));
+        return glm::length(glm::max(q, 0.0)) + std::min(std::max({q.x, q.y, q.z}), 0.0);
+    };
+    for (int which = 0; which < 2; ++which) {
+        const Volume sdf = voxelize_csg(which == 0 ? sphere : box, o);
+        double max_err = 0.0, sum_err = 0.0, max_face_err = 0.0;
+        uint64_t n = 0, n_face = 0;
+        for (int k = 0; k < sdf.dims().z; ++k)
+            for (int j = 0; j < sdf.dims().y; ++j)
+                for (int i = 0; i < sdf.dims().x; ++i) {
+                    const Vec3d p = sdf.geometry().world_from_index(Vec3d(i, j, k));
+                    const double d = which == 0 ? glm::length(p - Vec3d(c)) - double(r) : box_distance(p);
+                    const double truth = std::clamp(d, -3.0, 3.0);
+                    const double err = std::abs(double(sdf.data<float>()[sdf.index(i, j, k)]) - truth);
+                    max_err = std::max(max_err, err);
+                    if (std::abs(d) < 3.0) sum_err += err, ++n;
+                    // In front of a face, more than a voxel from its edges, the closest point is
+                    // the crossing of the row through the voxel: exact up to float rounding.
+                    const Vec3d q = glm::abs(p - Vec3d(0.5f * (lo + hi))) - Vec3d(0.5f * (hi - lo));
+                    const bool face_region = which == 1 && ((q.x > 0 && q.y < -1 && q.z < -1) ||
+                                                            (q.y > 0 && q.x < -1 && q.z < -1) ||
+                                                            (q.z > 0 && q.x < -1 && q.y < -1));
+                    if (face_region && d < 3.0) max_face_err = std::max(max_face_err, err), ++n_face;
+                }
+        std::printf("CSG %s h=1 sdf: max |error| %.4f mm (in front of faces %.5f, %llu voxels), mean %.5f mm over %llu voxels "
+                    "within the band\n",
+                    which == 0 ? "sphere r=10" : "box", max_err, max_face_err, (unsigned long long)n_face, sum_err / n, (unsigned long long)n);
+        EXPECT_NE(sdf.metadata.at("content").find("negative inside"), std::string::npos);
+        // Sphere: tangent planes at crossings at most ~h/2 from the closest point. Box: exact in
+        // front of faces; at edges and corners the closest point (on the edge) may lie up to h/2
+        // from every crossing, which costs up to ~0.2 h there.
+        EXPECT_LT(max_err, which == 0 ? 0.05 : 0.25);
+        EXPECT_LT(sum_err / n, which == 0 ? 0.02 : 0.05);
+        if (which == 1) {
+            EXPECT_GT(n_face, 50u);
+            EXPECT_LT(max_face_err, 1e-4);
+        }
+    }
 }
 
 // The seed's precision experiment: a CSG sphere r = 10 mm voxelized at h = 1 mm, anti-aliased;
