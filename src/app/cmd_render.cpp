@@ -59,6 +59,10 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
     VolumeReadOptions read_options;
     read_options.memory_cap_bytes = uint64_t(args.max_memory_gib * double(1ull << 30));
     RenderScene scene = build_scene(desc, read_options);
+    // What the scene could only partly build (a broken mesh, an open CSG operand) is said even
+    // with --quiet: the picture is not what the scene asked for.
+    if (!global.json)
+        for (const std::string& w : scene.warnings) std::fprintf(stderr, "voxray: warning: %s\n", w.c_str());
     if (g_cancel) {
         std::fprintf(stderr, "voxray: interrupted before rendering; nothing written\n");
         return 130;
@@ -100,6 +104,7 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
         j["spp"] = desc.film.spp;
         j["threads"] = rs.threads;
         j["integrator"] = "dvr";
+        j["warnings"] = scene.warnings;
         j["seconds"] = {{"parse", parse_s}, {"load", scene.stats.load_seconds}, {"build", scene.stats.build_seconds},
                         {"render", rs.seconds}, {"write", write_s}};
         j["rays"] = rs.counters.rays;

@@ -14,8 +14,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-Volume load_volume(const VolumeDesc& d, const VolumeReadOptions& base) {
+Volume load_volume(const SceneDesc& desc, const VolumeDesc& d, const VolumeReadOptions& base,
+                   std::vector<std::string>& warnings) {
     if (d.phantom) return make_phantom(*d.phantom);
+    if (d.voxelize) return voxelize_scene_object(desc, *d.voxelize, warnings);
     VolumeReadOptions opts = base;
     if (d.raw) opts.raw = d.raw;
     try {
@@ -110,10 +112,12 @@ RenderScene build_scene(const SceneDesc& desc, const VolumeReadOptions& read_opt
     check_volume_count(desc);
     auto t0 = std::chrono::steady_clock::now();
     std::vector<Volume> volumes;
-    for (const VolumeDesc& d : desc.volumes) volumes.push_back(load_volume(d, read_options));
+    std::vector<std::string> warnings;
+    for (const VolumeDesc& d : desc.volumes) volumes.push_back(load_volume(desc, d, read_options, warnings));
     const double load_seconds = seconds_since(t0);
     RenderScene scene = build_scene(desc, std::move(volumes));
     scene.stats.load_seconds = load_seconds;
+    scene.warnings.insert(scene.warnings.begin(), warnings.begin(), warnings.end());
     return scene;
 }
 

@@ -9,6 +9,7 @@
 
 #include "voxray/mesh/read_mesh.h"
 #include "voxray/surface/mesh_span_tracer.h"
+#include "voxray/voxelize/voxelize.h"
 
 namespace voxray {
 
@@ -47,12 +48,45 @@ void collect_units(const CsgNode& node, std::vector<double>& units) {
     for (const CsgNode& c : node.children) collect_units(c, units);
 }
 
-struct SolidWithMeshes {
-    std::shared_ptr<MeshOperandTracer> tracer;
-    std::shared_ptr<CsgSolid> solid;
-};
-
 }  // namespace
+
+std::shared_ptr<const CsgSolid> build_csg_solid(const CsgDesc& c, std::vector<std::string>& warnings) {
+    std::vector<double> units(c.mesh_files.size(), 1.0);
+    collect_units(c.tree, units);
+    auto tracer = std::make_shared<MeshOperandTracer>();
+    for (size_t i = 0; i < c.mesh_files.size(); ++i) {
+        std::shared_ptr<TriangleMesh> mesh =
+            load_mesh(c.mesh_files[i], "mesh operand of CSG solid '" + c.name + "'", c.loc, warnings);
+        if (units[i] != 1.0)
+            for (Vec3f& p : mesh->positions) p *= float(units[i]);
+        tracer->add(std::make_shared<MeshBvh>(std::move(mesh)));
+    }
+    auto solid = std::make_shared<CsgSolid>(c.tree, tracer.get());
+    // The solid keeps a raw pointer to its tracer: tie their lifetimes together.
+    return std::shared_ptr<const CsgSolid>(solid.get(), [solid, tracer](const CsgSolid*) {});
+}
+
+Volume voxelize_scene_object(const SceneDesc& desc, const VoxelizeSource& source, std::vector<std::string>& warnings) {
+    std::vector<std::string> names;
+    for (const CsgDesc& c : desc.solids) {
+        if (c.name == source.object) return voxelize_csg(*build_csg_solid(c, warnings), source.options);
+        names.push_back(c.name);
+    }
+    for (const MeshDesc& m : desc.meshes) {
+        if (m.name != source.object) {
+            names.push_back(m.name);
+            continue;
+        }
+        // Voxelized where it is drawn: units and transform applied to a copy of the vertices.
+        std::shared_ptr<TriangleMesh> mesh = load_mesh(m.file, "mesh '" + m.name + "'", m.loc, warnings);
+        const Mat4d world = m.world_from_object * glm::scale(Mat4d(1.0), Vec3d(m.mm_per_unit));
+        for (Vec3f& p : mesh->positions) p = Vec3f(Vec3d(world * glm::dvec4(Vec3d(p), 1.0)));
+        return voxelize_mesh(MeshBvh(std::move(mesh)), source.options);
+    }
+    const std::string hint = did_you_mean(source.object, names);
+    throw Error(source.loc, "[volume.voxelize] object '" + source.object + "' is not a [[csg]] or [[mesh]] name of this scene" +
+                                (hint.empty() ? "" : " (" + hint + ")"));
+}
 
 SurfaceScene build_surfaces(const SceneDesc& desc, uint32_t first_object_id, std::vector<std::string>& warnings) {
     std::vector<SurfaceObject> objects;
@@ -72,24 +106,13 @@ SurfaceScene build_surfaces(const SceneDesc& desc, uint32_t first_object_id, std
         objects.push_back(std::move(o));
     }
     for (const CsgDesc& c : desc.solids) {
-        std::vector<double> units(c.mesh_files.size(), 1.0);
-        collect_units(c.tree, units);
-        auto tracer = std::make_shared<MeshOperandTracer>();
-        for (size_t i = 0; i < c.mesh_files.size(); ++i) {
-            std::shared_ptr<TriangleMesh> mesh =
-                load_mesh(c.mesh_files[i], "mesh operand of CSG solid '" + c.name + "'", c.loc, warnings);
-            if (units[i] != 1.0)
-                for (Vec3f& p : mesh->positions) p *= float(units[i]);
-            tracer->add(std::make_shared<MeshBvh>(std::move(mesh)));
-        }
-        auto solid = std::make_shared<CsgSolid>(c.tree, tracer.get());
+        const std::shared_ptr<const CsgSolid> solid = build_csg_solid(c, warnings);
         SurfaceObject o;
         o.name = c.name;
         o.material = c.material;
         o.clip = c.clip;
         o.object_id = id++;
-        // The solid keeps a raw pointer to its tracer: tie their lifetimes together.
-        o.solid = std::shared_ptr<const CsgSolid>(solid.get(), [solid, tracer](const CsgSolid*) {});
+        o.solid = solid;
         o.bounds = solid->bounds();
         objects.push_back(std::move(o));
     }

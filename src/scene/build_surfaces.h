@@ -8,8 +8,14 @@
 
 namespace voxray {
 
-// Object ids start at `first_object_id` (volumes take the ids before it). Reader warnings are
-// appended to `warnings`.
+// One [[csg]] solid with its mesh operands loaded (units applied) and traced by their BVHs.
+std::shared_ptr<const CsgSolid> build_csg_solid(const CsgDesc& c, std::vector<std::string>& warnings);
+
+// The volume of a [volume.voxelize] source: the named [[csg]] or [[mesh]], voxelized.
+Volume voxelize_scene_object(const SceneDesc& desc, const VoxelizeSource& source, std::vector<std::string>& warnings);
+
+// The Embree frame scene of the scene's [[mesh]]es and [[csg]] solids. Object ids start at
+// `first_object_id` (volumes take the ids before it). Reader warnings are appended to `warnings`.
 SurfaceScene build_surfaces(const SceneDesc& desc, uint32_t first_object_id, std::vector<std::string>& warnings);
 
 }  // namespace voxray

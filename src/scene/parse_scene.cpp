@@ -141,14 +141,36 @@ PhantomSpec parse_phantom(TableReader r) {
     return spec;
 }
 
+VoxelizeSource parse_voxelize(TableReader r) {
+    VoxelizeSource v;
+    v.loc = r.loc();
+    auto object = r.string("object");
+    if (!object) r.fail("object", "is required: the name of a [[csg]] solid or [[mesh]] to voxelize");
+    v.object = *object;
+    if (auto s = r.number("spacing", 1e-6)) v.options.spacing = *s;
+    if (auto m = r.choice("mode", {"binary", "antialiased", "sdf"})) parse_voxelize_mode(*m, v.options.mode);
+    if (auto n = r.integer("supersample", 1, 64)) v.options.supersample = int(*n);
+    if (auto n = r.integer("padding", 0, 1000)) v.options.padding = int(*n);
+    if (auto n = r.integer("directions", 1, 7)) {
+        if (*n % 2 == 0) r.fail("directions", "must be odd (a majority vote)");
+        v.options.directions = int(*n);
+    }
+    r.finish();
+    return v;
+}
+
 VolumeDesc parse_volume(TableReader r, const std::string& scene_path, int index) {
     VolumeDesc v;
     v.loc = r.loc();
     v.name = r.string("name").value_or("volume" + std::to_string(index));
     auto file = r.string("file");
     const toml::table* phantom = r.subtable("phantom");
-    if (file && phantom) r.fail("phantom", "give either file or phantom, not both");
-    if (!file && !phantom) r.fail("file", "a volume needs a file = \"...\" or a [volume.phantom] table");
+    const toml::table* voxelize = r.subtable("voxelize");
+    if (int(bool(file)) + int(phantom != nullptr) + int(voxelize != nullptr) > 1)
+        r.fail(voxelize ? "voxelize" : "phantom", "give one of file, [volume.phantom] and [volume.voxelize]");
+    if (!file && !phantom && !voxelize)
+        r.fail("file", "a volume needs a file = \"...\", a [volume.phantom] or a [volume.voxelize] table");
+    if (voxelize) v.voxelize = parse_voxelize(TableReader(*voxelize, r.file(), "[volume.voxelize]", {"object", "spacing", "mode", "supersample", "padding", "directions"}));
     if (file) v.file = resolve_path(scene_path, *file);
     if (phantom) v.phantom = parse_phantom(TableReader(*phantom, r.file(), "[volume.phantom]", {"kind", "dims", "type", "spacing", "blur", "noise", "seed", "background", "material"}));
     if (const toml::table* raw = r.subtable("raw"))
@@ -230,7 +252,7 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
             if (!t) throw Error(scene::loc_of(n, path), "volume: expected [[volume]] tables");
             scene.volumes.push_back(parse_volume(
                 TableReader(*t, path, "[[volume]] #" + std::to_string(i),
-                            with_keys({"name", "file", "phantom", "raw", "translate", "step", "jitter", "shading",
+                            with_keys({"name", "file", "phantom", "voxelize", "raw", "translate", "step", "jitter", "shading",
                                        "termination", "clip", "opacity", "material"},
                                       with_keys(sampling_keys(), filter_keys()))),
                 path, i));

@@ -18,6 +18,7 @@
 #include "voxray/volume/phantom/phantom.h"
 #include "voxray/volume/filters/filter_desc.h"
 #include "voxray/volume/sampling.h"
+#include "voxray/voxelize/voxelize.h"
 
 namespace voxray {
 
@@ -36,12 +37,21 @@ struct ClipPlane {
     Vec3f normal{0.f, 0.f, 1.f};  // unit length after parsing
 };  // more ray-processing modes come with the stage catalogue
 
+// A volume made by voxelizing one of the scene's [[csg]] solids or [[mesh]]es by name
+// ([volume.voxelize], seed 003 §3.1), e.g. to compare a solid with its own voxel model.
+struct VoxelizeSource {
+    std::string object;  // the name of a [[csg]] or [[mesh]]
+    SourceLoc loc;
+    VoxelizeOptions options;
+};
+
 struct VolumeDesc {
     std::string name;
     SourceLoc loc;                       // where the [[volume]] table starts
     std::string file;                    // resolved against the scene file's folder
     std::optional<RawLayout> raw;        // for raw files
     std::optional<PhantomSpec> phantom;  // instead of a file
+    std::optional<VoxelizeSource> voxelize;  // instead of a file
     Vec3d translate{0.0};                // moves the volume in the world (added to its origin)
     SamplingDesc sampling;               // reconstruction filter and gradient estimator
     std::vector<FilterDesc> filters;     // manipulation stage, applied in order on load
