@@ -7,6 +7,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "voxray/mesh/mesh_diagnostics.h"
 #include "voxray/mesh/read_mesh.h"
 #include "voxray/surface/mesh_span_tracer.h"
 #include "voxray/voxelize/voxelize.h"
@@ -59,6 +60,15 @@ std::shared_ptr<const CsgSolid> build_csg_solid(const CsgDesc& c, std::vector<st
             load_mesh(c.mesh_files[i], "mesh operand of CSG solid '" + c.name + "'", c.loc, warnings);
         if (units[i] != 1.0)
             for (Vec3f& p : mesh->positions) p *= float(units[i]);
+        // A CSG operand needs an inside: say which operand is not a clean solid and how. It is
+        // traced anyway (spans from winding, see MeshOperandTracer), never rejected.
+        const MeshDiagnostics diag = diagnose_mesh(*mesh);
+        if (!diag.closed || diag.misoriented_edges || diag.non_finite_vertices || diag.signed_volume_mm3 < 0) {
+            std::string w = "CSG solid '" + c.name + "' (" + c.loc.str() + "): mesh operand " + std::to_string(i + 1) +
+                            " (" + c.mesh_files[i] + ") is " + (diag.closed ? "closed but" : "not closed:");
+            for (size_t k = 0; k < diag.problems.size(); ++k) w += (k ? "; " : " ") + diag.problems[k];
+            warnings.push_back(w + "; its spans are paired by winding where the surface is broken");
+        }
         tracer->add(std::make_shared<MeshBvh>(std::move(mesh)));
     }
     auto solid = std::make_shared<CsgSolid>(c.tree, tracer.get());
