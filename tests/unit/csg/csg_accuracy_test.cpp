@@ -269,23 +269,23 @@ TEST(CsgAccuracy, Sphere) {
     Errors e = run("sphere", CsgSolid(leaf(s)),
                    [&](V o, V d, std::vector<RefSpan>& out) { return ref_sphere(vd(s.center), s.radius, o, d, out); }, 1.3L,
                    4.f, 1);
-    EXPECT_LE(e.max_t, 1e-6);
-    EXPECT_LE(e.max_normal, 1e-6);
-    EXPECT_LE(e.max_unit, 1e-6);
+    EXPECT_LE(e.max_t, 3e-7);
+    EXPECT_LE(e.max_normal, 3e-7);
+    EXPECT_LE(e.max_unit, 3e-7);
     EXPECT_GT(e.boundaries, 3000);
     // Far away (origins 1000 sizes out): the stable discriminant keeps it.
     Errors far = run("sphere, origins 1e3 away", CsgSolid(leaf(s)),
                      [&](V o, V d, std::vector<RefSpan>& out) { return ref_sphere(vd(s.center), s.radius, o, d, out); },
                      1.3L, 2.f, 2);
-    EXPECT_LE(far.max_t, 1e-6);
+    EXPECT_LE(far.max_t, 3e-7);
 }
 
 TEST(CsgAccuracy, Box) {
     const CsgBox b{Vec3f(-1.f, -0.5f, 0.2f), Vec3f(1.5f, 0.7f, 1.f)};
     Errors e = run("box", CsgSolid(leaf(b)),
                    [&](V o, V d, std::vector<RefSpan>& out) { return ref_box(vd(b.lo), vd(b.hi), o, d, out); }, 1.5L, 3.f, 3);
-    EXPECT_LE(e.max_t, 1e-6);
-    EXPECT_LE(e.max_normal, 1e-6);
+    EXPECT_LE(e.max_t, 3e-7);
+    EXPECT_LE(e.max_normal, 3e-7);
     EXPECT_GT(e.boundaries, 3000);
 }
 
@@ -294,9 +294,9 @@ TEST(CsgAccuracy, Cylinder) {
     Errors e = run("cylinder (oblique axis)", CsgSolid(leaf(c)),
                    [&](V o, V d, std::vector<RefSpan>& out) { return ref_cone(vd(c.p0), vd(c.p1), c.radius, c.radius, o, d, out); },
                    1.5L, 3.f, 4);
-    EXPECT_LE(e.max_t, 1e-6);
-    EXPECT_LE(e.max_normal, 1e-6);
-    EXPECT_LE(e.max_unit, 1e-6);
+    EXPECT_LE(e.max_t, 3e-7);
+    EXPECT_LE(e.max_normal, 3e-7);
+    EXPECT_LE(e.max_unit, 3e-7);
     EXPECT_GT(e.boundaries, 5000);
 }
 
@@ -305,8 +305,8 @@ TEST(CsgAccuracy, ConeAndTruncatedCone) {
     Errors e = run("cone", CsgSolid(leaf(cone)),
                    [&](V o, V d, std::vector<RefSpan>& out) { return ref_cone(vd(cone.p0), vd(cone.p1), cone.r0, cone.r1, o, d, out); },
                    1.5L, 3.f, 5);
-    EXPECT_LE(e.max_t, 1e-6);
-    EXPECT_LE(e.max_normal, 1e-6);
+    EXPECT_LE(e.max_t, 3e-7);
+    EXPECT_LE(e.max_normal, 3e-7);
     EXPECT_GT(e.boundaries, 3000);
     const CsgCone frustum{Vec3f(0.f, 0.f, -1.f), Vec3f(0.5f, 0.5f, 1.f), 0.4f, 1.1f};
     Errors f = run("truncated cone", CsgSolid(leaf(frustum)),
@@ -314,8 +314,8 @@ TEST(CsgAccuracy, ConeAndTruncatedCone) {
                        return ref_cone(vd(frustum.p0), vd(frustum.p1), frustum.r0, frustum.r1, o, d, out);
                    },
                    1.5L, 3.f, 6);
-    EXPECT_LE(f.max_t, 1e-6);
-    EXPECT_LE(f.max_normal, 1e-6);
+    EXPECT_LE(f.max_t, 3e-7);
+    EXPECT_LE(f.max_normal, 3e-7);
     EXPECT_GT(f.boundaries, 4000);
 }
 
@@ -325,16 +325,16 @@ TEST(CsgAccuracy, Torus) {
     Errors e = run("torus", solid,
                    [&](V o, V d, std::vector<RefSpan>& out) { return ref_torus(vd(t.center), vd(t.axis), t.major, t.minor, o, d, out); },
                    1.9L, 2.5f, 7, 5000);
-    EXPECT_LE(e.max_t, 1e-6);
-    EXPECT_LE(e.max_normal, 1e-6);
-    EXPECT_LE(e.max_unit, 1e-6);
+    EXPECT_LE(e.max_t, 3e-7);
+    EXPECT_LE(e.max_normal, 3e-7);
+    EXPECT_LE(e.max_unit, 3e-7);
     EXPECT_GT(e.boundaries, 2000);
     // A thin ring (r / R = 0.02) with rays from 10 sizes away.
     const CsgTorus thin{Vec3f(0.f), Vec3f(0.f, 0.f, 1.f), 2.f, 0.04f};
     Errors f = run("thin torus, origins 10x away", CsgSolid(leaf(thin)),
                    [&](V o, V d, std::vector<RefSpan>& out) { return ref_torus(vd(thin.center), vd(thin.axis), 2, 0.04L, o, d, out); },
                    2.04L, 2.1f, 8, 5000);
-    EXPECT_LE(f.max_t, 1e-6);
+    EXPECT_LE(f.max_t, 3e-7);
     EXPECT_LE(f.max_normal, 1e-5);
 }
 
@@ -356,8 +356,8 @@ TEST(CsgAccuracy, HalfSpaceIntersectedWithABox) {
                        return true;
                    },
                    1.L, 3.f, 9);
-    EXPECT_LE(e.max_t, 1e-6);
-    EXPECT_LE(e.max_normal, 1e-6);
+    EXPECT_LE(e.max_t, 3e-7);
+    EXPECT_LE(e.max_normal, 3e-7);
 }
 
 namespace {
@@ -473,8 +473,8 @@ TEST(CsgAccuracy, Combinations) {
                              sph({-1.1L, 0.2L, 0.3L}, 0.6L)});
     const CsgSolid solid(to_csg(tree));
     Errors e = run("combination", solid, combination_reference(tree), 1.5L, 2.5f, 10);
-    EXPECT_LE(e.max_t, 1e-6);
-    EXPECT_LE(e.max_normal, 1e-6);
+    EXPECT_LE(e.max_t, 3e-7);
+    EXPECT_LE(e.max_normal, 3e-7);
     EXPECT_GT(e.boundaries, 5000);
 }
 
@@ -514,7 +514,7 @@ TEST(CsgAccuracy, CombinationUnderATransform) {
         return true;
     };
     Errors e = run("combination, transformed", solid, world, 2.0L, 3.f, 11);
-    EXPECT_LE(e.max_t, 1e-6);
-    EXPECT_LE(e.max_normal, 1e-6);
+    EXPECT_LE(e.max_t, 3e-7);
+    EXPECT_LE(e.max_normal, 3e-7);
     EXPECT_GT(e.boundaries, 3000);
 }
