@@ -16,4 +16,10 @@ render default.toml 160 120
 render sphere-ortho.toml 160 160
 render torus-lights.toml 160 100
 render marschner-lobb.toml 160 160
-if [ -d ../shared/data ]; then render ct-head.toml 160 160; fi
+render csg-plate.toml 160 160
+render hybrid.toml 160 120
+render voxelized-sphere.toml 160 80
+if [ -d ../shared/data ]; then
+  render ct-head.toml 160 160
+  render cranium-hybrid.toml 160 160
+fi
