@@ -67,6 +67,22 @@ TEST(VoxelizedSphere, VoxelModelAgainstTheGeometricSphere) {
             e.sum_d2 += dd * dd, e.max_d = std::max(e.max_d, dd);
             e.sum_angle += angle, e.max_angle = std::max(e.max_angle, angle);
         }
+    // The image difference: at this size the view is 26 mm high over 160 pixels, so the voxel
+    // model (26 mm to the right) is exactly 160 pixels from the sphere: compare the halves.
+    ASSERT_EQ(film.width(), 2 * film.height());
+    double sum2 = 0;
+    int over = 0, n = 0;
+    for (int y = 0; y < film.height(); ++y)
+        for (int x = 0; x < film.width() / 2; ++x) {
+            const Vec4f a = film.rgba[film.pixel_index(x, y)], b = film.rgba[film.pixel_index(x + film.width() / 2, y)];
+            const Vec4f diff = glm::abs(a - b);
+            sum2 += double(glm::dot(diff, diff)) / 4.0;
+            over += std::max({diff.r, diff.g, diff.b, diff.a}) > 0.05f;
+            ++n;
+        }
+    std::printf("image difference, sphere vs its voxel model: RMSE %.4f, %.2f%% of pixels differ by more than 0.05\n",
+                std::sqrt(sum2 / n), 100.0 * over / n);
+    EXPECT_LT(std::sqrt(sum2 / n), 0.05);
     for (int h = 0; h < 2; ++h)
         std::printf("%s: %d pixels, %d coverage mismatches; hit-to-sphere distance RMS %.4f mm, max %.4f mm; normal mean %.3f deg, "
                     "max %.3f deg\n",
