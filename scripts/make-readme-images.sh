@@ -10,7 +10,11 @@ mkdir -p "$out"
 "$voxray" render scenes/sphere-ortho.toml --width 320 --height 320 -q -o "$out/sphere-ortho.png"
 "$voxray" render scenes/torus-lights.toml --width 320 --height 200 -q -o "$out/torus-lights.png"
 "$voxray" render scenes/marschner-lobb.toml --width 320 --height 320 -q -o "$out/marschner-lobb.png"
+"$voxray" render scenes/hybrid.toml --width 480 --height 360 --spp 4 -q -o "$out/hybrid.png"
+"$voxray" render scenes/voxelized-sphere.toml --width 480 --height 240 --spp 4 -q -o "$out/voxelized-sphere.png"
+"$voxray" render scenes/csg-plate.toml --width 320 --height 320 --set 'camera.position=[14,-18,-26]' --set camera.view_height=30 -q -o "$out/csg-plate.png"
 if [ -d ../shared/data ]; then
   "$voxray" render scenes/ct-head.toml --width 480 --height 480 --spp 4 -q -o "$out/ct-head.png"
+  "$voxray" render scenes/cranium-hybrid.toml --width 480 --height 480 --spp 4 -q -o "$out/cranium-hybrid.png"
 fi
 echo "wrote $(ls "$out" | wc -l) images to $out"
