@@ -67,7 +67,7 @@ std::shared_ptr<const CsgSolid> build_csg_solid(const CsgDesc& c, std::vector<st
             std::string w = "CSG solid '" + c.name + "' (" + c.loc.str() + "): mesh operand " + std::to_string(i + 1) +
                             " (" + c.mesh_files[i] + ") is " + (diag.closed ? "closed but" : "not closed:");
             for (size_t k = 0; k < diag.problems.size(); ++k) w += (k ? "; " : " ") + diag.problems[k];
-            warnings.push_back(w + "; its spans are paired by winding where the surface is broken");
+            warnings.push_back(w + "; traced anyway (hits paired by winding where they nest, by parity elsewhere)");
         }
         tracer->add(std::make_shared<MeshBvh>(std::move(mesh)));
     }

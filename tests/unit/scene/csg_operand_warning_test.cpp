@@ -77,5 +77,28 @@ TEST(CsgOperandWarning, OpenOperandIsNamedAndStillRenders) {
     std::filesystem::remove_all(dir);
 }
 
+// OpenSCAD's booleans stop with an assertion on these files (its issue 1580); voxray renders
+// what is well defined and names the defects. Real files from ../shared/data, skipped without it.
+TEST(CsgOperandWarning, OpenScadDefectiveFilesDoNotAbort) {
+    const std::string dir = std::string(VOXRAY_SOURCE_DIR) + "/../shared/data/meshes/";
+    if (!std::filesystem::exists(dir)) GTEST_SKIP() << "needs ../shared/data";
+    const struct {
+        const char* file;
+        const char* expected;
+    } cases[] = {{"openscad_issue1580-back-to-back.stl", "non-manifold"},
+                 {"assimp_sphereWithHole.stl", "hole"}};
+    for (const auto& c : cases) {
+        const SceneDesc desc = parse_scene(scene_with_operand(dir + c.file), "shared.toml");
+        RenderScene scene = build_scene(desc, VolumeReadOptions{});
+        ASSERT_FALSE(scene.warnings.empty()) << c.file;
+        EXPECT_NE(scene.warnings.back().find(c.expected), std::string::npos) << scene.warnings.back();
+        std::printf("%s: %s\n", c.file, scene.warnings.back().c_str());
+        Film film(16, 16, AovSet{});
+        RenderOptions o;
+        o.quiet = true;
+        EXPECT_NO_THROW(render(scene, film, o));
+    }
+}
+
 }  // namespace
 }  // namespace voxray
