@@ -102,14 +102,19 @@ SurfaceScene build_surfaces(const SceneDesc& desc, uint32_t first_object_id, std
     std::vector<SurfaceObject> objects;
     std::map<std::string, std::shared_ptr<const MeshBvh>> built;  // by file: instanced, not rebuilt
     uint32_t id = first_object_id;
+    // What meshes and solids share: a name, a material, whether scene clips cut it, an id.
+    auto surface_object = [&id](const auto& d) {
+        SurfaceObject o;
+        o.name = d.name;
+        o.material = d.material;
+        o.clip = d.clip;
+        o.object_id = id++;
+        return o;
+    };
     for (const MeshDesc& m : desc.meshes) {
         std::shared_ptr<const MeshBvh>& bvh = built[m.file];
         if (!bvh) bvh = std::make_shared<MeshBvh>(load_mesh(m.file, "mesh '" + m.name + "'", m.loc, warnings));
-        SurfaceObject o;
-        o.name = m.name;
-        o.material = m.material;
-        o.clip = m.clip;
-        o.object_id = id++;
+        SurfaceObject o = surface_object(m);
         o.mesh = bvh;
         o.world_from_object = m.world_from_object * glm::scale(Mat4d(1.0), Vec3d(m.mm_per_unit));
         o.bounds = transformed_bounds(bvh->bounds(), o.world_from_object);
@@ -117,11 +122,7 @@ SurfaceScene build_surfaces(const SceneDesc& desc, uint32_t first_object_id, std
     }
     for (const CsgDesc& c : desc.solids) {
         const std::shared_ptr<const CsgSolid> solid = build_csg_solid(c, warnings);
-        SurfaceObject o;
-        o.name = c.name;
-        o.material = c.material;
-        o.clip = c.clip;
-        o.object_id = id++;
+        SurfaceObject o = surface_object(c);
         o.solid = solid;
         o.bounds = solid->bounds();
         objects.push_back(std::move(o));
