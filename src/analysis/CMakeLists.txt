@@ -1,1 +1,7 @@
-add_subdirectory(sweep)
+# Analyses of volumes and meshes: speed-vs-accuracy sweeps, iso-surface extraction, mesh-to-CT
+# comparison.
+foreach(module sweep isosurface compare)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
