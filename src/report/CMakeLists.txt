@@ -1,0 +1,8 @@
+# Self-contained HTML reports (compare, mill): escaping and embedding, SVG charts, the page.
+target_sources(voxray_lib PRIVATE
+  embed.cpp
+  svg_format.cpp
+  svg_histogram.cpp
+  svg_colour_legend.cpp
+  page_template.cpp
+  html_report.cpp)

@@ -1,0 +1,4 @@
+target_sources(voxray_tests PRIVATE
+  embed_test.cpp
+  svg_charts_test.cpp
+  html_report_test.cpp)
