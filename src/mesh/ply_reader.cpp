@@ -1,6 +1,7 @@
 // PLY, ASCII and binary (little and big endian), written by hand. The header lists elements in
-// file order; "vertex" (x, y, z) and "face" (a list named vertex_indices or vertex_index) are
-// read, every other element and property is skipped by its declared type. Polygons are split
+// file order; "vertex" (x, y, z, and its scalar properties as MeshFile::vertex_scalars) and
+// "face" (a list named vertex_indices or vertex_index) are read, every other element and
+// property is skipped by its declared type. Polygons are split
 // into fans. Each element count is checked against the bytes left before anything is reserved.
 #include <algorithm>
 #include <bit>
@@ -238,6 +239,14 @@ std::string number_text(double v) {
     return text;
 }
 
+// A vertex property that is a per-vertex scalar field ("deviation", "quality", "scalar_*"):
+// not a coordinate, normal or texture coordinate, and not 8 bits (colours are uchar).
+bool is_vertex_scalar(const PlyProperty& p) {
+    static const char* const not_scalars[] = {"x", "y", "z", "nx", "ny", "nz", "u", "v", "s", "t", "texture_u", "texture_v"};
+    if (p.is_list || p.type == PlyType::u8 || p.type == PlyType::i8) return false;
+    return std::none_of(std::begin(not_scalars), std::end(not_scalars), [&](const char* n) { return p.name == n; });
+}
+
 // The fewest bytes one element can take: fixed-size properties, and lists with no entries.
 uint64_t min_element_bytes(const PlyElement& e, Encoding enc) {
     uint64_t n = 0;
@@ -285,6 +294,16 @@ void read_ply(std::string_view b, const std::string& name, const MeshReadOptions
             vertex_map.reserve(size_t(e.count));
             merge.reserve(size_t(e.count));
             have_vertices = true;
+            // Scalars follow the merge: a value is kept for each new merged position only.
+            std::vector<int> scalar_of(e.properties.size(), -1);
+            const size_t first_scalar = file.vertex_scalars.size();
+            for (size_t i = 0; i < e.properties.size(); ++i)
+                if (is_vertex_scalar(e.properties[i])) {
+                    scalar_of[i] = int(file.vertex_scalars.size());
+                    file.vertex_scalars.push_back({e.properties[i].name, {}});
+                }
+            std::vector<float> row(file.vertex_scalars.size() - first_scalar);
+            std::vector<size_t> disagreements(row.size(), 0);
             for (uint64_t v = 0; v < e.count; ++v) {
                 Vec3f p{};
                 for (size_t i = 0; i < e.properties.size(); ++i) {
@@ -298,13 +317,28 @@ void read_ply(std::string_view b, const std::string& name, const MeshReadOptions
                     }
                     const auto at = in.mark();
                     const double x = in.value(prop.type);
+                    if (scalar_of[i] >= 0) row[size_t(scalar_of[i]) - first_scalar] = float(x);
                     for (int a = 0; a < 3; ++a)
                         if (int(i) == axis[a])
                             p[a] = std::fabs(x) <= double(std::numeric_limits<float>::max()) ? float(x)
                                                                                              : coordinate_as_float(x, in.loc(at));
                 }
-                vertex_map.push_back(merge.add(p));
+                const uint32_t merged = merge.add(p);
+                vertex_map.push_back(merged);
+                for (size_t k = 0; k < row.size(); ++k) {
+                    std::vector<float>& values = file.vertex_scalars[first_scalar + k].values;
+                    if (merged >= values.size()) {
+                        // A second vertex element (rare, legal) has positions this one has no value for.
+                        values.resize(merged, std::numeric_limits<float>::quiet_NaN());
+                        values.push_back(row[k]);
+                    } else if (values[merged] != row[k] && !(std::isnan(values[merged]) && std::isnan(row[k])))
+                        ++disagreements[k];
+                }
             }
+            for (size_t k = 0; k < row.size(); ++k)
+                if (disagreements[k])
+                    file.warnings.push_back(std::to_string(disagreements[k]) + " merged vertices disagree on '" +
+                                            file.vertex_scalars[first_scalar + k].name + "': the first value is kept");
         } else if (e.name == "face") {
             int list = -1;
             for (size_t i = 0; i < e.properties.size(); ++i)
@@ -367,6 +401,7 @@ void read_ply(std::string_view b, const std::string& name, const MeshReadOptions
                 }
         }
     }
+    for (VertexScalar& s : file.vertex_scalars) s.values.resize(mesh.positions.size(), std::numeric_limits<float>::quiet_NaN());
     if (!have_faces) file.warnings.push_back("PLY file has no face element: a point cloud, no triangles");
     if (short_faces) file.warnings.push_back(std::to_string(short_faces) + " faces with fewer than 3 corners: dropped");
 }

@@ -19,10 +19,21 @@ struct MeshReadOptions {
     size_t max_memory_bytes = 0;  // 0: no limit beyond the file's own size checks
 };
 
+// A value per vertex carried beside the mesh, e.g. "deviation" (mm) from `voxray compare`;
+// values[i] belongs to mesh.positions[i]. PLY carries them as vertex properties.
+struct VertexScalar {
+    std::string name;
+    std::vector<float> values;
+};
+
 struct MeshFile {
     TriangleMesh mesh;
     MeshFormat format = MeshFormat::stl_binary;
     std::vector<std::string> warnings;  // e.g. "3 triangles have an index out of range: dropped"
+    // PLY only: the scalar vertex properties other than x, y, z (int, float and double ones;
+    // not normals nx/ny/nz, texture coordinates or 8-bit colours), in file order, through the
+    // vertex merging. Where merged vertices disagree the first value is kept, with a warning.
+    std::vector<VertexScalar> vertex_scalars;
 };
 
 MeshFile read_mesh(const std::string& path, const MeshReadOptions& options = {});

@@ -4,4 +4,5 @@ target_sources(voxray_tests PRIVATE
   mesh_readers_test.cpp
   mesh_malformed_test.cpp
   mesh_diagnostics_test.cpp
-  mesh_shared_data_test.cpp)
+  mesh_shared_data_test.cpp
+  mesh_write_test.cpp)
