@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
         add_make_phantom_command(app, global),
         add_sweep_command(app, global),
         add_voxelize_command(app, global),
+        add_mesh_command(app, global),
     };
     try {
         app.parse(argc, argv);

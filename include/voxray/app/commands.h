@@ -26,5 +26,6 @@ Command add_info_command(CLI::App& root, GlobalOptions& global);
 Command add_make_phantom_command(CLI::App& root, GlobalOptions& global);
 Command add_sweep_command(CLI::App& root, GlobalOptions& global);
 Command add_voxelize_command(CLI::App& root, GlobalOptions& global);
+Command add_mesh_command(CLI::App& root, GlobalOptions& global);
 
 }  // namespace voxray::app
