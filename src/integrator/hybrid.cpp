@@ -19,6 +19,16 @@ namespace voxray {
 
 namespace {
 
+// The object's material with the colour of its per-vertex scalar at the hit: the scalar is
+// interpolated (Embree's u, v weight the triangle's second and third corners), then mapped.
+SurfaceMaterial with_vertex_color(const SurfaceObject& obj, const SurfaceHit& hit) {
+    SurfaceMaterial m = obj.material;
+    const Triangle& tri = obj.mesh->mesh().triangles[hit.primitive];
+    const std::vector<float>& s = *obj.vertex_scalar;
+    m.color = color_for(obj.color_by, (1.f - hit.u - hit.v) * s[tri.x] + hit.u * s[tri.y] + hit.v * s[tri.z]);
+    return m;
+}
+
 constexpr int kMaxShadowLights = 16;
 
 // A step past a surface just hit, relative to the distance so it holds at any scene scale.
@@ -207,7 +217,7 @@ private:
                 vis[i] = light_visibility(origin, m_lights.lights[i], counters);
             visibility = vis.data();
         }
-        const Vec3f c = shade_surface(obj.material, n, p, ctx, visibility);
+        const Vec3f c = shade_surface(obj.vertex_scalar ? with_vertex_color(obj, hit) : obj.material, n, p, ctx, visibility);
         const float a = obj.material.opacity;
         st.color += (1.f - st.alpha) * a * c;
         st.alpha += (1.f - st.alpha) * a;

@@ -79,8 +79,11 @@ Bounds3f visible_bounds(const VolumeObject& obj) {
     return b;
 }
 
-// Checked before anything is loaded, so a bad scene fails at once.
+// Checked before anything is loaded, so a bad scene fails at once. (Not at parsing: programs
+// parse a scene's settings and add in-memory meshes before building it.)
 void check_volume_count(const SceneDesc& desc) {
+    if (desc.volumes.empty() && !desc.has_surfaces())
+        throw Error(SourceLoc{desc.path, 1, 1}, "the scene has nothing to render: add a [[volume]], [[mesh]] or [[csg]]");
     if (desc.volumes.size() > 1)
         throw Error(desc.volumes[1].loc,
                     "this version renders one volume per scene; several registered volumes come with multifield "

@@ -49,6 +49,16 @@ void collect_units(const CsgNode& node, std::vector<double>& units) {
     for (const CsgNode& c : node.children) collect_units(c, units);
 }
 
+// The scalar a [mesh.color_by] draws, one value per vertex of the mesh.
+std::shared_ptr<const std::vector<float>> color_by_scalar(const MeshDesc& m, const TriangleMesh& mesh) {
+    if (!m.vertex_scalar)
+        throw Error(m.loc, "mesh '" + m.name + "': color_by scalar '" + m.color_by->scalar + "' is not a vertex property of " + m.file);
+    if (m.vertex_scalar->size() != mesh.positions.size())
+        throw Error(m.loc, "mesh '" + m.name + "': " + std::to_string(m.vertex_scalar->size()) + " values of '" +
+                               m.color_by->scalar + "' for " + std::to_string(mesh.positions.size()) + " vertices");
+    return m.vertex_scalar;
+}
+
 }  // namespace
 
 std::shared_ptr<const CsgSolid> build_csg_solid(const CsgDesc& c, std::vector<std::string>& warnings) {
@@ -112,10 +122,20 @@ SurfaceScene build_surfaces(const SceneDesc& desc, uint32_t first_object_id, std
         return o;
     };
     for (const MeshDesc& m : desc.meshes) {
-        std::shared_ptr<const MeshBvh>& bvh = built[m.file];
-        if (!bvh) bvh = std::make_shared<MeshBvh>(load_mesh(m.file, "mesh '" + m.name + "'", m.loc, warnings));
+        std::shared_ptr<const MeshBvh> bvh;
+        if (m.mesh) {
+            bvh = std::make_shared<MeshBvh>(m.mesh);
+        } else {
+            std::shared_ptr<const MeshBvh>& cached = built[m.file];
+            if (!cached) cached = std::make_shared<MeshBvh>(load_mesh(m.file, "mesh '" + m.name + "'", m.loc, warnings));
+            bvh = cached;
+        }
         SurfaceObject o = surface_object(m);
         o.mesh = bvh;
+        if (m.color_by) {
+            o.vertex_scalar = color_by_scalar(m, bvh->mesh());
+            o.color_by = *m.color_by;
+        }
         o.world_from_object = m.world_from_object * glm::scale(Mat4d(1.0), Vec3d(m.mm_per_unit));
         o.bounds = transformed_bounds(bvh->bounds(), o.world_from_object);
         objects.push_back(std::move(o));

@@ -280,8 +280,6 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
         scene.clips.push_back(scene::parse_clip(TableReader(t, path, "[[clip]] #" + std::to_string(i), scene::clip_keys())));
     });
     top.finish();
-    if (scene.volumes.empty() && !scene.has_surfaces())
-        throw Error(SourceLoc{path, 1, 1}, "the scene has nothing to render: add a [[volume]], [[mesh]] or [[csg]]");
     return scene;
 }
 

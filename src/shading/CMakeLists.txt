@@ -1,1 +1,1 @@
-target_sources(voxray_lib PRIVATE shade_surface.cpp)
+target_sources(voxray_lib PRIVATE shade_surface.cpp colormap.cpp)

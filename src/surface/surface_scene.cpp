@@ -179,11 +179,13 @@ SurfaceScene& SurfaceScene::operator=(SurfaceScene&& o) noexcept {
 
 // Fills a hit from Embree's answer: which object, the outward normal in world space.
 void SurfaceScene::decode(const Ray& ray, float t, unsigned geom, unsigned inst, unsigned prim, const Vec3f& ng,
-                          SurfaceHit& hit) const {
+                          float u, float v, SurfaceHit& hit) const {
     const bool instance = inst != RTC_INVALID_GEOMETRY_ID;
     hit.object = instance ? inst : geom;
     hit.primitive = prim;
     hit.t = t;
+    hit.u = u;
+    hit.v = v;
     const SurfaceObject& o = m_objects[hit.object];
     if (instance) {
         // The winding gives the outward normal (Embree's Ng uses the opposite convention).
@@ -231,7 +233,7 @@ void SurfaceScene::first_hits(const Ray* rays, int count, SurfaceHit* hits, bool
         found[i] = rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
         if (found[i])
             decode(rays[i], rh.ray.tfar[i], rh.hit.geomID[i], rh.hit.instID[0][i], rh.hit.primID[i],
-                   Vec3f(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]), hits[i]);
+                   Vec3f(rh.hit.Ng_x[i], rh.hit.Ng_y[i], rh.hit.Ng_z[i]), rh.hit.u[i], rh.hit.v[i], hits[i]);
     }
 }
 
@@ -251,7 +253,8 @@ bool SurfaceScene::trace(const Ray& ray, float tmin, float tmax, unsigned mask, 
     if (rh.ray.tnear > rh.ray.tfar) return false;
     rtcIntersect1(m_scene, &ctx, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
-    decode(ray, rh.ray.tfar, rh.hit.geomID, rh.hit.instID[0], rh.hit.primID, Vec3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z), hit);
+    decode(ray, rh.ray.tfar, rh.hit.geomID, rh.hit.instID[0], rh.hit.primID, Vec3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z),
+           rh.hit.u, rh.hit.v, hit);
     return true;
 }
 

@@ -19,6 +19,8 @@
 #include "voxray/volume/filters/filter_desc.h"
 #include "voxray/volume/sampling.h"
 #include "voxray/voxelize/voxelize.h"
+#include "voxray/shading/colormap.h"
+#include "voxray/mesh/triangle_mesh.h"
 
 namespace voxray {
 
@@ -75,6 +77,13 @@ struct MeshDesc {
     Mat4d world_from_object{1.0};     // after the unit scale
     SurfaceMaterial material;
     bool clip = true;                 // scene [[clip]]s that apply to surfaces cut this mesh
+    // Colour by a per-vertex scalar ([mesh.color_by]) instead of material.color: a PLY vertex
+    // property of the file, or `vertex_scalar` below.
+    std::optional<ColorByDesc> color_by;
+    // Programs that build scenes in memory (compare, mill) give the mesh and its scalar here
+    // instead of a file; `file` then only names it in messages.
+    std::shared_ptr<const TriangleMesh> mesh;
+    std::shared_ptr<const std::vector<float>> vertex_scalar;
 };
 
 // A CSG solid ([[csg]]): a tree of primitives and closed meshes (csg/csg_tree.h).

@@ -13,6 +13,7 @@
 #include "voxray/csg/csg_solid.h"
 #include "voxray/integrator/integrator.h"
 #include "voxray/scene/scene_desc.h"
+#include "voxray/shading/colormap.h"
 #include "voxray/surface/mesh_bvh.h"
 
 namespace voxray {
@@ -27,6 +28,11 @@ struct SurfaceObject {
     Mat4d world_from_object{1.0};           // meshes (units and transform)
     glm::mat3 normal_to_world{1.f};         // inverse transpose of world_from_object's linear part
     Bounds3f bounds;                        // world
+    // A per-vertex scalar (one per mesh vertex) drawn through color_by's map instead of
+    // material.color; interpolated at the hit and mapped there, so band edges stay sharp and a
+    // NaN corner marks its triangle as no data. Null for plainly coloured surfaces.
+    std::shared_ptr<const std::vector<float>> vertex_scalar;
+    ColorByDesc color_by;
 };
 
 struct SurfaceHit {
@@ -34,6 +40,7 @@ struct SurfaceHit {
     Vec3f normal{0.f};     // world, unit, geometric (outward for well-oriented meshes and solids)
     uint32_t object = 0;   // index into SurfaceScene::objects()
     uint32_t primitive = 0;
+    float u = 0.f, v = 0.f;  // meshes: barycentric coordinates of the hit in the triangle (Embree's)
 };
 
 // The kept parts of a ray after the scene's clips: at most a few intervals.
@@ -72,7 +79,8 @@ public:
 
 private:
     bool trace(const Ray& ray, float tmin, float tmax, unsigned mask, SurfaceHit& hit) const;
-    void decode(const Ray& ray, float t, unsigned geom, unsigned inst, unsigned prim, const Vec3f& ng, SurfaceHit& hit) const;
+    void decode(const Ray& ray, float t, unsigned geom, unsigned inst, unsigned prim, const Vec3f& ng, float u, float v,
+                SurfaceHit& hit) const;
 
     std::vector<SurfaceObject> m_objects;
     std::vector<ClipDesc> m_surface_clips;

@@ -1,1 +1,1 @@
-target_sources(voxray_tests PRIVATE hybrid_compositing_test.cpp shadows_test.cpp coplanar_difference_test.cpp)
+target_sources(voxray_tests PRIVATE hybrid_compositing_test.cpp shadows_test.cpp coplanar_difference_test.cpp color_by_test.cpp)

@@ -1,6 +1,7 @@
 // Scene files: defaults, errors with file:line:col and did-you-mean, --set overrides.
 #include <gtest/gtest.h>
 
+#include "voxray/scene/render_scene.h"
 #include "voxray/scene/scene_desc.h"
 
 using namespace voxray;
@@ -66,7 +67,15 @@ TEST(ParseScene, TomlSyntaxErrorsCarryTheirPosition) {
 }
 
 TEST(ParseScene, EmptySceneSaysWhatIsMissing) {
-    EXPECT_NE(error_of("").find("add a [[volume]]"), std::string::npos);
+    // An empty scene parses (programs add in-memory meshes to parsed settings); building it fails.
+    try {
+        build_scene(parse_scene("", "dir/scene.toml"), std::vector<Volume>{});
+        ADD_FAILURE() << "an empty scene must not build";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("dir/scene.toml:1:1: the scene has nothing to render: add a [[volume]]"),
+                  std::string::npos)
+            << e.what();
+    }
     EXPECT_NE(error_of("[[volume]]\nname = \"x\"\n").find("needs a file"), std::string::npos);
 }
 
