@@ -10,3 +10,4 @@ gtest_discover_tests(voxray_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 # The binary end to end, as a user runs it.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:voxray>)
 set_tests_properties(cli PROPERTIES TIMEOUT 300)
+add_test(NAME mesh_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh_cli_test.sh $<TARGET_FILE:voxray>)
