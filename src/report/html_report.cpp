@@ -53,11 +53,16 @@ std::string figure_of(const std::string& content, const std::string& caption, co
     return s + "</figure>\n";
 }
 
+// Small renders (a 64x48 test image) would be thumbnails: they are shown enlarged by a whole
+// factor, pixelated, so each pixel stays a crisp square and nothing is invented between them.
+constexpr int kMinDisplayWidth = 256, kMaxUpscale = 8;
+
 std::string img_tag(const std::vector<uint8_t>& png, const std::string& alt) {
     if (alt.empty()) throw Error("a report image needs alt text (what it shows)");
     const auto [w, h] = png_dimensions(png);
-    return "<img src=\"" + png_data_uri(png) + "\" alt=\"" + html_escape(alt) + "\" width=\"" + std::to_string(w) +
-           "\" height=\"" + std::to_string(h) + "\">";
+    const int scale = std::clamp(kMinDisplayWidth / std::max(w, 1), 1, kMaxUpscale);
+    return "<img src=\"" + png_data_uri(png) + "\" alt=\"" + html_escape(alt) + "\" width=\"" + std::to_string(w * scale) +
+           "\" height=\"" + std::to_string(h * scale) + "\"" + (scale > 1 ? " class=\"upscaled\"" : "") + ">";
 }
 
 }  // namespace

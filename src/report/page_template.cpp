@@ -22,12 +22,14 @@ caption { caption-side: top; text-align: left; font-weight: 600; padding-bottom:
 th, td { padding: .25em .75em; border-bottom: 1px solid #e2e2e2; text-align: left; vertical-align: top; }
 th { background: #f3f3f3; border-bottom: 2px solid #bbb; }
 th.num, td.num { text-align: right; white-space: nowrap; }
+th.num { font-family: inherit; }
 tbody tr:nth-child(even) { background: #fafafa; }
 figure { margin: 1em 0; }
 figcaption { font-size: .9em; color: #444; margin-top: .3em; max-width: 75ch; }
 /* Transparent pixels show as a checkerboard, not as page white. */
 figure img { display: block; max-width: 100%; height: auto; border: 1px solid #ccc;
   background: repeating-conic-gradient(#ddd 0 25%, #fff 0 50%) 0 0 / 16px 16px; }
+img.upscaled { image-rendering: pixelated; }
 .row { display: flex; flex-wrap: wrap; gap: 16px; align-items: flex-start; }
 .row figure { margin: 0; }
 svg { max-width: 100%; height: auto; }

@@ -71,7 +71,8 @@ std::string svg_histogram(const HistogramChart& chart, int width, int height) {
         const std::string tip = std::string("[") + tick_label(chart.edges[i], 1e-4) + ", " + tick_label(chart.edges[i + 1], 1e-4) +
                                 "): " + tick_label(chart.counts[i], 1e-3);
         s += element("rect", {{"class", "bin"}, {"x", coord(x0)}, {"y", coord(y)}, {"width", coord(x1 - x0)},
-                              {"height", coord(base - y)}, {"fill", chart.bin_colours.empty() ? "#4a6fa5" : chart.bin_colours[i]}},
+                              {"height", coord(base - y)}, {"fill", chart.bin_colours.empty() ? "#4a6fa5" : chart.bin_colours[i]},
+                              {"stroke", "#555"}, {"stroke-width", "0.5"}},  // a near-white bin of a diverging map stays visible
                      "<title>" + tip + "</title>") + "\n";
     }
 

@@ -21,15 +21,16 @@ class HtmlReport {
 public:
     explicit HtmlReport(std::string title);
 
-    void heading(const std::string& text, int level = 2);  // level 2..4 (the title is h1)
+    void heading(const std::string& text, int level = 2);  // level 2..6 (the title is h1)
     void paragraph(const std::string& text);               // escaped
     void paragraph_html(const std::string& html);          // trusted markup; the caller escapes
     void verdict(bool pass, const std::string& text);      // big PASS / FAIL banner
     // Cells are text (escaped). Cells that read as numbers are right-aligned in monospace.
     void table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows,
                const std::string& caption = "");
-    // <img> with alt and the PNG's own width/height. Throws voxray::Error if png is not a PNG
-    // or alt is empty.
+    // <img> with alt and explicit width/height: the PNG's own, or a whole multiple of it (at
+    // most 8x, pixelated) for images under 256 pixels wide. Throws voxray::Error if png is not
+    // a PNG or alt is empty.
     void image(const std::vector<uint8_t>& png, const std::string& alt, const std::string& caption = "");
     void image(const ReportImage& image) { this->image(image.png, image.alt, image.caption); }
     // Several images side by side (e.g. views), each with its caption; wraps on narrow pages.

@@ -53,15 +53,16 @@ TEST(HtmlReport, PageIsSelfContainedWithTheLoadCheck) {
     EXPECT_EQ(html.find("url(http"), std::string::npos);
 }
 
-TEST(HtmlReport, ImagesCarryAltAndTheirOwnSize) {
+TEST(HtmlReport, ImagesCarryAltAndTheirSize) {
     HtmlReport report("images");
-    report.image(tiny_png(12, 7), "front \"view\"", "The front view");
-    report.images_row({{tiny_png(5, 3), "left", "Left"}, {tiny_png(6, 4), "right", "Right"}}, "Two views");
+    report.image(tiny_png(300, 2), "front \"view\"", "The front view");
+    report.images_row({{tiny_png(64, 48), "left", "Left"}, {tiny_png(5, 3), "right", "Right"}}, "Two views");
     const std::string html = report.html();
     EXPECT_EQ(count(html, "<img "), 3u);
-    EXPECT_NE(html.find("alt=\"front &quot;view&quot;\" width=\"12\" height=\"7\""), std::string::npos);
-    EXPECT_NE(html.find("alt=\"left\" width=\"5\" height=\"3\""), std::string::npos);
-    EXPECT_NE(html.find("alt=\"right\" width=\"6\" height=\"4\""), std::string::npos);
+    // 256 pixels wide or more: as is. Smaller: a whole multiple, at most 8x, pixelated.
+    EXPECT_NE(html.find("alt=\"front &quot;view&quot;\" width=\"300\" height=\"2\">"), std::string::npos);
+    EXPECT_NE(html.find("alt=\"left\" width=\"256\" height=\"192\" class=\"upscaled\">"), std::string::npos);
+    EXPECT_NE(html.find("alt=\"right\" width=\"40\" height=\"24\" class=\"upscaled\">"), std::string::npos);
     EXPECT_EQ(count(html, "src=\"data:image/png;base64,iVBORw0KGgo"), 3u);  // the PNG signature, base64
     EXPECT_NE(html.find("<figcaption>Two views</figcaption>"), std::string::npos);
 }
