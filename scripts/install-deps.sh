@@ -10,6 +10,7 @@ packages=(
   nlohmann-json3-dev zlib1g-dev libnifti2-dev lib3mf-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang
+  chromium
 )
 
 missing=()

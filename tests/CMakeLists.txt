@@ -11,3 +11,22 @@ gtest_discover_tests(voxray_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:voxray>)
 set_tests_properties(cli PROPERTIES TIMEOUT 300)
 add_test(NAME mesh_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh_cli_test.sh $<TARGET_FILE:voxray>)
+
+# The HTML report in a real browser (headless Chromium): every image decodes, no script or
+# console errors, and a screenshot is left in the build dir. The broken variants must fail.
+add_subdirectory(browser)
+set(VOXRAY_BROWSER_TEST bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/browser_test.sh $<TARGET_FILE:voxray_sample_report>
+    ${PROJECT_SOURCE_DIR}/scripts/check-report-in-browser.sh)
+set(VOXRAY_REPORTS ${CMAKE_CURRENT_BINARY_DIR}/browser/reports)
+add_test(NAME browser_report COMMAND ${VOXRAY_BROWSER_TEST} ${VOXRAY_REPORTS} good)
+add_test(NAME browser_report_broken_image COMMAND ${VOXRAY_BROWSER_TEST} ${VOXRAY_REPORTS} broken-image
+         "only [0-9]+ of [0-9]+ images loaded")
+add_test(NAME browser_report_script_error COMMAND ${VOXRAY_BROWSER_TEST} ${VOXRAY_REPORTS} script-error "Uncaught ReferenceError")
+add_test(NAME browser_report_console_error COMMAND ${VOXRAY_BROWSER_TEST} ${VOXRAY_REPORTS} console-error
+         "a deliberate console error")
+add_test(NAME browser_report_without_chromium COMMAND ${CMAKE_COMMAND} -E env VOXRAY_CHROMIUM=/nonexistent/chromium
+         ${VOXRAY_BROWSER_TEST} ${VOXRAY_REPORTS}/without-chromium good "install chromium \\(scripts/install-deps.sh\\)")
+# Each starts Chromium once or twice (about a second each); RUN_SERIAL keeps them off the
+# cores of the other tests.
+set_tests_properties(browser_report browser_report_broken_image browser_report_script_error
+                     browser_report_console_error browser_report_without_chromium PROPERTIES TIMEOUT 180 RUN_SERIAL ON)
