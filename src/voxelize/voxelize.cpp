@@ -365,7 +365,8 @@ Volume voxelize(const Bounds3f& bounds, const LineTracer& trace, const DistanceQ
         }
         stats.inside_voxels = inside;
         stats.disputed_voxels = disputed;
-        stats.inside_volume_mm3 = double(inside) * h * h * h;
+        const double voxel_mm3 = std::abs(glm::determinant(grid.world_from_index_linear()));
+        stats.inside_volume_mm3 = double(inside) * voxel_mm3;
         if (options.mode == VoxelizeMode::binary) {
             volume = Volume(grid, VoxelType::u8);
             uint8_t* out = volume.data<uint8_t>();
@@ -423,6 +424,14 @@ uint64_t voxelize_memory_bytes(const GridGeometry& grid, const VoxelizeOptions& 
 
 GridGeometry voxelize_grid(const Bounds3f& bounds, const VoxelizeOptions& options) {
     validate(options);
+    if (options.grid) {
+        if (options.mode != VoxelizeMode::binary)
+            throw Error(std::string("voxelize: a given grid supports binary mode only, not ") + voxelize_mode_name(options.mode));
+        const GridGeometry& g = *options.grid;
+        if (voxelize_memory_bytes(g, options) > options.max_memory_bytes)
+            throw Error("voxelize: the given grid needs more memory than the limit");
+        return g;
+    }
     const Vec3f ext = bounds.extent();
     if (bounds.empty() || !std::isfinite(ext.x) || !std::isfinite(ext.y) || !std::isfinite(ext.z))
         throw Error("voxelize: the solid's bounds are empty or not finite");

@@ -422,5 +422,28 @@ TEST(VoxelizeCsg, IsoSurfaceRadiusOfAntialiasedSphere) {
     EXPECT_NEAR(mean_at[4], mean_at[16], 0.005);  // sub-row sampling has converged at 4x4
 }
 
+// Onto a given anisotropic grid (a CT's 0.9 x 0.9 x 1.5 mm voxels, an origin off the lattice):
+// the inside count times the voxel volume is the sphere's volume, and other modes refuse.
+TEST(VoxelizeCsg, OntoAGivenAnisotropicGrid) {
+    const CsgNode root = csg_sphere(Vec3f(1.3f, -0.4f, 2.2f), 10.f);
+    const CsgSolid sphere(root);
+    GridGeometry g;
+    g.dims = Vec3i(30, 30, 20);
+    g.spacing = Vec3d(0.9, 0.9, 1.5);
+    g.origin = Vec3d(-12.0, -13.0, -12.5);
+    VoxelizeOptions o;
+    o.grid = g;
+    VoxelizeStats stats;
+    const Volume v = voxelize_csg(sphere, o, &stats);
+    EXPECT_EQ(v.dims(), g.dims);
+    EXPECT_EQ(v.geometry().origin, g.origin);
+    const double truth = 4.0 / 3.0 * kPi * 1000.0;
+    std::printf("sphere r=10 onto a 0.9x0.9x1.5 grid: %.2f mm^3 vs %.2f (%.3f%%)\n", stats.inside_volume_mm3, truth,
+                100 * (stats.inside_volume_mm3 / truth - 1));
+    EXPECT_NEAR(stats.inside_volume_mm3 / truth, 1.0, 0.01);
+    o.mode = VoxelizeMode::antialiased;
+    EXPECT_THROW(voxelize_csg(sphere, o), Error);
+}
+
 }  // namespace
 }  // namespace voxray
