@@ -30,9 +30,13 @@ struct IsosurfaceOptions {
 
 struct IsosurfaceStats {
     size_t triangles = 0, vertices = 0;
-    size_t projected = 0, unprojected = 0;  // vertices Newton moved onto the field / left where they were
+    // Vertices Newton put onto the field / left at their edge crossing: projection off, or it
+    // failed (moved more than a voxel, left the grid, did not converge), or the crossing lies
+    // within 1 % of a voxel corner (kept off the corner so that the vertices of the edges there
+    // stay apart; such a vertex is within 0.01 voxel of the surface).
+    size_t projected = 0, unprojected = 0;
     size_t cap_vertices = 0;                // on the grid-boundary caps: not on the iso-surface, not projected
-    double max_residual = 0;                // max |value - iso| over the non-cap vertices, after projection
+    double max_residual = 0;                // max |value - iso| over the projected vertices
     double seconds_extract = 0, seconds_project = 0;
 };
 

@@ -316,13 +316,12 @@ TriangleMesh extract_isosurface(const Volume& volume, const IsosurfaceOptions& o
             Vec3d world = g.world_from_index(index_positions[v]);
             if (kind[v] == kCap) {
                 ++n_caps;
-            } else if (field) {
-                if (kind[v] == kOnEdge)
-                    if (auto q = field->project(world, max_move, options.newton_steps)) {
-                        world = *q;
-                        ++n_projected;
-                    }
-                residual = std::max(residual, std::fabs(double(field->value(world)) - double(options.iso)));
+            } else if (field && kind[v] == kOnEdge) {
+                if (auto q = field->project(world, max_move, options.newton_steps)) {
+                    world = *q;
+                    ++n_projected;
+                    residual = std::max(residual, std::fabs(double(field->value(world)) - double(options.iso)));
+                }
             }
             mesh.positions[v] = Vec3f(world);
         }

@@ -91,7 +91,7 @@ TEST(Isosurface, SphereTricubicProjected) {
     expect_watertight(mesh, "tricubic sphere");
     EXPECT_GT(stats.projected, stats.vertices * 99 / 100);
     const IsoField field(v, o.sampling, o.iso);
-    EXPECT_LE(stats.max_residual, 50 * field.tolerance());
+    EXPECT_LE(stats.max_residual, field.tolerance());
     const SphereError e = measure_sphere(mesh);
     std::printf("sphere r=%g mm at 0.5 mm, tricubic projected: volume %+.3f%%, area %+.3f%%, radius error max %.4f rms %.4f mm, "
                 "max |value-iso| %.3g\n",
