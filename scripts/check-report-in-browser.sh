@@ -5,7 +5,9 @@
 #   2. no script errors (data-script-errors="0") and nothing on the browser console (a report
 #      writes nothing there, so any console line, an uncaught exception or console.error, is a
 #      defect);
-#   3. a screenshot of the page at 1200x2000 is written to SCREENSHOT.png.
+#   3. every embedded PNG is complete (strict base64, chunk CRCs, IEND, IDAT of the right
+#      size), which the browser does not check: it shows a truncated PNG's first rows as loaded;
+#   4. a screenshot of the page at 1200x2000 is written to SCREENSHOT.png.
 #   scripts/check-report-in-browser.sh REPORT.html SCREENSHOT.png
 # VOXRAY_CHROMIUM overrides the browser (default /usr/bin/chromium, Debian's package).
 set -uo pipefail
@@ -58,7 +60,52 @@ console=$(grep -E ':CONSOLE[:(]' "$work/log.txt")
 $(sed 's/^[^]]*] /  /' <<<"$console" | head -10)"
 [ "$errors" = 0 ] || fail "$errors script error(s) (data-script-errors) though none reached the console log"
 
-# 3: the screenshot, for a person (or an artifact viewer) to look at.
+# 3: what the browser forgives. A PNG cut short still "loads" (Chromium shows the rows it got,
+# and decode() resolves), so every embedded PNG is walked here: strict base64, signature, IHDR
+# first, chunk CRCs, IEND last, and IDAT inflating to exactly the rows IHDR promises.
+pngs=$(python3 - "$report" <<'PY'
+import base64, binascii, re, struct, sys, zlib
+html = open(sys.argv[1], encoding="utf-8").read()
+uris = re.findall(r'data:image/png;base64,([^"\')\s]*)', html)
+for n, text in enumerate(uris, 1):
+    def bad(why):
+        print(f"embedded PNG {n} of {len(uris)}: {why}"); sys.exit(1)
+    try:
+        png = base64.b64decode(text, validate=True)
+    except binascii.Error as e:
+        bad(f"invalid base64 ({e})")
+    if png[:8] != b"\x89PNG\r\n\x1a\n":
+        bad("no PNG signature")
+    at, chunks = 8, []
+    while at + 12 <= len(png):
+        length, kind = struct.unpack(">I4s", png[at:at + 8])
+        data = png[at + 8:at + 8 + length]
+        if len(data) != length or at + 12 + length > len(png):
+            bad(f"chunk {kind!r} cut short (truncated file)")
+        if zlib.crc32(kind + data) != struct.unpack(">I", png[at + 8 + length:at + 12 + length])[0]:
+            bad(f"chunk {kind!r} fails its CRC")
+        chunks.append((kind, data))
+        at += 12 + length
+    kinds = [k for k, _ in chunks]
+    if not kinds or kinds[0] != b"IHDR":
+        bad("IHDR is not the first chunk")
+    if kinds[-1] != b"IEND" or at != len(png):
+        bad("does not end with IEND (truncated file)")
+    w, h, depth, colour, _, _, interlace = struct.unpack(">IIBBBBB", chunks[0][1])
+    channels = {0: 1, 2: 3, 3: 1, 4: 2, 6: 4}.get(colour)
+    if channels is None:
+        bad(f"unknown colour type {colour}")
+    try:
+        pixels = zlib.decompress(b"".join(d for k, d in chunks if k == b"IDAT"))
+    except zlib.error as e:
+        bad(f"IDAT does not inflate ({e})")
+    if interlace == 0 and len(pixels) != h * (1 + (w * channels * depth + 7) // 8):
+        bad(f"IDAT holds {len(pixels)} bytes, {w}x{h} needs {h * (1 + (w * channels * depth + 7) // 8)}")
+print(len(uris))
+PY
+) || fail "$pngs"
+
+# 4: the screenshot, for a person (or an artifact viewer) to look at.
 rm -f "$screenshot"
 run_chromium shot --hide-scrollbars --window-size=1200,2000 --screenshot="$(realpath -m "$screenshot")" "$url" \
   >"$work/shot.txt" 2>&1
@@ -66,4 +113,4 @@ rc=$?
 [ $rc -eq 0 ] || fail "the screenshot run exited with status $rc"
 [ -s "$screenshot" ] || fail "no screenshot was written to $screenshot"
 
-echo "check-report-in-browser: $report: all $total images loaded, no script or console errors; screenshot $screenshot"
+echo "check-report-in-browser: $report: all $total images loaded ($pngs embedded PNGs complete), no script or console errors; screenshot $screenshot"

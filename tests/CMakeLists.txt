@@ -21,6 +21,8 @@ set(VOXRAY_REPORTS ${CMAKE_CURRENT_BINARY_DIR}/browser/reports)
 add_test(NAME browser_report COMMAND ${VOXRAY_BROWSER_TEST} ${VOXRAY_REPORTS} good)
 add_test(NAME browser_report_broken_image COMMAND ${VOXRAY_BROWSER_TEST} ${VOXRAY_REPORTS} broken-image
          "only [0-9]+ of [0-9]+ images loaded")
+add_test(NAME browser_report_truncated_image COMMAND ${VOXRAY_BROWSER_TEST} ${VOXRAY_REPORTS} truncated-image
+         "embedded PNG 3 of 3: chunk b'IDAT' cut short")
 add_test(NAME browser_report_script_error COMMAND ${VOXRAY_BROWSER_TEST} ${VOXRAY_REPORTS} script-error "Uncaught ReferenceError")
 add_test(NAME browser_report_console_error COMMAND ${VOXRAY_BROWSER_TEST} ${VOXRAY_REPORTS} console-error
          "a deliberate console error")
@@ -28,5 +30,5 @@ add_test(NAME browser_report_without_chromium COMMAND ${CMAKE_COMMAND} -E env VO
          ${VOXRAY_BROWSER_TEST} ${VOXRAY_REPORTS}/without-chromium good "install chromium \\(scripts/install-deps.sh\\)")
 # Each starts Chromium once or twice (about a second each); RUN_SERIAL keeps them off the
 # cores of the other tests.
-set_tests_properties(browser_report browser_report_broken_image browser_report_script_error
+set_tests_properties(browser_report browser_report_broken_image browser_report_truncated_image browser_report_script_error
                      browser_report_console_error browser_report_without_chromium PROPERTIES TIMEOUT 180 RUN_SERIAL ON)

@@ -57,9 +57,18 @@ std::string figure_of(const std::string& content, const std::string& caption, co
 // factor, pixelated, so each pixel stays a crisp square and nothing is invented between them.
 constexpr int kMinDisplayWidth = 256, kMaxUpscale = 8;
 
+// A PNG cut short still shows in a browser (its first rows) and counts as loaded there, so a
+// truncated one is refused here: a complete PNG ends with the 12 bytes of an empty IEND chunk.
+void check_ends_with_iend(const std::vector<uint8_t>& png) {
+    static constexpr uint8_t iend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
+    if (png.size() < 12 || !std::equal(iend, iend + 12, png.end() - 12))
+        throw Error("a report image is a truncated PNG (" + std::to_string(png.size()) + " bytes without the closing IEND chunk)");
+}
+
 std::string img_tag(const std::vector<uint8_t>& png, const std::string& alt) {
     if (alt.empty()) throw Error("a report image needs alt text (what it shows)");
     const auto [w, h] = png_dimensions(png);
+    check_ends_with_iend(png);
     const int scale = std::clamp(kMinDisplayWidth / std::max(w, 1), 1, kMaxUpscale);
     return "<img src=\"" + png_data_uri(png) + "\" alt=\"" + html_escape(alt) + "\" width=\"" + std::to_string(w * scale) +
            "\" height=\"" + std::to_string(h * scale) + "\"" + (scale > 1 ? " class=\"upscaled\"" : "") + ">";

@@ -1,6 +1,6 @@
 // Writes a sample report for the browser test: a render of the built-in scene in two views, a
 // histogram, a colour legend and a table, the blocks compare's report is made of.
-//   voxray_sample_report OUT.html [good|broken-image|script-error|console-error]
+//   voxray_sample_report OUT.html [good|broken-image|truncated-image|script-error|console-error]
 // The broken variants add one defect each; scripts/check-report-in-browser.sh must catch it.
 #include <cstdio>
 #include <string>
@@ -73,7 +73,7 @@ report::HtmlReport sample_report() {
 
 int main(int argc, char** argv) {
     if (argc < 2 || argc > 3) {
-        std::fprintf(stderr, "usage: %s OUT.html [good|broken-image|script-error|console-error]\n", argv[0]);
+        std::fprintf(stderr, "usage: %s OUT.html [good|broken-image|truncated-image|script-error|console-error]\n", argv[0]);
         return 2;
     }
     const std::string variant = argc == 3 ? argv[2] : "good";
@@ -81,12 +81,18 @@ int main(int argc, char** argv) {
         report::HtmlReport page = sample_report();
         if (variant == "broken-image")
             page.paragraph_html("<img src=\"data:image/png;base64,@@not-base64@@\" alt=\"broken on purpose\" width=\"64\" height=\"48\">");
-        else if (variant == "script-error")
+        else if (variant == "truncated-image") {
+            // HtmlReport::image refuses a truncated PNG, so it is written by hand: what the
+            // browser shows as loaded and only the checker's PNG walk catches.
+            std::vector<uint8_t> png = report::encode_png(render_default_scene());
+            png.resize(png.size() / 2);
+            page.paragraph_html("<img src=\"" + report::png_data_uri(png) + "\" alt=\"half a PNG on purpose\" width=\"64\" height=\"48\">");
+        } else if (variant == "script-error")
             page.paragraph_html("<script>voxray_no_such_function();</script>");
         else if (variant == "console-error")
             page.paragraph_html("<script>console.error('voxray: a deliberate console error');</script>");
         else if (variant != "good")
-            throw Error("unknown variant '" + variant + "'; use good, broken-image, script-error or console-error");
+            throw Error("unknown variant '" + variant + "'; use good, broken-image, truncated-image, script-error or console-error");
         page.write(argv[1]);
     } catch (const Error& e) {
         std::fprintf(stderr, "voxray_sample_report: %s\n", e.what());

@@ -30,7 +30,7 @@ public:
                const std::string& caption = "");
     // <img> with alt and explicit width/height: the PNG's own, or a whole multiple of it (at
     // most 8x, pixelated) for images under 256 pixels wide. Throws voxray::Error if png is not
-    // a PNG or alt is empty.
+    // a complete PNG (signature, IHDR, closing IEND) or alt is empty.
     void image(const std::vector<uint8_t>& png, const std::string& alt, const std::string& caption = "");
     void image(const ReportImage& image) { this->image(image.png, image.alt, image.caption); }
     // Several images side by side (e.g. views), each with its caption; wraps on narrow pages.

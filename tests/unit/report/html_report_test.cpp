@@ -71,6 +71,9 @@ TEST(HtmlReport, ImageNeedsAltTextAndAPng) {
     HtmlReport report("bad");
     EXPECT_THROW(report.image(tiny_png(2, 2), ""), Error);
     EXPECT_THROW(report.image(std::vector<uint8_t>{1, 2, 3}, "junk"), Error);
+    std::vector<uint8_t> truncated = tiny_png(8, 8);
+    truncated.resize(truncated.size() / 2);  // signature and IHDR intact, the rest cut off
+    EXPECT_THROW(report.image(truncated, "half a PNG"), Error);
     EXPECT_THROW(report.images_row({{tiny_png(2, 2), "", ""}}), Error);
 }
 
