@@ -25,7 +25,8 @@ public:
     void paragraph(const std::string& text);               // escaped
     void paragraph_html(const std::string& html);          // trusted markup; the caller escapes
     void verdict(bool pass, const std::string& text);      // big PASS / FAIL banner
-    // Cells are text (escaped). Cells that read as numbers are right-aligned in monospace.
+    // Cells are text (escaped). A column whose cells all read as numbers ("0.031", "-2e-3",
+    // "97.5 %"; "-", "n/a" and empty cells aside) is right-aligned in monospace.
     void table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows,
                const std::string& caption = "");
     // <img> with alt and explicit width/height: the PNG's own, or a whole multiple of it (at
