@@ -289,8 +289,9 @@ void read_ply(std::string_view b, const std::string& name, const MeshReadOptions
                 throw Error(at_line(name, e.line), "PLY vertex element needs properties x, y and z");
             if (e.count > std::numeric_limits<uint32_t>::max())
                 throw Error(at_line(name, e.line), "more than 2^32 vertices");
-            check_memory(e.count * (sizeof(uint32_t) + sizeof(Vec3f) + 32), options, at_line(name, e.line),
-                         std::to_string(e.count) + " vertices");
+            const uint64_t scalar_count = uint64_t(std::count_if(e.properties.begin(), e.properties.end(), is_vertex_scalar));
+            check_memory(e.count * (sizeof(uint32_t) + sizeof(Vec3f) + 32 + sizeof(float) * scalar_count), options,
+                         at_line(name, e.line), std::to_string(e.count) + " vertices");
             vertex_map.reserve(size_t(e.count));
             merge.reserve(size_t(e.count));
             have_vertices = true;

@@ -279,6 +279,9 @@ TriangleMesh extract_isosurface(const Volume& volume, const IsosurfaceOptions& o
     std::vector<Vec3d> index_positions(vertex_count);
     std::vector<uint8_t> kind(vertex_count);
     mesh.triangles.resize(triangle_count);
+    // Loops are counter-clockwise in index space; a mirroring grid (direction matrix or
+    // spacing with negative determinant, e.g. a flipped axis) turns them round in the world.
+    const bool mirrored = glm::determinant(volume.geometry().world_from_index_linear()) < 0.0;
     tbb::parallel_for(0, chunks, [&](int c) {
         const ChunkMesh& part = parts[size_t(c)];
         std::copy(part.vertices.begin(), part.vertices.end(), index_positions.begin() + ptrdiff_t(offset[size_t(c)]));
@@ -293,6 +296,7 @@ TriangleMesh extract_isosurface(const Volume& volume, const IsosurfaceOptions& o
             Triangle tri = part.triangles[t];
             for (int k = 0; k < 3; ++k)
                 tri[k] = uint32_t(tri[k] & kTopLayer ? top_base + (tri[k] & ~kTopLayer) : offset[size_t(c)] + tri[k]);
+            if (mirrored) std::swap(tri[1], tri[2]);
             mesh.triangles[tri_offset[size_t(c)] + t] = tri;
         }
     });

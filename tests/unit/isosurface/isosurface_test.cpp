@@ -10,6 +10,7 @@
 #include "voxray/analysis/isosurface.h"
 #include "voxray/analysis/iso_field.h"
 #include "voxray/mesh/mesh_diagnostics.h"
+#include "voxray/volume/phantom/analytic_fields.h"
 #include "voxray/volume/phantom/phantom.h"
 #include "voxray/volume/volume.h"
 
@@ -208,6 +209,37 @@ TEST(Isosurface, ResultDoesNotDependOnChunking) {
         o.iso = 127.5f;
         expect_watertight(extract_isosurface(v, o), "chunked sphere");
     }
+}
+
+// A sphere sampled from the analytic field on a rotated, mirrored (det < 0), anisotropic grid:
+// the mesh is in world millimetres and still outward-oriented.
+TEST(Isosurface, RotatedMirroredAnisotropicGrid) {
+    GridGeometry g;
+    g.dims = Vec3i(44, 36, 30);
+    g.spacing = Vec3d(0.55, 0.7, 0.85);
+    const double c = std::cos(0.5), s = std::sin(0.5);
+    g.direction = Mat3d(Vec3d(c, s, 0), Vec3d(-s, c, 0), Vec3d(0, 0, -1));  // k axis flipped
+    g.origin = -(g.direction * (g.spacing * Vec3d(g.dims - 1) * 0.5)) + Vec3d(0.3, -0.2, 0.1);
+    Volume v(g, VoxelType::f32);
+    const Vec3d centre(0.3, -0.2, 0.1);
+    EdgeParams edge;
+    edge.blur_mm = 0.7;
+    edge.material = 1000;
+    for (int k = 0; k < g.dims.z; ++k)
+        for (int j = 0; j < g.dims.y; ++j)
+            for (int i = 0; i < g.dims.x; ++i)
+                v.data<float>()[v.index(i, j, k)] =
+                    float(sphere_field(g.world_from_index(Vec3d(i, j, k)) - centre, 8.0, edge).value);
+    v.update_range();
+    IsosurfaceOptions o;
+    o.iso = 500.0f;
+    o.sampling.reconstruction = Reconstruction::tricubic_bspline;
+    o.sampling.prefilter = true;
+    const TriangleMesh mesh = extract_isosurface(v, o);
+    expect_watertight(mesh, "rotated mirrored grid");
+    const MeshDiagnostics d = diagnose_mesh(mesh);
+    EXPECT_NEAR(d.signed_volume_mm3 / (4.0 / 3.0 * kPi * 512.0), 1.0, 0.01);
+    for (const Vec3f& p : mesh.positions) ASSERT_NEAR(glm::length(Vec3d(p) - centre), 8.0, 0.02);
 }
 
 // The speed figure on a 512^3 u16 sphere phantom (printed, not asserted). The phantom itself
