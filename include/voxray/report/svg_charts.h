@@ -23,7 +23,8 @@ struct HistogramChart {
 // Throws voxray::Error on mismatched sizes or non-increasing edges.
 std::string svg_histogram(const HistogramChart& chart, int width = 640, int height = 260);
 
-// The scale beside a false-colour image: a gradient through the stops, ticks at their values.
+// The scale beside a false-colour image: a gradient through the stops, evenly spaced round
+// ticks over their range (not one per stop: a 256-stop colour map would be unreadable).
 struct ColourLegend {
     std::vector<std::pair<double, std::string>> stops;  // value -> CSS colour, increasing values
     std::string units;                                  // e.g. "mm", shown after the scale
