@@ -1,0 +1,1 @@
+target_sources(voxray_tests PRIVATE iso_threshold_test.cpp)
