@@ -43,9 +43,9 @@ public:
     // transpose of the grid's index -> world matrix.
     Vec3d gradient(const Vec3d& world) const;
 
-    // Newton steps along the gradient from `world` onto value == iso. nullopt when a step leaves
-    // the grid, the point moves farther than max_move_mm from where it started, the gradient
-    // vanishes, or |value - iso| <= tolerance() is not reached within max_steps.
+    // Newton steps along the gradient from `world` onto value == iso. nullopt when `world` or a
+    // step lies outside the grid, the point moves farther than max_move_mm from where it started,
+    // the gradient vanishes, or |value - iso| <= tolerance() is not reached within max_steps.
     std::optional<Vec3d> project(const Vec3d& world, double max_move_mm, int max_steps = 8) const;
 
     // The crossing of value == iso on the line p + s * dir closest to p (smallest |s|), with

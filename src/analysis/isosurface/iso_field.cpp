@@ -89,6 +89,7 @@ Vec3d IsoField::gradient(const Vec3d& world) const {
 }
 
 std::optional<Vec3d> IsoField::project(const Vec3d& world, double max_move_mm, int max_steps) const {
+    if (!inside_grid(world)) return std::nullopt;  // the clamped value there is not the field's
     Vec3d p = world;
     double g = double(value(p)) - m_iso;
     for (int step = 0; step < max_steps && std::fabs(g) > m_tolerance; ++step) {
