@@ -1,0 +1,66 @@
+// `voxray compare`: how far a mesh lies from the sub-voxel iso-surface of the volume it was
+// reconstructed from (seed 003 §1.1, §2). The steps, each in its own file here:
+//   iso-surface   extract_isosurface + IsoField (src/analysis/isosurface): marching cubes with
+//                 consistent topology, vertices projected onto the reconstructed field;
+//   samples       every vertex plus area-uniform face points, on both surfaces (surface_samples);
+//   distances     mesh -> iso and iso -> mesh, signed by the field (deviation);
+//   statistics    area-weighted, per direction, Hausdorff (deviation_stats);
+//   overlap       the mesh voxelized on the volume's grid against the thresholded volume (overlap);
+//   regions       clusters of out-of-tolerance area on the mesh (regions);
+//   alignment     optional point-to-plane ICP before measuring (icp), unit/axis hints (space_hints).
+// The report (HTML, JSON, CSV, PLY, PNG) is written by compare_report.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "voxray/analysis/compare/deviation.h"
+#include "voxray/analysis/compare/deviation_stats.h"
+#include "voxray/analysis/compare/overlap.h"
+#include "voxray/analysis/compare/regions.h"
+#include "voxray/analysis/isosurface.h"
+#include "voxray/mesh/triangle_mesh.h"
+#include "voxray/volume/volume.h"
+
+namespace voxray {
+
+struct CompareOptions {
+    std::optional<double> iso;          // nullopt: --iso auto
+    double tolerance_mm = 0.1;
+    // The verdict: pass when at least this fraction of the area is within +-tolerance in both
+    // directions (no-data area counts against it).
+    double pass_fraction = 0.95;
+    SamplingDesc sampling{};            // trilinear (default) or tricubic B-spline with prefilter
+    double samples_per_mm2 = 4.0;       // face points per mm^2 on each surface (plus every vertex)
+    double search_mm = 0.0;             // 0: 10 voxels
+    bool align_icp = false, icp_scale = false;
+    bool overlap = true;                // voxelize the mesh on the volume's grid (Dice, Jaccard)
+    bool quiet = true;
+};
+
+struct CompareResult {
+    double iso = 0;
+    std::string iso_how;                // "given" or the auto threshold's sentence
+    TriangleMesh mesh;                  // as measured (after alignment)
+    TriangleMesh iso_surface;
+    IsosurfaceStats iso_stats;
+    std::vector<SurfaceSample> mesh_samples, iso_samples;
+    std::vector<SampleDeviation> mesh_to_iso, iso_to_mesh;
+    DeviationStats mesh_stats, iso_stats_dev;
+    double hausdorff_mm = 0;            // symmetric: max of the two one-sided
+    double bbox_diagonal_mm = 0;        // of the volume's iso-surface: MeshLab's scale for distances
+    std::vector<float> vertex_deviation;  // per mesh vertex (mesh -> iso), NaN for no data
+    std::optional<VolumeOverlap> overlap;
+    std::vector<DeviationRegion> regions;
+    bool pass = false;
+    std::vector<std::string> notes;     // what the user should know (hints, alignment, no data)
+    Mat4d alignment{1.0};
+    std::string alignment_text;
+    struct Seconds { double iso = 0, sampling = 0, mesh_to_iso = 0, iso_to_mesh = 0, overlap = 0, regions = 0, align = 0; } seconds;
+};
+
+// `mesh` is in the volume's world coordinates (mm) already (units and axis convention applied).
+CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh, const CompareOptions& options);
+
+}  // namespace voxray

@@ -1,0 +1,69 @@
+#include "voxray/analysis/compare/deviation_stats.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "voxray/core/error.h"
+
+namespace voxray {
+
+double weighted_quantile(std::vector<std::pair<double, double>> vw, double q) {
+    if (vw.empty()) return std::nan("");
+    std::sort(vw.begin(), vw.end());
+    double total = 0;
+    for (const auto& [v, w] : vw) total += w;
+    const double target = q * total;
+    double acc = 0;
+    for (const auto& [v, w] : vw) {
+        acc += w;
+        if (acc >= target) return v;
+    }
+    return vw.back().first;
+}
+
+DeviationStats deviation_stats(const std::vector<SurfaceSample>& samples, const std::vector<SampleDeviation>& deviations,
+                               double tolerance_mm) {
+    if (samples.size() != deviations.size()) throw Error("deviation_stats: one deviation per sample is needed");
+    DeviationStats s;
+    s.samples = samples.size();
+    s.tolerance = tolerance_mm;
+    std::vector<std::pair<double, double>> vw;
+    vw.reserve(samples.size());
+    double sum = 0, sum_abs = 0, sum2 = 0, within = 0;
+    s.min = INFINITY, s.max = -INFINITY;
+    for (size_t i = 0; i < samples.size(); ++i) {
+        const double w = samples[i].weight_mm2;
+        const SampleDeviation& d = deviations[i];
+        if (d.no_data != NoData::none) {
+            s.no_data_area_mm2 += w;
+            (d.no_data == NoData::outside_volume ? s.outside_volume : s.no_surface)++;
+            continue;
+        }
+        const double x = d.distance;
+        ++s.with_data;
+        s.area_mm2 += w;
+        sum += w * x, sum_abs += w * std::abs(x), sum2 += w * x * x;
+        within += std::abs(x) <= tolerance_mm ? w : 0.0;
+        s.min = std::min(s.min, x), s.max = std::max(s.max, x);
+        s.hausdorff = std::max(s.hausdorff, std::abs(x));
+        vw.emplace_back(x, w);
+    }
+    if (s.with_data == 0 || !(s.area_mm2 > 0)) {
+        s.min = s.max = s.mean = s.mean_abs = s.rms = s.stddev = std::nan("");
+        s.p1 = s.p5 = s.p50 = s.p95 = s.p99 = std::nan("");
+        return s;
+    }
+    s.mean = sum / s.area_mm2;
+    s.mean_abs = sum_abs / s.area_mm2;
+    s.rms = std::sqrt(sum2 / s.area_mm2);
+    s.stddev = std::sqrt(std::max(0.0, sum2 / s.area_mm2 - s.mean * s.mean));
+    s.within_tolerance = within / s.area_mm2;
+    s.p1 = weighted_quantile(vw, 0.01);
+    s.p5 = weighted_quantile(vw, 0.05);
+    s.p50 = weighted_quantile(vw, 0.50);
+    s.p95 = weighted_quantile(vw, 0.95);
+    s.p99 = weighted_quantile(vw, 0.99);
+    return s;
+}
+
+}  // namespace voxray

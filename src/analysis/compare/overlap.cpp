@@ -1,0 +1,69 @@
+#include "voxray/analysis/compare/overlap.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "voxray/voxelize/voxelize.h"
+
+namespace voxray {
+
+namespace {
+
+// The index box of the grid that covers `b` (world) plus a margin, clamped to the grid.
+void index_box(const GridGeometry& g, const Bounds3f& b, int margin, Vec3i& lo, Vec3i& hi) {
+    lo = g.dims, hi = Vec3i(-1);
+    for (int c = 0; c < 8; ++c) {
+        const Vec3d corner(c & 1 ? b.hi.x : b.lo.x, c & 2 ? b.hi.y : b.lo.y, c & 4 ? b.hi.z : b.lo.z);
+        const Vec3d x = g.index_from_world(corner);
+        lo = glm::min(lo, Vec3i(glm::floor(x)) - margin);
+        hi = glm::max(hi, Vec3i(glm::ceil(x)) + margin);
+    }
+    lo = glm::clamp(lo, Vec3i(0), g.dims - 1);
+    hi = glm::clamp(hi, Vec3i(0), g.dims - 1);
+}
+
+}  // namespace
+
+VolumeOverlap volume_overlap(const Volume& volume, double iso, const MeshBvh& mesh) {
+    const GridGeometry& g = volume.geometry();
+    VolumeOverlap o;
+    o.voxel_mm3 = std::abs(glm::determinant(g.world_from_index_linear()));
+    Vec3i lo, hi;
+    index_box(g, mesh.bounds(), 2, lo, hi);
+    const bool any = hi.x >= lo.x && hi.y >= lo.y && hi.z >= lo.z;
+    Volume inside;
+    if (any) {
+        GridGeometry sub = g;
+        sub.dims = hi - lo + 1;
+        sub.origin = g.world_from_index(Vec3d(lo));
+        VoxelizeOptions vo;
+        vo.grid = sub;
+        inside = voxelize_mesh(mesh, vo);
+    }
+    uint64_t both = 0, mesh_only = 0, volume_only = 0;
+    visit_voxel_type(volume.type(), [&](auto tag) {
+        using T = decltype(tag);
+        const T* d = volume.data<T>();
+        size_t idx = 0;
+        for (int k = 0; k < g.dims.z; ++k)
+            for (int j = 0; j < g.dims.y; ++j)
+                for (int i = 0; i < g.dims.x; ++i, ++idx) {
+                    const bool material = double(d[idx]) > iso;
+                    const bool in_box = any && i >= lo.x && i <= hi.x && j >= lo.y && j <= hi.y && k >= lo.z && k <= hi.z;
+                    const bool in_mesh = in_box && inside.data<uint8_t>()[inside.index(i - lo.x, j - lo.y, k - lo.z)] != 0;
+                    both += material && in_mesh;
+                    mesh_only += !material && in_mesh;
+                    volume_only += material && !in_mesh;
+                }
+    });
+    o.mesh_mm3 = double(both + mesh_only) * o.voxel_mm3;
+    o.volume_mm3 = double(both + volume_only) * o.voxel_mm3;
+    o.excess_mm3 = double(mesh_only) * o.voxel_mm3;
+    o.missing_mm3 = double(volume_only) * o.voxel_mm3;
+    const double sum = double(2 * both + mesh_only + volume_only);
+    o.dice = sum > 0 ? 2.0 * double(both) / sum : 1.0;
+    o.jaccard = (both + mesh_only + volume_only) > 0 ? double(both) / double(both + mesh_only + volume_only) : 1.0;
+    return o;
+}
+
+}  // namespace voxray

@@ -1,0 +1,196 @@
+// voxray compare against closed forms (issue 5, "Accuracy"):
+//  - an icosphere of circumradius R against a volume whose iso-surface is the sphere of radius r:
+//    every mesh sample's signed deviation is |p - c| - r, every iso sample's is its distance to
+//    the polyhedron (computed here by brute force over the faces, in double);
+//  - a sphere mesh with a known 0.3 mm bump: the deviation map finds it, amplitude within 0.02
+//    voxel;
+//  - the volume's own extracted iso-surface: deviation ~0; shifted by half a voxel: fails.
+// The volume is the signed distance r - |x - c| sampled on the grid (f32), so its trilinear
+// iso-surface is the sphere to within the interpolation error of |x| (~h^2 / (4 r)).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "voxray/analysis/compare/compare.h"
+
+namespace voxray {
+namespace {
+
+constexpr double kH = 0.5;                    // voxel, mm
+const Vec3d kCentre(0.13, -0.21, 0.07);       // off the lattice
+constexpr double kR = 10.0;                   // the volume's sphere
+
+Volume sphere_distance_volume() {
+    GridGeometry g;
+    g.dims = Vec3i(56);
+    g.spacing = Vec3d(kH);
+    g.origin = Vec3d(-13.75);
+    Volume v(g, VoxelType::f32);
+    float* d = v.data<float>();
+    for (int k = 0; k < 56; ++k)
+        for (int j = 0; j < 56; ++j)
+            for (int i = 0; i < 56; ++i)
+                d[v.index(i, j, k)] = float(kR - glm::length(g.world_from_index(Vec3d(i, j, k)) - kCentre));
+    v.update_range();
+    return v;
+}
+
+// Icosahedron subdivided `levels` times, vertices pushed to radius R about kCentre.
+TriangleMesh icosphere(int levels, double R) {
+    const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+    std::vector<Vec3d> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                            {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    std::vector<glm::u32vec3> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                                   {11, 10, 2}, {10, 7, 6}, {7, 1, 8},   {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                                   {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+    for (Vec3d& p : v) p = glm::normalize(p);
+    for (int l = 0; l < levels; ++l) {
+        std::map<std::pair<uint32_t, uint32_t>, uint32_t> mid;
+        auto midpoint = [&](uint32_t a, uint32_t b) {
+            const auto key = std::minmax(a, b);
+            auto it = mid.find(key);
+            if (it != mid.end()) return it->second;
+            v.push_back(glm::normalize(v[a] + v[b]));
+            return mid[key] = uint32_t(v.size() - 1);
+        };
+        std::vector<glm::u32vec3> next;
+        for (const auto& tri : f) {
+            const uint32_t a = midpoint(tri.x, tri.y), b = midpoint(tri.y, tri.z), c = midpoint(tri.z, tri.x);
+            next.insert(next.end(), {{tri.x, a, c}, {tri.y, b, a}, {tri.z, c, b}, {a, b, c}});
+        }
+        f.swap(next);
+    }
+    TriangleMesh m;
+    for (const Vec3d& p : v) m.positions.push_back(Vec3f(kCentre + R * p));
+    m.triangles = f;
+    return m;
+}
+
+// Distance from p to the closest point of triangle abc (Ericson, Real-Time Collision Detection 5.1.5).
+double point_triangle_distance(const Vec3d& p, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
+    const Vec3d ab = b - a, ac = c - a, ap = p - a;
+    const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+    if (d1 <= 0 && d2 <= 0) return glm::length(p - a);
+    const Vec3d bp = p - b;
+    const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+    if (d3 >= 0 && d4 <= d3) return glm::length(p - b);
+    const double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0 && d1 >= 0 && d3 <= 0) return glm::length(p - (a + ab * (d1 / (d1 - d3))));
+    const Vec3d cp = p - c;
+    const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+    if (d6 >= 0 && d5 <= d6) return glm::length(p - c);
+    const double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0 && d2 >= 0 && d6 <= 0) return glm::length(p - (a + ac * (d2 / (d2 - d6))));
+    const double va = d3 * d6 - d5 * d4;
+    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+        return glm::length(p - (b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)))));
+    const double denom = 1.0 / (va + vb + vc);
+    return glm::length(p - (a + ab * (vb * denom) + ac * (vc * denom)));
+}
+
+double distance_to_mesh(const TriangleMesh& m, const Vec3d& p) {
+    double best = INFINITY;
+    for (const auto& t : m.triangles)
+        best = std::min(best, point_triangle_distance(p, Vec3d(m.positions[t.x]), Vec3d(m.positions[t.y]), Vec3d(m.positions[t.z])));
+    return best;
+}
+
+CompareOptions options() {
+    CompareOptions o;
+    o.iso = 0.0;
+    o.tolerance_mm = 0.1;
+    o.samples_per_mm2 = 2.0;
+    return o;
+}
+
+TEST(CompareAccuracy, IcosphereAgainstTheSphereMatchesClosedForm) {
+    const Volume volume = sphere_distance_volume();
+    const double R = 10.3;
+    const TriangleMesh ico = icosphere(3, R);
+    const CompareResult r = run_compare(volume, ico, options());
+
+    double max_err_mesh = 0, max_truth_mesh = 0;
+    for (size_t i = 0; i < r.mesh_samples.size(); ++i) {
+        const double truth = glm::length(r.mesh_samples[i].point - kCentre) - kR;
+        ASSERT_TRUE(std::isfinite(r.mesh_to_iso[i].distance));
+        max_err_mesh = std::max(max_err_mesh, std::abs(r.mesh_to_iso[i].distance - truth));
+        max_truth_mesh = std::max(max_truth_mesh, std::abs(truth));
+    }
+    double max_err_iso = 0, max_truth_iso = 0;
+    for (size_t i = 0; i < r.iso_samples.size(); i += 7) {  // every 7th: brute force is O(faces)
+        // Inside the icosphere (its inradius exceeds r), so the mesh lies outside: positive.
+        const double truth = distance_to_mesh(ico, r.iso_samples[i].point);
+        max_err_iso = std::max(max_err_iso, std::abs(r.iso_to_mesh[i].distance - truth));
+        max_truth_iso = std::max(max_truth_iso, truth);
+    }
+    std::printf("icosphere R=%.1f vs sphere r=%.1f at h=%.1f: mesh->iso max error %.5f mm (%.4f voxel) over %zu samples; "
+                "iso->mesh max error %.5f mm (%.4f voxel); Hausdorff %.4f / %.4f mm (closed form %.4f / %.4f)\n",
+                R, kR, kH, max_err_mesh, max_err_mesh / kH, r.mesh_samples.size(), max_err_iso, max_err_iso / kH,
+                r.mesh_stats.hausdorff, r.iso_stats_dev.hausdorff, max_truth_mesh, max_truth_iso);
+    EXPECT_LT(max_err_mesh, 0.02 * kH);
+    EXPECT_LT(max_err_iso, 0.02 * kH);
+    EXPECT_NEAR(r.mesh_stats.hausdorff, R - kR, 0.02 * kH);  // at the vertices
+    EXPECT_NEAR(r.iso_stats_dev.hausdorff, max_truth_iso, 0.02 * kH);
+    EXPECT_GT(r.mesh_stats.min, 0.0);  // all excess: the mesh is outside everywhere
+    EXPECT_FALSE(r.pass);              // 0.3 mm is beyond the 0.1 mm tolerance
+}
+
+TEST(CompareAccuracy, KnownBumpIsFoundWithItsAmplitude) {
+    const Volume volume = sphere_distance_volume();
+    TriangleMesh mesh = icosphere(5, kR);
+    const Vec3d axis = glm::normalize(Vec3d(1, 1, 1));
+    const double amplitude = 0.3, sigma = 2.0;
+    std::vector<double> truth(mesh.positions.size());
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+        const Vec3d n = glm::normalize(Vec3d(mesh.positions[i]) - kCentre);
+        const double along = glm::length(kR * n - kR * axis);  // chord distance from the bump's centre
+        const double bump = amplitude * std::exp(-0.5 * along * along / (sigma * sigma));
+        mesh.positions[i] = Vec3f(kCentre + (kR + bump) * n);
+        truth[i] = glm::length(Vec3d(mesh.positions[i]) - kCentre) - kR;
+    }
+    const CompareResult r = run_compare(volume, mesh, options());
+    double max_err = 0;
+    for (size_t i = 0; i < mesh.positions.size(); ++i) max_err = std::max(max_err, std::abs(r.vertex_deviation[i] - truth[i]));
+    ASSERT_FALSE(r.regions.empty());
+    const DeviationRegion& worst = r.regions[0];
+    const Vec3d expected_centre = kCentre + kR * axis;
+    std::printf("bump %.2f mm: per-vertex max error %.5f mm (%.4f voxel); worst region %.2f mm^2 at %.2f mm from the bump, "
+                "extreme %+.4f mm, %zu regions\n",
+                amplitude, max_err, max_err / kH, worst.area_mm2, glm::length(worst.centre - expected_centre),
+                worst.extreme_mm, r.regions.size());
+    EXPECT_LT(max_err, 0.02 * kH);
+    EXPECT_TRUE(worst.excess);
+    EXPECT_NEAR(worst.extreme_mm, amplitude, 0.02 * kH);
+    EXPECT_LT(glm::length(worst.centre - expected_centre), 0.5);
+    EXPECT_EQ(r.regions.size(), 1u);
+}
+
+TEST(CompareAccuracy, OwnIsoSurfaceIsNearZeroAndAHalfVoxelShiftFails) {
+    const Volume volume = sphere_distance_volume();
+    IsosurfaceOptions io;
+    io.iso = 0.f;
+    const TriangleMesh own = extract_isosurface(volume, io);
+    CompareOptions o = options();
+    o.tolerance_mm = 0.05 * kH;
+    const CompareResult same = run_compare(volume, own, o);
+    std::printf("own iso-surface: Hausdorff %.5f mm (%.4f voxel), mean |d| %.6f mm, within %.1f%%, %s\n", same.hausdorff_mm,
+                same.hausdorff_mm / kH, same.mesh_stats.mean_abs, 100 * same.mesh_stats.within_tolerance,
+                same.pass ? "PASS" : "FAIL");
+    EXPECT_LT(same.hausdorff_mm, 0.02 * kH);
+    EXPECT_TRUE(same.pass);
+    ASSERT_TRUE(same.overlap);
+    EXPECT_GT(same.overlap->dice, 0.999);
+
+    TriangleMesh shifted = own;
+    for (Vec3f& p : shifted.positions) p.x += float(0.5 * kH);
+    const CompareResult moved = run_compare(volume, shifted, o);
+    std::printf("shifted by half a voxel: Hausdorff %.4f mm (%.3f voxel), within %.1f%%, %s\n", moved.hausdorff_mm,
+                moved.hausdorff_mm / kH, 100 * moved.mesh_stats.within_tolerance, moved.pass ? "PASS" : "FAIL");
+    EXPECT_FALSE(moved.pass);
+    EXPECT_NEAR(moved.hausdorff_mm, 0.5 * kH, 0.02 * kH);
+    EXPECT_LT(moved.mesh_stats.within_tolerance, 0.5);
+}
+
+}  // namespace
+}  // namespace voxray
