@@ -10,7 +10,6 @@ configure_file(ocio/embedded_config.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/ocio_embe
 
 target_sources(voxray_lib PRIVATE
   film.cpp
-  atomic_file.cpp
   ocio_config.cpp
   image_output.cpp
   write_display_image.cpp

@@ -5,7 +5,7 @@
 #include <cctype>
 #include <filesystem>
 
-#include "atomic_file.h"
+#include "voxray/core/atomic_file.h"
 #include "image_writers.h"
 #include "voxray/core/error.h"
 
@@ -74,7 +74,7 @@ void write_image(const Film& film, const std::string& path, const OutputOptions&
     }
     const std::string ext = lower_extension(path);
     if (ext == ".exr") {
-        film_detail::write_atomically(path, [&](const std::string& temp) { film_detail::write_exr(film, temp, options); });
+        write_atomically(path, [&](const std::string& temp) { film_detail::write_exr(film, temp, options); });
         return;
     }
     // Check display and view before creating anything, so a typo costs no temp file.
@@ -86,7 +86,7 @@ void write_image(const Film& film, const std::string& path, const OutputOptions&
     const film_detail::DisplayFormat format = ext == ".png"                    ? film_detail::DisplayFormat::png
                                               : (ext == ".jpg" || ext == ".jpeg") ? film_detail::DisplayFormat::jpeg
                                                                                   : film_detail::DisplayFormat::tiff;
-    film_detail::write_atomically(
+    write_atomically(
         path, [&](const std::string& temp) { film_detail::write_display_image(film, temp, options, format); });
 }
 

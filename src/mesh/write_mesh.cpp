@@ -9,7 +9,7 @@
 #include <cstring>
 #include <set>
 
-#include "../film/atomic_file.h"
+#include "voxray/core/atomic_file.h"
 #include "voxray/core/error.h"
 
 namespace voxray {
@@ -111,7 +111,7 @@ void write_mesh(const TriangleMesh& mesh, const std::string& path, const std::ve
     } else {
         throw Error(path + ": unknown mesh extension '" + ext + "'; use .stl or .ply");
     }
-    film_detail::write_atomically(path, [&](const std::string& temp) { write_file(temp, bytes); });
+    write_atomically(path, [&](const std::string& temp) { write_file(temp, bytes); });
 }
 
 }  // namespace voxray

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "../film/atomic_file.h"
+#include "voxray/core/atomic_file.h"
 #include "page_template.h"
 #include "voxray/core/error.h"
 #include "voxray/report/embed.h"
@@ -151,7 +151,7 @@ std::string HtmlReport::html() const {
 
 void HtmlReport::write(const std::string& path) const {
     const std::string page = html();
-    film_detail::write_atomically(path, [&](const std::string& temp) {
+    write_atomically(path, [&](const std::string& temp) {
         std::ofstream out(temp, std::ios::binary | std::ios::trunc);
         if (!out) throw Error("cannot open " + temp + " for writing: " + std::strerror(errno));
         out.write(page.data(), std::streamsize(page.size()));

@@ -1,4 +1,4 @@
-// Write-then-rename, so a reader never sees a half-written image and a failed write leaves an
+// Write-then-rename, so a reader never sees a half-written file and a failed write leaves an
 // existing target as it was.
 #pragma once
 
@@ -6,10 +6,10 @@
 #include <functional>
 #include <string>
 
-namespace voxray::film_detail {
+namespace voxray {
 
 // A temporary path beside `target` (same directory, so the rename cannot cross file systems)
-// that keeps the target's extension, because OIIO picks the format from it:
+// that keeps the target's extension (OIIO picks an image format from it):
 // "dir/out.png" -> "dir/out.tmp-<pid>-<random>.png".
 std::filesystem::path temporary_path_beside(const std::filesystem::path& target);
 
@@ -17,4 +17,4 @@ std::filesystem::path temporary_path_beside(const std::filesystem::path& target)
 // temporary is removed and a voxray::Error "target: reason" is thrown.
 void write_atomically(const std::string& target, const std::function<void(const std::string& temp)>& write);
 
-}  // namespace voxray::film_detail
+}  // namespace voxray

@@ -1,4 +1,4 @@
-#include "atomic_file.h"
+#include "voxray/core/atomic_file.h"
 
 #include <random>
 #include <system_error>
@@ -7,7 +7,7 @@
 
 #include "voxray/core/error.h"
 
-namespace voxray::film_detail {
+namespace voxray {
 
 std::filesystem::path temporary_path_beside(const std::filesystem::path& target) {
     // The random part only has to keep two writers of the same target apart; the pid keeps
@@ -38,8 +38,8 @@ void write_atomically(const std::string& target, const std::function<void(const 
     std::filesystem::rename(temp, target, ec);
     if (ec) {
         discard();
-        throw Error(target + ": cannot replace it with the written image: " + ec.message());
+        throw Error(target + ": cannot replace it with the written file: " + ec.message());
     }
 }
 
-}  // namespace voxray::film_detail
+}  // namespace voxray
