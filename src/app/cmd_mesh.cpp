@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "voxray/analysis/isosurface.h"
+#include "option_values.h"
 #include "voxray/app/commands.h"
 #include "voxray/core/error.h"
 #include "voxray/mesh/mesh_diagnostics.h"
@@ -44,26 +45,13 @@ std::string number_text(double v) {
     return text;
 }
 
-SamplingDesc parse_mesh_reconstruction(const std::string& name) {
-    SamplingDesc s;
-    if (name == "trilinear") return s;
-    if (name == "tricubic" || name == "tricubic-bspline") {
-        // Interpolating B-spline: the surface passes through the voxels' own crossings.
-        s.reconstruction = Reconstruction::tricubic_bspline;
-        s.prefilter = true;
-        return s;
-    }
-    const std::string hint = did_you_mean(name, {"trilinear", "tricubic"});
-    throw Error("--reconstruction: unknown '" + name + "' (known: trilinear, tricubic)" + (hint.empty() ? "" : "; " + hint));
-}
-
 int run_mesh(const MeshArgs& args, const GlobalOptions& global) {
     if (!ends_with(args.output, ".stl") && !ends_with(args.output, ".ply"))
         throw Error("-o " + args.output + ": the mesh format comes from the extension; use .stl or .ply");
     if (!std::isfinite(args.iso)) throw Error("--iso: must be a finite number");
     if (!(args.max_memory_gib > 0)) throw Error("--max-memory: must be > 0 GiB");
     IsosurfaceOptions o;
-    o.sampling = parse_mesh_reconstruction(args.reconstruction);
+    o.sampling = parse_surface_reconstruction(args.reconstruction);
     o.project = !args.no_project;
     o.close_at_grid_boundary = !args.open;
     o.quiet = global.quiet || global.json;

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
         add_sweep_command(app, global),
         add_voxelize_command(app, global),
         add_mesh_command(app, global),
+        add_compare_command(app, global),
     };
     try {
         app.parse(argc, argv);

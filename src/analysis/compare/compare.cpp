@@ -6,7 +6,9 @@
 #include <limits>
 #include <sstream>
 
+#include "voxray/analysis/compare/icp.h"
 #include "voxray/analysis/compare/iso_threshold.h"
+#include "voxray/analysis/compare/space_hints.h"
 #include "voxray/analysis/iso_field.h"
 #include "voxray/core/error.h"
 
@@ -68,6 +70,34 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
                     std::to_string(volume.min_value()) + " .. " + std::to_string(volume.max_value()) + ")");
     const Bounds3f ib = r.iso_surface.bounds();
     r.bbox_diagonal_mm = glm::length(Vec3d(ib.extent()));
+    for (const SpaceHint& h : space_hints(r.mesh.bounds(), ib))
+        r.notes.push_back(h.message + (h.flag.empty() ? "" : " (" + h.flag + ")"));
+
+    auto shared_iso = std::make_shared<TriangleMesh>(r.iso_surface);
+    const MeshBvh iso_bvh(shared_iso);
+    if (o.align_icp) {
+        // Rigid (optionally scaled) best fit of the mesh onto the iso-surface before measuring.
+        t0 = std::chrono::steady_clock::now();
+        const std::vector<SurfaceSample> pts = sample_surface(r.mesh, std::min(o.samples_per_mm2, 1.0), 3);
+        std::vector<Vec3d> source;
+        std::vector<double> weights;
+        for (const SurfaceSample& p : pts) source.push_back(p.point), weights.push_back(p.weight_mm2);
+        IcpOptions icp;
+        icp.scale = o.icp_scale;
+        icp.search_mm = std::max(20.0, 0.1 * r.bbox_diagonal_mm);
+        const IcpResult fit = align_icp(source, weights, iso_bvh, icp);
+        r.alignment = fit.transform;
+        for (Vec3f& p : r.mesh.positions) p = Vec3f(Vec3d(fit.transform * glm::dvec4(Vec3d(p), 1.0)));
+        std::ostringstream a;
+        a << "point-to-plane ICP" << (o.icp_scale ? " with uniform scale" : "") << ": translation (" << fit.translation.x
+          << ", " << fit.translation.y << ", " << fit.translation.z << ") mm, rotation (" << fit.rotation_deg.x << ", "
+          << fit.rotation_deg.y << ", " << fit.rotation_deg.z << ") deg";
+        if (o.icp_scale) a << ", scale " << fit.scale;
+        a << "; residual RMS " << fit.rms_before_mm << " -> " << fit.rms_after_mm << " mm over " << fit.pairs
+          << " pairs, " << fit.iterations << " iterations" << (fit.converged ? "" : " (not converged: " + fit.message + ")");
+        r.alignment_text = a.str();
+        r.seconds.align = since(t0);
+    }
 
     t0 = std::chrono::steady_clock::now();
     r.mesh_samples = sample_surface(r.mesh, o.samples_per_mm2, 1);
@@ -83,8 +113,7 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
     DeviationOptions dopt;
     dopt.search_mm = o.search_mm > 0 ? o.search_mm : 10.0 * min_spacing(volume);
     auto shared_mesh = std::make_shared<TriangleMesh>(r.mesh);
-    auto shared_iso = std::make_shared<TriangleMesh>(r.iso_surface);
-    const MeshBvh mesh_bvh(shared_mesh), iso_bvh(shared_iso);
+    const MeshBvh mesh_bvh(shared_mesh);
 
     t0 = std::chrono::steady_clock::now();
     r.mesh_to_iso = mesh_to_iso(r.mesh_samples, field, iso_bvh, dopt);

@@ -57,20 +57,20 @@ std::vector<SampleDeviation> mesh_to_iso(const std::vector<SurfaceSample>& mesh_
         ClosestPoint c;
         if (!iso_mesh.closest_point(Vec3f(p), float(options.search_mm), c)) return no_data(NoData::no_surface_in_range);
         // The iso-mesh is piecewise flat between vertices on the true surface: move its closest
-        // point onto the field's surface, then measure along the surface normal there through p
-        // (the closest-point direction for a locally flat surface, to second order).
+        // point onto the field's surface, then take the distance to the tangent plane there (the
+        // normal distance for a locally flat surface, to second order in the lateral offset).
         Vec3d q(c.point);
-        if (auto on = field.project(q, h)) q = *on;
         double distance = glm::length(p - q);
-        const Vec3d g = field.gradient(q);
-        const double gl = glm::length(g);
-        if (gl > 0.0) {
-            const Vec3d n = g / gl;
-            if (auto t = field.crossing_along(p, n, distance + h)) distance = std::min(distance, std::abs(*t));
+        if (auto on = field.project(q, h)) {
+            q = *on;
+            const Vec3d g = field.gradient(q);
+            const double gl = glm::length(g);
+            distance = gl > 0.0 ? std::abs(glm::dot(p - q, g / gl)) : glm::length(p - q);
         }
         SampleDeviation d;
         d.distance = float(inside_material(field, p) ? -distance : distance);
         d.closest = Vec3f(q);
+        d.closest_triangle = c.triangle;
         return d;
     });
 }
@@ -87,6 +87,7 @@ std::vector<SampleDeviation> iso_to_mesh(const std::vector<SurfaceSample>& iso_s
         SampleDeviation d;
         d.distance = float(inside ? -double(c.distance) : double(c.distance));
         d.closest = c.point;
+        d.closest_triangle = c.triangle;
         return d;
     });
 }

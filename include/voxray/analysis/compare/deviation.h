@@ -26,6 +26,7 @@ struct SampleDeviation {
     float distance = 0;        // signed mm; NaN when no data
     NoData no_data = NoData::none;
     Vec3f closest{0.f};        // the point it was measured to
+    uint32_t closest_triangle = 0;  // the other surface's triangle nearest to the sample
 };
 
 struct DeviationOptions {

@@ -1,0 +1,172 @@
+// voxray compare VOLUME MESH -o REPORT_DIR: how far a mesh lies from the sub-voxel iso-surface
+// of the volume it was reconstructed from (analysis/compare/compare.h), with a verdict against
+// a tolerance and a report folder (compare_report.h). Exit code 0 on pass, 3 on fail (the
+// report is written either way), 1 on an error (bad input: nothing is measured).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <CLI/CLI.hpp>
+
+#include "option_values.h"
+#include "voxray/analysis/compare/compare.h"
+#include "voxray/analysis/compare/compare_report.h"
+#include "voxray/app/commands.h"
+#include "voxray/core/error.h"
+#include "voxray/mesh/read_mesh.h"
+#include "voxray/volume/io/read_volume.h"
+
+namespace voxray::app {
+
+namespace {
+
+struct CompareArgs {
+    std::string volume, mesh, output;
+    std::string iso = "auto";
+    double tolerance = 0.1;
+    std::string align = "none";
+    bool icp_scale = false;
+    std::string mesh_units = "mm", mesh_space = "lps";
+    std::string mesh_scale = "1";  // per-axis factors, e.g. 1,-1,1 for InVesalius's negated y
+    std::string reconstruction = "trilinear";
+    double samples_per_mm2 = 4.0;
+    double pass_fraction = 0.95;
+    double search_mm = 0.0;
+    bool no_overlap = false;
+    double max_memory_gib = 16.0;
+    std::vector<std::string> argv;
+};
+
+double mm_per_unit(const std::string& units) {
+    if (units == "mm") return 1.0;
+    if (units == "cm") return 10.0;
+    if (units == "m") return 1000.0;
+    if (units == "in") return 25.4;
+    const std::string hint = did_you_mean(units, {"mm", "cm", "m", "in"});
+    throw Error("--mesh-units: unknown '" + units + "' (known: mm, cm, m, in)" + (hint.empty() ? "" : "; " + hint));
+}
+
+int run_compare_command(const CompareArgs& a, const GlobalOptions& global) {
+    const bool talk = !global.quiet && !global.json;
+    CompareOptions o;
+    if (a.iso != "auto") {
+        std::istringstream in(a.iso);
+        double v;
+        if (!(in >> v) || !(in >> std::ws).eof() || !std::isfinite(v)) throw Error("--iso: a number or 'auto', got '" + a.iso + "'");
+        o.iso = v;
+    }
+    if (!(a.tolerance > 0)) throw Error("--tolerance: must be > 0 mm");
+    if (!(a.samples_per_mm2 >= 0 && a.samples_per_mm2 <= 1e4)) throw Error("--samples-per-mm2: must be in [0, 10000]");
+    if (!(a.pass_fraction >= 0 && a.pass_fraction <= 1)) throw Error("--pass-fraction: must be in [0, 1]");
+    if (a.align != "none" && a.align != "icp") throw Error("--align: 'none' or 'icp', got '" + a.align + "'");
+    if (a.mesh_space != "lps" && a.mesh_space != "ras") throw Error("--mesh-space: 'lps' or 'ras', got '" + a.mesh_space + "'");
+    const double unit = mm_per_unit(a.mesh_units);
+    o.tolerance_mm = a.tolerance;
+    o.sampling = parse_surface_reconstruction(a.reconstruction);
+    o.samples_per_mm2 = a.samples_per_mm2;
+    o.pass_fraction = a.pass_fraction;
+    o.search_mm = a.search_mm;
+    o.align_icp = a.align == "icp";
+    o.icp_scale = a.icp_scale;
+    o.overlap = !a.no_overlap;
+    o.quiet = !talk;
+
+    const auto t0 = std::chrono::steady_clock::now();
+    VolumeReadOptions ro;
+    ro.memory_cap_bytes = uint64_t(a.max_memory_gib * double(uint64_t(1) << 30));
+    Volume volume = read_volume(a.volume, ro);
+    // --iso is in the file's physical units (e.g. HU); the voxels stay as stored.
+    if (!(volume.value_slope > 0)) throw Error(a.volume + ": value scaling slope is not positive");
+    if (o.iso) o.iso = (*o.iso - volume.value_intercept) / volume.value_slope;
+    MeshFile mf = read_mesh(a.mesh);
+    for (const std::string& w : mf.warnings)
+        if (talk) std::fprintf(stderr, "voxray: warning: %s: %s\n", a.mesh.c_str(), w.c_str());
+    // Into the volume's world: millimetres, and LPS (RAS meshes have x and y the other way;
+    // mirroring two axes keeps the triangles' orientation).
+    const Vec3f axes = (a.mesh_space == "ras" ? Vec3f(-1.f, -1.f, 1.f) : Vec3f(1.f)) *
+                       Vec3f(parse_triple<double>(a.mesh_scale, "--mesh-scale"));
+    if (axes.x == 0 || axes.y == 0 || axes.z == 0 || !std::isfinite(axes.x + axes.y + axes.z))
+        throw Error("--mesh-scale: every factor must be a non-zero number, got '" + a.mesh_scale + "'");
+    for (Vec3f& p : mf.mesh.positions) p = float(unit) * axes * p;
+    const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (talk)
+        std::fprintf(stderr, "voxray: read %s (%dx%dx%d) and %s (%zu triangles) in %.2fs\n", a.volume.c_str(), volume.dims().x,
+                     volume.dims().y, volume.dims().z, a.mesh.c_str(), mf.mesh.triangles.size(), read_s);
+
+    const CompareResult r = run_compare(volume, mf.mesh, o);
+    CompareReportInputs in;
+    in.volume_path = a.volume;
+    in.mesh_path = a.mesh;
+    for (const std::string& s : a.argv) in.command_line += (in.command_line.empty() ? "" : " ") + s;
+    in.options = o;
+    in.mesh_units = a.mesh_units;
+    in.mesh_space = a.mesh_space;
+    in.quiet = !talk;
+    const CompareReportFiles files = write_compare_report(r, std::move(volume), in, a.output);
+
+    if (global.json) {
+        std::cout << compare_json(r, in) << "\n";
+    } else if (!global.quiet) {
+        const DeviationStats& m = r.mesh_stats;
+        std::fprintf(stderr,
+                     "voxray: %s: %.1f%% of the mesh within +-%g mm (mesh -> iso-surface mean %+.4g, RMS %.4g, max |d| %.4g mm; "
+                     "symmetric Hausdorff %.4g mm) at iso %.6g\n",
+                     r.pass ? "PASS" : "FAIL", 100 * m.within_tolerance, a.tolerance, m.mean, m.rms, m.hausdorff, r.hausdorff_mm,
+                     r.iso * volume.value_slope + volume.value_intercept);
+        for (const std::string& n : r.notes) std::fprintf(stderr, "voxray: note: %s\n", n.c_str());
+        const auto& s = r.seconds;
+        std::fprintf(stderr,
+                     "voxray: wrote %s/report.html (+ json, csv, ply, png); iso-surface %.2fs, samples %.2fs, mesh->iso %.2fs, "
+                     "iso->mesh %.2fs, overlap %.2fs, renders %.2fs, files %.2fs\n",
+                     a.output.c_str(), s.iso, s.sampling, s.mesh_to_iso, s.iso_to_mesh, s.overlap, files.render_seconds,
+                     files.write_seconds);
+    }
+    return r.pass ? 0 : 3;
+}
+
+}  // namespace
+
+Command add_compare_command(CLI::App& root, GlobalOptions& global) {
+    auto a = std::make_shared<CompareArgs>();
+    CLI::App* sub = root.add_subcommand(
+        "compare", "Measure a mesh against the sub-voxel iso-surface of the volume it came from; write a report");
+    sub->add_option("volume", a->volume, "Volume file (NRRD, MetaImage, NIfTI, TIFF)")->required();
+    sub->add_option("mesh", a->mesh, "Mesh file (STL, OBJ, PLY, 3MF, optionally .gz)")->required();
+    sub->add_option("-o,--output", a->output, "Report folder (created)")->required();
+    sub->add_option("--iso", a->iso, "Iso value in the file's units, or 'auto' (ISO-50 between histogram peaks)")
+        ->capture_default_str();
+    sub->add_option("--tolerance", a->tolerance, "Tolerance, mm")->capture_default_str();
+    sub->add_option("--pass-fraction", a->pass_fraction, "Area fraction that must lie within tolerance, both directions")
+        ->capture_default_str();
+    sub->add_option("--align", a->align, "none | icp (rigid point-to-plane best fit before measuring)")->capture_default_str();
+    sub->add_flag("--icp-scale", a->icp_scale, "With --align icp: also fit a uniform scale");
+    sub->add_option("--mesh-units", a->mesh_units, "mm | cm | m | in")->capture_default_str();
+    sub->add_option("--mesh-space", a->mesh_space, "lps (the volume's world) | ras (x and y negated)")->capture_default_str();
+    sub->add_option("--mesh-scale", a->mesh_scale, "Per-axis factors applied to the mesh, N or X,Y,Z (e.g. 1,-1,1)")
+        ->capture_default_str();
+    sub->add_option("--reconstruction", a->reconstruction, "trilinear | tricubic")->capture_default_str();
+    sub->add_option("--samples-per-mm2", a->samples_per_mm2, "Face samples per mm^2 on each surface (plus every vertex)")
+        ->capture_default_str();
+    sub->add_option("--search", a->search_mm, "Farther than this (mm) from a surface is no data (0: 10 voxels)")
+        ->capture_default_str();
+    sub->add_flag("--no-overlap", a->no_overlap, "Skip the volume overlap (Dice, Jaccard)");
+    sub->add_option("--max-memory", a->max_memory_gib, "Refuse volumes larger than this many GiB")->capture_default_str();
+    sub->add_flag("--json", global.json, "Print every figure as JSON on stdout");
+    sub->add_flag("-q,--quiet", global.quiet, "No output unless there is an error");
+    return Command{sub, [a, &global, sub] {
+                       a->argv = {"voxray", "compare", a->volume, a->mesh, "-o", a->output};
+                       for (const CLI::Option* opt : sub->get_options())
+                           if (opt->count() && !opt->get_lnames().empty()) {
+                               const std::string n = opt->get_lnames()[0];
+                               if (n == "output" || n == "help" || n == "json" || n == "quiet") continue;
+                               a->argv.push_back("--" + n);
+                               if (opt->get_type_size() != 0) a->argv.push_back(opt->as<std::string>());
+                           }
+                       return run_compare_command(*a, global);
+                   }};
+}
+
+}  // namespace voxray::app
