@@ -12,10 +12,9 @@ namespace {
 
 constexpr int kBins = 256;
 constexpr double kSmoothBins = 3.0;      // Gaussian sigma of the smoothing, in bins
-// A peak counts when its prominence is at least this fraction of all voxels and this share of
-// its own height: what is left are materials, not noise on a material's plateau.
-constexpr double kMinProminence = 1e-4;
-constexpr double kMinRelativeProminence = 0.2;
+// A peak counts when the voxels it holds above its saddles are at least this fraction of all
+// voxels: a material, not a ripple on a partial-volume plateau or noise on a material's peak.
+constexpr double kMinPeakMass = 0.01;
 
 // Fraction of the voxels per bin over [lo, hi], smoothed with a Gaussian.
 std::vector<double> smoothed_histogram(const Volume& v, double lo, double hi) {
@@ -45,22 +44,34 @@ std::vector<double> smoothed_histogram(const Volume& v, double lo, double hi) {
     return out;
 }
 
+struct RawPeak {
+    int bin;
+    double prominence;  // height over the higher of its two saddles
+    double mass;        // the fraction of voxels above that level between the saddles
+};
+
 // Local maxima with their topographic prominence (height over the higher of the lowest points
-// between them and the nearest higher peak on either side).
-std::vector<std::pair<int, double>> peaks_with_prominence(const std::vector<double>& h) {
-    std::vector<std::pair<int, double>> peaks;
+// between them and the nearest higher peak on either side) and the mass above that level.
+std::vector<RawPeak> peaks_with_prominence(const std::vector<double>& h) {
+    std::vector<RawPeak> peaks;
     const int n = int(h.size());
     for (int b = 0; b < n; ++b) {
         const double l = b > 0 ? h[size_t(b - 1)] : -1.0, r = b + 1 < n ? h[size_t(b + 1)] : -1.0;
         if (!(h[size_t(b)] > l && h[size_t(b)] >= r)) continue;
         double left_min = h[size_t(b)], right_min = h[size_t(b)];
+        int li = b, ri = b;
         int i = b - 1;
-        for (; i >= 0 && h[size_t(i)] <= h[size_t(b)]; --i) left_min = std::min(left_min, h[size_t(i)]);
+        for (; i >= 0 && h[size_t(i)] <= h[size_t(b)]; --i)
+            if (h[size_t(i)] < left_min) left_min = h[size_t(i)], li = i;
         if (i < 0) left_min = 0.0;  // no higher peak to the left: the saddle is the floor
         int j = b + 1;
-        for (; j < n && h[size_t(j)] <= h[size_t(b)]; ++j) right_min = std::min(right_min, h[size_t(j)]);
+        for (; j < n && h[size_t(j)] <= h[size_t(b)]; ++j)
+            if (h[size_t(j)] < right_min) right_min = h[size_t(j)], ri = j;
         if (j >= n) right_min = 0.0;
-        peaks.emplace_back(b, h[size_t(b)] - std::max(left_min, right_min));
+        const double base = std::max(left_min, right_min);
+        double mass = 0.0;
+        for (int k = li; k <= ri; ++k) mass += std::max(0.0, h[size_t(k)] - base);
+        peaks.push_back(RawPeak{b, h[size_t(b)] - base, mass});
     }
     return peaks;
 }
@@ -79,16 +90,16 @@ IsoThreshold auto_iso_threshold(const Volume& volume, const std::vector<float>& 
     const std::vector<double> h = smoothed_histogram(volume, lo, hi);
     const double bin = (hi - lo) / kBins;
     IsoThreshold out;
-    for (const auto& [b, prominence] : peaks_with_prominence(h))
-        if (prominence >= kMinProminence && prominence >= kMinRelativeProminence * h[size_t(b)])
-        {
+    for (const RawPeak& p : peaks_with_prominence(h))
+        if (p.mass >= kMinPeakMass) {
+            const int b = p.bin;
             // The vertex of the parabola through the peak bin and its neighbours: sub-bin position.
             double offset = 0.0;
             if (b > 0 && b + 1 < kBins) {
                 const double l = h[size_t(b - 1)], c = h[size_t(b)], r = h[size_t(b + 1)], den = l - 2 * c + r;
                 if (den < 0) offset = std::clamp(0.5 * (l - r) / den, -0.5, 0.5);
             }
-            out.peaks.push_back(HistogramPeak{lo + (b + 0.5 + offset) * bin, h[size_t(b)], prominence});
+            out.peaks.push_back(HistogramPeak{lo + (b + 0.5 + offset) * bin, h[size_t(b)], p.prominence, p.mass});
         }
     if (out.peaks.size() < 2)
         throw Error("--iso auto: the histogram has " + std::to_string(out.peaks.size()) +

@@ -16,6 +16,7 @@ struct HistogramPeak {
     double value = 0;       // the bin centre
     double fraction = 0;    // of the voxels in the bin (smoothed)
     double prominence = 0;  // height over the higher of the two saddles to a higher peak (fraction)
+    double mass = 0;        // fraction of all voxels above that saddle level: what makes it a material
 };
 
 struct IsoThreshold {
