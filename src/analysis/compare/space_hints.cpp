@@ -12,6 +12,7 @@ namespace {
 constexpr double kSizeTolerance = 1.2;   // sizes "agree", or match a unit ratio, within this factor
 constexpr double kGoodOverlap = 0.5;     // IoU above this: the boxes agree
 constexpr double kMirrorGain = 0.2;      // a mirror must raise the IoU by at least this to be named
+constexpr double kInside = 0.9;          // this share of the mesh's box inside the volume's: "inside"
 
 struct Box {
     Vec3d lo, hi;
@@ -26,9 +27,14 @@ double volume_of(const Box& b) {
     return e.x * e.y * e.z;
 }
 
-// Intersection over union, with both boxes grown by 1% of the larger diagonal so a flat mesh (a
-// plate, one face of a phantom) still has a volume to compare.
-double iou(Box a, Box b) {
+struct Overlap {
+    double iou = 0;     // intersection over union
+    double inside = 0;  // the share of the first box inside the second
+};
+
+// Both boxes are grown by 1% of the larger diagonal first, so a flat mesh (a plate, one face of a
+// phantom) still has a volume to compare.
+Overlap overlap_of(Box a, Box b) {
     const double pad = 0.01 * std::max(a.diagonal(), b.diagonal());
     for (Box* box : {&a, &b}) {
         box->lo -= pad;
@@ -36,8 +42,10 @@ double iou(Box a, Box b) {
     }
     const double both = volume_of({glm::max(a.lo, b.lo), glm::min(a.hi, b.hi)});
     const double either = volume_of(a) + volume_of(b) - both;
-    return either > 0.0 ? both / either : 0.0;
+    return {either > 0.0 ? both / either : 0.0, both / volume_of(a)};
 }
+
+double iou(const Box& a, const Box& b) { return overlap_of(a, b).iou; }
 
 Box scaled(const Box& b, double s) { return {b.lo * s, b.hi * s}; }
 
@@ -83,15 +91,19 @@ std::vector<SpaceHint> space_hints(const Bounds3f& mesh_bounds, const Bounds3f& 
 
     const double ratio = volume.diagonal() / mesh.diagonal();  // > 1: the mesh is smaller
     const bool sizes_agree = near_ratio(ratio, 1.0);
-    const double overlap = iou(mesh, volume);
+    const Overlap now = overlap_of(mesh, volume);
+    const double overlap = now.iou;
     if (overlap > kGoodOverlap && sizes_agree) return hints;
 
     // Units first: a mirror only shows once the mesh has its true size.
     double unit_mm = 1.0;
     for (const Unit& unit : kUnits) {
-        if (near_ratio(ratio, unit.mm)) {
+        const Box fixed = scaled(mesh, unit.mm);
+        // A mesh inside the volume's box that scaling would not place better is a part of the
+        // object (one bone of the scan), not a mesh in other units.
+        const bool a_part = now.inside > kInside && iou(fixed, volume) <= overlap;
+        if (near_ratio(ratio, unit.mm) && !a_part) {
             unit_mm = unit.mm;
-            const Box fixed = scaled(mesh, unit.mm);
             hints.push_back({format("the mesh's bounding box is %s smaller than the volume's; if the mesh is in %s, add "
                                     "--mesh-units %s (the boxes' overlap, IoU, goes from %.0f%% to %.0f%% scaled by %g)",
                                     times(ratio).c_str(), unit.name, unit.flag, percent(overlap),

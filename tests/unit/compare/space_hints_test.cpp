@@ -36,6 +36,13 @@ TEST(SpaceHints, NoneWhenTheBoxesAgree) {
     EXPECT_TRUE(space_hints(Bounds3f{}, kVolume).empty());
 }
 
+TEST(SpaceHints, NoneForAPartOfTheObject) {
+    // One vertebra of the scan: a tenth of its size, inside its box, where it belongs; scaled by
+    // 10 it would leave the box, so it is not a mesh in cm.
+    const Vec3f lo = kVolume.lo + 0.5f * kVolume.extent();
+    EXPECT_TRUE(hints_for(box(lo, lo + 0.1f * kVolume.extent())).empty());
+}
+
 TEST(SpaceHints, MeshInCentimetres) {
     const auto hints = hints_for(scaled(kVolume, 0.1f));
     ASSERT_EQ(hints.size(), 1u);

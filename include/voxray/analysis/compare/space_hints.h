@@ -19,7 +19,8 @@ struct SpaceHint {
 // From the mesh's and the volume's world bounding boxes (best the iso-surface's: the volume's box
 // also holds air around the object), in mm:
 // - a size ratio (box diagonals) within 20% of 10, 25.4 or 1000 says a unit mismatch: a smaller
-//   mesh is in cm/in/m (--mesh-units), a larger one says the volume's spacing is not in mm;
+//   mesh is in cm/in/m (--mesh-units), a larger one says the volume's spacing is not in mm; not
+//   for a mesh inside the volume's box that scaling would place no better (a part of the object);
 // - boxes that overlap poorly (IoU < 0.5, after the unit fix if any) but well after mirroring x and
 //   y through the world origin (--mesh-space ras) or y alone (as InVesalius writes its meshes) say
 //   an axis-convention mismatch. A mirror about the volume's centre maps the volume's box onto
