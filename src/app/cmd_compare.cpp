@@ -32,7 +32,7 @@ struct CompareArgs {
     std::string mesh_units = "mm", mesh_space = "lps";
     std::string mesh_scale = "1";  // per-axis factors, e.g. 1,-1,1 for InVesalius's negated y
     std::string reconstruction = "trilinear";
-    double samples_per_mm2 = 4.0;
+    double samples_per_mm2 = 0.0;
     double pass_fraction = 0.95;
     double search_mm = 0.0;
     bool no_overlap = false;
@@ -59,7 +59,7 @@ int run_compare_command(const CompareArgs& a, const GlobalOptions& global) {
         o.iso = v;
     }
     if (!(a.tolerance > 0)) throw Error("--tolerance: must be > 0 mm");
-    if (!(a.samples_per_mm2 >= 0 && a.samples_per_mm2 <= 1e4)) throw Error("--samples-per-mm2: must be in [0, 10000]");
+    if (!(a.samples_per_mm2 >= 0 && a.samples_per_mm2 <= 1e4)) throw Error("--samples-per-mm2: must be in [0, 10000] (0: one per voxel face)");
     if (!(a.pass_fraction >= 0 && a.pass_fraction <= 1)) throw Error("--pass-fraction: must be in [0, 1]");
     if (a.align != "none" && a.align != "icp") throw Error("--align: 'none' or 'icp', got '" + a.align + "'");
     if (a.mesh_space != "lps" && a.mesh_space != "ras") throw Error("--mesh-space: 'lps' or 'ras', got '" + a.mesh_space + "'");
@@ -148,7 +148,7 @@ Command add_compare_command(CLI::App& root, GlobalOptions& global) {
     sub->add_option("--mesh-scale", a->mesh_scale, "Per-axis factors applied to the mesh, N or X,Y,Z (e.g. 1,-1,1)")
         ->capture_default_str();
     sub->add_option("--reconstruction", a->reconstruction, "trilinear | tricubic")->capture_default_str();
-    sub->add_option("--samples-per-mm2", a->samples_per_mm2, "Face samples per mm^2 on each surface (plus every vertex)")
+    sub->add_option("--samples-per-mm2", a->samples_per_mm2, "Face samples per mm^2 on each surface, plus every vertex (0: one per voxel face)")
         ->capture_default_str();
     sub->add_option("--search", a->search_mm, "Farther than this (mm) from a surface is no data (0: 10 voxels)")
         ->capture_default_str();

@@ -157,7 +157,7 @@ bool closest_callback(RTCPointQueryFunctionArguments* args) {
 
 }  // namespace
 
-MeshBvh::MeshBvh(std::shared_ptr<const TriangleMesh> mesh) : m_mesh(std::move(mesh)) {
+MeshBvh::MeshBvh(std::shared_ptr<const TriangleMesh> mesh, BvhQuality quality) : m_mesh(std::move(mesh)) {
     if (!m_mesh) throw Error("MeshBvh: null mesh");
     const TriangleMesh& m = *m_mesh;
     m_bounds = m.bounds();
@@ -165,11 +165,12 @@ MeshBvh::MeshBvh(std::shared_ptr<const TriangleMesh> mesh) : m_mesh(std::move(me
 
     m_scene = rtcNewScene(device);
     rtcSetSceneFlags(m_scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
-    rtcSetSceneBuildQuality(m_scene, RTC_BUILD_QUALITY_HIGH);
+    const RTCBuildQuality q = quality == BvhQuality::high ? RTC_BUILD_QUALITY_HIGH : RTC_BUILD_QUALITY_MEDIUM;
+    rtcSetSceneBuildQuality(m_scene, q);
 
     if (!m.triangles.empty()) {
         RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        rtcSetGeometryBuildQuality(geom, RTC_BUILD_QUALITY_HIGH);
+        rtcSetGeometryBuildQuality(geom, q);
         set_buffer(geom, RTC_BUFFER_TYPE_VERTEX, RTC_FORMAT_FLOAT3, m.positions);
         static_assert(sizeof(Triangle) == 3 * sizeof(uint32_t) && sizeof(Vec3f) == 3 * sizeof(float));
         set_buffer(geom, RTC_BUFFER_TYPE_INDEX, RTC_FORMAT_UINT3, m.triangles);

@@ -24,9 +24,13 @@ struct ClosestPoint {
     uint32_t triangle = 0;
 };
 
+enum class BvhQuality { high, medium };
+
 class MeshBvh {
 public:
-    explicit MeshBvh(std::shared_ptr<const TriangleMesh> mesh);
+    // high: SAH with spatial splits, for meshes traced every frame; medium: builds several times
+    // faster, for BVHs queried once (compare's point queries, voxelization).
+    explicit MeshBvh(std::shared_ptr<const TriangleMesh> mesh, BvhQuality quality = BvhQuality::high);
     ~MeshBvh();
     MeshBvh(const MeshBvh&) = delete;
     MeshBvh& operator=(const MeshBvh&) = delete;

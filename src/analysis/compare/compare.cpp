@@ -71,17 +71,23 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
     const Bounds3f ib = r.iso_surface.bounds();
     r.bbox_diagonal_mm = glm::length(Vec3d(ib.extent()));
     for (const SpaceHint& h : space_hints(r.mesh.bounds(), ib))
-        r.notes.push_back(h.message + (h.flag.empty() ? "" : " (" + h.flag + ")"));
+        r.notes.push_back(h.message);  // the message names the flag that fixes it
 
+    t0 = std::chrono::steady_clock::now();
     auto shared_iso = std::make_shared<TriangleMesh>(r.iso_surface);
-    const MeshBvh iso_bvh(shared_iso);
+    const MeshBvh iso_bvh(shared_iso, BvhQuality::medium);
+    r.seconds.bvh = since(t0);
     if (o.align_icp) {
         // Rigid (optionally scaled) best fit of the mesh onto the iso-surface before measuring.
         t0 = std::chrono::steady_clock::now();
-        const std::vector<SurfaceSample> pts = sample_surface(r.mesh, std::min(o.samples_per_mm2, 1.0), 3);
+        const double hs = min_spacing(volume);
+        const std::vector<SurfaceSample> pts = sample_surface(r.mesh, 0.5 / (hs * hs), 3);
         std::vector<Vec3d> source;
         std::vector<double> weights;
-        for (const SurfaceSample& p : pts) source.push_back(p.point), weights.push_back(p.weight_mm2);
+        // Only points over the scan: beyond the grid the iso-surface is its boundary cap, which
+        // would pull the fit.
+        for (const SurfaceSample& p : pts)
+            if (field.inside_grid(p.point)) source.push_back(p.point), weights.push_back(p.weight_mm2);
         IcpOptions icp;
         icp.scale = o.icp_scale;
         icp.search_mm = std::max(20.0, 0.1 * r.bbox_diagonal_mm);
@@ -100,8 +106,10 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
     }
 
     t0 = std::chrono::steady_clock::now();
-    r.mesh_samples = sample_surface(r.mesh, o.samples_per_mm2, 1);
-    r.iso_samples = sample_surface(r.iso_surface, o.samples_per_mm2, 2);
+    const double h = min_spacing(volume);
+    r.samples_per_mm2 = o.samples_per_mm2 > 0 ? o.samples_per_mm2 : 1.0 / (h * h);
+    r.mesh_samples = sample_surface(r.mesh, r.samples_per_mm2, 1);
+    r.iso_samples = sample_surface(r.iso_surface, r.samples_per_mm2, 2);
     // Iso samples on the boundary caps stand for no surface of the scan.
     std::vector<SurfaceSample> on_scan;
     on_scan.reserve(r.iso_samples.size());
@@ -112,8 +120,10 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
 
     DeviationOptions dopt;
     dopt.search_mm = o.search_mm > 0 ? o.search_mm : 10.0 * min_spacing(volume);
+    t0 = std::chrono::steady_clock::now();
     auto shared_mesh = std::make_shared<TriangleMesh>(r.mesh);
-    const MeshBvh mesh_bvh(shared_mesh);
+    const MeshBvh mesh_bvh(shared_mesh, BvhQuality::medium);
+    r.seconds.bvh += since(t0);
 
     t0 = std::chrono::steady_clock::now();
     r.mesh_to_iso = mesh_to_iso(r.mesh_samples, field, iso_bvh, dopt);
@@ -122,12 +132,14 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
     r.iso_to_mesh = iso_to_mesh(r.iso_samples, field, mesh_bvh, dopt);
     r.seconds.iso_to_mesh = since(t0);
 
+    t0 = std::chrono::steady_clock::now();
     r.mesh_stats = deviation_stats(r.mesh_samples, r.mesh_to_iso, o.tolerance_mm);
     r.iso_stats_dev = deviation_stats(r.iso_samples, r.iso_to_mesh, o.tolerance_mm);
     r.hausdorff_mm = std::max(r.mesh_stats.hausdorff, r.iso_stats_dev.hausdorff);
     r.vertex_deviation.assign(r.mesh.positions.size(), std::numeric_limits<float>::quiet_NaN());
     for (size_t i = 0; i < r.mesh_samples.size(); ++i)
         if (r.mesh_samples[i].vertex >= 0) r.vertex_deviation[size_t(r.mesh_samples[i].vertex)] = r.mesh_to_iso[i].distance;
+    r.seconds.statistics = since(t0);
 
     t0 = std::chrono::steady_clock::now();
     r.regions = deviation_regions(r.mesh, r.vertex_deviation, o.tolerance_mm);

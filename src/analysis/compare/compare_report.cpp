@@ -243,7 +243,7 @@ std::string compare_json(const CompareResult& r, const CompareReportInputs& in) 
     j["reconstruction"] = name_of(in.options.sampling.reconstruction);
     j["mesh_units"] = in.mesh_units;
     j["mesh_space"] = in.mesh_space;
-    j["samples_per_mm2"] = in.options.samples_per_mm2;
+    j["samples_per_mm2"] = r.samples_per_mm2;
     j["bbox_diagonal_mm"] = r.bbox_diagonal_mm;
     j["mesh_to_iso"] = stats_json(r.mesh_stats, r.bbox_diagonal_mm);
     j["iso_to_mesh"] = stats_json(r.iso_stats_dev, r.bbox_diagonal_mm);
@@ -360,7 +360,7 @@ CompareReportFiles write_compare_report(const CompareResult& r, Volume&& volume,
                                           " reconstruction, " + std::to_string(r.iso_stats.triangles) +
                                           " triangles, vertices projected onto the field (|value − iso| ≤ " +
                                           fmt(r.iso_stats.max_residual, 2) + " after projection)"},
-                {"sampling", "every vertex plus " + fmt(in.options.samples_per_mm2) + " points per mm² on both surfaces"},
+                {"sampling", "every vertex plus " + fmt(r.samples_per_mm2) + " points per mm² on both surfaces"},
                 {"alignment", r.alignment_text.empty() ? "none" : r.alignment_text},
                 {"command", in.command_line}});
     page.heading("Statistics");

@@ -3,13 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include <tbb/parallel_sort.h>
+
 #include "voxray/core/error.h"
 
 namespace voxray {
 
-double weighted_quantile(std::vector<std::pair<double, double>> vw, double q) {
+namespace {
+
+// On value-sorted pairs: the smallest v with at least q of the weight at or below it.
+double quantile_of_sorted(const std::vector<std::pair<double, double>>& vw, double q) {
     if (vw.empty()) return std::nan("");
-    std::sort(vw.begin(), vw.end());
     double total = 0;
     for (const auto& [v, w] : vw) total += w;
     const double target = q * total;
@@ -19,6 +23,13 @@ double weighted_quantile(std::vector<std::pair<double, double>> vw, double q) {
         if (acc >= target) return v;
     }
     return vw.back().first;
+}
+
+}  // namespace
+
+double weighted_quantile(std::vector<std::pair<double, double>> vw, double q) {
+    std::sort(vw.begin(), vw.end());
+    return quantile_of_sorted(vw, q);
 }
 
 DeviationStats deviation_stats(const std::vector<SurfaceSample>& samples, const std::vector<SampleDeviation>& deviations,
@@ -58,11 +69,12 @@ DeviationStats deviation_stats(const std::vector<SurfaceSample>& samples, const 
     s.rms = std::sqrt(sum2 / s.area_mm2);
     s.stddev = std::sqrt(std::max(0.0, sum2 / s.area_mm2 - s.mean * s.mean));
     s.within_tolerance = within / s.area_mm2;
-    s.p1 = weighted_quantile(vw, 0.01);
-    s.p5 = weighted_quantile(vw, 0.05);
-    s.p50 = weighted_quantile(vw, 0.50);
-    s.p95 = weighted_quantile(vw, 0.95);
-    s.p99 = weighted_quantile(vw, 0.99);
+    tbb::parallel_sort(vw.begin(), vw.end());  // once, for all the percentiles
+    s.p1 = quantile_of_sorted(vw, 0.01);
+    s.p5 = quantile_of_sorted(vw, 0.05);
+    s.p50 = quantile_of_sorted(vw, 0.50);
+    s.p95 = quantile_of_sorted(vw, 0.95);
+    s.p99 = quantile_of_sorted(vw, 0.99);
     return s;
 }
 

@@ -2,36 +2,55 @@
 
 #include <cmath>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "voxray/core/rng.h"
 
 namespace voxray {
 
 std::vector<SurfaceSample> sample_surface(const TriangleMesh& mesh, double per_mm2, uint64_t seed) {
+    // Pass 1 (serial, cheap): each triangle's area, point count and where its points go.
+    const size_t nt = mesh.triangles.size();
+    std::vector<double> area(nt);
+    std::vector<uint64_t> first(nt + 1, 0);
     std::vector<double> vertex_weight(mesh.positions.size(), 0.0);
     std::vector<uint32_t> vertex_triangle(mesh.positions.size(), 0);
-    std::vector<SurfaceSample> faces;
-    for (uint32_t t = 0; t < mesh.triangles.size(); ++t) {
+    for (uint32_t t = 0; t < nt; ++t) {
         const Triangle& tri = mesh.triangles[t];
         const Vec3d a(mesh.positions[tri.x]), b(mesh.positions[tri.y]), c(mesh.positions[tri.z]);
-        const double area = 0.5 * glm::length(glm::cross(b - a, c - a));
-        if (!(area > 0.0)) continue;
-        const int n = per_mm2 > 0 ? int(std::lround(area * per_mm2)) : 0;
-        const double share = area / double(n + 1);
+        area[t] = 0.5 * glm::length(glm::cross(b - a, c - a));
+        const bool used = area[t] > 0.0;
+        const uint64_t n = used && per_mm2 > 0 ? uint64_t(std::llround(area[t] * per_mm2)) : 0;
+        first[t + 1] = first[t] + n;
+        if (!used) continue;
+        const double share = area[t] / double(n + 1);
         for (uint32_t v : {tri.x, tri.y, tri.z}) vertex_weight[v] += share / 3.0, vertex_triangle[v] = t;
-        // Uniform in the unit square, folded into the triangle: uniform by area.
-        Rng rng(seed, t, 0);
-        for (int s = 0; s < n; ++s) {
-            double u = rng.uniform(), v = rng.uniform();
-            if (u + v > 1.0) u = 1.0 - u, v = 1.0 - v;
-            faces.push_back(SurfaceSample{a + u * (b - a) + v * (c - a), share, t, -1});
-        }
     }
     std::vector<SurfaceSample> out;
-    out.reserve(mesh.positions.size() + faces.size());
     for (size_t v = 0; v < mesh.positions.size(); ++v)
         if (vertex_weight[v] > 0.0)
             out.push_back(SurfaceSample{Vec3d(mesh.positions[v]), vertex_weight[v], vertex_triangle[v], int64_t(v)});
-    out.insert(out.end(), faces.begin(), faces.end());
+    const size_t base = out.size();
+    out.resize(base + first[nt]);
+    // Pass 2 (parallel): the face points, uniform in the unit square folded into the triangle
+    // (uniform by area), one random stream per triangle so the result is the same at any
+    // thread count.
+    tbb::parallel_for(tbb::blocked_range<uint32_t>(0, uint32_t(nt), 4096), [&](const tbb::blocked_range<uint32_t>& r) {
+        for (uint32_t t = r.begin(); t != r.end(); ++t) {
+            const uint64_t n = first[t + 1] - first[t];
+            if (n == 0) continue;
+            const Triangle& tri = mesh.triangles[t];
+            const Vec3d a(mesh.positions[tri.x]), b(mesh.positions[tri.y]), c(mesh.positions[tri.z]);
+            const double share = area[t] / double(n + 1);
+            Rng rng(seed, t, 0);
+            for (uint64_t s = 0; s < n; ++s) {
+                double u = rng.uniform(), v = rng.uniform();
+                if (u + v > 1.0) u = 1.0 - u, v = 1.0 - v;
+                out[base + first[t] + s] = SurfaceSample{a + u * (b - a) + v * (c - a), share, t, -1};
+            }
+        }
+    });
     return out;
 }
 

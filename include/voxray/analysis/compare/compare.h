@@ -32,7 +32,9 @@ struct CompareOptions {
     // directions (no-data area counts against it).
     double pass_fraction = 0.95;
     SamplingDesc sampling{};            // trilinear (default) or tricubic B-spline with prefilter
-    double samples_per_mm2 = 4.0;       // face points per mm^2 on each surface (plus every vertex)
+    // Face points per mm^2 on each surface, plus every vertex; 0: one per voxel face (1 / h^2 for
+    // the smallest spacing h), the scan's own resolution.
+    double samples_per_mm2 = 0.0;
     double search_mm = 0.0;             // 0: 10 voxels
     bool align_icp = false, icp_scale = false;
     bool overlap = true;                // voxelize the mesh on the volume's grid (Dice, Jaccard)
@@ -45,6 +47,7 @@ struct CompareResult {
     TriangleMesh mesh;                  // as measured (after alignment)
     TriangleMesh iso_surface;
     IsosurfaceStats iso_stats;
+    double samples_per_mm2 = 0;         // the density used
     std::vector<SurfaceSample> mesh_samples, iso_samples;
     std::vector<SampleDeviation> mesh_to_iso, iso_to_mesh;
     DeviationStats mesh_stats, iso_stats_dev;
@@ -57,7 +60,9 @@ struct CompareResult {
     std::vector<std::string> notes;     // what the user should know (hints, alignment, no data)
     Mat4d alignment{1.0};
     std::string alignment_text;
-    struct Seconds { double iso = 0, sampling = 0, mesh_to_iso = 0, iso_to_mesh = 0, overlap = 0, regions = 0, align = 0; } seconds;
+    struct Seconds {
+        double iso = 0, bvh = 0, sampling = 0, mesh_to_iso = 0, iso_to_mesh = 0, statistics = 0, overlap = 0, regions = 0, align = 0;
+    } seconds;
 };
 
 // `mesh` is in the volume's world coordinates (mm) already (units and axis convention applied).

@@ -1,0 +1,175 @@
+// bench/compare: `voxray compare` end to end, phase by phase, with peak memory.
+//   1. synthetic: a 512^3 u16 volume (a blurred sphere phantom, written to NRRD and read back so
+//      loading counts) against a ~1M-triangle mesh (the volume's iso-surface from a 256^3
+//      version of the same phantom, i.e. another resolution of the same part, with a 0.3 mm
+//      bump): load, iso-surface, sampling, both directions, statistics, overlap, regions, report.
+//      Target: under 15 s on this 2-core machine.
+//   2. real pair (../shared/data, skipped without it): InVesalius's bone STL against the cranium
+//      CT at 226 HU -- the measurement (iso-surface, both directions to the sub-voxel surface),
+//      against VTK's flying edges on the same CT (measured here when python3-vtk9 is installed)
+//      plus CloudCompare's cloud-to-mesh distance for the mesh's vertices (1.1 s on this machine,
+//      the issue's figure; CloudCompare is not in Debian 12).
+// usage: compare [--shared DIR] [--skip-synthetic] [--json]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+
+#include <unistd.h>
+
+#include "voxray/analysis/compare/compare.h"
+#include "voxray/analysis/compare/compare_report.h"
+#include "voxray/core/progress.h"
+#include "voxray/mesh/read_mesh.h"
+#include "voxray/surface/mesh_bvh.h"
+#include "voxray/volume/io/read_volume.h"
+#include "voxray/volume/phantom/phantom.h"
+
+using namespace voxray;
+namespace fs = std::filesystem;
+
+namespace {
+
+double since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void print_phases(const char* name, double load, const CompareResult& r, double report, double total) {
+    const auto& s = r.seconds;
+    std::printf("%s: %.2f s total, peak %.0f MiB (%zu mesh triangles, %zu iso-surface triangles, %zu + %zu samples)\n", name,
+                total, peak_memory_mib(), r.mesh.triangles.size(), r.iso_surface.triangles.size(), r.mesh_samples.size(),
+                r.iso_samples.size());
+    const std::pair<const char*, double> phases[] = {
+        {"load", load},         {"iso-surface", s.iso},          {"BVHs", s.bvh},
+        {"sampling", s.sampling}, {"mesh -> iso", s.mesh_to_iso}, {"iso -> mesh", s.iso_to_mesh},
+        {"statistics", s.statistics}, {"overlap", s.overlap},     {"regions", s.regions},
+        {"report", report}};
+    double sum = 0;
+    for (const auto& [phase, sec] : phases) {
+        std::printf("    %-12s %6.2f s  %5.1f %%\n", phase, sec, 100.0 * sec / total);
+        sum += sec;
+    }
+    std::printf("    %-12s %6.2f s  %5.1f %%\n", "other", total - sum, 100.0 * (total - sum) / total);
+}
+
+PhantomSpec sphere(int n, double spacing) {
+    PhantomSpec p;
+    p.kind = PhantomKind::sphere;
+    p.dims = Vec3i(n);
+    p.type = VoxelType::u16;
+    p.spacing = Vec3d(spacing);
+    p.radius_mm = 0.4 * 512 * 0.1;  // 20.48 mm: the same part at every resolution
+    p.blur_mm = 0.15;
+    p.material = 1000;
+    return p;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string shared = std::string(VOXRAY_SOURCE_DIR) + "/../shared";
+    bool synthetic = true;
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--shared") && i + 1 < argc) shared = argv[++i];
+        else if (!std::strcmp(argv[i], "--skip-synthetic")) synthetic = false;
+    }
+    const fs::path tmp = fs::temp_directory_path() / ("voxray-bench-compare-" + std::to_string(::getpid()));
+    fs::create_directories(tmp);
+    std::printf("bench/compare (2 threads unless TBB says otherwise; figures in one run)\n");
+
+    if (synthetic) {
+        // The mesh: the iso-surface of the same phantom at 400^3 / 0.128 mm, with a 0.3 mm bump.
+        TriangleMesh mesh;
+        {
+            const Volume coarse = make_phantom(sphere(400, 512 * 0.1 / 400));
+            IsosurfaceOptions io;
+            io.iso = 500.f;
+            mesh = extract_isosurface(coarse, io);
+            const Vec3d axis = glm::normalize(Vec3d(1, 1, 1));
+            for (Vec3f& p : mesh.positions) {
+                const Vec3d n = glm::normalize(Vec3d(p));
+                const double d = glm::length(n - axis) * glm::length(Vec3d(p));
+                p = Vec3f(Vec3d(p) + n * (0.3 * std::exp(-0.5 * d * d / 4.0)));
+            }
+        }
+        const std::string path = (tmp / "sphere512.nrrd").string();
+        write_nrrd(make_phantom(sphere(512, 0.1)), path, false);  // raw: loading is I/O, not gunzip
+        const auto t_all = std::chrono::steady_clock::now();
+        auto t0 = std::chrono::steady_clock::now();
+        Volume volume = read_volume(path);
+        const double load = since(t0);
+        CompareOptions o;
+        o.iso = 500.0;
+        const CompareResult r = run_compare(volume, mesh, o);
+        t0 = std::chrono::steady_clock::now();
+        CompareReportInputs in;
+        in.volume_path = path;
+        in.mesh_path = "<400^3 iso-surface with a bump>";
+        in.options = o;
+        write_compare_report(r, std::move(volume), in, (tmp / "report512").string());
+        const double report = since(t0);
+        print_phases("512^3 u16 vs 1M-triangle mesh", load, r, report, since(t_all));
+        std::printf("    verdict %s, Hausdorff %.3f mm, worst region %+.3f mm (the bump is +0.300)\n", r.pass ? "pass" : "fail",
+                    r.hausdorff_mm, r.regions.empty() ? 0.0 : r.regions[0].extreme_mm);
+    }
+
+    const std::string ct = shared + "/data/volumes/invesalius_cranium_ct_256x256x108_int16le.nhdr";
+    const std::string stl = shared + "/data/meshes/invesalius_cranium_bone_hu226.stl.gz";
+    if (fs::exists(ct) && fs::exists(stl)) {
+        auto t0 = std::chrono::steady_clock::now();
+        Volume volume = read_volume(ct);
+        MeshFile mf = read_mesh(stl);
+        for (Vec3f& p : mf.mesh.positions) p.y = -p.y;  // InVesalius writes y negated (SOURCES.md)
+        const double load = since(t0);
+        CompareOptions o;
+        o.iso = 226.0;
+        o.overlap = false;  // not part of the peers' figures
+        {
+            // Start Embree's device first: a process pays it once, whatever it measures.
+            auto tiny = std::make_shared<TriangleMesh>();
+            tiny->positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+            tiny->triangles = {{0, 1, 2}};
+            const auto t_dev = std::chrono::steady_clock::now();
+            const MeshBvh warm(tiny);
+            std::printf("(Embree device start and a 1-triangle BVH: %.3f s, before the timings below)\n", since(t_dev));
+        }
+        t0 = std::chrono::steady_clock::now();
+        const CompareResult r = run_compare(volume, mf.mesh, o);
+        const double measure = since(t0);
+        print_phases("InVesalius cranium: bone STL vs CT at 226 HU (measurement, no report)", load, r, 0.0, load + measure);
+        // VTK's flying edges on the same CT, in the same run.
+        const std::string raw = shared + "/data/volumes/invesalius_cranium_ct_256x256x108_int16le.raw.gz";
+        const std::string py = "/usr/bin/python3 - <<'PY'\n"
+                               "import gzip, time, numpy as np\n"
+                               "import vtk\nfrom vtk.util import numpy_support\n"
+                               "a = np.frombuffer(gzip.open('" + raw + "').read(), dtype='<i2')\n"
+                               "img = vtk.vtkImageData(); img.SetDimensions(256, 256, 108); img.SetSpacing(0.9570312, 0.9570312, 1.5)\n"
+                               "img.GetPointData().SetScalars(numpy_support.numpy_to_vtk(a, deep=1))\n"
+                               "best = 1e9\n"
+                               "for i in range(3):\n"
+                               "    fe = vtk.vtkFlyingEdges3D(); fe.SetInputData(img); fe.SetValue(0, 226)\n"
+                               "    t = time.perf_counter(); fe.Update(); best = min(best, time.perf_counter() - t)\n"
+                               "print('%.3f %d' % (best, fe.GetOutput().GetNumberOfCells()))\n"
+                               "PY";
+        FILE* pipe = popen(py.c_str(), "r");
+        double fe_s = -1;
+        long fe_tris = 0;
+        if (pipe) {
+            if (std::fscanf(pipe, "%lf %ld", &fe_s, &fe_tris) != 2) fe_s = -1;
+            pclose(pipe);
+        }
+        const double peers = (fe_s > 0 ? fe_s : 1.0) + 1.1;
+        std::printf("    peers: VTK flying edges %s (%ld triangles) + CloudCompare C2M vertices only 1.10 s (issue figure) = %.2f s\n",
+                    fe_s > 0 ? (std::to_string(fe_s).substr(0, 5) + " s measured").c_str() : "1.0 s (issue figure; /usr/bin/python3 has no vtk: apt-get install python3-vtk9)",
+                    fe_tris, peers);
+        const double ours = measure;
+        std::printf("    voxray iso-surface + both directions: %.2f s -> %.2fx the peers' time (%.2fx faster); with loading %.2f s\n",
+                    ours, ours / peers, peers / ours, ours + load);
+    } else {
+        std::printf("real pair: skipped (%s not found)\n", ct.c_str());
+    }
+    fs::remove_all(tmp);
+    return 0;
+}
