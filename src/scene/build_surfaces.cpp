@@ -17,9 +17,10 @@ namespace voxray {
 namespace {
 
 std::shared_ptr<TriangleMesh> load_mesh(const std::string& file, const std::string& what, const SourceLoc& loc,
-                                        std::vector<std::string>& warnings) {
+                                        std::vector<std::string>& warnings, std::vector<VertexScalar>* scalars = nullptr) {
     try {
         MeshFile f = read_mesh(file);
+        if (scalars) *scalars = std::move(f.vertex_scalars);
         for (const std::string& w : f.warnings) warnings.push_back(file + ": " + w);
         if (f.mesh.triangles.empty()) throw Error(SourceLoc{file}, "the mesh has no triangles");
         return std::make_shared<TriangleMesh>(std::move(f.mesh));
@@ -49,14 +50,27 @@ void collect_units(const CsgNode& node, std::vector<double>& units) {
     for (const CsgNode& c : node.children) collect_units(c, units);
 }
 
-// The scalar a [mesh.color_by] draws, one value per vertex of the mesh.
-std::shared_ptr<const std::vector<float>> color_by_scalar(const MeshDesc& m, const TriangleMesh& mesh) {
-    if (!m.vertex_scalar)
-        throw Error(m.loc, "mesh '" + m.name + "': color_by scalar '" + m.color_by->scalar + "' is not a vertex property of " + m.file);
-    if (m.vertex_scalar->size() != mesh.positions.size())
-        throw Error(m.loc, "mesh '" + m.name + "': " + std::to_string(m.vertex_scalar->size()) + " values of '" +
-                               m.color_by->scalar + "' for " + std::to_string(mesh.positions.size()) + " vertices");
-    return m.vertex_scalar;
+// The scalar a [mesh.color_by] draws, one value per vertex of the mesh: the in-memory one, or the
+// file's vertex property of that name.
+std::shared_ptr<const std::vector<float>> color_by_scalar(const MeshDesc& m, const TriangleMesh& mesh,
+                                                          const std::vector<VertexScalar>& file_scalars) {
+    std::shared_ptr<const std::vector<float>> values = m.vertex_scalar;
+    if (!values) {
+        std::vector<std::string> names;
+        for (const VertexScalar& s : file_scalars) {
+            if (s.name == m.color_by->scalar) values = std::make_shared<std::vector<float>>(s.values);
+            names.push_back(s.name);
+        }
+        if (!values) {
+            const std::string hint = did_you_mean(m.color_by->scalar, names);
+            throw Error(m.loc, "mesh '" + m.name + "': color_by scalar '" + m.color_by->scalar + "' is not a vertex property of " +
+                                   m.file + (names.empty() ? " (it has none; PLY files carry them)" : hint.empty() ? "" : " (" + hint + ")"));
+        }
+    }
+    if (values->size() != mesh.positions.size())
+        throw Error(m.loc, "mesh '" + m.name + "': " + std::to_string(values->size()) + " values of '" + m.color_by->scalar +
+                               "' for " + std::to_string(mesh.positions.size()) + " vertices");
+    return values;
 }
 
 }  // namespace
@@ -111,6 +125,7 @@ Volume voxelize_scene_object(const SceneDesc& desc, const VoxelizeSource& source
 SurfaceScene build_surfaces(const SceneDesc& desc, uint32_t first_object_id, std::vector<std::string>& warnings) {
     std::vector<SurfaceObject> objects;
     std::map<std::string, std::shared_ptr<const MeshBvh>> built;  // by file: instanced, not rebuilt
+    std::map<std::string, std::vector<VertexScalar>> scalars;     // the files' vertex properties
     uint32_t id = first_object_id;
     // What meshes and solids share: a name, a material, whether scene clips cut it, an id.
     auto surface_object = [&id](const auto& d) {
@@ -127,13 +142,14 @@ SurfaceScene build_surfaces(const SceneDesc& desc, uint32_t first_object_id, std
             bvh = std::make_shared<MeshBvh>(m.mesh);
         } else {
             std::shared_ptr<const MeshBvh>& cached = built[m.file];
-            if (!cached) cached = std::make_shared<MeshBvh>(load_mesh(m.file, "mesh '" + m.name + "'", m.loc, warnings));
+            if (!cached)
+                cached = std::make_shared<MeshBvh>(load_mesh(m.file, "mesh '" + m.name + "'", m.loc, warnings, &scalars[m.file]));
             bvh = cached;
         }
         SurfaceObject o = surface_object(m);
         o.mesh = bvh;
         if (m.color_by) {
-            o.vertex_scalar = color_by_scalar(m, bvh->mesh());
+            o.vertex_scalar = color_by_scalar(m, bvh->mesh(), m.mesh ? std::vector<VertexScalar>{} : scalars[m.file]);
             o.color_by = *m.color_by;
         }
         o.world_from_object = m.world_from_object * glm::scale(Mat4d(1.0), Vec3d(m.mm_per_unit));

@@ -49,6 +49,24 @@ const std::vector<std::string>& surface_material_keys() {
     return keys;
 }
 
+// [mesh.color_by]: a per-vertex scalar of the file drawn through a colour map.
+ColorByDesc parse_color_by(TableReader r) {
+    ColorByDesc c;
+    auto scalar = r.string("scalar");
+    if (!scalar) r.fail("scalar", "is required: the name of a vertex property of the mesh file, e.g. \"deviation\"");
+    c.scalar = *scalar;
+    if (auto m = r.choice("map", color_map_names())) parse_color_map(*m, c.map);
+    if (auto range = r.numbers("range", 2, 2)) {
+        if (!((*range)[0] < (*range)[1])) r.fail("range", "must be [low, high] with low < high");
+        c.lo = float((*range)[0]), c.hi = float((*range)[1]);
+    }
+    if (auto b = r.number("band", 0.0)) c.band = float(*b);
+    if (auto v = r.vec3("band_color", true)) c.band_color = Vec3f(*v);
+    if (auto v = r.vec3("no_data_color", true)) c.no_data_color = Vec3f(*v);
+    r.finish();
+    return c;
+}
+
 MeshDesc parse_mesh(TableReader r, const std::string& scene_dir, int index) {
     MeshDesc m;
     m.loc = r.loc();
@@ -61,6 +79,9 @@ MeshDesc parse_mesh(TableReader r, const std::string& scene_dir, int index) {
     if (const toml::table* t = r.subtable("material"))
         m.material = parse_surface_material(TableReader(*t, r.file(), "[mesh.material]", surface_material_keys()));
     if (auto v = r.boolean("clip")) m.clip = *v;
+    if (const toml::table* t = r.subtable("color_by"))
+        m.color_by = parse_color_by(TableReader(*t, r.file(), "[mesh.color_by]",
+                                                {"scalar", "map", "range", "band", "band_color", "no_data_color"}));
     r.finish();
     return m;
 }
@@ -107,7 +128,7 @@ ClipDesc parse_clip(TableReader r) {
 }
 
 const std::vector<std::string>& mesh_keys() {
-    static const std::vector<std::string> keys = with({"name", "file", "units", "material", "clip"}, kTransformKeys);
+    static const std::vector<std::string> keys = with({"name", "file", "units", "material", "clip", "color_by"}, kTransformKeys);
     return keys;
 }
 const std::vector<std::string>& csg_keys() {

@@ -3,7 +3,10 @@
 // colour map at the interpolated scalar -- checked against color_for at the pixel's x.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "voxray/integrator/render.h"
+#include "voxray/mesh/write_mesh.h"
 #include "voxray/scene/render_scene.h"
 
 using namespace voxray;
@@ -86,6 +89,45 @@ TEST(ColorBy, ScalarCountMustMatchTheVertices) {
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("2 values of 's' for 3 vertices"), std::string::npos) << e.what();
     }
+}
+
+// The same quad from a PLY file whose vertex property "deviation" the scene names in [mesh.color_by].
+TEST(ColorBy, FromAPlyVertexPropertyInTheScene) {
+    const auto dir = std::filesystem::temp_directory_path() / "voxray-color-by";
+    std::filesystem::create_directories(dir);
+    TriangleMesh quad;
+    quad.positions = {{-1.f, -1.f, 0.f}, {1.f, -1.f, 0.f}, {1.f, 1.f, 0.f}, {-1.f, 1.f, 0.f}};
+    quad.triangles = {{0, 1, 2}, {0, 2, 3}};
+    write_mesh(quad, (dir / "quad.ply").string(), {VertexScalar{"deviation", {-1.f, 1.f, 1.f, -1.f}}});
+    const std::string text = std::string(kScene) + R"(
+[[mesh]]
+file = "quad.ply"
+material = { ambient = 1, diffuse = 0, specular = 0 }
+color_by = { scalar = "deviation", map = "viridis", range = [-1, 1] }
+)";
+    SceneDesc desc = parse_scene(text, (dir / "scene.toml").string());
+    RenderScene scene = build_scene(desc, std::vector<Volume>{});
+    Film film(desc.film.width, desc.film.height, AovSet{});
+    RenderOptions o;
+    o.quiet = true;
+    render(scene, film, o);
+    ColorByDesc c;
+    c.map = ColorMapKind::viridis;
+    float max_err = 0.f;
+    for (int x = 0; x < film.width(); ++x)
+        max_err = std::max(max_err, glm::length(Vec3f(film.rgba[film.pixel_index(x, 4)]) -
+                                                color_for(c, -1.f + 0.05f * (float(x) + 0.5f))));
+    EXPECT_LT(max_err, 1e-4f);
+    // A name the file does not have: did you mean.
+    const std::string typo = std::string(kScene) + "[[mesh]]\nfile = \"quad.ply\"\ncolor_by = { scalar = \"deviaton\" }\n";
+    try {
+        build_scene(parse_scene(typo, (dir / "scene.toml").string()), std::vector<Volume>{});
+        ADD_FAILURE() << "expected an error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("color_by scalar 'deviaton' is not a vertex property of"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("did you mean 'deviation'"), std::string::npos) << e.what();
+    }
+    std::filesystem::remove_all(dir);
 }
 
 TEST(ColorMap, EndsAndNoData) {
