@@ -16,5 +16,13 @@ mkdir -p "$out"
 if [ -d ../shared/data ]; then
   "$voxray" render scenes/ct-head.toml --width 480 --height 480 --spp 4 -q -o "$out/ct-head.png"
   "$voxray" render scenes/cranium-hybrid.toml --width 480 --height 480 --spp 4 -q -o "$out/cranium-hybrid.png"
+  # A compare report on the real pair: its oblique deviation render and a screenshot of the page.
+  report=$(mktemp -d)
+  "$voxray" compare ../shared/data/volumes/invesalius_cranium_ct_256x256x108_int16le.nhdr \
+    ../shared/data/meshes/invesalius_cranium_bone_hu226.stl.gz --iso 226 --mesh-scale 1,-1,1 -q -o "$report" || true
+  cp "$report/deviation_oblique.png" "$out/compare-deviation.png"
+  bash scripts/check-report-in-browser.sh "$report/report.html" "$report/shot.png" >/dev/null
+  oiiotool "$report/shot.png" --cut 1200x1300+0+0 --resize 600x650 -o "$out/compare-report.png"
+  rm -rf "$report"
 fi
 echo "wrote $(ls "$out" | wc -l) images to $out"
