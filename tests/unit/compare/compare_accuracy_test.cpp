@@ -192,5 +192,26 @@ TEST(CompareAccuracy, OwnIsoSurfaceIsNearZeroAndAHalfVoxelShiftFails) {
     EXPECT_LT(moved.mesh_stats.within_tolerance, 0.5);
 }
 
+// --align icp takes out a registration error before measuring: the volume's own iso-surface
+// moved by (0.4, -0.3, 0.2) mm measures ~0 again, and the fit reports the motion it undid. (A
+// sphere does not pin down rotation; the fit must not invent one.)
+TEST(CompareAccuracy, IcpUndoesARegistrationOffset) {
+    const Volume volume = sphere_distance_volume();
+    IsosurfaceOptions io;
+    io.iso = 0.f;
+    TriangleMesh moved = extract_isosurface(volume, io);
+    for (Vec3f& p : moved.positions) p += Vec3f(0.4f, -0.3f, 0.2f);
+    CompareOptions o = options();
+    o.tolerance_mm = 0.05 * kH;
+    o.align_icp = true;
+    const CompareResult r = run_compare(volume, moved, o);
+    std::printf("ICP: %s; Hausdorff after %.5f mm (%.4f voxel)\n", r.alignment_text.c_str(), r.hausdorff_mm, r.hausdorff_mm / kH);
+    EXPECT_LT(r.hausdorff_mm, 0.02 * kH);
+    EXPECT_TRUE(r.pass);
+    EXPECT_NEAR(r.alignment[3][0], -0.4, 1e-3);
+    EXPECT_NEAR(r.alignment[3][1], 0.3, 1e-3);
+    EXPECT_NEAR(r.alignment[3][2], -0.2, 1e-3);
+}
+
 }  // namespace
 }  // namespace voxray
