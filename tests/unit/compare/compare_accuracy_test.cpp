@@ -10,8 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <map>
 
+#include "../surface/test_meshes.h"
 #include "voxray/analysis/compare/compare.h"
 
 namespace voxray {
@@ -36,36 +36,9 @@ Volume sphere_distance_volume() {
     return v;
 }
 
-// Icosahedron subdivided `levels` times, vertices pushed to radius R about kCentre.
-TriangleMesh icosphere(int levels, double R) {
-    const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-    std::vector<Vec3d> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                            {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-    std::vector<glm::u32vec3> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                                   {11, 10, 2}, {10, 7, 6}, {7, 1, 8},   {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-                                   {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
-    for (Vec3d& p : v) p = glm::normalize(p);
-    for (int l = 0; l < levels; ++l) {
-        std::map<std::pair<uint32_t, uint32_t>, uint32_t> mid;
-        auto midpoint = [&](uint32_t a, uint32_t b) {
-            const auto key = std::minmax(a, b);
-            auto it = mid.find(key);
-            if (it != mid.end()) return it->second;
-            v.push_back(glm::normalize(v[a] + v[b]));
-            return mid[key] = uint32_t(v.size() - 1);
-        };
-        std::vector<glm::u32vec3> next;
-        for (const auto& tri : f) {
-            const uint32_t a = midpoint(tri.x, tri.y), b = midpoint(tri.y, tri.z), c = midpoint(tri.z, tri.x);
-            next.insert(next.end(), {{tri.x, a, c}, {tri.y, b, a}, {tri.z, c, b}, {a, b, c}});
-        }
-        f.swap(next);
-    }
-    TriangleMesh m;
-    for (const Vec3d& p : v) m.positions.push_back(Vec3f(kCentre + R * p));
-    m.triangles = f;
-    return m;
-}
+// Icosahedron subdivided `levels` times, vertices on the sphere of radius R about kCentre
+// (tests/unit/surface/test_meshes.h).
+TriangleMesh icosphere(int levels, double R) { return *test::icosphere_mesh(Vec3f(kCentre), float(R), levels); }
 
 // Distance from p to the closest point of triangle abc (Ericson, Real-Time Collision Detection 5.1.5).
 double point_triangle_distance(const Vec3d& p, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
