@@ -5,7 +5,9 @@ target_compile_definitions(voxray_tests PRIVATE VOXRAY_TEST_DATA_DIR="${CMAKE_CU
 # One folder per module; each adds its test files to voxray_tests.
 add_subdirectory(unit)
 add_subdirectory(render)
-gtest_discover_tests(voxray_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# Under the sanitizers, third-party leaks we cannot fix are suppressed by name (tests/lsan.supp).
+set(VOXRAY_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+gtest_discover_tests(voxray_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "${VOXRAY_TEST_ENV}")
 
 # The binary end to end, as a user runs it.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:voxray>)
