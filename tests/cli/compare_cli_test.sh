@@ -2,11 +2,13 @@
 # End-to-end checks of `voxray compare` on a generated pair: a sphere phantom, its own iso-surface
 # (voxray mesh) passes with every report file written and the page checked in headless Chromium;
 # the same mesh scaled by 1.05 fails with exit code 3; --iso auto says which peaks it took; an
-# inch-sized mesh gets the --mesh-units hint; bad input exits 1 with a message.
+# inch-sized mesh gets the --mesh-units hint; bad input exits 1 with a message. The report's
+# screenshot is left in the working folder (compare-report-screenshot.png).
 #   tests/cli/compare_cli_test.sh VOXRAY_BINARY SOURCE_DIR
 set -uo pipefail
 voxray=$1
 source_dir=$2
+shot_dir=$PWD  # the report's screenshot stays here (ctest: the build's tests folder)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
@@ -57,7 +59,7 @@ assert len(rows) == j['mesh_to_iso']['samples'] + j['iso_to_mesh']['samples'], l
 assert {r['direction'] for r in rows} == {'mesh_to_iso', 'iso_to_mesh'}
 "
 check "deviation.ply has the scalar" bash -c "head -c 400 same/deviation.ply | grep -q 'property float deviation'"
-check "the report opens in Chromium with every image" bash "$source_dir/scripts/check-report-in-browser.sh" same/report.html "$work/shot.png"
+check "the report opens in Chromium with every image" bash "$source_dir/scripts/check-report-in-browser.sh" same/report.html "$shot_dir/compare-report-screenshot.png"
 check "a 5% larger mesh fails with exit 3" bash -c "
   '$voxray' compare sphere.nrrd bigger.stl --iso 500 --tolerance 0.1 -o bigger 2> err.txt; test \$? -eq 3 &&
   grep -q FAIL err.txt && test -s bigger/report.html"
