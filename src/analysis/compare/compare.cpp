@@ -120,6 +120,7 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
 
     DeviationOptions dopt;
     dopt.search_mm = o.search_mm > 0 ? o.search_mm : 10.0 * min_spacing(volume);
+    dopt.quiet = o.quiet;
     t0 = std::chrono::steady_clock::now();
     auto shared_mesh = std::make_shared<TriangleMesh>(r.mesh);
     const MeshBvh mesh_bvh(shared_mesh, BvhQuality::medium);

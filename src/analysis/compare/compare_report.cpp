@@ -14,6 +14,7 @@
 
 #include "voxray/core/atomic_file.h"
 #include "voxray/core/error.h"
+#include "voxray/core/progress.h"
 #include "voxray/integrator/render.h"
 #include "voxray/mesh/write_mesh.h"
 #include "voxray/report/embed.h"
@@ -298,6 +299,7 @@ CompareReportFiles write_compare_report(const CompareResult& r, Volume&& volume,
                           {"deviation_side.png", "side (looking along −x)", {-1, 0, 0}, {0, 0, 1}},
                           {"deviation_top.png", "top (looking along −z)", {0, 0, -1}, {0, 1, 0}},
                           {"deviation_oblique.png", "oblique", {-0.6, 0.8, -0.45}, {0, 0, 1}}};
+    Progress progress("report", 9, "files", in.quiet);  // four views, the hybrid, four files
     std::vector<report::ReportImage> view_images;
     for (const View& v : views) {
         SceneDesc desc = parse_scene(render_scene_text(in.render_width, in.render_height, v.dir, v.up), "<compare report>");
@@ -306,6 +308,7 @@ CompareReportFiles write_compare_report(const CompareResult& r, Volume&& volume,
         write_image(film, path(v.file), OutputOptions{});
         files.written.push_back(path(v.file));
         view_images.push_back({report::encode_png(film), std::string("mesh coloured by signed deviation, ") + v.caption, v.caption});
+        progress.advance();
     }
     // The mesh over the semi-transparent volume, framed on the mesh.
     report::ReportImage hybrid_image;
@@ -329,6 +332,7 @@ CompareReportFiles write_compare_report(const CompareResult& r, Volume&& volume,
         files.written.push_back(path("hybrid.png"));
         hybrid_image = {report::encode_png(film), "the mesh coloured by deviation inside the semi-transparent scan",
                         "mesh over the semi-transparent volume (oblique view)"};
+        progress.advance();
     }
     files.render_seconds = since(t0);
     t0 = std::chrono::steady_clock::now();
@@ -336,10 +340,13 @@ CompareReportFiles write_compare_report(const CompareResult& r, Volume&& volume,
     const std::string json = compare_json(r, in);
     write_text(path("report.json"), json + "\n");
     files.written.push_back(path("report.json"));
+    progress.advance();
     write_samples_csv(r, path("samples.csv"));
     files.written.push_back(path("samples.csv"));
+    progress.advance();
     write_mesh(r.mesh, path("deviation.ply"), {VertexScalar{"deviation", r.vertex_deviation}});
     files.written.push_back(path("deviation.ply"));
+    progress.advance();
 
     // The page.
     report::HtmlReport page("voxray compare: " + fs::path(in.mesh_path).filename().string() + " against " +
@@ -404,6 +411,8 @@ CompareReportFiles write_compare_report(const CompareResult& r, Volume&& volume,
                    "deviation, for MeshLab, CloudCompare or ParaView), and the renders as PNG.");
     page.write(path("report.html"));
     files.written.push_back(path("report.html"));
+    progress.advance();
+    progress.finish();
     files.write_seconds = since(t0);
     return files;
 }

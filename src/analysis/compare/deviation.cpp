@@ -6,6 +6,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "voxray/core/progress.h"
+
 namespace voxray {
 
 namespace {
@@ -29,11 +31,15 @@ SampleDeviation no_data(NoData why) {
 }
 
 template <class F>
-std::vector<SampleDeviation> for_each_sample(const std::vector<SurfaceSample>& samples, F&& measure) {
+std::vector<SampleDeviation> for_each_sample(const std::vector<SurfaceSample>& samples, const char* label, bool quiet,
+                                             F&& measure) {
     std::vector<SampleDeviation> out(samples.size());
+    Progress progress(label, samples.size(), "samples", quiet);
     tbb::parallel_for(tbb::blocked_range<size_t>(0, samples.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
         for (size_t i = r.begin(); i != r.end(); ++i) out[i] = measure(samples[i]);
+        progress.advance(r.size());
     });
+    progress.finish();
     return out;
 }
 
@@ -51,7 +57,7 @@ const char* no_data_name(NoData r) {
 std::vector<SampleDeviation> mesh_to_iso(const std::vector<SurfaceSample>& mesh_samples, const IsoField& field,
                                          const MeshBvh& iso_mesh, const DeviationOptions& options) {
     const double h = voxel_mm(field);
-    return for_each_sample(mesh_samples, [&](const SurfaceSample& s) {
+    return for_each_sample(mesh_samples, "mesh -> iso-surface", options.quiet, [&](const SurfaceSample& s) {
         const Vec3d p = s.point;
         if (!field.inside_grid(p)) return no_data(NoData::outside_volume);
         ClosestPoint c;
@@ -77,7 +83,7 @@ std::vector<SampleDeviation> mesh_to_iso(const std::vector<SurfaceSample>& mesh_
 
 std::vector<SampleDeviation> iso_to_mesh(const std::vector<SurfaceSample>& iso_samples, const IsoField& field,
                                          const MeshBvh& mesh, const DeviationOptions& options) {
-    return for_each_sample(iso_samples, [&](const SurfaceSample& s) {
+    return for_each_sample(iso_samples, "iso-surface -> mesh", options.quiet, [&](const SurfaceSample& s) {
         ClosestPoint c;
         if (!mesh.closest_point(Vec3f(s.point), float(options.search_mm), c)) return no_data(NoData::no_surface_in_range);
         const Vec3d q(c.point);

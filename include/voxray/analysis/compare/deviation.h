@@ -31,6 +31,7 @@ struct SampleDeviation {
 
 struct DeviationOptions {
     double search_mm = 5.0;    // farther than this from any surface is no data
+    bool quiet = true;         // no progress line
 };
 
 // mesh -> iso-surface. `iso_mesh` is the extracted iso-surface of `field` (projected onto it).
