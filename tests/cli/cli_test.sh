@@ -4,15 +4,8 @@
 #   tests/cli/cli_test.sh VOXRAY_BINARY
 set -uo pipefail
 voxray=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "$0")/check_lib.sh"
 cd "$work"
-pass=0 fail=0
-check() {  # check NAME COMMAND...: the command must succeed
-  local name=$1; shift
-  if "$@" >"$work/out" 2>"$work/err"; then pass=$((pass + 1)); else
-    fail=$((fail + 1)); echo "FAIL: $name"; sed 's/^/  /' "$work/out" "$work/err" | head -20; fi
-}
 
 check "--version prints the version" bash -c "'$voxray' --version | grep -q '^voxray [0-9]'"
 check "--help lists the subcommands" bash -c "'$voxray' --help | grep -q render && '$voxray' --help | grep -q info"
@@ -69,5 +62,4 @@ check "Ctrl-C saves a .partial image and exits 130" bash -c "
   sleep 3; kill -INT \$pid; wait \$pid; rc=\$?
   test \$rc -eq 130 && test -s big.partial.png && test ! -e big.png"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish_checks "cli"

@@ -9,15 +9,8 @@ set -uo pipefail
 voxray=$1
 source_dir=$2
 shot_dir=$PWD  # the report's screenshot stays here (ctest: the build's tests folder)
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "$0")/check_lib.sh"
 cd "$work"
-pass=0 fail=0
-check() {  # check NAME COMMAND...: the command must succeed
-  local name=$1; shift
-  if "$@" >"$work/out" 2>"$work/err"; then pass=$((pass + 1)); else
-    fail=$((fail + 1)); echo "FAIL: $name"; sed 's/^/  /' "$work/out" "$work/err" | head -30; fi
-}
 
 "$voxray" make-phantom sphere --dims 48 --type u16 --radius 18 --blur 1 --material 1000 -q -o sphere.nrrd
 "$voxray" mesh sphere.nrrd --iso 500 -q -o sphere.stl
@@ -80,5 +73,4 @@ check "a bad --iso exits 1" bash -c "
 check "an iso outside the values says so" bash -c "
   '$voxray' compare sphere.nrrd sphere.stl --iso 5000 -o x 2> err.txt; test \$? -eq 1 && grep -q 'no iso-surface' err.txt"
 
-echo "compare_cli: $pass passed, $fail failed"
-test "$fail" -eq 0
+finish_checks "compare_cli"

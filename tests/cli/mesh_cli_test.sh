@@ -5,15 +5,8 @@
 #   tests/cli/mesh_cli_test.sh VOXRAY_BINARY
 set -uo pipefail
 voxray=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "$0")/check_lib.sh"
 cd "$work"
-pass=0 fail=0
-check() {  # check NAME COMMAND...: the command must succeed
-  local name=$1; shift
-  if "$@" >"$work/out" 2>"$work/err"; then pass=$((pass + 1)); else
-    fail=$((fail + 1)); echo "FAIL: $name"; sed 's/^/  /' "$work/out" "$work/err" | head -20; fi
-}
 
 "$voxray" make-phantom sphere --dims 40 --type u16 --material 1000 -q -o sphere.nrrd
 check "mesh --help documents --iso" bash -c "'$voxray' mesh --help | grep -q -- '--iso'"
@@ -42,5 +35,4 @@ check "an unknown reconstruction suggests one" bash -c "
   ! '$voxray' mesh sphere.nrrd --iso 500 -o r.stl --reconstruction tricubc 2> err.txt && grep -q 'did you mean' err.txt"
 check "--iso is required" bash -c "! '$voxray' mesh sphere.nrrd -o x.stl 2> err.txt && grep -qi 'iso' err.txt"
 
-echo "mesh cli: $pass passed, $fail failed"
-test "$fail" -eq 0
+finish_checks "mesh cli"
