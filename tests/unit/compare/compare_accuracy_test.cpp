@@ -165,6 +165,25 @@ TEST(CompareAccuracy, OwnIsoSurfaceIsNearZeroAndAHalfVoxelShiftFails) {
     EXPECT_LT(moved.mesh_stats.within_tolerance, 0.5);
 }
 
+// --reconstruction tricubic: the interpolating B-spline reproduces the smooth distance field
+// better than trilinear, so the measured deviations come closer to the closed form.
+TEST(CompareAccuracy, TricubicReconstructionIsCloserStill) {
+    const Volume volume = sphere_distance_volume();
+    const TriangleMesh ico = icosphere(3, 10.3);
+    double max_err[2] = {0, 0};
+    for (int cubic = 0; cubic < 2; ++cubic) {
+        CompareOptions o = options();
+        if (cubic) o.sampling.reconstruction = Reconstruction::tricubic_bspline, o.sampling.prefilter = true;
+        const CompareResult r = run_compare(volume, ico, o);
+        for (size_t i = 0; i < r.mesh_samples.size(); ++i)
+            max_err[cubic] = std::max(max_err[cubic], std::abs(r.mesh_to_iso[i].distance -
+                                                               (glm::length(r.mesh_samples[i].point - kCentre) - kR)));
+    }
+    std::printf("mesh->iso max error: trilinear %.5f voxel, tricubic %.5f voxel\n", max_err[0] / kH, max_err[1] / kH);
+    EXPECT_LT(max_err[1], 0.5 * max_err[0]);
+    EXPECT_LT(max_err[1], 0.002 * kH);  // measured 0.00045 voxel
+}
+
 // --align icp takes out a registration error before measuring: the volume's own iso-surface
 // moved by (0.4, -0.3, 0.2) mm measures ~0 again, and the fit reports the motion it undid. (A
 // sphere does not pin down rotation; the fit must not invent one.)
