@@ -158,11 +158,11 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
         std::ostringstream n;
         n << dir << ": " << (s.outside_volume + s.no_surface) << " of " << s.samples << " samples have no data ("
           << s.outside_volume << " outside the volume, " << s.no_surface << " with no surface within " << dopt.search_mm
-          << " mm), " << s.no_data_area_mm2 << " mm^2; counted as out of tolerance in the verdict";
+          << " mm), " << s.no_data_area_mm2 << " mm²; counted as out of tolerance in the verdict";
         r.notes.push_back(n.str());
     };
-    no_data_note("mesh -> iso-surface", r.mesh_stats);
-    no_data_note("iso-surface -> mesh", r.iso_stats_dev);
+    no_data_note("mesh → iso-surface", r.mesh_stats);
+    no_data_note("iso-surface → mesh", r.iso_stats_dev);
     return r;
 }
 
