@@ -1,0 +1,1 @@
+target_sources(voxray_tests PRIVATE colour_spaces_test.cpp)
