@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <new>
+#include <optional>
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
@@ -57,6 +58,8 @@ RenderStats render(const RenderScene& scene, Film& film, const RenderOptions& op
     tbb::enumerable_thread_specific<SampleCounters> counters;
     Progress progress("render", uint64_t(stats.tiles_total), "tiles", options.quiet);
     const float inv_spp = 1.f / float(fd.spp);
+    std::optional<glm::mat3> to_rec709;
+    if (fd.colour != ColourMode::rgb) to_rec709 = rec709_from_film(fd.colour);
 
     tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
     stats.threads = arena.max_concurrency();
@@ -96,6 +99,8 @@ RenderStats render(const RenderScene& scene, Film& film, const RenderOptions& op
                             const int x = bx + i % bw, y = by + i / bw;
                             Vec4f c = sum[i] * inv_spp;
                             if (!fd.transparent) c = Vec4f(Vec3f(c) + (1.f - c.a) * fd.background, 1.f);
+                            // The film holds scene-linear Rec.709 whatever space colour was computed in.
+                            if (to_rec709) c = Vec4f(*to_rec709 * Vec3f(c), c.a);
                             const size_t idx = film.pixel_index(x, y);
                             film.rgba[idx] = c;
                             if (!film.depth.empty()) film.depth[idx] = first[i].depth;

@@ -79,6 +79,24 @@ Bounds3f visible_bounds(const VolumeObject& obj) {
     return b;
 }
 
+// The scene's colours in the film's colour mode (colour/colour_mode.h): identity for rgb.
+LinearMaterial in_film(const LinearMaterial& m, const glm::mat3& to_film) {
+    std::vector<MaterialPoint> points = m.points();
+    for (MaterialPoint& p : points) p.material.color = to_film * p.material.color;
+    return LinearMaterial(std::move(points));
+}
+
+// The surfaces' materials and colour maps in the film's colour mode.
+SceneDesc surfaces_in_film(const SceneDesc& desc, const glm::mat3& to_film) {
+    SceneDesc out = desc;
+    for (MeshDesc& m : out.meshes) {
+        m.material.color = to_film * m.material.color;
+        if (m.color_by) m.color_by->to_film = to_film;
+    }
+    for (CsgDesc& c : out.solids) c.material.color = to_film * c.material.color;
+    return out;
+}
+
 // Checked before anything is loaded, so a bad scene fails at once. (Not at parsing: programs
 // parse a scene's settings and add in-memory meshes before building it.)
 void check_volume_count(const SceneDesc& desc) {
@@ -141,12 +159,13 @@ RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
     }
 
     auto t1 = std::chrono::steady_clock::now();
+    const glm::mat3 to_film = film_from_rec709(desc.film.colour);
     for (size_t i = 0; i < scene.volumes.size(); ++i) {
         const VolumeDesc& d = desc.volumes[i];
         VolumeObject& obj = scene.volumes[i];
         const double lo = obj.volume.min_value(), hi = obj.volume.max_value();
         obj.opacity = d.opacity ? *d.opacity : default_opacity(lo, hi);
-        obj.material = d.material ? *d.material : default_material(lo, hi);
+        obj.material = in_film(d.material ? *d.material : default_material(lo, hi), to_film);
         obj.step_voxels = d.step;
         obj.jitter = d.jitter;
         obj.shading = d.shading;
@@ -174,7 +193,8 @@ RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
     }
 
     if (desc.has_surfaces()) {
-        scene.surfaces = build_surfaces(desc, uint32_t(scene.volumes.size() + 1), scene.warnings);
+        const SceneDesc film_desc = desc.film.colour == ColourMode::rgb ? desc : surfaces_in_film(desc, to_film);
+        scene.surfaces = build_surfaces(film_desc, uint32_t(scene.volumes.size() + 1), scene.warnings);
         scene.bounds.expand(scene.surfaces.bounds().lo);
         scene.bounds.expand(scene.surfaces.bounds().hi);
         for (const SurfaceObject& o : scene.surfaces.objects())
@@ -190,6 +210,8 @@ RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
         ambient.intensity = 1.f;
         scene.lights = {head, ambient};
     }
+    for (Light& l : scene.lights) l.color = to_film * l.color;
+    scene.desc.film.background = to_film * desc.film.background;
     if (desc.camera_auto) frame_camera(desc, scene.bounds, scene.camera);
     else if (scene.camera.projection == Projection::orthographic && scene.camera.view_height <= 0.0)
         scene.camera.view_height = 1.05 * double(glm::length(scene.bounds.extent()));

@@ -50,6 +50,7 @@ void parse_film(TableReader r, FilmDesc& film) {
     if (auto v = r.integer("seed", 0, std::numeric_limits<long long>::max())) film.seed = uint64_t(*v);
     if (auto v = r.vec3("background", true)) film.background = Vec3f(*v);
     if (auto v = r.boolean("transparent")) film.transparent = *v;
+    if (auto v = r.choice("colour", colour_mode_names())) parse_colour_mode(*v, film.colour);
     r.finish();
 }
 
@@ -239,7 +240,7 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
     scene.path = path;
     TableReader top(root, path, "scene", {"film", "camera", "render", "volume", "light", "mesh", "csg", "clip"});
     if (const toml::table* t = top.subtable("film"))
-        parse_film(TableReader(*t, path, "[film]", {"width", "height", "spp", "seed", "background", "transparent"}), scene.film);
+        parse_film(TableReader(*t, path, "[film]", {"width", "height", "spp", "seed", "background", "transparent", "colour"}), scene.film);
     if (const toml::table* t = top.subtable("camera"))
         parse_camera(TableReader(*t, path, "[camera]", {"projection", "position", "look_at", "up", "view_dir", "fov", "view_height"}), scene);
     if (const toml::table* t = top.subtable("render"))

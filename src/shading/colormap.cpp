@@ -52,11 +52,11 @@ Vec3f color_map_srgb(ColorMapKind k, float u) {
 }
 
 Vec3f color_for(const ColorByDesc& c, float value) {
-    if (!std::isfinite(value)) return c.no_data_color;
-    if (c.band && std::abs(value) <= *c.band) return c.band_color;
+    if (!std::isfinite(value)) return c.to_film * c.no_data_color;
+    if (c.band && std::abs(value) <= *c.band) return c.to_film * c.band_color;
     const float u = c.hi > c.lo ? (value - c.lo) / (c.hi - c.lo) : 0.5f;
     const Vec3f s = color_map_srgb(c.map, u);
-    return Vec3f(srgb_to_linear(s.r), srgb_to_linear(s.g), srgb_to_linear(s.b));
+    return c.to_film * Vec3f(srgb_to_linear(s.r), srgb_to_linear(s.g), srgb_to_linear(s.b));
 }
 
 }  // namespace voxray

@@ -55,7 +55,7 @@ set(_scene_sources)
 foreach(_src IN LISTS _voxray_sources)
   if(_src MATCHES "/src/scene/(toml_reader|overrides|parse_scene|parse_surfaces|parse_transform|default_scene)\\.cpp$"
      OR _src MATCHES "/src/csg/(parse_csg|primitives/[^/]+)\\.cpp$" OR _src MATCHES "/src/voxelize/voxelize_mode\\.cpp$"
-     OR _src MATCHES "/src/shading/colormap\\.cpp$"
+     OR _src MATCHES "/src/shading/colormap\\.cpp$" OR _src MATCHES "/src/colour/[^/]+\\.cpp$"
      OR _src MATCHES "/src/integrator/parse_render\\.cpp$"
      OR _src MATCHES "/src/(classify|volume/phantom|volume/filters)/[^/]+\\.cpp$")
     list(APPEND _scene_sources ${_src})

@@ -19,6 +19,7 @@
 #include "voxray/volume/filters/filter_desc.h"
 #include "voxray/volume/sampling.h"
 #include "voxray/voxelize/voxelize.h"
+#include "voxray/colour/colour_mode.h"
 #include "voxray/shading/colormap.h"
 #include "voxray/mesh/triangle_mesh.h"
 
@@ -31,6 +32,7 @@ struct FilmDesc {
     uint64_t seed = 1;
     Vec3f background{0.f};     // scene-linear RGB behind everything
     bool transparent = false;  // keep alpha instead of compositing over the background
+    ColourMode colour = ColourMode::rgb;  // the space colour is computed in (colour/colour_mode.h)
 };
 
 // A clipping plane: the half-space on the side `normal` points to is cut away.

@@ -27,10 +27,11 @@ struct ColorByDesc {
     std::optional<float> band;                // |value| <= band is drawn in band_color
     Vec3f band_color{0.12f, 0.55f, 0.18f};    // linear RGB
     Vec3f no_data_color{0.35f, 0.35f, 0.35f}; // NaN values
+    glm::mat3 to_film{1.f};                   // Rec.709 -> the film's colour mode (set by the scene)
 };
 
 // The colour of `value` in scene-linear RGB (the maps are defined in sRGB and decoded, so a
-// display shows them as designed).
+// display shows them as designed), then through to_film.
 Vec3f color_for(const ColorByDesc& c, float value);
 
 // The map's sRGB-encoded colour at u in [0, 1] (for legends drawn outside the renderer).
