@@ -4,6 +4,8 @@
 
 #include "voxray/classify/linear_material.h"
 #include "voxray/classify/linear_opacity.h"
+#include "voxray/colour/cie_lab_luv.h"
+#include "voxray/colour/colour_spaces.h"
 #include "voxray/core/error.h"
 
 namespace voxray {
@@ -55,6 +57,23 @@ float LinearOpacity::max_alpha(float lo, float hi) const {
 
 LinearMaterial::LinearMaterial(std::vector<MaterialPoint> points) : m_points(std::move(points)) {
     check_points(m_points, "linear material");
+}
+
+void LinearMaterial::interpolate_colour_in_luv() {
+    const Mat3d to_xyz = rgb_to_xyz(ColourSpace::linear_rec709);
+    const Vec3d white = xy_to_xyz(kWhiteD65);
+    m_luv.clear();
+    for (const MaterialPoint& p : m_points) {
+        const Luv c = xyz_to_luv(to_xyz * Vec3d(p.material.color), white);
+        m_luv.emplace_back(c.L, c.u, c.v);
+    }
+}
+
+Vec3f LinearMaterial::luv_mix(size_t i, float w) const {
+    static const Mat3d to_rgb = xyz_to_rgb(ColourSpace::linear_rec709);
+    static const Vec3d white = xy_to_xyz(kWhiteD65);
+    const Vec3d m = glm::mix(m_luv[i], m_luv[i + 1], double(w));
+    return Vec3f(to_rgb * luv_to_xyz(Luv{m.x, m.y, m.z}, white));
 }
 
 }  // namespace voxray

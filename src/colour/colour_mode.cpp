@@ -4,16 +4,24 @@
 
 namespace voxray {
 
-const char* colour_mode_name(ColourMode m) { return m == ColourMode::xyz ? "xyz" : "rgb"; }
+const char* colour_mode_name(ColourMode m) {
+    switch (m) {
+        case ColourMode::xyz: return "xyz";
+        case ColourMode::luv: return "luv";
+        case ColourMode::rgb: break;
+    }
+    return "rgb";
+}
 
 const std::vector<std::string>& colour_mode_names() {
-    static const std::vector<std::string> names = {"rgb", "xyz"};
+    static const std::vector<std::string> names = {"rgb", "xyz", "luv"};
     return names;
 }
 
 bool parse_colour_mode(const std::string& name, ColourMode& out) {
     if (name == "rgb") return out = ColourMode::rgb, true;
     if (name == "xyz") return out = ColourMode::xyz, true;
+    if (name == "luv") return out = ColourMode::luv, true;
     return false;
 }
 
@@ -31,11 +39,11 @@ Mat3d normalised_xyz_from_rec709() {
 }  // namespace
 
 glm::mat3 film_from_rec709(ColourMode m) {
-    return m == ColourMode::rgb ? glm::mat3(1.f) : glm::mat3(normalised_xyz_from_rec709());
+    return m == ColourMode::xyz ? glm::mat3(normalised_xyz_from_rec709()) : glm::mat3(1.f);
 }
 
 glm::mat3 rec709_from_film(ColourMode m) {
-    return m == ColourMode::rgb ? glm::mat3(1.f) : glm::mat3(glm::inverse(normalised_xyz_from_rec709()));
+    return m == ColourMode::xyz ? glm::mat3(glm::inverse(normalised_xyz_from_rec709())) : glm::mat3(1.f);
 }
 
 }  // namespace voxray

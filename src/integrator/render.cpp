@@ -59,7 +59,7 @@ RenderStats render(const RenderScene& scene, Film& film, const RenderOptions& op
     Progress progress("render", uint64_t(stats.tiles_total), "tiles", options.quiet);
     const float inv_spp = 1.f / float(fd.spp);
     std::optional<glm::mat3> to_rec709;
-    if (fd.colour != ColourMode::rgb) to_rec709 = rec709_from_film(fd.colour);
+    if (fd.colour == ColourMode::xyz) to_rec709 = rec709_from_film(fd.colour);
 
     tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
     stats.threads = arena.max_concurrency();

@@ -166,6 +166,7 @@ RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
         const double lo = obj.volume.min_value(), hi = obj.volume.max_value();
         obj.opacity = d.opacity ? *d.opacity : default_opacity(lo, hi);
         obj.material = in_film(d.material ? *d.material : default_material(lo, hi), to_film);
+        if (desc.film.colour == ColourMode::luv) obj.material.interpolate_colour_in_luv();
         obj.step_voxels = d.step;
         obj.jitter = d.jitter;
         obj.shading = d.shading;
@@ -193,7 +194,7 @@ RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
     }
 
     if (desc.has_surfaces()) {
-        const SceneDesc film_desc = desc.film.colour == ColourMode::rgb ? desc : surfaces_in_film(desc, to_film);
+        const SceneDesc film_desc = desc.film.colour == ColourMode::xyz ? surfaces_in_film(desc, to_film) : desc;
         scene.surfaces = build_surfaces(film_desc, uint32_t(scene.volumes.size() + 1), scene.warnings);
         scene.bounds.expand(scene.surfaces.bounds().lo);
         scene.bounds.expand(scene.surfaces.bounds().hi);

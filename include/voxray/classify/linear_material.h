@@ -31,13 +31,26 @@ public:
         const MaterialPoint& b = m_points[i + 1];
         const float t = a.value + a.p * (b.value - a.value);
         if (f < t || b.value <= t) return a.material;
-        return Material::mix(a.material, b.material, (f - t) / (b.value - t));
+        const float w = (f - t) / (b.value - t);
+        Material m = Material::mix(a.material, b.material, w);
+        if (!m_luv.empty()) m.color = luv_mix(i, w);
+        return m;
     }
 
     const std::vector<MaterialPoint>& points() const { return m_points; }
 
+    // film.colour = "luv": the colour between two control points is interpolated in CIE L*u*v*
+    // (reference white D65, Y = 1) instead of linearly, then converted back to scene-linear
+    // Rec.709 for shading and compositing. Only the interpolation is non-linear; the control
+    // points' own colours are unchanged (docs/colour.md).
+    void interpolate_colour_in_luv();
+    bool colour_in_luv() const { return !m_luv.empty(); }
+
 private:
+    Vec3f luv_mix(size_t i, float w) const;  // Rec.709 of the L*u*v* mix of points i and i + 1
+
     std::vector<MaterialPoint> m_points;
+    std::vector<Vec3d> m_luv;  // per point, when interpolating in L*u*v*
 };
 
 }  // namespace voxray

@@ -2,7 +2,9 @@
 //   rgb  scene-linear Rec.709, as the scene file writes its colours;
 //   xyz  CIE XYZ, normalised by the white's XYZ (X/Xw, Y/Yw, Z/Zw, D65), so that the white a
 //        scene calls (1, 1, 1) stays (1, 1, 1): material colours, their interpolation, shading
-//        and compositing all happen in XYZ, and the film is taken back to Rec.709 at the end.
+//        and compositing all happen in XYZ, and the film is taken back to Rec.709 at the end;
+//   luv  transfer-function colours interpolated between their control points in CIE L*u*v*
+//        (D65), then shaded and composited in scene-linear Rec.709 (LinearMaterial).
 // Everything the renderer does to colours is linear except material x light products; with
 // white lights (the default) the two modes therefore agree to float precision (a test pins it),
 // and with coloured lights xyz applies the light von Kries-style in XYZ instead of in RGB.
@@ -15,12 +17,12 @@
 
 namespace voxray {
 
-enum class ColourMode { rgb, xyz };
+enum class ColourMode { rgb, xyz, luv };
 const char* colour_mode_name(ColourMode m);
 bool parse_colour_mode(const std::string& name, ColourMode& out);
 const std::vector<std::string>& colour_mode_names();
 
-// Scene-linear Rec.709 -> the mode's colour, and back (identity for rgb).
+// Scene-linear Rec.709 -> the space the mode composites in, and back (identity for rgb, luv).
 glm::mat3 film_from_rec709(ColourMode m);
 glm::mat3 rec709_from_film(ColourMode m);
 

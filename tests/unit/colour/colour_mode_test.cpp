@@ -5,6 +5,8 @@
 // light is taken in another basis, so the images must differ: the comparison sees the mode.
 #include <gtest/gtest.h>
 
+#include "voxray/colour/cie_lab_luv.h"
+#include "voxray/colour/colour_spaces.h"
 #include "voxray/integrator/render.h"
 #include "voxray/scene/render_scene.h"
 
@@ -99,6 +101,44 @@ TEST(ColourMode, MaterialsAreHeldInXyz) {
     const double Y = 0.2126 * 0.9 + 0.7152 * 0.3 + 0.0722 * 0.1;
     EXPECT_NEAR(c.x, X, 1e-3);
     EXPECT_NEAR(c.y, Y, 1e-3);
+}
+
+// film.colour = "luv": between two control points the colour is the L*u*v* mix, converted back
+// to Rec.709; at the points themselves it is unchanged. Checked against the mix computed here
+// from the CIE formulas (colour/cie_lab_luv.h, tested against CIE 15 separately).
+TEST(ColourMode, LuvInterpolatesBetweenControlPoints) {
+    Material red, blue;
+    red.color = Vec3f(1.f, 0.f, 0.f);
+    blue.color = Vec3f(0.f, 0.f, 1.f);
+    LinearMaterial m({{0.f, red, 0.f}, {100.f, blue, 0.f}});
+    const Vec3f linear_mid = m(50.f).color;
+    m.interpolate_colour_in_luv();
+    const Vec3d white = xy_to_xyz(kWhiteD65);
+    const Mat3d to_xyz = rgb_to_xyz(ColourSpace::linear_rec709), to_rgb = xyz_to_rgb(ColourSpace::linear_rec709);
+    const Luv a = xyz_to_luv(to_xyz * Vec3d(1, 0, 0), white), b = xyz_to_luv(to_xyz * Vec3d(0, 0, 1), white);
+    for (float f : {0.f, 25.f, 50.f, 75.f, 100.f}) {
+        const double w = f / 100.0;
+        const Luv mix{a.L + w * (b.L - a.L), a.u + w * (b.u - a.u), a.v + w * (b.v - a.v)};
+        const Vec3d want = to_rgb * luv_to_xyz(mix, white);
+        const Vec3f got = m(f).color;
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], 1e-5) << "f = " << f;
+    }
+    // The midpoint is not the linear one: the L*u*v* mix has the mean lightness of its ends
+    // (L* 42.8 between 53.2 and 32.3) and a redder hue, (0.517, 0, 0.279); the linear mix
+    // (0.5, 0, 0.5) has L* 44.6.
+    const Vec3f luv_mid = m(50.f).color;
+    std::printf("red -> blue midpoint: linear (%.3f, %.3f, %.3f), L*u*v* (%.3f, %.3f, %.3f)\n", linear_mid.r, linear_mid.g,
+                linear_mid.b, luv_mid.r, luv_mid.g, luv_mid.b);
+    EXPECT_GT(glm::length(luv_mid - linear_mid), 0.05f);
+    EXPECT_NEAR(m(0.f).color.r, 1.f, 1e-5f);
+    EXPECT_NEAR(m(100.f).color.b, 1.f, 1e-5f);
+}
+
+TEST(ColourMode, LuvRenderDiffersFromRgbWhereMaterialsBlend) {
+    const Film rgb = render_in("rgb", "1"), luv = render_in("luv", "1");
+    const float d = max_difference(rgb, luv);
+    std::printf("luv vs rgb on the blended volume: max |difference| %.3g\n", d);
+    EXPECT_GT(d, 0.01f);
 }
 
 }  // namespace
