@@ -13,6 +13,13 @@ mkdir -p "$out"
 "$voxray" render scenes/hybrid.toml --width 480 --height 360 --spp 4 -q -o "$out/hybrid.png"
 "$voxray" render scenes/voxelized-sphere.toml --width 480 --height 240 --spp 4 -q -o "$out/voxelized-sphere.png"
 "$voxray" render scenes/csg-plate.toml --width 320 --height 320 --set 'camera.position=[14,-18,-26]' --set camera.view_height=30 -q -o "$out/csg-plate.png"
+# docs/colour.md: the same ramp with film.colour = rgb (left) and luv (right).
+tmp=$(mktemp -d)
+for mode in rgb luv; do
+  "$voxray" render scenes/colour-ramp.toml --set film.colour=$mode -q -o "$tmp/$mode.png"
+done
+oiiotool "$tmp/rgb.png" "$tmp/luv.png" --mosaic 2x1 -o "$out/colour-rgb-vs-luv.png"
+rm -rf "$tmp"
 if [ -d ../shared/data ]; then
   "$voxray" render scenes/ct-head.toml --width 480 --height 480 --spp 4 -q -o "$out/ct-head.png"
   "$voxray" render scenes/cranium-hybrid.toml --width 480 --height 480 --spp 4 -q -o "$out/cranium-hybrid.png"

@@ -19,6 +19,7 @@ render marschner-lobb.toml 160 160
 render csg-plate.toml 160 160
 render hybrid.toml 160 120
 render voxelized-sphere.toml 160 80
+render colour-ramp.toml 160 108
 if [ -d ../shared/data ]; then
   render ct-head.toml 160 160
   render cranium-hybrid.toml 160 160
