@@ -17,6 +17,7 @@
 #include "voxray/app/commands.h"
 #include "voxray/core/error.h"
 #include "voxray/mesh/read_mesh.h"
+#include "voxray/scene/parse_transform.h"
 #include "voxray/volume/io/read_volume.h"
 
 namespace voxray::app {
@@ -40,12 +41,9 @@ struct CompareArgs {
     std::vector<std::string> argv;
 };
 
-double mm_per_unit(const std::string& units) {
-    if (units == "mm") return 1.0;
-    if (units == "cm") return 10.0;
-    if (units == "m") return 1000.0;
-    if (units == "in") return 25.4;
-    const std::string hint = did_you_mean(units, {"mm", "cm", "m", "in"});
+double mesh_units(const std::string& units) {
+    if (auto mm = scene::mm_per_unit(units)) return *mm;
+    const std::string hint = did_you_mean(units, scene::unit_names());
     throw Error("--mesh-units: unknown '" + units + "' (known: mm, cm, m, in)" + (hint.empty() ? "" : "; " + hint));
 }
 
@@ -63,7 +61,7 @@ int run_compare_command(const CompareArgs& a, const GlobalOptions& global) {
     if (!(a.pass_fraction >= 0 && a.pass_fraction <= 1)) throw Error("--pass-fraction: must be in [0, 1]");
     if (a.align != "none" && a.align != "icp") throw Error("--align: 'none' or 'icp', got '" + a.align + "'");
     if (a.mesh_space != "lps" && a.mesh_space != "ras") throw Error("--mesh-space: 'lps' or 'ras', got '" + a.mesh_space + "'");
-    const double unit = mm_per_unit(a.mesh_units);
+    const double unit = mesh_units(a.mesh_units);
     o.tolerance_mm = a.tolerance;
     o.sampling = parse_surface_reconstruction(a.reconstruction);
     o.samples_per_mm2 = a.samples_per_mm2;

@@ -13,28 +13,10 @@
 #include <utility>
 
 #include "voxray/core/error.h"
+#include "voxray/core/union_find.h"
 
 namespace voxray {
 namespace {
-
-class UnionFind {
-public:
-    explicit UnionFind(size_t n) : m_parent(n) { std::iota(m_parent.begin(), m_parent.end(), uint32_t(0)); }
-    uint32_t find(uint32_t x) {
-        while (m_parent[x] != x) {
-            m_parent[x] = m_parent[m_parent[x]];
-            x = m_parent[x];
-        }
-        return x;
-    }
-    void unite(uint32_t a, uint32_t b) {
-        a = find(a), b = find(b);
-        if (a != b) m_parent[std::max(a, b)] = std::min(a, b);
-    }
-
-private:
-    std::vector<uint32_t> m_parent;
-};
 
 bool finite(const Vec3f& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 

@@ -86,17 +86,6 @@ LinearMaterial in_film(const LinearMaterial& m, const glm::mat3& to_film) {
     return LinearMaterial(std::move(points));
 }
 
-// The surfaces' materials and colour maps in the film's colour mode.
-SceneDesc surfaces_in_film(const SceneDesc& desc, const glm::mat3& to_film) {
-    SceneDesc out = desc;
-    for (MeshDesc& m : out.meshes) {
-        m.material.color = to_film * m.material.color;
-        if (m.color_by) m.color_by->to_film = to_film;
-    }
-    for (CsgDesc& c : out.solids) c.material.color = to_film * c.material.color;
-    return out;
-}
-
 // Checked before anything is loaded, so a bad scene fails at once. (Not at parsing: programs
 // parse a scene's settings and add in-memory meshes before building it.)
 void check_volume_count(const SceneDesc& desc) {
@@ -194,8 +183,7 @@ RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
     }
 
     if (desc.has_surfaces()) {
-        const SceneDesc film_desc = desc.film.colour == ColourMode::xyz ? surfaces_in_film(desc, to_film) : desc;
-        scene.surfaces = build_surfaces(film_desc, uint32_t(scene.volumes.size() + 1), scene.warnings);
+        scene.surfaces = build_surfaces(desc, uint32_t(scene.volumes.size() + 1), scene.warnings, to_film);
         scene.bounds.expand(scene.surfaces.bounds().lo);
         scene.bounds.expand(scene.surfaces.bounds().hi);
         for (const SurfaceObject& o : scene.surfaces.objects())

@@ -35,12 +35,21 @@ std::optional<Mat4d> parse_transform(TableReader& r) {
     return out;
 }
 
+const std::vector<std::string>& unit_names() {
+    static const std::vector<std::string> names = {"mm", "cm", "m", "in"};
+    return names;
+}
+
+std::optional<double> mm_per_unit(const std::string& name) {
+    if (name == "mm") return 1.0;
+    if (name == "cm") return 10.0;
+    if (name == "m") return 1000.0;
+    if (name == "in") return 25.4;
+    return std::nullopt;
+}
+
 double parse_units(TableReader& r, const char* key) {
-    const std::string u = r.choice(key, {"mm", "cm", "m", "in"}).value_or("mm");
-    if (u == "cm") return 10.0;
-    if (u == "m") return 1000.0;
-    if (u == "in") return 25.4;
-    return 1.0;
+    return *mm_per_unit(r.choice(key, unit_names()).value_or("mm"));
 }
 
 }  // namespace voxray::scene

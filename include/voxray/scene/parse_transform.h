@@ -18,7 +18,12 @@ inline const std::vector<std::string> kTransformKeys = {"matrix", "scale", "rota
 // Empty when the table names no transform key.
 std::optional<Mat4d> parse_transform(TableReader& r);
 
-// Millimetres per unit: "mm" 1, "cm" 10, "m" 1000, "in" 25.4 (did-you-mean on anything else).
+// The length units a mesh may be in, and millimetres per unit: "mm" 1, "cm" 10, "m" 1000,
+// "in" 25.4; nullopt for any other name. Shared by the scene's `units` and `--mesh-units`.
+const std::vector<std::string>& unit_names();
+std::optional<double> mm_per_unit(const std::string& name);
+
+// The table's units key through mm_per_unit (did-you-mean on anything else); "mm" when absent.
 double parse_units(TableReader& r, const char* key = "units");
 
 }  // namespace voxray::scene

@@ -20,11 +20,6 @@ double since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-double min_spacing(const Volume& v) {
-    const Vec3d s = v.geometry().spacing;
-    return std::min({s.x, s.y, s.z});
-}
-
 // The field at the mesh's vertices that lie in the grid (for --iso auto's choice of peaks).
 std::vector<float> values_at(const Volume& volume, const TriangleMesh& mesh) {
     const IsoField field(volume, SamplingDesc{}, 0.f);
@@ -47,6 +42,9 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
     if (mesh_in.triangles.empty()) throw Error("compare: the mesh has no triangles");
     CompareResult r;
     r.mesh = mesh_in;
+    const double h = volume.geometry().min_spacing();  // "a voxel"
+    // The BVHs below are local to this function and borrow r's meshes rather than copy them.
+    const auto borrowed = [](const TriangleMesh& m) { return std::shared_ptr<const TriangleMesh>(std::shared_ptr<void>(), &m); };
     auto t0 = std::chrono::steady_clock::now();
     if (o.iso) {
         r.iso = *o.iso;
@@ -74,14 +72,12 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
         r.notes.push_back(h.message);  // the message names the flag that fixes it
 
     t0 = std::chrono::steady_clock::now();
-    auto shared_iso = std::make_shared<TriangleMesh>(r.iso_surface);
-    const MeshBvh iso_bvh(shared_iso, BvhQuality::medium);
+    const MeshBvh iso_bvh(borrowed(r.iso_surface), BvhQuality::medium);
     r.seconds.bvh = since(t0);
     if (o.align_icp) {
         // Rigid (optionally scaled) best fit of the mesh onto the iso-surface before measuring.
         t0 = std::chrono::steady_clock::now();
-        const double hs = min_spacing(volume);
-        const std::vector<SurfaceSample> pts = sample_surface(r.mesh, 0.5 / (hs * hs), 3);
+        const std::vector<SurfaceSample> pts = sample_surface(r.mesh, 0.5 / (h * h), 3);
         std::vector<Vec3d> source;
         std::vector<double> weights;
         // Only points over the scan: beyond the grid the iso-surface is its boundary cap, which
@@ -106,7 +102,6 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
     }
 
     t0 = std::chrono::steady_clock::now();
-    const double h = min_spacing(volume);
     r.samples_per_mm2 = o.samples_per_mm2 > 0 ? o.samples_per_mm2 : 1.0 / (h * h);
     r.mesh_samples = sample_surface(r.mesh, r.samples_per_mm2, 1);
     r.iso_samples = sample_surface(r.iso_surface, r.samples_per_mm2, 2);
@@ -119,11 +114,10 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
     r.seconds.sampling = since(t0);
 
     DeviationOptions dopt;
-    dopt.search_mm = o.search_mm > 0 ? o.search_mm : 10.0 * min_spacing(volume);
+    dopt.search_mm = o.search_mm > 0 ? o.search_mm : 10.0 * h;
     dopt.quiet = o.quiet;
     t0 = std::chrono::steady_clock::now();
-    auto shared_mesh = std::make_shared<TriangleMesh>(r.mesh);
-    const MeshBvh mesh_bvh(shared_mesh, BvhQuality::medium);
+    const MeshBvh mesh_bvh(borrowed(r.mesh), BvhQuality::medium);
     r.seconds.bvh += since(t0);
 
     t0 = std::chrono::steady_clock::now();

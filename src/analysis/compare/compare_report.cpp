@@ -300,10 +300,11 @@ CompareReportFiles write_compare_report(const CompareResult& r, Volume&& volume,
                           {"deviation_top.png", "top (looking along −z)", {0, 0, -1}, {0, 1, 0}},
                           {"deviation_oblique.png", "oblique", {-0.6, 0.8, -0.45}, {0, 0, 1}}};
     Progress progress("report", 9, "files", in.quiet);  // four views, the hybrid, four files
+    const MeshDesc mesh = deviation_mesh(r, colors);      // one copy of the mesh for every render
     std::vector<report::ReportImage> view_images;
     for (const View& v : views) {
         SceneDesc desc = parse_scene(render_scene_text(in.render_width, in.render_height, v.dir, v.up), "<compare report>");
-        desc.meshes.push_back(deviation_mesh(r, colors));
+        desc.meshes.push_back(mesh);
         const Film film = render_desc(desc, {});
         write_image(film, path(v.file), OutputOptions{});
         files.written.push_back(path(v.file));
@@ -324,7 +325,7 @@ CompareReportFiles write_compare_report(const CompareResult& r, Volume&& volume,
           << "[volume.material]\npoints = [{ value = " << lo << ", color = [0.9, 0.85, 0.75] }, { value = " << hi
           << ", color = [0.9, 0.85, 0.75] }]\n";
         SceneDesc desc = parse_scene(s.str(), "<compare report>");
-        desc.meshes.push_back(deviation_mesh(r, colors));
+        desc.meshes.push_back(mesh);
         std::vector<Volume> vols;
         vols.push_back(std::move(volume));
         const Film film = render_desc(desc, std::move(vols));

@@ -14,12 +14,6 @@ namespace {
 
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
-// The smallest voxel edge: the scale of "a voxel" for step limits.
-double voxel_mm(const IsoField& field) {
-    const Vec3d s = field.geometry().spacing;
-    return std::min({s.x, s.y, s.z});
-}
-
 // Material is value > iso: a point there lies inside.
 bool inside_material(const IsoField& field, const Vec3d& p) { return field.value(p) > field.iso(); }
 
@@ -56,7 +50,7 @@ const char* no_data_name(NoData r) {
 
 std::vector<SampleDeviation> mesh_to_iso(const std::vector<SurfaceSample>& mesh_samples, const IsoField& field,
                                          const MeshBvh& iso_mesh, const DeviationOptions& options) {
-    const double h = voxel_mm(field);
+    const double h = field.geometry().min_spacing();  // "a voxel", for the Newton step limit
     return for_each_sample(mesh_samples, "mesh -> iso-surface", options.quiet, [&](const SurfaceSample& s) {
         const Vec3d p = s.point;
         if (!field.inside_grid(p)) return no_data(NoData::outside_volume);

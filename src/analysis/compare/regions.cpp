@@ -2,25 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "voxray/core/error.h"
+#include "voxray/core/union_find.h"
 
 namespace voxray {
-
-namespace {
-
-struct UnionFind {
-    std::vector<uint32_t> parent;
-    explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-    uint32_t find(uint32_t x) {
-        while (parent[x] != x) x = parent[x] = parent[parent[x]];
-        return x;
-    }
-    void unite(uint32_t a, uint32_t b) { parent[find(a)] = find(b); }
-};
-
-}  // namespace
 
 std::vector<DeviationRegion> deviation_regions(const TriangleMesh& mesh, const std::vector<float>& dev,
                                                double tolerance_mm, size_t max_regions) {
