@@ -12,25 +12,10 @@
 
 #include "voxray/integrator/render.h"
 #include "voxray/scene/render_scene.h"
+#include "median_seconds.h"
 
 using namespace voxray;
 
-namespace {
-
-double median_seconds(const RenderScene& scene, Film& film, int frames) {
-    std::vector<double> t;
-    for (int i = 0; i < frames; ++i) {
-        RenderOptions o;
-        o.quiet = true;
-        const auto t0 = std::chrono::steady_clock::now();
-        render(scene, film, o);
-        t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    }
-    std::sort(t.begin(), t.end());
-    return t[t.size() / 2];
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
     int frames = 5;
@@ -46,7 +31,7 @@ int main(int argc, char** argv) {
         const SceneDesc desc = parse_scene(default_scene_text(), "<default scene>", o);
         const RenderScene scene = build_scene(desc);
         Film film(desc.film.width, desc.film.height, AovSet{});
-        const double s = median_seconds(scene, film, frames);
+        const double s = bench::median_render_seconds(scene, film, frames);
         if (mode == "rgb") rgb_seconds = s, rgb_film = film;
         float diff = 0.f;
         for (size_t i = 0; i < film.rgba.size(); ++i)
