@@ -43,6 +43,12 @@ Mat3d rgb_to_xyz(const RgbPrimaries& p) {
     return Mat3d(unscaled[0] * scale.x, unscaled[1] * scale.y, unscaled[2] * scale.z);
 }
 
+RgbPrimaries primaries(ColourSpace space) {
+    // OpenEXR ImfChromaticities.h / "Technical Introduction": XYZ data is tagged with these.
+    if (space == ColourSpace::cie_xyz_d65) return {{1.0, 0.0}, {0.0, 1.0}, {0.0, 0.0}, kWhiteD65};
+    return primaries_of(space);
+}
+
 Chromaticity white_point(ColourSpace space) {
     if (space == ColourSpace::cie_xyz_d65) return kWhiteD65;
     return primaries_of(space).white;

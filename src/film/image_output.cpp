@@ -7,6 +7,7 @@
 
 #include "voxray/core/atomic_file.h"
 #include "image_writers.h"
+#include "ocio_config.h"
 #include "voxray/core/error.h"
 
 namespace voxray {
@@ -77,9 +78,11 @@ void write_image(const Film& film, const std::string& path, const OutputOptions&
         write_atomically(path, [&](const std::string& temp) { film_detail::write_exr(film, temp, options); });
         return;
     }
-    // Check display and view before creating anything, so a typo costs no temp file.
+    // Check display, view and the film's colour space in the config before creating anything,
+    // so a typo or a config without the working space costs no temp file.
     try {
         check_display_view(options.display, options.view);
+        film_detail::input_colourspace(film.space);
     } catch (const Error& e) {
         throw Error(path + ": " + e.what());
     }

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <map>
 #include <mutex>
+#include <stdexcept>
 #include <sstream>
 #include <string_view>
 #include <vector>
@@ -61,18 +62,54 @@ OCIO::ConstConfigRcPtr active_ocio_config() {
     return config;
 }
 
-OCIO::ConstCPUProcessorRcPtr display_processor(const std::string& display, const std::string& view) {
+const char* ocio_colourspace_name(ColourSpace space) {
+    switch (space) {
+        case ColourSpace::linear_rec709: return "Linear Rec.709 (sRGB)";
+        case ColourSpace::acescg: return "ACEScg";
+        case ColourSpace::rec2020: return "Linear Rec.2020";
+        case ColourSpace::cie_xyz_d65: return "CIE XYZ-D65";
+    }
+    throw std::logic_error("ocio_colourspace_name: unknown ColourSpace");
+}
+
+std::string input_colourspace(ColourSpace space) {
+    OCIO::ConstConfigRcPtr config = active_ocio_config();
+    const char* name = ocio_colourspace_name(space);
+    // getColorSpace resolves names, aliases and roles alike.
+    if (OCIO::ConstColorSpaceRcPtr cs = config->getColorSpace(name)) return cs->getName();
+    if (space == ColourSpace::linear_rec709)
+        if (OCIO::ConstColorSpaceRcPtr cs = config->getColorSpace(OCIO::ROLE_SCENE_LINEAR)) return cs->getName();
+    // No did-you-mean: the nearest name ("ACES2065-1" for "ACEScg") is often another space.
+    std::string message = "the film is in " + std::string(name) + " but the OCIO config (" +
+                          active_ocio_config_source() + ") has no colour space named '" + name + "'";
+    message += space == ColourSpace::linear_rec709 ? " and no scene_linear role"
+                                                   : " (only a Rec.709 film falls back to the scene_linear role)";
+    message += "; add '" + std::string(name) + "' (or an alias of that name) to the config, or unset $OCIO for "
+               "voxray's built-in config";
+    throw Error(message);
+}
+
+OCIO::ConstCPUProcessorRcPtr display_processor(ColourSpace input, const std::string& display,
+                                               const std::string& view) {
     check_display_view(display, view);
+    const std::string src = input_colourspace(input);
     try {
         OCIO::ConstConfigRcPtr config = active_ocio_config();
         auto transform = OCIO::DisplayViewTransform::Create();
-        transform->setSrc(OCIO::ROLE_SCENE_LINEAR);
+        transform->setSrc(src.c_str());
         transform->setDisplay(display.c_str());
         transform->setView(view.c_str());
         return config->getProcessor(transform)->getDefaultCPUProcessor();
     } catch (const OCIO::Exception& e) {
         throw Error("OCIO display '" + display + "', view '" + view + "': " + e.what());
     }
+}
+
+bool view_is_data(const std::string& display, const std::string& view) {
+    OCIO::ConstConfigRcPtr config = active_ocio_config();
+    const char* name = config->getDisplayViewColorSpaceName(display.c_str(), view.c_str());
+    OCIO::ConstColorSpaceRcPtr cs = name ? config->getColorSpace(name) : nullptr;
+    return cs && cs->isData();
 }
 
 }  // namespace voxray::film_detail

@@ -1,5 +1,6 @@
-// PNG/TIFF/JPEG: the film goes through the OCIO display/view transform (the only place where
-// scene-linear becomes display-referred, STYLE habit 8) and is quantised here.
+// PNG/TIFF/JPEG: the film goes through the OCIO display/view transform from its working space
+// (Film::space; the only place where scene-linear becomes display-referred, STYLE habit 8) and
+// is quantised here.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -18,7 +19,8 @@ namespace voxray::film_detail {
 namespace {
 
 // Straight colour for formats with alpha, composited over black for those without (the
-// premultiplied colour is exactly "over black"). Alpha is clamped: coverage outside [0,1] is an
+// premultiplied colour is exactly "over black"). Both are linear per channel, so they commute with
+// the 3x3 between working spaces: the result is the same whichever space the film is in. Alpha is clamped: coverage outside [0,1] is an
 // integrator bug that must not turn into wrapped integers.
 std::vector<float> display_input(const Film& film, bool keep_alpha) {
     std::vector<float> px(film.rgba.size() * 4);
@@ -71,7 +73,7 @@ void write_display_image(const Film& film, const std::string& path, const Output
     if (bits != 8 && bits != 16) throw Error("bit depth must be 8 or 16, got " + std::to_string(bits));
 
     std::vector<float> px = display_input(film, !jpeg);
-    OCIO::ConstCPUProcessorRcPtr cpu = display_processor(options.display, options.view);
+    OCIO::ConstCPUProcessorRcPtr cpu = display_processor(film.space, options.display, options.view);
     try {
         OCIO::PackedImageDesc desc(px.data(), film.width(), film.height(), 4);
         cpu->apply(desc);
@@ -87,9 +89,14 @@ void write_display_image(const Film& film, const std::string& path, const Output
         spec.attribute("oiio:UnassociatedAlpha", 1);
     }
     if (jpeg) spec.attribute("Compression", "jpeg:" + std::to_string(std::clamp(options.jpeg_quality, 1, 100)));
-    if (options.display == "sRGB") spec.attribute("oiio:ColorSpace", "sRGB");  // PNG sRGB chunk
+    // A data view ("Raw") passes the film's values through: they are the working space's, not
+    // sRGB-encoded, so such a file gets no sRGB chunk and says what its numbers are.
+    const bool data = view_is_data(options.display, options.view);
+    if (options.display == "sRGB" && !data) spec.attribute("oiio:ColorSpace", "sRGB");  // PNG sRGB chunk
     spec.attribute("Software", "voxray " VOXRAY_VERSION);
-    spec.attribute("ImageDescription", "OCIO display '" + options.display + "', view '" + options.view + "'");
+    std::string description = "OCIO display '" + options.display + "', view '" + options.view + "'";
+    if (data) description += std::string(", film values in ") + ocio_colourspace_name(film.space) + " unconverted";
+    spec.attribute("ImageDescription", description);
 
     if (bits == 16) {
         std::vector<uint16_t> q = quantise_all<uint16_t>(px, channels);

@@ -1,5 +1,5 @@
-// Scene-linear OpenEXR: the film as rendered (premultiplied, linear Rec.709) plus its AOVs as
-// extra channels of one part, each in its own type: colour half (or float), depth and normals
+// Scene-linear OpenEXR: the film as rendered (premultiplied, in the film's working space, which
+// the chromaticities attribute names) plus its AOVs as extra channels of one part, each in its own type: colour half (or float), depth and normals
 // float, object ids uint -- so ids and depths survive exactly.
 #include <cstring>
 #include <memory>
@@ -9,6 +9,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "image_writers.h"
+#include "ocio_config.h"
 #include "voxray/core/error.h"
 
 namespace voxray::film_detail {
@@ -57,9 +58,12 @@ void write_exr(const Film& film, const std::string& path, const OutputOptions& o
     spec.alpha_channel = 3;
     spec.z_channel = aovs.depth ? 4 : -1;
     spec.attribute("compression", "zip");  // lossless, so AOVs read back bit-exact
-    const float chromaticities[8] = {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};
+    // OpenEXR's chromaticities: red, green, blue, white xy of the film's space, as floats.
+    const RgbPrimaries p = primaries(film.space);
+    const float chromaticities[8] = {float(p.red.x),  float(p.red.y),  float(p.green.x), float(p.green.y),
+                                     float(p.blue.x), float(p.blue.y), float(p.white.x), float(p.white.y)};
     spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), chromaticities);
-    spec.attribute("oiio:ColorSpace", "Linear Rec.709 (sRGB)");
+    spec.attribute("oiio:ColorSpace", ocio_colourspace_name(film.space));
     spec.attribute("Software", "voxray " VOXRAY_VERSION);
 
     // Packed native per-channel data, as OIIO expects for TypeUnknown.

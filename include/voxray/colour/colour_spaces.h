@@ -38,6 +38,12 @@ Vec3d xy_to_xyz(Chromaticity xy, double Y = 1.0);
 // (SMPTE RP 177-1993, "Derivation of Basic Television Color Equations").
 Mat3d rgb_to_xyz(const RgbPrimaries& primaries);
 
+// The chromaticities that define a space, as an image file's header records them (OpenEXR's
+// chromaticities attribute). For cie_xyz_d65 these are OpenEXR's convention for XYZ files, red
+// (1, 0), green (0, 1), blue (0, 0) with D65 white: a label, not RGB primaries to feed
+// rgb_to_xyz(const RgbPrimaries&) (its blue has y = 0); use rgb_to_xyz(ColourSpace) instead.
+RgbPrimaries primaries(ColourSpace space);
+
 // The white a space's (1, 1, 1) stands for; for cie_xyz_d65, D65 (there the white's value is
 // D65's XYZ, not (1, 1, 1)).
 Chromaticity white_point(ColourSpace space);

@@ -1,11 +1,13 @@
-// The film: what the integrator writes per pixel. Colour is scene-linear RGB (linear Rec.709
-// primaries), premultiplied by alpha coverage; AOVs beside it. Conversion to display happens only
-// on output (film/image_output.h), never here (STYLE habit 8).
+// The film: what the integrator writes per pixel. Colour is scene-linear RGB in the scene's
+// working space (Film::space: linear Rec.709 unless the scene asks for ACEScg), premultiplied by
+// alpha coverage; AOVs beside it. Conversion to display happens only on output
+// (film/image_output.h), never here (STYLE habit 8).
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
+#include "voxray/colour/colour_spaces.h"
 #include "voxray/core/math.h"
 
 namespace voxray {
@@ -28,7 +30,11 @@ public:
     const AovSet& aovs() const { return m_aovs; }
     size_t pixel_index(int x, int y) const { return size_t(y) * size_t(m_width) + size_t(x); }
 
-    // Premultiplied scene-linear RGB and alpha (coverage/opacity) in [0,1].
+    // The RGB space of rgba: the scene's working space. Whoever fills rgba sets it; the writers
+    // read it (EXR chromaticities, the OCIO input colour space of PNG/TIFF/JPEG) and never
+    // convert the values, so a film in ACEScg is written as ACEScg.
+    ColourSpace space = ColourSpace::linear_rec709;
+    // Premultiplied scene-linear RGB (in `space`) and alpha (coverage/opacity) in [0,1].
     std::vector<Vec4f> rgba;
     std::vector<float> depth;         // empty unless aovs.depth
     std::vector<Vec3f> normal;        // empty unless aovs.normal

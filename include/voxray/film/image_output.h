@@ -12,7 +12,15 @@
 //
 // EXR channels (one part; only those the film has): R,G,B,A (half, or float with exr_half
 // off), Z (float, depth in mm, inf = no hit), N.X,N.Y,N.Z (float, world-space unit normal),
-// objectId (uint). The chromaticities attribute says Rec.709 primaries with a D65 white.
+// objectId (uint). The chromaticities attribute gives the primaries and white of Film::space
+// (Rec.709/D65 by default, ACES AP1 with the ACES white for an ACEScg film); colour is written
+// in that space as it is, not converted.
+//
+// Working space. PNG/TIFF/JPEG take Film::space as the OCIO input colour space (by its name in
+// the built-in config: "Linear Rec.709 (sRGB)", "ACEScg", "Linear Rec.2020", "CIE XYZ-D65"), so
+// the same colour gives the same display pixels whichever space the film holds it in. A $OCIO
+// config must have that name (or alias); only a Rec.709 film falls back to its scene_linear role.
+// A data view ("Raw") shows the film's numbers unconverted, hence in the film's space.
 #pragma once
 
 #include <string>

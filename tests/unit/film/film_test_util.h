@@ -1,6 +1,7 @@
-// Shared helpers for the film tests: a scratch directory and an OIIO reader.
+// Shared helpers for the film tests: a scratch directory, a scoped $OCIO and an OIIO reader.
 #pragma once
 
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <random>
@@ -34,6 +35,25 @@ public:
 
 private:
     std::filesystem::path m_path;
+};
+
+// Sets $OCIO for one scope, restoring the previous value.
+class ScopedOcioEnv {
+public:
+    explicit ScopedOcioEnv(const std::string& value) {
+        if (const char* old = std::getenv("OCIO")) m_old = old, m_had = true;
+        ::setenv("OCIO", value.c_str(), 1);
+    }
+    ~ScopedOcioEnv() {
+        if (m_had) ::setenv("OCIO", m_old.c_str(), 1);
+        else ::unsetenv("OCIO");
+    }
+    ScopedOcioEnv(const ScopedOcioEnv&) = delete;
+    ScopedOcioEnv& operator=(const ScopedOcioEnv&) = delete;
+
+private:
+    std::string m_old;
+    bool m_had = false;
 };
 
 // Reads all channels as `type`; fills spec. Straight alpha is kept as stored (no OIIO
