@@ -1,11 +1,14 @@
 // [volume.opacity] and [volume.material] -> classifiers. One parse function per method.
 #include "voxray/classify/parse_classifiers.h"
 
+#include "voxray/scene/parse_colour.h"
 #include "voxray/scene/toml_reader.h"
 
 namespace voxray {
 
 using scene::TableReader;
+using scene::parse_colour;
+using scene::ColourRole;
 
 namespace {
 
@@ -168,8 +171,11 @@ LinearMaterial parse_linear_material(TableReader& r) {
         "points = [{value = 0, color = [1, 1, 1]}, {value = 255, color = [1, 0.9, 0.8]}]",
         [](TableReader& p, MaterialPoint& pt) {
             Material& m = pt.material;
-            m.color = Vec3f(p.vec3("color", true).value_or(Vec3d(1.0)));
-            if (glm::any(glm::lessThan(m.color, Vec3f(0.f)))) p.fail("color", "components must not be negative");
+            m.color = Vec3f(1.f);
+            if (auto c = parse_colour(p, "color", ColourRole::reflectance)) {
+                m.color = c->rgb;
+                pt.spectrum = c->spectrum;
+            }
             m.ambient = float(p.number("ambient", 0.0, 1e3).value_or(0.2));
             m.diffuse = float(p.number("diffuse", 0.0, 1e3).value_or(0.7));
             m.specular = float(p.number("specular", 0.0, 1e3).value_or(0.3));

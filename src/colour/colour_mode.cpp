@@ -8,13 +8,14 @@ const char* colour_mode_name(ColourMode m) {
     switch (m) {
         case ColourMode::xyz: return "xyz";
         case ColourMode::luv: return "luv";
+        case ColourMode::spectral: return "spectral";
         case ColourMode::rgb: break;
     }
     return "rgb";
 }
 
 const std::vector<std::string>& colour_mode_names() {
-    static const std::vector<std::string> names = {"rgb", "xyz", "luv"};
+    static const std::vector<std::string> names = {"rgb", "xyz", "luv", "spectral"};
     return names;
 }
 
@@ -22,6 +23,7 @@ bool parse_colour_mode(const std::string& name, ColourMode& out) {
     if (name == "rgb") return out = ColourMode::rgb, true;
     if (name == "xyz") return out = ColourMode::xyz, true;
     if (name == "luv") return out = ColourMode::luv, true;
+    if (name == "spectral") return out = ColourMode::spectral, true;
     return false;
 }
 

@@ -14,8 +14,8 @@ namespace {
 template <class T>
 class AverageIntegrator final : public Integrator {
 public:
-    AverageIntegrator(const VolumeObject& obj, const RenderDesc& render)
-        : m_obj(obj), m_render(render), m_frame(obj), m_sampler(obj.volume, obj.sampling, obj.sampling_data.get()),
+    AverageIntegrator(const VolumeObject& obj, const RenderDesc& render, ProjectionColours colours)
+        : m_obj(obj), m_render(render), m_colours(std::move(colours)), m_frame(obj), m_sampler(obj.volume, obj.sampling, obj.sampling_data.get()),
           m_window(projection_window(render, obj)) {}
 
     const char* name() const override { return "average"; }
@@ -37,7 +37,7 @@ public:
         march_ray(m_obj.macrocells, r, m_frame.dt, jitter, visit, sample);
         counters.volume_samples += samples;
         if (finite == 0) return {};
-        PixelSample out = projection_pixel(m_render, m_obj, m_window, float(sum / double(finite)));
+        PixelSample out = projection_pixel(m_render, m_obj, m_colours, m_window, float(sum / double(finite)));
         out.depth = r.iv.t0;
         return out;
     }
@@ -45,6 +45,7 @@ public:
 private:
     const VolumeObject& m_obj;
     const RenderDesc& m_render;
+    ProjectionColours m_colours;
     VolumeFrame m_frame;
     Sampler<T> m_sampler;
     ValueWindow m_window;
@@ -52,10 +53,10 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Integrator> make_average_integrator(const RenderScene& scene, const Camera&) {
+std::unique_ptr<Integrator> make_average_integrator(const RenderScene& scene, const Camera&, const ScenePalette& palette) {
     const VolumeObject& obj = scene.volumes.front();
     return visit_voxel_type(obj.volume.type(), [&](auto tag) -> std::unique_ptr<Integrator> {
-        return std::make_unique<AverageIntegrator<decltype(tag)>>(obj, scene.desc.render);
+        return std::make_unique<AverageIntegrator<decltype(tag)>>(obj, scene.desc.render, projection_colours(palette));
     });
 }
 

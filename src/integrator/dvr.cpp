@@ -13,8 +13,8 @@ namespace {
 template <class T>
 class DvrIntegrator final : public Integrator {
 public:
-    DvrIntegrator(const VolumeObject& obj, const RenderScene& scene, const Vec3f& camera_forward)
-        : m_marcher(obj, scene, camera_forward) {}
+    DvrIntegrator(const VolumeObject& obj, const RenderScene& scene, const ScenePalette& palette, const Vec3f& camera_forward)
+        : m_marcher(obj, scene, palette, camera_forward) {}
 
     const char* name() const override { return "dvr"; }
 
@@ -36,11 +36,11 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Integrator> make_dvr_integrator(const RenderScene& scene, const Camera& camera) {
+std::unique_ptr<Integrator> make_dvr_integrator(const RenderScene& scene, const Camera& camera, const ScenePalette& palette) {
     const VolumeObject& obj = scene.volumes.front();
     return visit_voxel_type(obj.volume.type(), [&](auto tag) -> std::unique_ptr<Integrator> {
         using T = decltype(tag);
-        return std::make_unique<DvrIntegrator<T>>(obj, scene, camera.forward());
+        return std::make_unique<DvrIntegrator<T>>(obj, scene, palette, camera.forward());
     });
 }
 

@@ -11,6 +11,7 @@
 #include "voxray/integrator/depth_cue.h"
 #include "voxray/integrator/integrator.h"
 #include "voxray/integrator/opacity_correction.h"
+#include "voxray/scene/scene_palette.h"
 #include "voxray/shading/blinn_phong.h"
 #include "voxray/volume/sampler.h"
 
@@ -31,11 +32,12 @@ struct NoShadows {
 template <class T>
 class DvrMarcher {
 public:
-    DvrMarcher(const VolumeObject& obj, const RenderScene& scene, const Vec3f& camera_forward)
+    DvrMarcher(const VolumeObject& obj, const RenderScene& scene, const ScenePalette& palette, const Vec3f& camera_forward)
         : m_obj(obj), m_frame(obj), m_sampler(obj.volume, obj.sampling, obj.sampling_data.get()),
+          m_material(palette.volume_materials.at(size_t(&obj - scene.volumes.data()))),
           m_aov_threshold(scene.desc.render.aov_threshold), m_classifier_needs_gradient(obj.opacity.needs_gradient()),
-          m_lights(resolve_lights(scene.lights, camera_forward)), m_cue(scene.desc.render.depth_cue),
-          m_background(scene.desc.film.background) {}
+          m_lights(resolve_lights(palette.lights, camera_forward)), m_cue(scene.desc.render.depth_cue),
+          m_background(palette.background), m_white(palette.white) {}
 
     const ResolvedLights& lights() const { return m_lights; }
     const VolumeObject& object() const { return m_obj; }
@@ -55,6 +57,7 @@ public:
         if (part.iv.empty()) return st.alpha < m_obj.termination;
         uint64_t samples = 0, shaded = 0;
         ShadingContext ctx{-ray.dir, m_lights.lights.data(), int(m_lights.lights.size()), m_lights.ambient};
+        ctx.white = m_white;
         const bool cue = m_cue.mode != DepthCueMode::none;
         bool alive = true;
 
@@ -76,8 +79,8 @@ public:
             }
             if (a <= 0.f) return true;
             a = correct_opacity(a, m_obj.step_voxels);
-            const Material m = m_obj.material(f);
-            Vec3f c = m.color;
+            const Material m = m_material(f);
+            Vec3f c = m.color * m_white;  // unshaded: the colour as seen in unit white light
             const bool need_gradient = m_obj.shading || (!st.aov_set && st.alpha + (1.f - st.alpha) * a >= m_aov_threshold);
             if (need_gradient && !have_gradient) gradient = m_frame.gradient_to_world * m_sampler.gradient(p);
             if (m_obj.shading) {
@@ -135,11 +138,13 @@ private:
     const VolumeObject& m_obj;
     VolumeFrame m_frame;
     Sampler<T> m_sampler;
+    LinearMaterial m_material;
     float m_aov_threshold;
     bool m_classifier_needs_gradient;
     ResolvedLights m_lights;
     DepthCueDesc m_cue;
     Vec3f m_background;
+    Vec3f m_white;
 };
 
 }  // namespace voxray

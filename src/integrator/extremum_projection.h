@@ -14,8 +14,8 @@ namespace voxray {
 template <class T, bool kMax>
 class ExtremumIntegrator final : public Integrator {
 public:
-    ExtremumIntegrator(const VolumeObject& obj, const RenderDesc& render)
-        : m_obj(obj), m_render(render), m_frame(obj), m_sampler(obj.volume, obj.sampling, obj.sampling_data.get()),
+    ExtremumIntegrator(const VolumeObject& obj, const RenderDesc& render, ProjectionColours colours)
+        : m_obj(obj), m_render(render), m_colours(std::move(colours)), m_frame(obj), m_sampler(obj.volume, obj.sampling, obj.sampling_data.get()),
           m_window(projection_window(render, obj)),
           m_bound(float(kMax ? obj.volume.max_value() : obj.volume.min_value())) {}
 
@@ -41,7 +41,7 @@ public:
         counters.skipped_cells += march_ray(m_obj.macrocells, r, m_frame.dt, jitter, visit, sample);
         counters.volume_samples += samples;
         if (best_t == kInfinity) return {};
-        PixelSample out = projection_pixel(m_render, m_obj, m_window, best);
+        PixelSample out = projection_pixel(m_render, m_obj, m_colours, m_window, best);
         out.depth = best_t;
         return out;
     }
@@ -49,6 +49,7 @@ public:
 private:
     const VolumeObject& m_obj;
     const RenderDesc& m_render;
+    ProjectionColours m_colours;
     VolumeFrame m_frame;
     Sampler<T> m_sampler;
     ValueWindow m_window;
@@ -56,10 +57,10 @@ private:
 };
 
 template <bool kMax>
-std::unique_ptr<Integrator> make_extremum_integrator(const RenderScene& scene) {
+std::unique_ptr<Integrator> make_extremum_integrator(const RenderScene& scene, const ScenePalette& palette) {
     const VolumeObject& obj = scene.volumes.front();
     return visit_voxel_type(obj.volume.type(), [&](auto tag) -> std::unique_ptr<Integrator> {
-        return std::make_unique<ExtremumIntegrator<decltype(tag), kMax>>(obj, scene.desc.render);
+        return std::make_unique<ExtremumIntegrator<decltype(tag), kMax>>(obj, scene.desc.render, projection_colours(palette));
     });
 }
 

@@ -21,11 +21,12 @@ namespace {
 
 // The object's material with the colour of its per-vertex scalar at the hit: the scalar is
 // interpolated (Embree's u, v weight the triangle's second and third corners), then mapped.
-SurfaceMaterial with_vertex_color(const SurfaceObject& obj, const SurfaceHit& hit) {
-    SurfaceMaterial m = obj.material;
+// `m` and `color_by` are the palette's for this object.
+SurfaceMaterial with_vertex_color(const SurfaceObject& obj, SurfaceMaterial m, const ColorByDesc& color_by,
+                                  const SurfaceHit& hit) {
     const Triangle& tri = obj.mesh->mesh().triangles[hit.primitive];
     const std::vector<float>& s = *obj.vertex_scalar;
-    m.color = color_for(obj.color_by, (1.f - hit.u - hit.v) * s[tri.x] + hit.u * s[tri.y] + hit.v * s[tri.z]);
+    m.color = color_for(color_by, (1.f - hit.u - hit.v) * s[tri.x] + hit.u * s[tri.y] + hit.v * s[tri.z]);
     return m;
 }
 
@@ -79,8 +80,8 @@ struct SurfaceShadows {
 template <class T>
 class DvrVolumePart final : public VolumePart {
 public:
-    DvrVolumePart(const VolumeObject& obj, const RenderScene& scene, const Vec3f& forward)
-        : m_marcher(obj, scene, forward) {}
+    DvrVolumePart(const VolumeObject& obj, const RenderScene& scene, const ScenePalette& palette, const Vec3f& forward)
+        : m_marcher(obj, scene, palette, forward) {}
 
     IndexRay index_ray(const Ray& ray) const override { return m_marcher.index_ray(ray); }
     bool jitter() const override { return m_marcher.object().jitter; }
@@ -104,14 +105,19 @@ private:
 
 class HybridIntegrator final : public Integrator {
 public:
-    HybridIntegrator(const RenderScene& scene, const Camera& camera)
+    HybridIntegrator(const RenderScene& scene, const Camera& camera, const ScenePalette& palette)
         : m_scene(scene), m_surfaces(scene.surfaces), m_clips(scene.desc.clips),
           m_shadows(scene.desc.render.shadows && !scene.surfaces.empty()),
-          m_aov_threshold(scene.desc.render.aov_threshold), m_lights(resolve_lights(scene.lights, camera.forward())) {
+          m_aov_threshold(scene.desc.render.aov_threshold), m_lights(resolve_lights(palette.lights, camera.forward())),
+          m_materials(palette.surface_materials), m_white(palette.white) {
+        for (size_t i = 0; i < m_surfaces.objects().size(); ++i) {
+            m_color_by.push_back(m_surfaces.objects()[i].color_by);
+            m_color_by.back().to_film = palette.color_by_to_film.at(i);
+        }
         if (!scene.volumes.empty()) {
             const VolumeObject& obj = scene.volumes.front();
             m_volume = visit_voxel_type(obj.volume.type(), [&](auto tag) -> std::unique_ptr<VolumePart> {
-                return std::make_unique<DvrVolumePart<decltype(tag)>>(obj, scene, camera.forward());
+                return std::make_unique<DvrVolumePart<decltype(tag)>>(obj, scene, palette, camera.forward());
             });
             m_termination = m_volume->termination();
         }
@@ -208,6 +214,7 @@ private:
         const Vec3f n = glm::dot(hit.normal, ray.dir) > 0.f ? -hit.normal : hit.normal;
         const Vec3f p = ray.at(hit.t);
         ShadingContext ctx{-ray.dir, m_lights.lights.data(), int(m_lights.lights.size()), m_lights.ambient};
+        ctx.white = m_white;
         std::array<float, kMaxShadowLights> vis{};
         const float* visibility = nullptr;
         if (m_shadows) {
@@ -217,8 +224,11 @@ private:
                 vis[i] = light_visibility(origin, m_lights.lights[i], counters);
             visibility = vis.data();
         }
-        const Vec3f c = shade_surface(obj.vertex_scalar ? with_vertex_color(obj, hit) : obj.material, n, p, ctx, visibility);
-        const float a = obj.material.opacity;
+        const SurfaceMaterial& material = m_materials[hit.object];
+        const Vec3f c = shade_surface(
+            obj.vertex_scalar ? with_vertex_color(obj, material, m_color_by[hit.object], hit) : material, n, p,
+            ctx, visibility);
+        const float a = material.opacity;
         st.color += (1.f - st.alpha) * a * c;
         st.alpha += (1.f - st.alpha) * a;
         if (!st.aov_set && st.alpha >= m_aov_threshold) {
@@ -235,6 +245,9 @@ private:
     bool m_shadows;
     float m_aov_threshold;
     ResolvedLights m_lights;
+    std::vector<SurfaceMaterial> m_materials;  // the palette's, per surface object
+    std::vector<ColorByDesc> m_color_by;       // the objects' maps with the palette's to_film
+    Vec3f m_white;
     std::unique_ptr<VolumePart> m_volume;
     float m_termination = 0.999f;
 };
@@ -245,10 +258,10 @@ bool needs_hybrid_integrator(const RenderScene& scene) {
     return !scene.surfaces.empty() || !scene.desc.clips.empty();
 }
 
-std::unique_ptr<Integrator> make_hybrid_integrator(const RenderScene& scene, const Camera& camera) {
+std::unique_ptr<Integrator> make_hybrid_integrator(const RenderScene& scene, const Camera& camera, const ScenePalette& palette) {
     if (scene.desc.render.mode != RayMode::dvr)
         throw Error("scenes with surfaces or [[clip]]s render with [render] mode = \"dvr\" (the hybrid integrator)");
-    return std::make_unique<HybridIntegrator>(scene, camera);
+    return std::make_unique<HybridIntegrator>(scene, camera, palette);
 }
 
 }  // namespace voxray

@@ -24,14 +24,15 @@ namespace {
 template <class T>
 class IsosurfaceIntegrator final : public Integrator {
 public:
-    IsosurfaceIntegrator(const VolumeObject& obj, const RenderScene& scene, const Vec3f& camera_forward)
+    IsosurfaceIntegrator(const VolumeObject& obj, const RenderScene& scene, const ScenePalette& palette,
+                         const Vec3f& camera_forward)
         : m_obj(obj), m_frame(obj), m_sampler(obj.volume, obj.sampling, obj.sampling_data.get()),
-          m_lights(resolve_lights(scene.lights, camera_forward)), m_cue(scene.desc.render.depth_cue),
-          m_background(scene.desc.film.background), m_refinement(scene.desc.render.refinement),
+          m_lights(resolve_lights(palette.lights, camera_forward)), m_cue(scene.desc.render.depth_cue),
+          m_background(palette.background), m_white(palette.white), m_refinement(scene.desc.render.refinement),
           m_steps(scene.desc.render.refine_steps) {
         const RenderDesc& r = scene.desc.render;
         m_iso = r.iso_set ? r.iso : float(0.5 * (obj.volume.min_value() + obj.volume.max_value()));
-        m_material = obj.material(m_iso);
+        m_material = palette.volume_materials.at(size_t(&obj - scene.volumes.data()))(m_iso);
     }
 
     const char* name() const override { return "isosurface"; }
@@ -82,7 +83,8 @@ public:
             const float t = refine(ta, ga, tb, gb, g_at);
             const Vec3f p = r.at(t);
             const Vec3f gradient = m_frame.gradient_to_world * m_sampler.gradient(p);
-            const ShadingContext ctx{-ray.dir, m_lights.lights.data(), int(m_lights.lights.size()), m_lights.ambient};
+            ShadingContext ctx{-ray.dir, m_lights.lights.data(), int(m_lights.lights.size()), m_lights.ambient};
+            ctx.white = m_white;
             Vec3f c = shade_blinn_phong(m_material, gradient, m_obj.zero_gradient, ray.at(t), ctx);
             if (m_cue.mode != DepthCueMode::none) c = apply_depth_cue(m_cue, m_background, c, t);
             out.rgba = Vec4f(c, 1.f);
@@ -125,6 +127,7 @@ private:
     ResolvedLights m_lights;
     DepthCueDesc m_cue;
     Vec3f m_background;
+    Vec3f m_white;
     Refinement m_refinement;
     int m_steps;
     float m_iso = 0.f;
@@ -133,10 +136,11 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Integrator> make_isosurface_integrator(const RenderScene& scene, const Camera& camera) {
+std::unique_ptr<Integrator> make_isosurface_integrator(const RenderScene& scene, const Camera& camera,
+                                                       const ScenePalette& palette) {
     const VolumeObject& obj = scene.volumes.front();
     return visit_voxel_type(obj.volume.type(), [&](auto tag) -> std::unique_ptr<Integrator> {
-        return std::make_unique<IsosurfaceIntegrator<decltype(tag)>>(obj, scene, camera.forward());
+        return std::make_unique<IsosurfaceIntegrator<decltype(tag)>>(obj, scene, palette, camera.forward());
     });
 }
 

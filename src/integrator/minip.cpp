@@ -6,8 +6,8 @@
 
 namespace voxray {
 
-std::unique_ptr<Integrator> make_minip_integrator(const RenderScene& scene, const Camera&) {
-    return make_extremum_integrator<false>(scene);
+std::unique_ptr<Integrator> make_minip_integrator(const RenderScene& scene, const Camera&, const ScenePalette& palette) {
+    return make_extremum_integrator<false>(scene, palette);
 }
 
 }  // namespace voxray

@@ -5,8 +5,8 @@
 
 namespace voxray {
 
-std::unique_ptr<Integrator> make_mip_integrator(const RenderScene& scene, const Camera&) {
-    return make_extremum_integrator<true>(scene);
+std::unique_ptr<Integrator> make_mip_integrator(const RenderScene& scene, const Camera&, const ScenePalette& palette) {
+    return make_extremum_integrator<true>(scene, palette);
 }
 
 }  // namespace voxray

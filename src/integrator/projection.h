@@ -12,6 +12,7 @@
 
 #include "voxray/integrator/integrator.h"
 #include "voxray/scene/render_scene.h"
+#include "voxray/scene/scene_palette.h"
 
 namespace voxray {
 
@@ -42,15 +43,25 @@ inline float longest_path(const VolumeObject& obj) {
     return float(glm::length(corner));
 }
 
-inline PixelSample projection_pixel(const RenderDesc& render, const VolumeObject& obj, const ValueWindow& window,
-                                    float value) {
+// The colours a projection pixel takes from the palette: the volume's material (colour =
+// "classified") and the white that the window's grey and the unlit material colour are seen in.
+struct ProjectionColours {
+    LinearMaterial material;
+    Vec3f white{1.f};
+};
+inline ProjectionColours projection_colours(const ScenePalette& palette) {
+    return ProjectionColours{palette.volume_materials.at(0), palette.white};
+}
+
+inline PixelSample projection_pixel(const RenderDesc& render, const VolumeObject& obj, const ProjectionColours& colours,
+                                    const ValueWindow& window, float value) {
     PixelSample out;
     if (render.colour == ProjectionColour::classified) {
         const float a = std::clamp(obj.opacity(value, 0.f), 0.f, 1.f);
-        out.rgba = Vec4f(a * obj.material(value).color, a);
+        out.rgba = Vec4f(a * colours.material(value).color * colours.white, a);
     } else {
         const float g = window.map(value);
-        out.rgba = Vec4f(g, g, g, g);
+        out.rgba = Vec4f(g * colours.white, g);
     }
     out.object_id = obj.object_id;
     return out;

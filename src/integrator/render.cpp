@@ -1,5 +1,8 @@
 #include "voxray/integrator/render.h"
 
+#include "render_pass.h"
+#include "spectral_render.h"
+
 #include <chrono>
 #include <cmath>
 #include <new>
@@ -45,10 +48,24 @@ PixelSample render_pixel_sample(const RenderScene& scene, const Camera& camera, 
 }
 
 RenderStats render(const RenderScene& scene, Film& film, const RenderOptions& options) {
+    if (scene.desc.film.colour == ColourMode::spectral) return render_spectral(scene, film, options);
+    Progress progress("render", uint64_t(tile_count(film, options)), "tiles", options.quiet);
+    RenderStats stats = render_pass(scene, scene_palette(scene), film, options, SampleRange{0, scene.desc.film.spp}, progress);
+    progress.finish();
+    return stats;
+}
+
+int tile_count(const Film& film, const RenderOptions& options) {
+    const int ts = options.tile_size;
+    return ((film.width() + ts - 1) / ts) * ((film.height() + ts - 1) / ts);
+}
+
+RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, Film& film, const RenderOptions& options,
+                        SampleRange samples, Progress& progress) {
     const auto t0 = std::chrono::steady_clock::now();
     const FilmDesc& fd = scene.desc.film;
     const Camera camera(scene.camera, film.width(), film.height());
-    const std::unique_ptr<Integrator> integrator = make_integrator(scene, camera);
+    const std::unique_ptr<Integrator> integrator = make_integrator(scene, camera, palette);
 
     const int ts = options.tile_size;
     const int tiles_x = (film.width() + ts - 1) / ts, tiles_y = (film.height() + ts - 1) / ts;
@@ -56,8 +73,7 @@ RenderStats render(const RenderScene& scene, Film& film, const RenderOptions& op
     stats.tiles_total = tiles_x * tiles_y;
     std::atomic<int> tiles_done{0};
     tbb::enumerable_thread_specific<SampleCounters> counters;
-    Progress progress("render", uint64_t(stats.tiles_total), "tiles", options.quiet);
-    const float inv_spp = 1.f / float(fd.spp);
+    const float inv_spp = 1.f / float(samples.end - samples.begin);
     std::optional<glm::mat3> to_rec709;
     if (fd.colour == ColourMode::xyz) to_rec709 = rec709_from_film(fd.colour);
 
@@ -78,7 +94,7 @@ RenderStats render(const RenderScene& scene, Film& film, const RenderOptions& op
                         Vec4f sum[RayPacket::kSize];
                         PixelSample first[RayPacket::kSize], out[RayPacket::kSize];
                         for (int i = 0; i < n; ++i) sum[i] = Vec4f(0.f);
-                        for (int s = 0; s < fd.spp; ++s) {
+                        for (int s = samples.begin; s < samples.end; ++s) {
                             RayPacket packet;
                             alignas(Rng) unsigned char rng_storage[RayPacket::kSize * sizeof(Rng)];
                             Rng* rngs = reinterpret_cast<Rng*>(rng_storage);
@@ -92,13 +108,13 @@ RenderStats render(const RenderScene& scene, Film& film, const RenderOptions& op
                             integrator->trace_packet(packet, out, local);
                             for (int i = 0; i < n; ++i) {
                                 sum[i] += out[i].rgba;
-                                if (s == 0) first[i] = out[i];  // AOVs come from the first sample: no averaged ids
+                                if (s == samples.begin) first[i] = out[i];  // AOVs come from the first sample: no averaged ids
                             }
                         }
                         for (int i = 0; i < n; ++i) {
                             const int x = bx + i % bw, y = by + i / bw;
                             Vec4f c = sum[i] * inv_spp;
-                            if (!fd.transparent) c = Vec4f(Vec3f(c) + (1.f - c.a) * fd.background, 1.f);
+                            if (!fd.transparent) c = Vec4f(Vec3f(c) + (1.f - c.a) * palette.background, 1.f);
                             // The film holds scene-linear Rec.709 whatever space colour was computed in.
                             if (to_rec709) c = Vec4f(*to_rec709 * Vec3f(c), c.a);
                             const size_t idx = film.pixel_index(x, y);
@@ -114,7 +130,6 @@ RenderStats render(const RenderScene& scene, Film& film, const RenderOptions& op
             }
         });
     });
-    progress.finish();
     stats.tiles_done = tiles_done.load();
     stats.cancelled = stats.tiles_done < stats.tiles_total;
     for (const SampleCounters& c : counters) {

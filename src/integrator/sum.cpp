@@ -16,8 +16,8 @@ namespace {
 template <class T>
 class SumIntegrator final : public Integrator {
 public:
-    SumIntegrator(const VolumeObject& obj, const RenderDesc& render)
-        : m_obj(obj), m_render(render), m_frame(obj), m_sampler(obj.volume, obj.sampling, obj.sampling_data.get()),
+    SumIntegrator(const VolumeObject& obj, const RenderDesc& render, ProjectionColours colours)
+        : m_obj(obj), m_render(render), m_colours(std::move(colours)), m_frame(obj), m_sampler(obj.volume, obj.sampling, obj.sampling_data.get()),
           m_longest(longest_path(obj)),
           m_window(projection_window(render, obj, render.normalisation == SumNormalisation::none ? m_longest : 1.f)) {}
 
@@ -49,7 +49,7 @@ public:
         double s = integral;
         if (m_render.normalisation == SumNormalisation::length) s = length > 0.0 ? integral / length : 0.0;
         else if (m_render.normalisation == SumNormalisation::max) s = integral / m_longest;
-        PixelSample out = projection_pixel(m_render, m_obj, m_window, float(s));
+        PixelSample out = projection_pixel(m_render, m_obj, m_colours, m_window, float(s));
         out.depth = r.iv.t0;
         return out;
     }
@@ -57,6 +57,7 @@ public:
 private:
     const VolumeObject& m_obj;
     const RenderDesc& m_render;
+    ProjectionColours m_colours;
     VolumeFrame m_frame;
     Sampler<T> m_sampler;
     float m_longest;
@@ -65,10 +66,10 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Integrator> make_sum_integrator(const RenderScene& scene, const Camera&) {
+std::unique_ptr<Integrator> make_sum_integrator(const RenderScene& scene, const Camera&, const ScenePalette& palette) {
     const VolumeObject& obj = scene.volumes.front();
     return visit_voxel_type(obj.volume.type(), [&](auto tag) -> std::unique_ptr<Integrator> {
-        return std::make_unique<SumIntegrator<decltype(tag)>>(obj, scene.desc.render);
+        return std::make_unique<SumIntegrator<decltype(tag)>>(obj, scene.desc.render, projection_colours(palette));
     });
 }
 

@@ -134,6 +134,7 @@ SurfaceScene build_surfaces(const SceneDesc& desc, uint32_t first_object_id, std
         o.name = d.name;
         o.material = d.material;
         o.material.color = to_film * d.material.color;
+        o.color_spectrum = d.color_spectrum;
         o.clip = d.clip;
         o.object_id = id++;
         return o;

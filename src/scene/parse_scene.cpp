@@ -7,6 +7,7 @@
 #include "overrides.h"
 #include "parse_surfaces.h"
 #include "voxray/classify/parse_classifiers.h"
+#include "voxray/scene/parse_colour.h"
 #include "voxray/scene/toml_reader.h"
 #include "voxray/volume/filters/volume_filters.h"
 #include "voxray/volume/parse_sampling.h"
@@ -48,9 +49,18 @@ void parse_film(TableReader r, FilmDesc& film) {
     if (auto v = r.integer("height", 1, 1 << 15)) film.height = int(*v);
     if (auto v = r.integer("spp", 1, 1 << 16)) film.spp = int(*v);
     if (auto v = r.integer("seed", 0, std::numeric_limits<long long>::max())) film.seed = uint64_t(*v);
-    if (auto v = r.vec3("background", true)) film.background = Vec3f(*v);
+    if (auto c = scene::parse_colour(r, "background", scene::ColourRole::emission)) {
+        film.background = c->rgb;
+        film.background_spectrum = c->spectrum;
+    }
     if (auto v = r.boolean("transparent")) film.transparent = *v;
     if (auto v = r.choice("colour", colour_mode_names())) parse_colour_mode(*v, film.colour);
+    if (const toml::table* t = r.subtable("spectral")) {
+        TableReader s(*t, r.file(), "[film.spectral]", {"sampling", "wavelengths"});
+        if (auto v = s.choice("sampling", wavelength_sampling_names())) parse_wavelength_sampling(*v, film.spectral.method);
+        if (auto v = s.integer("wavelengths", 1, 400)) film.spectral.wavelengths = int(*v);
+        s.finish();
+    }
     r.finish();
 }
 
@@ -218,7 +228,10 @@ Light parse_light(TableReader r) {
     }
     if (auto p = r.vec3("position")) l.position = Vec3f(*p);
     if (l.type == LightType::point && !r.has("position")) r.fail("position", "a point light needs a position");
-    if (auto c = r.vec3("color", true)) l.color = Vec3f(*c);
+    if (auto c = scene::parse_colour(r, "color", scene::ColourRole::emission)) {
+        l.color = c->rgb;
+        l.spectrum = c->spectrum;
+    }
     if (auto i = r.number("intensity", 0.0)) l.intensity = float(*i);
     r.finish();
     return l;
@@ -240,7 +253,7 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
     scene.path = path;
     TableReader top(root, path, "scene", {"film", "camera", "render", "volume", "light", "mesh", "csg", "clip"});
     if (const toml::table* t = top.subtable("film"))
-        parse_film(TableReader(*t, path, "[film]", {"width", "height", "spp", "seed", "background", "transparent", "colour"}), scene.film);
+        parse_film(TableReader(*t, path, "[film]", {"width", "height", "spp", "seed", "background", "transparent", "colour", "spectral"}), scene.film);
     if (const toml::table* t = top.subtable("camera"))
         parse_camera(TableReader(*t, path, "[camera]", {"projection", "position", "look_at", "up", "view_dir", "fov", "view_height"}), scene);
     if (const toml::table* t = top.subtable("render"))

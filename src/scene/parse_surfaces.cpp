@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "voxray/scene/parse_colour.h"
 #include "voxray/csg/parse_csg.h"
 #include "voxray/scene/parse_transform.h"
 
@@ -25,12 +26,12 @@ std::string resolve_scene_path(const std::string& scene_dir, const std::string& 
     return (fs::path(scene_dir) / p).lexically_normal().string();
 }
 
-SurfaceMaterial parse_surface_material(TableReader r) {
+SurfaceMaterial parse_surface_material(TableReader r, std::shared_ptr<const Spectrum>& color_spectrum) {
     SurfaceMaterial m;
     if (auto v = r.choice("model", {"blinn-phong", "pbr"})) m.model = *v == "pbr" ? SurfaceModel::pbr : SurfaceModel::blinn_phong;
-    if (auto v = r.vec3("color", true)) {
-        if (glm::any(glm::lessThan(*v, Vec3d(0.0)))) r.fail("color", "components must not be negative");
-        m.color = Vec3f(*v);
+    if (auto c = parse_colour(r, "color", ColourRole::reflectance)) {
+        m.color = c->rgb;
+        color_spectrum = c->spectrum;
     }
     if (auto v = r.number("opacity", 0.0, 1.0)) m.opacity = float(*v);
     if (auto v = r.number("ambient", 0.0)) m.ambient = float(*v);
@@ -77,7 +78,7 @@ MeshDesc parse_mesh(TableReader r, const std::string& scene_dir, int index) {
     m.mm_per_unit = parse_units(r);
     if (auto t = parse_transform(r)) m.world_from_object = *t;
     if (const toml::table* t = r.subtable("material"))
-        m.material = parse_surface_material(TableReader(*t, r.file(), "[mesh.material]", surface_material_keys()));
+        m.material = parse_surface_material(TableReader(*t, r.file(), "[mesh.material]", surface_material_keys()), m.color_spectrum);
     if (auto v = r.boolean("clip")) m.clip = *v;
     if (const toml::table* t = r.subtable("color_by"))
         m.color_by = parse_color_by(TableReader(*t, r.file(), "[mesh.color_by]",
@@ -95,7 +96,7 @@ CsgDesc parse_csg_solid(TableReader r, const std::string& scene_dir, int index) 
         r.fail("tree", "is required: e.g. [csg.tree] op = \"difference\", children = [{primitive = \"box\", ...}, ...]");
     c.tree = parse_csg_node(*tree, r.file(), scene_dir, c.mesh_files);
     if (const toml::table* t = r.subtable("material"))
-        c.material = parse_surface_material(TableReader(*t, r.file(), "[csg.material]", surface_material_keys()));
+        c.material = parse_surface_material(TableReader(*t, r.file(), "[csg.material]", surface_material_keys()), c.color_spectrum);
     if (auto v = r.boolean("clip")) c.clip = *v;
     r.finish();
     return c;

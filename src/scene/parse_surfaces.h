@@ -12,7 +12,8 @@ namespace voxray::scene {
 // `file` relative to the scene file's folder (`scene_dir`, empty for the embedded scene).
 std::string resolve_scene_path(const std::string& scene_dir, const std::string& file);
 
-SurfaceMaterial parse_surface_material(TableReader r);
+// The colour may be a reflectance spectrum (scene/parse_colour.h); it lands in color_spectrum.
+SurfaceMaterial parse_surface_material(TableReader r, std::shared_ptr<const Spectrum>& color_spectrum);
 MeshDesc parse_mesh(TableReader r, const std::string& scene_dir, int index);
 CsgDesc parse_csg_solid(TableReader r, const std::string& scene_dir, int index);
 ClipDesc parse_clip(TableReader r);

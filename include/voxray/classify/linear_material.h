@@ -4,16 +4,22 @@
 // no reflection), as the seed states.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "voxray/classify/material.h"
 
 namespace voxray {
 
+class Spectrum;
+
 struct MaterialPoint {
     float value = 0.f;
     Material material;
     float p = 0.f;
+    // material.color as a reflectance spectrum when the scene gives one (spectral mode);
+    // material.color is then its Rec.709 colour under D65.
+    std::shared_ptr<const Spectrum> spectrum;
 };
 
 class LinearMaterial {

@@ -4,7 +4,11 @@
 //        scene calls (1, 1, 1) stays (1, 1, 1): material colours, their interpolation, shading
 //        and compositing all happen in XYZ, and the film is taken back to Rec.709 at the end;
 //   luv  transfer-function colours interpolated between their control points in CIE L*u*v*
-//        (D65), then shaded and composited in scene-linear Rec.709 (LinearMaterial).
+//        (D65), then shaded and composited in scene-linear Rec.709 (LinearMaterial);
+//   spectral  materials, lights and background as spectra (RGB colours lifted to smooth
+//        spectra), rendered at sampled wavelengths three at a time and integrated against the
+//        CIE 1931 observer to XYZ, then to the film (integrator/spectral_render.h). The scene
+//        keeps its Rec.709 colours; the passes evaluate the spectra.
 // Everything the renderer does to colours is linear except material x light products; with
 // white lights (the default) the two modes therefore agree to float precision (a test pins it),
 // and with coloured lights xyz applies the light von Kries-style in XYZ instead of in RGB.
@@ -17,12 +21,13 @@
 
 namespace voxray {
 
-enum class ColourMode { rgb, xyz, luv };
+enum class ColourMode { rgb, xyz, luv, spectral };
 const char* colour_mode_name(ColourMode m);
 bool parse_colour_mode(const std::string& name, ColourMode& out);
 const std::vector<std::string>& colour_mode_names();
 
-// Scene-linear Rec.709 -> the space the mode composites in, and back (identity for rgb, luv).
+// Scene-linear Rec.709 -> the space the mode composites in, and back (identity for rgb, luv and
+// spectral, whose passes convert on their own).
 glm::mat3 film_from_rec709(ColourMode m);
 glm::mat3 rec709_from_film(ColourMode m);
 

@@ -52,7 +52,11 @@ public:
 };
 
 // The integrator the scene's [render] mode names, built for this scene and camera.
+// Integrators copy the colours they use from `palette` (scene/scene_palette.h); the first form
+// takes the scene's own.
 class Camera;
+struct ScenePalette;
+std::unique_ptr<Integrator> make_integrator(const RenderScene& scene, const Camera& camera, const ScenePalette& palette);
 std::unique_ptr<Integrator> make_integrator(const RenderScene& scene, const Camera& camera);
 
 }  // namespace voxray

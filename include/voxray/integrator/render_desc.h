@@ -10,7 +10,7 @@
 namespace voxray {
 
 // The ray-processing modes, one file each in src/integrator/.
-enum class RayMode { dvr, mip, minip, sum, average, isosurface };
+enum class RayMode { dvr, mip, minip, sum, average, isosurface, absorption };
 
 // How the projection modes (mip, minip, average) turn their value into a colour: a grey ramp
 // over `window`, or the volume's classification of the value.
@@ -48,6 +48,8 @@ struct RenderDesc {
     // Surfaces shadow the volume and each other, and the volume attenuates light to surfaces
     // (scenes with surfaces only; directional and point lights).
     bool shadows = true;
+    // absorption: the material colour is the transmittance of a layer this thick (mm).
+    float absorption_length = 1.f;
 };
 
 // [render] -> RenderDesc; errors cite file:line:col (src/integrator/parse_render.cpp).

@@ -2,6 +2,7 @@
 // docs/scene-format.md documents every key; scene/parse_scene.cpp is the only reader.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,10 +21,13 @@
 #include "voxray/volume/sampling.h"
 #include "voxray/voxelize/voxelize.h"
 #include "voxray/colour/colour_mode.h"
+#include "voxray/colour/spectral_sampling.h"
 #include "voxray/shading/colormap.h"
 #include "voxray/mesh/triangle_mesh.h"
 
 namespace voxray {
+
+class Spectrum;
 
 struct FilmDesc {
     int width = 640;
@@ -33,6 +37,10 @@ struct FilmDesc {
     Vec3f background{0.f};     // scene-linear RGB behind everything
     bool transparent = false;  // keep alpha instead of compositing over the background
     ColourMode colour = ColourMode::rgb;  // the space colour is computed in (colour/colour_mode.h)
+    SpectralSamplingDesc spectral;        // [film.spectral]: wavelengths of the spectral mode
+    // The background as a spectrum when the scene gives one (unit luminance x scale);
+    // `background` is then its Rec.709 colour.
+    std::shared_ptr<const Spectrum> background_spectrum;
 };
 
 // A clipping plane: the half-space on the side `normal` points to is cut away.
@@ -78,6 +86,7 @@ struct MeshDesc {
     double mm_per_unit = 1.0;         // units = "mm" | "cm" | "m" | "in"
     Mat4d world_from_object{1.0};     // after the unit scale
     SurfaceMaterial material;
+    std::shared_ptr<const Spectrum> color_spectrum;  // material.color as a reflectance spectrum, if given so
     bool clip = true;                 // scene [[clip]]s that apply to surfaces cut this mesh
     // Colour by a per-vertex scalar ([mesh.color_by]) instead of material.color: a PLY vertex
     // property of the file, or `vertex_scalar` below.
@@ -95,6 +104,7 @@ struct CsgDesc {
     CsgNode tree;
     std::vector<std::string> mesh_files;  // the tree's mesh operands, resolved paths
     SurfaceMaterial material;
+    std::shared_ptr<const Spectrum> color_spectrum;  // material.color as a reflectance spectrum, if given so
     bool clip = true;
 };
 

@@ -19,12 +19,13 @@ struct ShadingContext {
     int light_count;
     Vec3f ambient_light{0.f}; // sum of ambient lights' radiance
     const float* visibility = nullptr;  // per light: transmittance to the point (shadows), or null
+    Vec3f white{1.f};         // unit white light (ScenePalette::white): what lights a zero-gradient sample
 };
 
 inline Vec3f shade_blinn_phong(const Material& m, const Vec3f& gradient_world, float zero_gradient,
                                const Vec3f& position, const ShadingContext& ctx) {
     const float g = glm::length(gradient_world);
-    if (!(g > zero_gradient)) return m.color * (m.ambient * ctx.ambient_light + Vec3f(m.diffuse));
+    if (!(g > zero_gradient)) return m.color * (m.ambient * ctx.ambient_light + m.diffuse * ctx.white);
     Vec3f n = -gradient_world / g;
     if (glm::dot(n, ctx.to_viewer) < 0.f) n = -n;
     Vec3f diffuse(0.f), specular(0.f);

@@ -3,11 +3,14 @@
 // convention: a point light only changes the light direction). Radiance is colour x intensity.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "voxray/core/math.h"
 
 namespace voxray {
+
+class Spectrum;
 
 enum class LightType { directional, point, ambient };
 
@@ -19,6 +22,9 @@ struct Light {
     float intensity = 1.f;
     // A light that follows the camera (a headlight): direction = camera forward.
     bool headlight = false;
+    // The light's spectrum (unit luminance) when the scene gives one; `color` is then its
+    // Rec.709 colour, which the RGB modes use.
+    std::shared_ptr<const Spectrum> spectrum;
 
     Vec3f radiance() const { return color * intensity; }
 };

@@ -21,6 +21,7 @@ namespace voxray {
 struct SurfaceObject {
     std::string name;
     SurfaceMaterial material;
+    std::shared_ptr<const Spectrum> color_spectrum;  // material.color as a spectrum, if the scene gave one
     bool clip = true;
     uint32_t object_id = 0;
     std::shared_ptr<const MeshBvh> mesh;    // a mesh instance, or

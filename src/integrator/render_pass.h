@@ -1,0 +1,23 @@
+// One pass of the frame loop over a range of each pixel's samples with a given palette; render()
+// is one such pass, the spectral mode several (spectral_render.h).
+#pragma once
+
+#include "voxray/core/progress.h"
+#include "voxray/integrator/render.h"
+#include "voxray/scene/scene_palette.h"
+
+namespace voxray {
+
+struct SampleRange {
+    int begin = 0, end = 1;  // pixel samples [begin, end) of film.spp; the pass averages them
+};
+
+// Tiles of one pass over `film` (for sizing a Progress over several passes).
+int tile_count(const Film& film, const RenderOptions& options);
+
+// Writes film.rgba (composited over the palette's background unless the film is transparent),
+// the AOVs of the range's first sample, and done. `progress` advances by one per tile; the caller finishes it.
+RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, Film& film, const RenderOptions& options,
+                        SampleRange samples, Progress& progress);
+
+}  // namespace voxray

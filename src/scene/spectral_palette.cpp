@@ -1,0 +1,104 @@
+#include "voxray/scene/spectral_palette.h"
+
+#include "voxray/colour/colour_spaces.h"
+#include "voxray/colour/rgb_uplift.h"
+#include "voxray/scene/render_scene.h"
+
+namespace voxray {
+
+namespace {
+
+Vec3f channel_values(const Spectrum& s, const std::array<SpectralChannel, 3>& channels) {
+    Vec3f v;
+    for (int c = 0; c < 3; ++c) v[c] = float(channel_value(s, channels[size_t(c)]));
+    return v;
+}
+
+Spectrum reflectance_of(const Vec3f& rgb, const std::shared_ptr<const Spectrum>& given) {
+    return given ? *given : uplift_reflectance(Vec3d(rgb));
+}
+
+// Rec.709 of a reflectance seen in unit white light (D65).
+Vec3d rgb_of_reflectance(const Spectrum& r) {
+    return xyz_to_rgb(ColourSpace::linear_rec709) * reflectance_to_xyz(r, cie_illuminant(CieIlluminant::D65));
+}
+
+// B'_j = sum_k (C^-1)_kj B_k with B_k = P_k / sum P (P_k the lifted primaries) and C's columns
+// the Rec.709 of the B_k: then rgb(B'_j) = e_j, and sum_j B'_j = sum_k B_k = 1 because C maps
+// (1, 1, 1) to the white's (1, 1, 1).
+std::array<Spectrum, 3> colour_map_basis() {
+    std::array<Spectrum, 3> p = {uplift_reflectance(Vec3d(1, 0, 0)), uplift_reflectance(Vec3d(0, 1, 0)),
+                                 uplift_reflectance(Vec3d(0, 0, 1))};
+    std::array<double, Spectrum::kCount> sum{};
+    for (const Spectrum& s : p)
+        for (int i = 0; i < Spectrum::kCount; ++i) sum[size_t(i)] += s.samples()[size_t(i)];
+    std::array<std::vector<std::pair<double, double>>, 3> tables;
+    for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < Spectrum::kCount; ++i) {
+            const double total = sum[size_t(i)];
+            tables[size_t(k)].push_back({double(Spectrum::kFirstNm + i), total > 0 ? p[size_t(k)].samples()[size_t(i)] / total : 1.0 / 3.0});
+        }
+    std::array<Spectrum, 3> b;
+    Mat3d C;
+    for (int k = 0; k < 3; ++k) {
+        b[size_t(k)] = Spectrum::from_table(tables[size_t(k)]);
+        C[k] = rgb_of_reflectance(b[size_t(k)]);
+    }
+    const Mat3d inv = glm::inverse(C);
+    std::array<Spectrum, 3> out;
+    for (int j = 0; j < 3; ++j) {
+        std::vector<std::pair<double, double>> table;
+        for (int i = 0; i < Spectrum::kCount; ++i) {
+            double v = 0.0;
+            for (int k = 0; k < 3; ++k) v += b[size_t(k)].samples()[size_t(i)] * inv[j][k];
+            table.push_back({double(Spectrum::kFirstNm + i), v});
+        }
+        out[size_t(j)] = Spectrum::from_table(table);
+    }
+    return out;
+}
+
+}  // namespace
+
+double channel_value(const Spectrum& s, const SpectralChannel& c) {
+    return c.nm1 > c.nm0 ? s.average(c.nm0, c.nm1) : s(c.nm0);
+}
+
+SpectralPalette::SpectralPalette(const RenderScene& scene)
+    : m_base(scene_palette(scene)), m_white(uplift_emission(Vec3d(1.0))) {
+    const FilmDesc& film = scene.desc.film;
+    m_background = film.background_spectrum ? *film.background_spectrum : uplift_emission(Vec3d(film.background));
+    for (const Light& l : scene.lights) m_lights.push_back(l.spectrum ? *l.spectrum : uplift_emission(Vec3d(l.color)));
+    for (const VolumeObject& v : scene.volumes) {
+        std::vector<Spectrum> points;
+        for (const MaterialPoint& p : v.material.points()) points.push_back(reflectance_of(p.material.color, p.spectrum));
+        m_volume_points.push_back(std::move(points));
+    }
+    bool any_colour_map = false;
+    for (const SurfaceObject& o : scene.surfaces.objects()) {
+        m_surfaces.push_back(reflectance_of(o.material.color, o.color_spectrum));
+        any_colour_map = any_colour_map || o.vertex_scalar != nullptr;
+    }
+    if (any_colour_map) m_colour_map_basis = colour_map_basis();
+}
+
+ScenePalette SpectralPalette::at(const std::array<SpectralChannel, 3>& channels) const {
+    ScenePalette p = m_base;
+    p.white = channel_values(m_white, channels);
+    p.background = channel_values(m_background, channels);
+    for (size_t i = 0; i < p.lights.size(); ++i) p.lights[i].color = channel_values(m_lights[i], channels);
+    for (size_t v = 0; v < p.volume_materials.size(); ++v) {
+        std::vector<MaterialPoint> points = p.volume_materials[v].points();
+        for (size_t i = 0; i < points.size(); ++i) points[i].material.color = channel_values(m_volume_points[v][i], channels);
+        p.volume_materials[v] = LinearMaterial(std::move(points));
+    }
+    glm::mat3 basis(0.f);
+    for (int j = 0; j < 3; ++j) basis[j] = channel_values(m_colour_map_basis[size_t(j)], channels);
+    for (size_t i = 0; i < p.surface_materials.size(); ++i) {
+        p.surface_materials[i].color = channel_values(m_surfaces[i], channels);
+        p.color_by_to_film[i] = basis;
+    }
+    return p;
+}
+
+}  // namespace voxray
