@@ -16,6 +16,7 @@
 
 #include "voxray/analysis/colour_checker.h"
 #include "voxray/colour/colour_checker.h"
+#include "voxray/core/atomic_file.h"
 #include "voxray/integrator/render.h"
 #include "voxray/scene/render_scene.h"
 #include "median_seconds.h"
@@ -23,6 +24,14 @@
 using namespace voxray;
 
 namespace {
+
+// Through a temporary and a rename, so a failed write leaves the old file (core/atomic_file.h).
+void write_text(const std::string& path, const std::string& text) {
+    write_atomically(path, [&](const std::string& temp) {
+        std::ofstream file(temp);
+        if (!(file << text) || !(file.flush())) throw std::runtime_error("cannot write " + path);
+    });
+}
 
 struct Mode {
     std::string label;
@@ -77,7 +86,7 @@ int main(int argc, char** argv) {
         parse_cie_illuminant(illuminant, which);
         const std::string text = colour_checker_scene(which);
         const std::string scene_path = scenes + "/colour-checker-" + (std::string(illuminant) == "A" ? "a" : "d65") + ".toml";
-        std::ofstream(scene_path) << text;
+        write_text(scene_path, text);
         std::vector<Row> rows;
         double rgb_seconds = 0;
         for (const Mode& m : modes) {
@@ -103,9 +112,10 @@ int main(int argc, char** argv) {
             md << line;
         }
     }
-    std::ofstream file(out);
-    if (!(file << md.str())) {
-        std::cerr << "colour_checker: cannot write " << out << "\n";
+    try {
+        write_text(out, md.str());
+    } catch (const std::exception& e) {
+        std::cerr << "colour_checker: " << e.what() << "\n";
         return 1;
     }
     std::cout << "wrote " << out << "\n";

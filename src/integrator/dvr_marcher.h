@@ -80,14 +80,16 @@ public:
             if (a <= 0.f) return true;
             a = correct_opacity(a, m_obj.step_voxels);
             const Material m = m_material(f);
-            Vec3f c = m.color * m_white;  // unshaded: the colour as seen in unit white light
             const bool need_gradient = m_obj.shading || (!st.aov_set && st.alpha + (1.f - st.alpha) * a >= m_aov_threshold);
             if (need_gradient && !have_gradient) gradient = m_frame.gradient_to_world * m_sampler.gradient(p);
+            Vec3f c;
             if (m_obj.shading) {
                 ++shaded;
                 const Vec3f world = ray.at(t);
                 ctx.visibility = visibility(world);
                 c = shade_blinn_phong(m, gradient, m_obj.zero_gradient, world, ctx);
+            } else {
+                c = m.color * m_white;  // unshaded: the colour as seen in unit white light
             }
             if (cue) c = apply_depth_cue(m_cue, m_background, c, t);
             st.color += (1.f - st.alpha) * a * c;

@@ -1,5 +1,7 @@
 #include "spectral_render.h"
 
+#include <chrono>
+
 #include <tbb/parallel_for.h>
 
 #include "render_pass.h"
@@ -11,6 +13,7 @@
 namespace voxray {
 
 RenderStats render_spectral(const RenderScene& scene, Film& film, const RenderOptions& options) {
+    const auto t0 = std::chrono::steady_clock::now();
     const FilmDesc& fd = scene.desc.film;
     const std::vector<SpectralPass> passes = plan_spectral_passes(fd.spectral, fd.spp, fd.seed);
     const SpectralPalette spectra(scene);
@@ -26,9 +29,7 @@ RenderStats render_spectral(const RenderScene& scene, Film& film, const RenderOp
         Film& target = k == 0 ? film : pass_film;  // the first pass leaves its alpha and AOVs in `film`
         const RenderStats s =
             render_pass(scene, palette, target, options, SampleRange{pass.sample_begin, pass.sample_end}, progress);
-        stats.seconds += s.seconds;
         stats.tiles_done += s.tiles_done;
-        stats.tiles_total += s.tiles_total;
         stats.threads = s.threads;
         stats.cancelled = stats.cancelled || s.cancelled;
         stats.counters.rays += s.counters.rays;
@@ -51,6 +52,7 @@ RenderStats render_spectral(const RenderScene& scene, Film& film, const RenderOp
     tbb::parallel_for(size_t(0), xyz.size(), [&](size_t i) {
         film.rgba[i] = Vec4f(Vec3f(to_film * (xyz[i] * balance)), film.rgba[i].a);
     });
+    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return stats;
 }
 

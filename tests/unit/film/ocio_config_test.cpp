@@ -13,6 +13,7 @@
 
 namespace OCIO = OCIO_NAMESPACE;
 using namespace voxray;
+using voxray::test::ScopedOcioEnv;
 
 namespace {
 
@@ -21,22 +22,6 @@ OCIO::ConstConfigRcPtr embedded() {
     return OCIO::Config::CreateFromStream(in);
 }
 
-// Sets $OCIO for one scope, restoring the previous value.
-class ScopedOcioEnv {
-public:
-    explicit ScopedOcioEnv(const std::string& value) {
-        if (const char* old = std::getenv("OCIO")) m_old = old, m_had = true;
-        ::setenv("OCIO", value.c_str(), 1);
-    }
-    ~ScopedOcioEnv() {
-        if (m_had) ::setenv("OCIO", m_old.c_str(), 1);
-        else ::unsetenv("OCIO");
-    }
-
-private:
-    std::string m_old;
-    bool m_had = false;
-};
 
 }  // namespace
 
