@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "voxray/colour/cie_lab_luv.h"
 #include "voxray/core/math.h"
 #include "voxray/film/film.h"
 
@@ -23,13 +24,9 @@ std::vector<std::vector<std::string>> sweep_combinations(const std::vector<Sweep
 
 // --- error metrics ---------------------------------------------------------------------------
 
-struct Lab {
-    double L = 0, a = 0, b = 0;
-};
-// Scene-linear Rec.709/sRGB (D65) -> CIE L*a*b* (D65 white), through XYZ (IEC 61966-2-1 matrix).
+// Scene-linear Rec.709/sRGB (D65) -> CIE L*a*b* (D65 white); the CIEDE2000 difference of two is
+// delta_e_2000 (colour/cie_lab_luv.h).
 Lab lab_from_linear_srgb(const Vec3d& rgb);
-// CIEDE2000 colour difference (Sharma, Wu, Dalal 2005, eqs. 1-19; kL = kC = kH = 1).
-double delta_e2000(const Lab& x, const Lab& y);
 
 struct ImageError {
     double rmse = 0;           // scene-linear RGB, over all pixels and channels

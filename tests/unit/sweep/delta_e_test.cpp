@@ -19,10 +19,10 @@ TEST(DeltaE2000, SharmaTestPairs) {
         {{60.2574, -34.0099, 36.2677}, {60.4626, -34.1751, 39.4387}, 1.2644},
     };
     for (const Row& r : rows) {
-        EXPECT_NEAR(delta_e2000(r.a, r.b), r.de, 5e-5) << r.a.L << " " << r.a.a << " " << r.a.b;
-        EXPECT_NEAR(delta_e2000(r.b, r.a), r.de, 5e-5) << "symmetric";
+        EXPECT_NEAR(delta_e_2000(r.a, r.b), r.de, 5e-5) << r.a.L << " " << r.a.a << " " << r.a.b;
+        EXPECT_NEAR(delta_e_2000(r.b, r.a), r.de, 5e-5) << "symmetric";
     }
-    EXPECT_EQ(delta_e2000(Lab{40, 10, -5}, Lab{40, 10, -5}), 0.0);
+    EXPECT_EQ(delta_e_2000(Lab{40, 10, -5}, Lab{40, 10, -5}), 0.0);
 }
 
 TEST(DeltaE2000, LabOfWhiteBlackAndGrey) {

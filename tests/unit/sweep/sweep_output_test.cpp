@@ -59,7 +59,7 @@ TEST(SweepOutput, ImageErrorOfKnownDifference) {
     const ImageError e = compare_images(a, b);
     EXPECT_NEAR(e.max_abs, 0.3, 1e-6);
     EXPECT_NEAR(e.rmse, std::sqrt(0.09 / 6.0), 1e-6);
-    const double de = delta_e2000(lab_from_linear_srgb(Vec3d(1, 1, 1)), lab_from_linear_srgb(Vec3d(1, 1, 0.7)));
+    const double de = delta_e_2000(lab_from_linear_srgb(Vec3d(1, 1, 1)), lab_from_linear_srgb(Vec3d(1, 1, 0.7)));
     EXPECT_NEAR(e.mean_de2000, 0.5 * de, 1e-6);  // 0.7f vs 0.7
     EXPECT_GT(de, 1.0);
 }
