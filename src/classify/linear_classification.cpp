@@ -59,21 +59,20 @@ LinearMaterial::LinearMaterial(std::vector<MaterialPoint> points) : m_points(std
     check_points(m_points, "linear material");
 }
 
-void LinearMaterial::interpolate_colour_in_luv() {
-    const Mat3d to_xyz = rgb_to_xyz(ColourSpace::linear_rec709);
-    const Vec3d white = xy_to_xyz(kWhiteD65);
+void LinearMaterial::interpolate_colour_in_luv(ColourSpace working) {
+    const Mat3d to_xyz = rgb_to_xyz(working);
+    m_luv_to_rgb = xyz_to_rgb(working);
+    m_luv_white = xy_to_xyz(white_point(working));
     m_luv.clear();
     for (const MaterialPoint& p : m_points) {
-        const Luv c = xyz_to_luv(to_xyz * Vec3d(p.material.color), white);
+        const Luv c = xyz_to_luv(to_xyz * Vec3d(p.material.color), m_luv_white);
         m_luv.emplace_back(c.L, c.u, c.v);
     }
 }
 
 Vec3f LinearMaterial::luv_mix(size_t i, float w) const {
-    static const Mat3d to_rgb = xyz_to_rgb(ColourSpace::linear_rec709);
-    static const Vec3d white = xy_to_xyz(kWhiteD65);
     const Vec3d m = glm::mix(m_luv[i], m_luv[i + 1], double(w));
-    return Vec3f(to_rgb * luv_to_xyz(Luv{m.x, m.y, m.z}, white));
+    return Vec3f(m_luv_to_rgb * luv_to_xyz(Luv{m.x, m.y, m.z}, m_luv_white));
 }
 
 }  // namespace voxray

@@ -48,6 +48,7 @@ PixelSample render_pixel_sample(const RenderScene& scene, const Camera& camera, 
 }
 
 RenderStats render(const RenderScene& scene, Film& film, const RenderOptions& options) {
+    film.space = scene.desc.film.working_space;
     if (scene.desc.film.colour == ColourMode::spectral) return render_spectral(scene, film, options);
     Progress progress("render", uint64_t(tile_count(film, options)), "tiles", options.quiet);
     RenderStats stats = render_pass(scene, scene_palette(scene), film, options, SampleRange{0, scene.desc.film.spp}, progress);
@@ -74,8 +75,8 @@ RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, F
     std::atomic<int> tiles_done{0};
     tbb::enumerable_thread_specific<SampleCounters> counters;
     const float inv_spp = 1.f / float(samples.end - samples.begin);
-    std::optional<glm::mat3> to_rec709;
-    if (fd.colour == ColourMode::xyz) to_rec709 = rec709_from_film(fd.colour);
+    std::optional<glm::mat3> to_working;
+    if (fd.colour == ColourMode::xyz) to_working = working_from_film(fd.colour, fd.working_space);
 
     tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
     stats.threads = arena.max_concurrency();
@@ -115,8 +116,8 @@ RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, F
                             const int x = bx + i % bw, y = by + i / bw;
                             Vec4f c = sum[i] * inv_spp;
                             if (!fd.transparent) c = Vec4f(Vec3f(c) + (1.f - c.a) * palette.background, 1.f);
-                            // The film holds scene-linear Rec.709 whatever space colour was computed in.
-                            if (to_rec709) c = Vec4f(*to_rec709 * Vec3f(c), c.a);
+                            // The film holds the working space whatever space colour was computed in.
+                            if (to_working) c = Vec4f(*to_working * Vec3f(c), c.a);
                             const size_t idx = film.pixel_index(x, y);
                             film.rgba[idx] = c;
                             if (!film.depth.empty()) film.depth[idx] = first[i].depth;

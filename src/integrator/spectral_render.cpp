@@ -45,10 +45,11 @@ RenderStats render_spectral(const RenderScene& scene, Film& film, const RenderOp
     progress.finish();
     stats.tiles_total = tile_count(film, options) * int(passes.size());
 
-    // White balance onto D65 (as the Rec.709 matrices define it), then to the film's space.
+    // White balance onto D65 (as the Rec.709 matrices define it), then to the working space
+    // (Bradford-adapted to its white: D65 white light stays (1, 1, 1) in ACEScg too).
     const Vec3d d65 = rgb_to_xyz(ColourSpace::linear_rec709) * Vec3d(1.0);
     const Vec3d balance = d65 / glm::max(white, Vec3d(1e-30));
-    const Mat3d to_film = xyz_to_rgb(ColourSpace::linear_rec709);
+    const Mat3d to_film = conversion_matrix(ColourSpace::cie_xyz_d65, fd.working_space);
     tbb::parallel_for(size_t(0), xyz.size(), [&](size_t i) {
         film.rgba[i] = Vec4f(Vec3f(to_film * (xyz[i] * balance)), film.rgba[i].a);
     });

@@ -79,10 +79,10 @@ Bounds3f visible_bounds(const VolumeObject& obj) {
     return b;
 }
 
-// The scene's colours in the film's colour mode (colour/colour_mode.h): identity for rgb.
-LinearMaterial in_film(const LinearMaterial& m, const glm::mat3& to_film) {
+// The scene's colours in the film's colour mode and working space (colour/colour_mode.h).
+LinearMaterial in_film(const LinearMaterial& m, const FilmColourTransform& to_film) {
     std::vector<MaterialPoint> points = m.points();
-    for (MaterialPoint& p : points) p.material.color = to_film * p.material.color;
+    for (MaterialPoint& p : points) p.material.color = to_film(p.material.color, p.spectrum != nullptr);
     return LinearMaterial(std::move(points));
 }
 
@@ -148,14 +148,14 @@ RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
     }
 
     auto t1 = std::chrono::steady_clock::now();
-    const glm::mat3 to_film = film_from_rec709(desc.film.colour);
+    const FilmColourTransform to_film = film_colour_transform(desc.film.colour, desc.film.working_space);
     for (size_t i = 0; i < scene.volumes.size(); ++i) {
         const VolumeDesc& d = desc.volumes[i];
         VolumeObject& obj = scene.volumes[i];
         const double lo = obj.volume.min_value(), hi = obj.volume.max_value();
         obj.opacity = d.opacity ? *d.opacity : default_opacity(lo, hi);
         obj.material = in_film(d.material ? *d.material : default_material(lo, hi), to_film);
-        if (desc.film.colour == ColourMode::luv) obj.material.interpolate_colour_in_luv();
+        if (desc.film.colour == ColourMode::luv) obj.material.interpolate_colour_in_luv(desc.film.working_space);
         obj.step_voxels = d.step;
         obj.jitter = d.jitter;
         obj.shading = d.shading;
@@ -199,8 +199,8 @@ RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
         ambient.intensity = 1.f;
         scene.lights = {head, ambient};
     }
-    for (Light& l : scene.lights) l.color = to_film * l.color;
-    scene.desc.film.background = to_film * desc.film.background;
+    for (Light& l : scene.lights) l.color = to_film(l.color, l.spectrum != nullptr);
+    scene.desc.film.background = to_film(desc.film.background, desc.film.background_spectrum != nullptr);
     if (desc.camera_auto) frame_camera(desc, scene.bounds, scene.camera);
     else if (scene.camera.projection == Projection::orthographic && scene.camera.view_height <= 0.0)
         scene.camera.view_height = 1.05 * double(glm::length(scene.bounds.extent()));

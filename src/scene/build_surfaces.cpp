@@ -123,7 +123,7 @@ Volume voxelize_scene_object(const SceneDesc& desc, const VoxelizeSource& source
 }
 
 SurfaceScene build_surfaces(const SceneDesc& desc, uint32_t first_object_id, std::vector<std::string>& warnings,
-                            const glm::mat3& to_film) {
+                            const FilmColourTransform& to_film) {
     std::vector<SurfaceObject> objects;
     std::map<std::string, std::shared_ptr<const MeshBvh>> built;  // by file: instanced, not rebuilt
     std::map<std::string, std::vector<VertexScalar>> scalars;     // the files' vertex properties
@@ -133,7 +133,7 @@ SurfaceScene build_surfaces(const SceneDesc& desc, uint32_t first_object_id, std
         SurfaceObject o;
         o.name = d.name;
         o.material = d.material;
-        o.material.color = to_film * d.material.color;
+        o.material.color = to_film(d.material.color, d.color_spectrum != nullptr);
         o.color_spectrum = d.color_spectrum;
         o.clip = d.clip;
         o.object_id = id++;
@@ -154,7 +154,7 @@ SurfaceScene build_surfaces(const SceneDesc& desc, uint32_t first_object_id, std
         if (m.color_by) {
             o.vertex_scalar = color_by_scalar(m, bvh->mesh(), m.mesh ? std::vector<VertexScalar>{} : scalars[m.file]);
             o.color_by = *m.color_by;
-            o.color_by.to_film = to_film;
+            o.color_by.to_film = to_film.from_rec709;  // the maps are defined in Rec.709
         }
         o.world_from_object = m.world_from_object * glm::scale(Mat4d(1.0), Vec3d(m.mm_per_unit));
         o.bounds = transformed_bounds(bvh->bounds(), o.world_from_object);

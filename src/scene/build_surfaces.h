@@ -16,9 +16,9 @@ Volume voxelize_scene_object(const SceneDesc& desc, const VoxelizeSource& source
 
 // The Embree frame scene of the scene's [[mesh]]es and [[csg]] solids. Object ids start at
 // `first_object_id` (volumes take the ids before it). Reader warnings are appended to `warnings`.
-// Material colours and colour maps are taken into the film's colour mode by `to_film`
-// (colour/colour_mode.h; identity for rgb).
+// Material colours and colour maps are taken into the film's colour mode and working space by
+// `to_film` (colour/colour_mode.h; identity for rgb in Rec.709).
 SurfaceScene build_surfaces(const SceneDesc& desc, uint32_t first_object_id, std::vector<std::string>& warnings,
-                            const glm::mat3& to_film = glm::mat3(1.f));
+                            const FilmColourTransform& to_film = FilmColourTransform{});
 
 }  // namespace voxray

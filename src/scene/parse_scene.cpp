@@ -55,6 +55,7 @@ void parse_film(TableReader r, FilmDesc& film) {
     }
     if (auto v = r.boolean("transparent")) film.transparent = *v;
     if (auto v = r.choice("colour", colour_mode_names())) parse_colour_mode(*v, film.colour);
+    if (auto v = r.choice("working_space", working_space_names())) parse_working_space(*v, film.working_space);
     if (const toml::table* t = r.subtable("spectral")) {
         TableReader s(*t, r.file(), "[film.spectral]", {"sampling", "wavelengths"});
         if (auto v = s.choice("sampling", wavelength_sampling_names())) parse_wavelength_sampling(*v, film.spectral.method);
@@ -253,7 +254,7 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
     scene.path = path;
     TableReader top(root, path, "scene", {"film", "camera", "render", "volume", "light", "mesh", "csg", "clip"});
     if (const toml::table* t = top.subtable("film"))
-        parse_film(TableReader(*t, path, "[film]", {"width", "height", "spp", "seed", "background", "transparent", "colour", "spectral"}), scene.film);
+        parse_film(TableReader(*t, path, "[film]", {"width", "height", "spp", "seed", "background", "transparent", "colour", "spectral", "working_space"}), scene.film);
     if (const toml::table* t = top.subtable("camera"))
         parse_camera(TableReader(*t, path, "[camera]", {"projection", "position", "look_at", "up", "view_dir", "fov", "view_height"}), scene);
     if (const toml::table* t = top.subtable("render"))

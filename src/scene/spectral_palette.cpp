@@ -14,8 +14,13 @@ Vec3f channel_values(const Spectrum& s, const std::array<SpectralChannel, 3>& ch
     return v;
 }
 
-Spectrum reflectance_of(const Vec3f& rgb, const std::shared_ptr<const Spectrum>& given) {
-    return given ? *given : uplift_reflectance(Vec3d(rgb));
+// The uplift works on Rec.709; a working-space colour outside Rec.709's gamut is clipped to it
+// (negative components to 0) -- the spectral mode cannot show what no reflectance reaches there.
+// A working-space grey stays an exact grey (the uplift returns greys as constant spectra): the
+// conversion's rounding would otherwise make it a nearly grey colour and fit a sigmoid to it.
+Vec3d rec709_of(const Vec3f& rgb, const Mat3d& working_to_709) {
+    if (rgb.r == rgb.g && rgb.g == rgb.b) return Vec3d(std::max(0.f, rgb.r));
+    return glm::max(working_to_709 * Vec3d(rgb), Vec3d(0.0));
 }
 
 // Rec.709 of a reflectance seen in unit white light (D65).
@@ -67,16 +72,23 @@ double channel_value(const Spectrum& s, const SpectralChannel& c) {
 SpectralPalette::SpectralPalette(const RenderScene& scene)
     : m_base(scene_palette(scene)), m_white(uplift_emission(Vec3d(1.0))) {
     const FilmDesc& film = scene.desc.film;
-    m_background = film.background_spectrum ? *film.background_spectrum : uplift_emission(Vec3d(film.background));
-    for (const Light& l : scene.lights) m_lights.push_back(l.spectrum ? *l.spectrum : uplift_emission(Vec3d(l.color)));
+    const Mat3d to_709 = conversion_matrix(film.working_space, ColourSpace::linear_rec709);
+    auto reflectance = [&](const Vec3f& rgb, const std::shared_ptr<const Spectrum>& given) {
+        return given ? *given : uplift_reflectance(rec709_of(rgb, to_709));
+    };
+    auto emission = [&](const Vec3f& rgb, const std::shared_ptr<const Spectrum>& given) {
+        return given ? *given : uplift_emission(rec709_of(rgb, to_709));
+    };
+    m_background = emission(film.background, film.background_spectrum);
+    for (const Light& l : scene.lights) m_lights.push_back(emission(l.color, l.spectrum));
     for (const VolumeObject& v : scene.volumes) {
         std::vector<Spectrum> points;
-        for (const MaterialPoint& p : v.material.points()) points.push_back(reflectance_of(p.material.color, p.spectrum));
+        for (const MaterialPoint& p : v.material.points()) points.push_back(reflectance(p.material.color, p.spectrum));
         m_volume_points.push_back(std::move(points));
     }
     bool any_colour_map = false;
     for (const SurfaceObject& o : scene.surfaces.objects()) {
-        m_surfaces.push_back(reflectance_of(o.material.color, o.color_spectrum));
+        m_surfaces.push_back(reflectance(o.material.color, o.color_spectrum));
         any_colour_map = any_colour_map || o.vertex_scalar != nullptr;
     }
     if (any_colour_map) m_colour_map_basis = colour_map_basis();

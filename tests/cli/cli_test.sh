@@ -19,6 +19,9 @@ w, h = struct.unpack('>II', d[16:24])
 assert (w, h) == (64, 48), (w, h)
 PY"
 check "EXR output" bash -c "'$voxray' render -q --width 32 --height 24 -o out.exr && test -s out.exr"
+check "film.working_space = acescg: the EXR carries AP1 chromaticities and the ACES white" bash -c "'$voxray' render -q --width 32 --height 24 --set 'film.working_space=\"acescg\"' -o aces.exr &&
+  iinfo -v aces.exr | grep -q 'chromaticities: 0.713, 0.293, 0.165, 0.83, 0.128, 0.044, 0.32168, 0.33767'"
+check "film.working_space = acescg: the PNG goes through OCIO from ACEScg" bash -c "'$voxray' render -q --width 32 --height 24 --set 'film.working_space=\"acescg\"' -o aces.png && test -s aces.png"
 check "--json prints the phases" bash -c "'$voxray' render --width 32 --height 24 -o j.png --json | python3 -c '
 import json, sys
 j = json.load(sys.stdin)

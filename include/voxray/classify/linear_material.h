@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "voxray/classify/material.h"
+#include "voxray/colour/colour_spaces.h"
 
 namespace voxray {
 
@@ -46,10 +47,10 @@ public:
     const std::vector<MaterialPoint>& points() const { return m_points; }
 
     // film.colour = "luv": the colour between two control points is interpolated in CIE L*u*v*
-    // (reference white D65, Y = 1) instead of linearly, then converted back to scene-linear
-    // Rec.709 for shading and compositing. Only the interpolation is non-linear; the control
-    // points' own colours are unchanged (docs/colour.md).
-    void interpolate_colour_in_luv();
+    // (reference white: the working space's, Y = 1; D65 for Rec.709) instead of linearly, then
+    // converted back to the working space for shading and compositing. Only the interpolation
+    // is non-linear; the control points' own colours are unchanged (docs/colour.md).
+    void interpolate_colour_in_luv(ColourSpace working = ColourSpace::linear_rec709);
     bool colour_in_luv() const { return !m_luv.empty(); }
 
 private:
@@ -57,6 +58,8 @@ private:
 
     std::vector<MaterialPoint> m_points;
     std::vector<Vec3d> m_luv;  // per point, when interpolating in L*u*v*
+    Mat3d m_luv_to_rgb{1.0};   // XYZ -> the working space
+    Vec3d m_luv_white{1.0};    // its white's XYZ
 };
 
 }  // namespace voxray

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "voxray/colour/colour_spaces.h"
 #include "voxray/core/math.h"
 
 namespace voxray {
@@ -26,9 +27,24 @@ const char* colour_mode_name(ColourMode m);
 bool parse_colour_mode(const std::string& name, ColourMode& out);
 const std::vector<std::string>& colour_mode_names();
 
-// Scene-linear Rec.709 -> the space the mode composites in, and back (identity for rgb, luv and
-// spectral, whose passes convert on their own).
-glm::mat3 film_from_rec709(ColourMode m);
-glm::mat3 rec709_from_film(ColourMode m);
+// The scene's RGB working space (film.working_space): the space its RGB colours are written in,
+// the RGB modes compute in, and the film holds. "rec709" (linear Rec.709, the default),
+// "acescg" (ACES AP1, ACES white), "rec2020".
+const char* working_space_name(ColourSpace s);
+bool parse_working_space(const std::string& name, ColourSpace& out);
+const std::vector<std::string>& working_space_names();
+
+// Working-space RGB -> the space the mode composites in, and back: XYZ normalised by the working
+// white's XYZ for xyz, identity for rgb, luv and spectral (whose passes convert on their own).
+glm::mat3 film_from_working(ColourMode m, ColourSpace working);
+glm::mat3 working_from_film(ColourMode m, ColourSpace working);
+
+// How a scene's colours reach the space the renderer computes in. RGB colours are in the working
+// space; colours the scene gave as spectra, and colour maps, come as linear Rec.709 (D65).
+struct FilmColourTransform {
+    glm::mat3 from_working{1.f}, from_rec709{1.f};
+    Vec3f operator()(const Vec3f& rgb, bool is_rec709) const { return (is_rec709 ? from_rec709 : from_working) * rgb; }
+};
+FilmColourTransform film_colour_transform(ColourMode m, ColourSpace working);
 
 }  // namespace voxray

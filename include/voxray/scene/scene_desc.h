@@ -37,6 +37,9 @@ struct FilmDesc {
     Vec3f background{0.f};     // scene-linear RGB behind everything
     bool transparent = false;  // keep alpha instead of compositing over the background
     ColourMode colour = ColourMode::rgb;  // the space colour is computed in (colour/colour_mode.h)
+    // The RGB space of the scene's colours and of the film: working_space = "rec709" | "acescg"
+    // | "rec2020" (colour/colour_mode.h).
+    ColourSpace working_space = ColourSpace::linear_rec709;
     SpectralSamplingDesc spectral;        // [film.spectral]: wavelengths of the spectral mode
     // The background as a spectrum when the scene gives one (unit luminance x scale);
     // `background` is then its Rec.709 colour.
