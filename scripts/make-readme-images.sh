@@ -19,6 +19,11 @@ for mode in rgb luv; do
   "$voxray" render scenes/colour-ramp.toml --set film.colour=$mode -q -o "$tmp/$mode.png"
 done
 oiiotool "$tmp/rgb.png" "$tmp/luv.png" --mosaic 2x1 -o "$out/colour-rgb-vs-luv.png"
+# docs/colour.md: the ColorChecker under illuminant A rendered in rgb (left) and spectral (right).
+for mode in rgb spectral; do
+  "$voxray" render scenes/colour-checker-a.toml --width 300 --height 200 --set film.colour=$mode -q -o "$tmp/checker-$mode.png"
+done
+oiiotool "$tmp/checker-rgb.png" "$tmp/checker-spectral.png" --mosaic 2x1 -o "$out/colour-checker-a-rgb-vs-spectral.png"
 rm -rf "$tmp"
 if [ -d ../shared/data ]; then
   "$voxray" render scenes/ct-head.toml --width 480 --height 480 --spp 4 -q -o "$out/ct-head.png"
