@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
         add_voxelize_command(app, global),
         add_mesh_command(app, global),
         add_compare_command(app, global),
+        add_post_command(app, global),
     };
     try {
         app.parse(argc, argv);
