@@ -12,6 +12,7 @@
 #include "voxray/core/progress.h"
 #include "voxray/film/image_output.h"
 #include "voxray/integrator/render.h"
+#include "voxray/post/apply_post.h"
 #include "voxray/scene/render_scene.h"
 
 namespace voxray::app {
@@ -79,6 +80,9 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
     ropts.cancel = &g_cancel;
     const RenderStats rs = render(scene, film, ropts);
     std::signal(SIGINT, SIG_DFL);
+    // [[post]] is part of the image the scene describes: every output (EXR colour too) gets it;
+    // the AOVs are data and stay as rendered.
+    apply_post(desc.post, film);
 
     OutputOptions oopts;
     oopts.display = args.display;

@@ -9,6 +9,7 @@
 #include "voxray/classify/parse_classifiers.h"
 #include "voxray/scene/parse_colour.h"
 #include "voxray/scene/toml_reader.h"
+#include "voxray/post/parse_post.h"
 #include "voxray/volume/filters/volume_filters.h"
 #include "voxray/volume/parse_sampling.h"
 #include "voxray/scene/scene_desc.h"
@@ -252,7 +253,7 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
 
     SceneDesc scene;
     scene.path = path;
-    TableReader top(root, path, "scene", {"film", "camera", "render", "volume", "light", "mesh", "csg", "clip"});
+    TableReader top(root, path, "scene", {"film", "camera", "render", "volume", "light", "mesh", "csg", "clip", "post"});
     if (const toml::table* t = top.subtable("film"))
         parse_film(TableReader(*t, path, "[film]", {"width", "height", "spp", "seed", "background", "transparent", "colour", "spectral", "working_space"}), scene.film);
     if (const toml::table* t = top.subtable("camera"))
@@ -293,6 +294,9 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
     });
     for_each_table(top, "clip", [&](const toml::table& t, int i) {
         scene.clips.push_back(scene::parse_clip(TableReader(t, path, "[[clip]] #" + std::to_string(i), scene::clip_keys())));
+    });
+    for_each_table(top, "post", [&](const toml::table& t, int i) {
+        scene.post.push_back(parse_post_step(t, path, "[[post]] #" + std::to_string(i)));
     });
     top.finish();
     return scene;

@@ -57,7 +57,7 @@ foreach(_src IN LISTS _voxray_sources)
      OR _src MATCHES "/src/csg/(parse_csg|primitives/[^/]+)\\.cpp$" OR _src MATCHES "/src/voxelize/voxelize_mode\\.cpp$"
      OR _src MATCHES "/src/shading/colormap\\.cpp$" OR _src MATCHES "/src/colour/[^/]+\\.cpp$"
      OR _src MATCHES "/src/integrator/parse_render\\.cpp$"
-     OR _src MATCHES "/src/(classify|volume/phantom|volume/filters)/[^/]+\\.cpp$")
+     OR _src MATCHES "/src/(classify|volume/phantom|volume/filters|post)/[^/]+\\.cpp$")
     list(APPEND _scene_sources ${_src})
   endif()
 endforeach()

@@ -14,6 +14,7 @@
 
 #include "image_compare.h"
 #include "voxray/integrator/render.h"
+#include "voxray/post/apply_post.h"
 #include "voxray/scene/render_scene.h"
 
 using namespace voxray;
@@ -29,7 +30,7 @@ struct SceneCase {
 const SceneCase kScenes[] = {
     {"default.toml", false}, {"sphere-ortho.toml", false}, {"torus-lights.toml", false},
     {"marschner-lobb.toml", false}, {"csg-plate.toml", false}, {"hybrid.toml", false},
-    {"voxelized-sphere.toml", false}, {"colour-ramp.toml", false}, {"ct-head.toml", true}, {"cranium-hybrid.toml", true},
+    {"voxelized-sphere.toml", false}, {"colour-ramp.toml", false}, {"post-edges.toml", false}, {"ct-head.toml", true}, {"cranium-hybrid.toml", true},
 };
 
 std::string source_dir() { return VOXRAY_SOURCE_DIR; }
@@ -58,6 +59,7 @@ TEST_P(SceneRegression, MatchesReference) {
     RenderOptions opts;
     opts.quiet = true;
     render(scene, film, opts);
+    apply_post(desc.post, film);  // as voxray render does before writing
     test_images::LinearImage got{film.width(), film.height(), film.rgba};
 
     const test_images::ImageDifference d = test_images::compare(got, ref, 0.02);

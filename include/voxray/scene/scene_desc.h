@@ -24,6 +24,7 @@
 #include "voxray/colour/spectral_sampling.h"
 #include "voxray/shading/colormap.h"
 #include "voxray/mesh/triangle_mesh.h"
+#include "voxray/post/post_step.h"
 
 namespace voxray {
 
@@ -137,6 +138,7 @@ struct SceneDesc {
     std::vector<MeshDesc> meshes;
     std::vector<CsgDesc> solids;
     std::vector<ClipDesc> clips;
+    std::vector<PostStep> post;  // [[post]]: image steps on the rendered film (post/apply_post.h)
     bool has_surfaces() const { return !meshes.empty() || !solids.empty(); }
 };
 
