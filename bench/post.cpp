@@ -1,0 +1,99 @@
+// bench/post: the cost of each post-render step (seed 002 §3) per megapixel, for every kernel
+// size, as apply_post runs it on a film (ImageBufAlgo, all cores). Seed 002's Table 1 gives the
+// same thing as GPU frame rates; this is the CPU figure.
+//   post [WIDTH HEIGHT [REPEATS]]     (default 1024 768 5, the seed's middle resolution)
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <thread>
+#include <vector>
+
+#include <OpenImageIO/imageio.h>
+
+#include "voxray/post/apply_post.h"
+
+using namespace voxray;
+
+namespace {
+
+Film noise_film(int w, int h) {
+    Film f(w, h, AovSet{});
+    uint32_t s = 7;
+    for (Vec4f& p : f.rgba) {
+        for (int c = 0; c < 3; ++c) {
+            s = s * 1664525u + 1013904223u;
+            p[c] = float(s >> 8) / float(1u << 24);
+        }
+        p.a = 1.f;
+    }
+    return f;
+}
+
+double median_seconds(const Film& source, const PostStep& step, int repeats) {
+    std::vector<double> t;
+    for (int i = 0; i < repeats; ++i) {
+        Film f = source;  // copied outside the timed part
+        const auto t0 = std::chrono::steady_clock::now();
+        apply_post({step}, f);
+        t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    std::sort(t.begin(), t.end());
+    return t[t.size() / 2];
+}
+
+struct Case {
+    const char* name;
+    PostStep step;
+};
+
+PostStep make(PostStep::Kind kind) {
+    PostStep s;
+    s.kind = kind;
+    return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const int w = argc > 2 ? std::atoi(argv[1]) : 1024, h = argc > 2 ? std::atoi(argv[2]) : 768;
+    const int repeats = argc > 3 ? std::max(1, std::atoi(argv[3])) : 5;
+    int oiio_threads = 0;
+    OIIO::getattribute("threads", oiio_threads);
+    std::printf("bench/post: %dx%d noise film (%.3f Mpixel), median of %d runs, display space unless said, "
+                "OIIO %s with %d threads (%u hardware)\n",
+                w, h, double(w) * h * 1e-6, repeats, OIIO_VERSION_STRING, oiio_threads, std::thread::hardware_concurrency());
+    const Film source = noise_film(w, h);
+    const double mpix = double(w) * double(h) * 1e-6;
+
+    PostStep bc = make(PostStep::Kind::brightness_contrast);
+    bc.brightness = 0.1;
+    bc.contrast = 1.5;
+    PostStep bc_linear = bc;
+    bc_linear.space = PostStep::Space::linear;
+    std::printf("  %-22s %9.2f ms/Mpixel\n", "brightness_contrast", median_seconds(source, bc, repeats) * 1e3 / mpix);
+    std::printf("  %-22s %9.2f ms/Mpixel  (no sRGB encode/decode)\n", "brightness_contrast lin",
+                median_seconds(source, bc_linear, repeats) * 1e3 / mpix);
+
+    PostStep gauss = make(PostStep::Kind::smooth);
+    gauss.smooth = PostStep::SmoothKernel::binomial;
+    PostStep laplacian = make(PostStep::Kind::edges);
+    laplacian.edges = PostStep::EdgeMethod::laplacian;
+    const std::vector<Case> cases = {
+        {"smooth box", make(PostStep::Kind::smooth)}, {"smooth gaussian", gauss},
+        {"sharpen", make(PostStep::Kind::sharpen)},   {"edges sobel", make(PostStep::Kind::edges)},
+        {"edges laplacian", laplacian},               {"emboss", make(PostStep::Kind::emboss)},
+        {"median", make(PostStep::Kind::median)},
+    };
+    std::printf("  %-22s %12s %12s %12s   (ms/Mpixel)\n", "filter", "3x3", "5x5", "7x7");
+    for (const Case& c : cases) {
+        std::printf("  %-22s", c.name);
+        for (int size : {3, 5, 7}) {
+            PostStep s = c.step;
+            s.size = size;
+            std::printf(" %12.2f", median_seconds(source, s, repeats) * 1e3 / mpix);
+        }
+        std::printf("\n");
+    }
+    return 0;
+}
