@@ -26,13 +26,13 @@ DepthCueDesc parse_depth_cue(const toml::table& table, const std::string& file) 
 RenderDesc parse_render_desc(const toml::table& table, const std::string& file) {
     scene::TableReader r(table, file, "[render]",
                          {"mode", "aov_threshold", "colour", "window", "normalisation", "iso", "refinement",
-                          "refine_steps", "depth_cue", "shadows", "absorption_length"});
+                          "refine_steps", "depth_cue", "shadows", "absorption_length", "two_level"});
     RenderDesc render;
-    if (auto v = r.choice("mode", {"dvr", "mip", "minip", "sum", "average", "isosurface", "absorption"})) {
+    if (auto v = r.choice("mode", {"dvr", "mip", "minip", "sum", "average", "isosurface", "absorption", "two_level"})) {
         const std::string& m = *v;
         render.mode = m == "mip" ? RayMode::mip : m == "minip" ? RayMode::minip : m == "sum" ? RayMode::sum
                     : m == "average" ? RayMode::average : m == "isosurface" ? RayMode::isosurface
-                    : m == "absorption" ? RayMode::absorption : RayMode::dvr;
+                    : m == "absorption" ? RayMode::absorption : m == "two_level" ? RayMode::two_level : RayMode::dvr;
     }
     if (auto v = r.number("aov_threshold", 1e-6, 1.0)) render.aov_threshold = float(*v);
     if (auto v = r.choice("colour", {"window", "classified"}))
@@ -53,6 +53,11 @@ RenderDesc parse_render_desc(const toml::table& table, const std::string& file) 
     if (const toml::table* cue = r.subtable("depth_cue")) render.depth_cue = parse_depth_cue(*cue, file);
     if (auto v = r.boolean("shadows")) render.shadows = *v;
     if (auto v = r.number("absorption_length", 1e-6)) render.absorption_length = float(*v);
+    if (const toml::table* t = r.subtable("two_level")) {
+        scene::TableReader tl(*t, file, "[render].two_level", {"global"});
+        if (auto v = tl.choice("global", {"dvr", "mip"})) render.two_level_global = *v == "mip" ? TwoLevelGlobal::mip : TwoLevelGlobal::dvr;
+        tl.finish();
+    }
     r.finish();
     return render;
 }

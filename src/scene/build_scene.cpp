@@ -4,6 +4,7 @@
 #include "build_surfaces.h"
 #include "voxray/scene/render_scene.h"
 #include "voxray/volume/filters/volume_filters.h"
+#include "voxray/volume/io/read_volume.h"
 #include "voxray/volume/gradient_statistics.h"
 
 namespace voxray {
@@ -97,6 +98,48 @@ void check_volume_count(const SceneDesc& desc) {
                     "classification");
 }
 
+// Two-level rendering: objects and the two_level mode go together.
+void check_objects(const SceneDesc& desc) {
+    for (const VolumeDesc& v : desc.volumes)
+        if (!v.objects.empty() && desc.render.mode != RayMode::two_level)
+            throw Error(v.objects.front().loc, "[[volume.object]] tables are drawn by [render] mode = \"two_level\"");
+    if (desc.render.mode == RayMode::two_level && (desc.volumes.empty() || desc.volumes.front().objects.empty()))
+        throw Error(SourceLoc{desc.path, 1, 1}, "[render] mode = \"two_level\" needs [[volume.object]] tables in the [[volume]]");
+}
+
+// The label volume of a two-level volume, read with the scene's memory cap.
+std::shared_ptr<const Volume> load_labels(const VolumeDesc& d, const VolumeReadOptions& options) {
+    VolumeReadOptions opts;
+    opts.memory_cap_bytes = options.memory_cap_bytes;
+    try {
+        return std::make_shared<const Volume>(read_volume(d.labels, opts));
+    } catch (const Error& e) {
+        throw Error(std::string(e.what()) + "\n  (labels of volume '" + d.name + "' at " + d.loc.str() + ")");
+    }
+}
+
+// Per macrocell: does any object voxel lie in it? (Two-level rays skip the others.)
+std::vector<uint8_t> object_occupancy(const MacrocellGrid& cells, const ObjectSet& set) {
+    std::vector<uint8_t> occupied(size_t(cells.cells().x) * size_t(cells.cells().y) * size_t(cells.cells().z), 0);
+    const int C = MacrocellGrid::kCellSize;
+    const Vec3i n = cells.cells();
+    size_t v = 0;
+    for (int k = 0; k < set.dims.z; ++k)
+        for (int j = 0; j < set.dims.y; ++j)
+            for (int i = 0; i < set.dims.x; ++i, ++v) {
+                if (set.ids[v] == 0) continue;
+                // A voxel on a cell face belongs to the cells on both sides.
+                for (int dz = 0; dz < 2; ++dz)
+                    for (int dy = 0; dy < 2; ++dy)
+                        for (int dx = 0; dx < 2; ++dx) {
+                            const Vec3i c(i / C - (dx && i % C == 0), j / C - (dy && j % C == 0), k / C - (dz && k % C == 0));
+                            if (c.x < 0 || c.y < 0 || c.z < 0 || c.x >= n.x || c.y >= n.y || c.z >= n.z) continue;
+                            occupied[cells.cell_index(c.x, c.y, c.z)] = 1;
+                        }
+            }
+    return occupied;
+}
+
 }  // namespace
 
 namespace {
@@ -120,12 +163,16 @@ LinearMaterial default_material(double lo, double hi) {
 
 RenderScene build_scene(const SceneDesc& desc, const VolumeReadOptions& read_options) {
     check_volume_count(desc);
+    check_objects(desc);
     auto t0 = std::chrono::steady_clock::now();
     std::vector<Volume> volumes;
     std::vector<std::string> warnings;
     for (const VolumeDesc& d : desc.volumes) volumes.push_back(load_volume(desc, d, read_options, warnings));
+    SceneDesc with_labels = desc;
+    for (VolumeDesc& d : with_labels.volumes)
+        if (!d.labels.empty() && !d.label_volume) d.label_volume = load_labels(d, read_options);
     const double load_seconds = seconds_since(t0);
-    RenderScene scene = build_scene(desc, std::move(volumes));
+    RenderScene scene = build_scene(with_labels, std::move(volumes));
     scene.stats.load_seconds = load_seconds;
     scene.warnings.insert(scene.warnings.begin(), warnings.begin(), warnings.end());
     return scene;
@@ -134,6 +181,7 @@ RenderScene build_scene(const SceneDesc& desc, const VolumeReadOptions& read_opt
 RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
     if (volumes.size() != desc.volumes.size()) throw Error("build_scene: one volume per [[volume]] entry is needed");
     check_volume_count(desc);
+    check_objects(desc);
     RenderScene scene;
     scene.desc = desc;
     scene.camera = desc.camera;
@@ -175,6 +223,35 @@ RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
         }
         obj.macrocells = MacrocellGrid(obj.volume);
         obj.occupied = obj.macrocells.occupancy([&](float a, float b) { return obj.opacity.max_alpha(a, b); });
+        if (!d.objects.empty()) {
+            std::vector<ObjectDesc> objects = d.objects;
+            for (ObjectDesc& o : objects) {
+                if (o.material) o.material = in_film(*o.material, to_film);
+                if (o.material && desc.film.colour == ColourMode::luv) o.material->interpolate_colour_in_luv(desc.film.working_space);
+                if (o.classifier && o.classifier->needs_gradient()) {
+                    const double g = max_gradient_magnitude(obj.volume, obj.sampling, obj.sampling_data.get());
+                    o.classifier->set_gradient_max(float(g * obj.volume.geometry().min_spacing()));
+                }
+                o.color = to_film(o.color, o.color_spectrum != nullptr);
+            }
+            const std::shared_ptr<const Volume> labels = !d.label_volume && !d.labels.empty() ? load_labels(d, {}) : d.label_volume;
+            try {
+                obj.objects = std::make_shared<const ObjectSet>(build_object_set(obj.volume, labels.get(), std::move(objects)));
+            } catch (const Error& e) {
+                throw Error(std::string(e.what()) + (d.labels.empty() ? "" : "\n  (labels: " + d.labels + ")"));
+            }
+            obj.occupied = object_occupancy(obj.macrocells, *obj.objects);
+            // Contours, gradient modulation and gradient transfer functions see |grad f| normalised.
+            bool gradient = false;
+            for (const ObjectDesc& o : d.objects)
+                gradient = gradient || o.mode == LocalMode::contour || o.modulate.by == ModulateBy::gradient ||
+                           (o.classifier && o.classifier->needs_gradient());
+            if (gradient && obj.gradient_normalisation == 0.f) {
+                const double g = max_gradient_magnitude(obj.volume, obj.sampling, obj.sampling_data.get());
+                obj.gradient_normalisation = g > 0.0 ? float(1.0 / g) : 0.f;
+            }
+            scene.stats.object_bytes += obj.objects->size_bytes();
+        }
         const Bounds3f b = visible_bounds(obj);
         scene.bounds.expand(b.lo);
         scene.bounds.expand(b.hi);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "overrides.h"
+#include "parse_objects.h"
 #include "parse_surfaces.h"
 #include "voxray/classify/parse_classifiers.h"
 #include "voxray/scene/parse_colour.h"
@@ -214,6 +215,7 @@ VolumeDesc parse_volume(TableReader r, const std::string& scene_path, int index)
     }
     if (const toml::table* t = r.subtable("opacity")) v.opacity = parse_opacity_classifier(*t, r.file());
     if (const toml::table* t = r.subtable("material")) v.material = parse_material_classifier(*t, r.file());
+    scene::parse_objects(r, scene_path.empty() || scene_path.front() == '<' ? std::string() : std::filesystem::path(scene_path).parent_path().string(), v);
     r.finish();
     return v;
 }
@@ -270,7 +272,7 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
                 TableReader(*t, path, "[[volume]] #" + std::to_string(i),
                             with_keys({"name", "file", "phantom", "voxelize", "raw", "translate", "step", "jitter", "shading",
                                        "termination", "clip", "opacity", "material"},
-                                      with_keys(sampling_keys(), filter_keys()))),
+                                      with_keys(with_keys(sampling_keys(), filter_keys()), scene::object_volume_keys()))),
                 path, i));
         }
     }

@@ -84,7 +84,18 @@ SpectralPalette::SpectralPalette(const RenderScene& scene)
     for (const VolumeObject& v : scene.volumes) {
         std::vector<Spectrum> points;
         for (const MaterialPoint& p : v.material.points()) points.push_back(reflectance(p.material.color, p.spectrum));
-        m_volume_points.push_back(std::move(points));
+        m_volume_points.push_back(points);
+        // Two-level objects: an object without its own material shares the volume's lifts.
+        m_object_points.emplace_back();
+        m_object_colors.emplace_back();
+        if (!v.objects) continue;
+        for (const ObjectDesc& o : v.objects->objects) {
+            std::vector<Spectrum> own;
+            if (o.material)
+                for (const MaterialPoint& p : o.material->points()) own.push_back(reflectance(p.material.color, p.spectrum));
+            m_object_points.back().push_back(o.material ? std::move(own) : points);
+            m_object_colors.back().push_back(reflectance(o.color, o.color_spectrum));
+        }
     }
     bool any_colour_map = false;
     for (const SurfaceObject& o : scene.surfaces.objects()) {
@@ -103,6 +114,12 @@ ScenePalette SpectralPalette::at(const std::array<SpectralChannel, 3>& channels)
         std::vector<MaterialPoint> points = p.volume_materials[v].points();
         for (size_t i = 0; i < points.size(); ++i) points[i].material.color = channel_values(m_volume_points[v][i], channels);
         p.volume_materials[v] = LinearMaterial(std::move(points));
+        for (size_t o = 0; o < p.object_materials[v].size(); ++o) {
+            std::vector<MaterialPoint> op = p.object_materials[v][o].points();
+            for (size_t i = 0; i < op.size(); ++i) op[i].material.color = channel_values(m_object_points[v][o][i], channels);
+            p.object_materials[v][o] = LinearMaterial(std::move(op));
+            p.object_colors[v][o] = channel_values(m_object_colors[v][o], channels);
+        }
     }
     glm::mat3 basis(0.f);
     for (int j = 0; j < 3; ++j) basis[j] = channel_values(m_colour_map_basis[size_t(j)], channels);

@@ -10,7 +10,7 @@
 namespace voxray {
 
 // The ray-processing modes, one file each in src/integrator/.
-enum class RayMode { dvr, mip, minip, sum, average, isosurface, absorption };
+enum class RayMode { dvr, mip, minip, sum, average, isosurface, absorption, two_level };
 
 // How the projection modes (mip, minip, average) turn their value into a colour: a grey ramp
 // over `window`, or the volume's classification of the value.
@@ -22,6 +22,10 @@ enum class SumNormalisation { none, length, max };
 
 // Isosurface root refinement between the two samples that bracket the crossing (Hadwiger et al.).
 enum class Refinement { none, bisection, secant };
+
+// Two-level rendering (seed 001 §III): how the per-object representatives along a ray are
+// combined -- DVR compositing front to back, or the largest of them ("MIP of MIP").
+enum class TwoLevelGlobal { dvr, mip };
 
 enum class DepthCueMode { none, exponential, linear };
 
@@ -50,6 +54,8 @@ struct RenderDesc {
     bool shadows = true;
     // absorption: the material colour is the transmittance of a layer this thick (mm).
     float absorption_length = 1.f;
+    // two_level: [render.two_level] global = "dvr" | "mip".
+    TwoLevelGlobal two_level_global = TwoLevelGlobal::dvr;
 };
 
 // [render] -> RenderDesc; errors cite file:line:col (src/integrator/parse_render.cpp).

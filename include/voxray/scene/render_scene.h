@@ -34,6 +34,8 @@ struct VolumeObject {
     // into [0, 1] (seed 003 §4.1). Computed only when the classifier needs the gradient.
     float gradient_normalisation = 0.f;
     uint32_t object_id = 1;
+    // Two-level rendering: the volume's objects (null when it has none).
+    std::shared_ptr<const ObjectSet> objects;
 };
 
 struct BuildStats {
@@ -41,6 +43,7 @@ struct BuildStats {
     double build_seconds = 0.0;  // macrocells, classification, camera
     size_t volume_bytes = 0;
     size_t acceleration_bytes = 0;
+    size_t object_bytes = 0;     // two-level rendering: object ids and distance fields
 };
 
 struct RenderScene {

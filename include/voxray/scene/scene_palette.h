@@ -26,6 +26,10 @@ struct ScenePalette {
     Vec3f background{0.f};
     std::vector<Light> lights;                      // as the scene resolved them (headlights flagged)
     std::vector<LinearMaterial> volume_materials;   // one per RenderScene::volumes entry
+    // Two-level rendering: per volume, per object (VolumeObject::objects) its DVR material and
+    // the colour of its other local modes; empty for a volume without objects.
+    std::vector<std::vector<LinearMaterial>> object_materials;
+    std::vector<std::vector<Vec3f>> object_colors;
     std::vector<SurfaceMaterial> surface_materials; // one per SurfaceScene::objects() entry
     std::vector<glm::mat3> color_by_to_film;        // per surface object: Rec.709 -> channels
 };

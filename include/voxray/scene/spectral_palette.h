@@ -28,6 +28,8 @@ private:
     Spectrum m_white, m_background;
     std::vector<Spectrum> m_lights;
     std::vector<std::vector<Spectrum>> m_volume_points;  // per volume, per material control point
+    std::vector<std::vector<std::vector<Spectrum>>> m_object_points;  // per volume, per object, per point
+    std::vector<std::vector<Spectrum>> m_object_colors;               // per volume, per object
     std::vector<Spectrum> m_surfaces;
     std::array<Spectrum, 3> m_colour_map_basis;
 };

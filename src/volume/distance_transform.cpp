@@ -1,0 +1,65 @@
+// Felzenszwalb-Huttenlocher exact EDT: see the header.
+#include "voxray/volume/distance_transform.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace voxray {
+
+void distance_transform_1d(const double* f, int n, double w, double* d, int* v, double* z) {
+    const double inf = std::numeric_limits<double>::infinity();
+    const double w2 = w * w;
+    int k = -1;
+    for (int q = 0; q < n; ++q) {
+        if (!(f[q] < inf)) continue;  // no parabola from a voxel at infinite distance
+        const double fq = f[q] + w2 * double(q) * double(q);
+        double s = -inf;
+        while (k >= 0) {
+            const int p = v[k];
+            s = (fq - (f[p] + w2 * double(p) * double(p))) / (2.0 * w2 * double(q - p));
+            if (s > z[k]) break;
+            --k;
+        }
+        ++k;
+        v[k] = q;
+        z[k] = k == 0 ? -inf : s;
+        z[k + 1] = inf;
+    }
+    if (k < 0) {
+        for (int q = 0; q < n; ++q) d[q] = inf;
+        return;
+    }
+    int j = 0;
+    for (int q = 0; q < n; ++q) {
+        while (z[j + 1] < double(q)) ++j;
+        const double dq = w * double(q - v[j]);
+        d[q] = dq * dq + f[v[j]];
+    }
+}
+
+std::vector<float> euclidean_distance_transform(const std::vector<uint8_t>& feature, const Vec3i& dims, const Vec3d& spacing) {
+    const size_t nx = size_t(dims.x), ny = size_t(dims.y), nz = size_t(dims.z);
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> g(feature.size());
+    for (size_t i = 0; i < g.size(); ++i) g[i] = feature[i] ? 0.0 : inf;
+    const size_t n_max = size_t(std::max({dims.x, dims.y, dims.z}));
+    std::vector<double> f(n_max), d(n_max), z(n_max + 1);
+    std::vector<int> v(n_max);
+    auto pass = [&](int n, size_t count_a, size_t count_b, auto&& index, double w) {
+        for (size_t b = 0; b < count_b; ++b)
+            for (size_t a = 0; a < count_a; ++a) {
+                for (int q = 0; q < n; ++q) f[size_t(q)] = g[index(a, b, size_t(q))];
+                distance_transform_1d(f.data(), n, w, d.data(), v.data(), z.data());
+                for (int q = 0; q < n; ++q) g[index(a, b, size_t(q))] = d[size_t(q)];
+            }
+    };
+    pass(dims.x, ny, nz, [&](size_t y, size_t zz, size_t x) { return (zz * ny + y) * nx + x; }, spacing.x);
+    pass(dims.y, nx, nz, [&](size_t x, size_t zz, size_t y) { return (zz * ny + y) * nx + x; }, spacing.y);
+    pass(dims.z, nx, ny, [&](size_t x, size_t y, size_t zz) { return (zz * ny + y) * nx + x; }, spacing.z);
+    std::vector<float> out(g.size());
+    for (size_t i = 0; i < g.size(); ++i) out[i] = float(std::sqrt(g[i]));
+    return out;
+}
+
+}  // namespace voxray
