@@ -65,4 +65,19 @@ check "Ctrl-C saves a .partial image and exits 130" bash -c "
   sleep 3; kill -INT \$pid; wait \$pid; rc=\$?
   test \$rc -eq 130 && test -s big.partial.png && test ! -e big.png"
 
+# voxray post and [[post]] (seed 002 post-render enhancement).
+check "post filters a rendered EXR into a PNG" bash -c "
+  '$voxray' render tiny.toml -q -o post-in.exr && '$voxray' post post-in.exr -o post-edges.png --filter edges --size 5 --json |
+  python3 -c 'import json, sys; j = json.load(sys.stdin); assert j[\"filter\"] == \"edges\" and j[\"size\"] == 5 and j[\"space\"] == \"display\", j' &&
+  test -s post-edges.png"
+check "post: a bad filter name exits non-zero with a did-you-mean and writes nothing" bash -c "
+  ! '$voxray' post post-in.exr -o post-bad.png --filter edgse 2> err.txt && grep -q \"did you mean 'edges'\" err.txt && test ! -e post-bad.png"
+check "post: a key of another filter is refused" bash -c "
+  ! '$voxray' post post-in.exr -o post-bad.png --filter median --amount 2 2> err.txt && grep -q \"unknown key 'amount'\" err.txt"
+printf '[film]\nwidth = 32\nheight = 32\n[[volume]]\nphantom = { kind = "sphere", dims = 24 }\n[[post]]\nfilter = "emboss"\nsize = 7\n' > post.toml
+check "a scene's [[post]] steps render" bash -c "'$voxray' render post.toml -q -o post.png && test -s post.png"
+printf '[[volume]]\nphantom = { kind = "sphere", dims = 24 }\n[[post]]\nfilter = "smooth"\nsise = 5\n' > post-bad.toml
+check "a bad [[post]] key cites file:line:col with a suggestion" bash -c "
+  ! '$voxray' render post-bad.toml -o x.png 2> err.txt && grep -q \"post-bad.toml:5:1: .*did you mean 'size'\" err.txt"
+
 finish_checks "cli"
