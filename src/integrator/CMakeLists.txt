@@ -1,2 +1,2 @@
 target_sources(voxray_lib PRIVATE dvr.cpp mip.cpp minip.cpp sum.cpp average.cpp isosurface.cpp absorption.cpp make_integrator.cpp hybrid.cpp render.cpp spectral_render.cpp
-            parse_render.cpp two_level.cpp)
+            parse_render.cpp adaptive.cpp adaptive_relevance.cpp two_level.cpp)

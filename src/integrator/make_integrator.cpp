@@ -14,6 +14,7 @@ std::unique_ptr<Integrator> make_integrator(const RenderScene& scene, const Came
         case RayMode::average: return make_average_integrator(scene, camera, palette);
         case RayMode::absorption: return make_absorption_integrator(scene, camera, palette);
         case RayMode::isosurface: return make_isosurface_integrator(scene, camera, palette);
+        case RayMode::adaptive_dvr: case RayMode::adaptive_additive: return make_adaptive_integrator(scene, camera, palette);
         case RayMode::two_level: return make_two_level_integrator(scene, camera, palette);
     }
     throw Error("unknown render mode");

@@ -14,6 +14,7 @@ std::unique_ptr<Integrator> make_sum_integrator(const RenderScene& scene, const 
 std::unique_ptr<Integrator> make_average_integrator(const RenderScene& scene, const Camera& camera, const ScenePalette& palette);
 std::unique_ptr<Integrator> make_absorption_integrator(const RenderScene& scene, const Camera& camera, const ScenePalette& palette);
 std::unique_ptr<Integrator> make_isosurface_integrator(const RenderScene& scene, const Camera& camera, const ScenePalette& palette);
+std::unique_ptr<Integrator> make_adaptive_integrator(const RenderScene& scene, const Camera& camera, const ScenePalette& palette);
 std::unique_ptr<Integrator> make_two_level_integrator(const RenderScene& scene, const Camera& camera, const ScenePalette& palette);
 
 }  // namespace voxray

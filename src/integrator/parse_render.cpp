@@ -21,18 +21,43 @@ DepthCueDesc parse_depth_cue(const toml::table& table, const std::string& file) 
     return cue;
 }
 
+// [render.relevance] (seed 000): the relevance function, T_max and the map's filters.
+RelevanceDesc parse_relevance(const toml::table& table, const std::string& file) {
+    scene::TableReader r(table, file, "[render].relevance",
+                         {"function", "t_max", "gradient_threshold", "laplacian_threshold", "filter", "sigma", "downsample",
+                          "depth_colouring"});
+    RelevanceDesc d;
+    if (auto v = r.choice("function", {"binary", "gradient", "gradient_threshold", "laplacian", "boundary"})) {
+        const std::string& f = *v;
+        d.function = f == "gradient" ? RelevanceFunction::gradient : f == "gradient_threshold" ? RelevanceFunction::gradient_threshold
+                   : f == "laplacian" ? RelevanceFunction::laplacian : f == "boundary" ? RelevanceFunction::boundary
+                   : RelevanceFunction::binary;
+    }
+    if (auto v = r.number("t_max", 1e-6, 1.0)) d.t_max = float(*v);
+    if (auto v = r.number("gradient_threshold", 0.0, 1.0)) d.gradient_threshold = float(*v);
+    if (auto v = r.number("laplacian_threshold", 0.0, 1.0)) d.laplacian_threshold = float(*v);
+    if (auto v = r.choice("filter", {"none", "gaussian"})) d.filter = *v == "gaussian" ? RelevanceFilter::gaussian : RelevanceFilter::none;
+    if (auto v = r.number("sigma", 0.1, 64.0)) d.sigma = float(*v);
+    if (auto v = r.integer("downsample", 1, 64)) d.downsample = int(*v);
+    if (auto v = r.number("depth_colouring", 0.0, 1.0)) d.depth_colouring = float(*v);
+    r.finish();
+    return d;
+}
+
 }  // namespace
 
 RenderDesc parse_render_desc(const toml::table& table, const std::string& file) {
     scene::TableReader r(table, file, "[render]",
                          {"mode", "aov_threshold", "colour", "window", "normalisation", "iso", "refinement",
-                          "refine_steps", "depth_cue", "shadows", "absorption_length", "two_level"});
+                          "refine_steps", "depth_cue", "shadows", "absorption_length", "relevance", "two_level"});
     RenderDesc render;
-    if (auto v = r.choice("mode", {"dvr", "mip", "minip", "sum", "average", "isosurface", "absorption", "two_level"})) {
+    if (auto v = r.choice("mode", {"dvr", "mip", "minip", "sum", "average", "isosurface", "absorption", "adaptive_dvr",
+                                     "adaptive_additive", "two_level"})) {
         const std::string& m = *v;
         render.mode = m == "mip" ? RayMode::mip : m == "minip" ? RayMode::minip : m == "sum" ? RayMode::sum
                     : m == "average" ? RayMode::average : m == "isosurface" ? RayMode::isosurface
-                    : m == "absorption" ? RayMode::absorption : m == "two_level" ? RayMode::two_level : RayMode::dvr;
+                    : m == "absorption" ? RayMode::absorption : m == "adaptive_dvr" ? RayMode::adaptive_dvr
+                    : m == "adaptive_additive" ? RayMode::adaptive_additive : m == "two_level" ? RayMode::two_level : RayMode::dvr;
     }
     if (auto v = r.number("aov_threshold", 1e-6, 1.0)) render.aov_threshold = float(*v);
     if (auto v = r.choice("colour", {"window", "classified"}))
@@ -53,6 +78,7 @@ RenderDesc parse_render_desc(const toml::table& table, const std::string& file) 
     if (const toml::table* cue = r.subtable("depth_cue")) render.depth_cue = parse_depth_cue(*cue, file);
     if (auto v = r.boolean("shadows")) render.shadows = *v;
     if (auto v = r.number("absorption_length", 1e-6)) render.absorption_length = float(*v);
+    if (const toml::table* rel = r.subtable("relevance")) render.relevance = parse_relevance(*rel, file);
     if (const toml::table* t = r.subtable("two_level")) {
         scene::TableReader tl(*t, file, "[render].two_level", {"global"});
         if (auto v = tl.choice("global", {"dvr", "mip"})) render.two_level_global = *v == "mip" ? TwoLevelGlobal::mip : TwoLevelGlobal::dvr;

@@ -7,10 +7,12 @@
 
 #include <toml++/toml.h>
 
+#include "voxray/integrator/relevance.h"
+
 namespace voxray {
 
 // The ray-processing modes, one file each in src/integrator/.
-enum class RayMode { dvr, mip, minip, sum, average, isosurface, absorption, two_level };
+enum class RayMode { dvr, mip, minip, sum, average, isosurface, absorption, adaptive_dvr, adaptive_additive, two_level };
 
 // How the projection modes (mip, minip, average) turn their value into a colour: a grey ramp
 // over `window`, or the volume's classification of the value.
@@ -54,6 +56,8 @@ struct RenderDesc {
     bool shadows = true;
     // absorption: the material colour is the transmittance of a layer this thick (mm).
     float absorption_length = 1.f;
+    // adaptive_dvr, adaptive_additive: the relevance function and its map (seed 000).
+    RelevanceDesc relevance;
     // two_level: [render.two_level] global = "dvr" | "mip".
     TwoLevelGlobal two_level_global = TwoLevelGlobal::dvr;
 };

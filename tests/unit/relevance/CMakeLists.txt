@@ -1,0 +1,1 @@
+target_sources(voxray_tests PRIVATE adaptive_t0_test.cpp relevance_map_test.cpp relevance_function_test.cpp adaptive_render_test.cpp)
