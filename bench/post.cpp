@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <random>
 #include <thread>
 #include <vector>
 
@@ -17,16 +18,12 @@ using namespace voxray;
 
 namespace {
 
+// Uniform noise: no flat areas, so no filter meets an easy case.
 Film noise_film(int w, int h) {
     Film f(w, h, AovSet{});
-    uint32_t s = 7;
-    for (Vec4f& p : f.rgba) {
-        for (int c = 0; c < 3; ++c) {
-            s = s * 1664525u + 1013904223u;
-            p[c] = float(s >> 8) / float(1u << 24);
-        }
-        p.a = 1.f;
-    }
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(0.f, 1.f);
+    for (Vec4f& p : f.rgba) p = Vec4f(u(rng), u(rng), u(rng), 1.f);
     return f;
 }
 
