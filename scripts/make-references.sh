@@ -20,6 +20,7 @@ render csg-plate.toml 160 160
 render hybrid.toml 160 120
 render voxelized-sphere.toml 160 80
 render colour-ramp.toml 160 108
+render adaptive-dvr.toml 160 160
 render post-edges.toml 160 160
 if [ -d ../shared/data ]; then
   render ct-head.toml 160 160

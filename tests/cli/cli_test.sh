@@ -80,4 +80,12 @@ printf '[[volume]]\nphantom = { kind = "sphere", dims = 24 }\n[[post]]\nfilter =
 check "a bad [[post]] key cites file:line:col with a suggestion" bash -c "
   ! '$voxray' render post-bad.toml -o x.png 2> err.txt && grep -q \"post-bad.toml:5:1: .*did you mean 'size'\" err.txt"
 
+# Relevance-adaptive opacity (seed 000): its keys are sweepable.
+# (from the directory the script was started in: $0 may be relative, and we are in $work)
+adaptive_scene="$({ cd "$OLDPWD" 2>/dev/null; cd "$(dirname "$0")/../.."; } && pwd)/scenes/adaptive-dvr.toml"
+check "sweep varies render.relevance keys of the adaptive-dvr scene" bash -c "
+  '$voxray' sweep '$adaptive_scene' --vary render.relevance.function=binary,gradient --vary render.relevance.t_max=0.05,0.2 \\
+    --set film.width=24 --set film.height=24 --repeats 1 -o sw-adaptive -q &&
+  test \$(wc -l < sw-adaptive/results.csv) -eq 5 && grep -q 'render.relevance.function=gradient' sw-adaptive/results.csv"
+
 finish_checks "cli"
