@@ -2,15 +2,19 @@
 // on the same scene, measured in one run: a Shepp-Logan phantom (u16) with the naive
 // classification of scenes/adaptive-dvr.toml, shaded, step 0.5 voxel. One row per mode x
 // relevance function, then the map's filters (Gaussian, downsample 2 and 4) with the binary
-// function. The adaptive time includes pass 1 (the relevance map), as a frame does.
+// function. The frame time includes pass 1 (the relevance map), as a frame does; "map s" is
+// pass 1 alone.
 //   bench/relevance [--size N] [--dims N] [--frames N] [--json]
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "median_seconds.h"
+#include "voxray/camera/camera.h"
+#include "voxray/integrator/relevance.h"
 #include "voxray/integrator/render.h"
 #include "voxray/volume/phantom/phantom.h"
 #include "voxray/scene/render_scene.h"
@@ -57,12 +61,23 @@ SceneDesc bench_scene(const Args& a, const Volume& v) {
     return d;
 }
 
-double frame_seconds(const Args& a, const SceneDesc& d, const Volume& vol) {
+// Median seconds per frame, and of pass 1 alone (the relevance map; 0 for plain DVR).
+std::pair<double, double> frame_seconds(const Args& a, const SceneDesc& d, const Volume& vol) {
     std::vector<Volume> vols;
     vols.push_back(vol);
     RenderScene scene = build_scene(d, std::move(vols));
     Film film(a.size, a.size, AovSet{});
-    return bench::median_render_seconds(scene, film, a.frames);
+    const double frame = bench::median_render_seconds(scene, film, a.frames);
+    if (d.render.mode == RayMode::dvr) return {frame, 0.0};
+    const Camera camera(scene.camera, a.size, a.size);
+    std::vector<double> t;
+    for (int i = 0; i < a.frames; ++i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const RelevanceMap map = relevance_map(scene, camera);
+        t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    std::sort(t.begin(), t.end());
+    return {frame, t[t.size() / 2]};
 }
 
 }  // namespace
@@ -78,8 +93,8 @@ int main(int argc, char** argv) {
     Volume vol = make_phantom(spec);
     vol.update_range();
     if (!a.json)
-        std::printf("bench/relevance: %d^3 Shepp-Logan (u16), %dx%d, step 0.5 voxel, shaded, median of %d frames (wall time, all cores)\n%-40s %10s %10s\n",
-                    a.dims, a.size, a.size, a.frames, "configuration", "s/frame", "vs dvr");
+        std::printf("bench/relevance: %d^3 Shepp-Logan (u16), %dx%d, step 0.5 voxel, shaded, median of %d frames (wall time, all cores)\n%-40s %10s %10s %10s\n",
+                    a.dims, a.size, a.size, a.frames, "configuration", "s/frame", "map s", "vs dvr");
     struct Config { std::string name; RayMode mode; RelevanceDesc rel; };
     std::vector<Config> configs{{"dvr", RayMode::dvr, {}}};
     for (RayMode mode : {RayMode::adaptive_dvr, RayMode::adaptive_additive})
@@ -102,13 +117,14 @@ int main(int argc, char** argv) {
         SceneDesc d = bench_scene(a, vol);
         d.render.mode = c.mode;
         d.render.relevance = c.rel;
-        const double t = frame_seconds(a, d, vol);
+        const auto [t, map_s] = frame_seconds(a, d, vol);
         if (c.mode == RayMode::dvr) dvr_s = t;
         if (a.json)
-            std::printf("{\"bench\":\"relevance\",\"config\":\"%s\",\"dims\":%d,\"size\":%d,\"frame_s\":%.4f,\"ratio_to_dvr\":%.3f}\n",
-                        c.name.c_str(), a.dims, a.size, t, t / dvr_s);
+            std::printf("{\"bench\":\"relevance\",\"config\":\"%s\",\"dims\":%d,\"size\":%d,\"frame_s\":%.4f,\"map_s\":%.4f,"
+                        "\"ratio_to_dvr\":%.3f}\n",
+                        c.name.c_str(), a.dims, a.size, t, map_s, t / dvr_s);
         else
-            std::printf("%-40s %10.4f %10.2f\n", c.name.c_str(), t, t / dvr_s);
+            std::printf("%-40s %10.4f %10.4f %10.2f\n", c.name.c_str(), t, map_s, t / dvr_s);
         std::fflush(stdout);
     }
 }
