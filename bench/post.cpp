@@ -1,7 +1,7 @@
 // bench/post: the cost of each post-render step (seed 002 §3) per megapixel, for every kernel
-// size, as apply_post runs it on a film (ImageBufAlgo, all cores). Seed 002's Table 1 gives the
+// size, as apply_post runs it on a film (ImageBufAlgo, all cores), best of REPEATS runs. Seed 002's Table 1 gives the
 // same thing as GPU frame rates; this is the CPU figure.
-//   post [WIDTH HEIGHT [REPEATS]]     (default 1024 768 5, the seed's middle resolution)
+//   post [WIDTH HEIGHT [REPEATS]]     (default 1024 768 9, the seed's middle resolution)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -27,7 +27,7 @@ Film noise_film(int w, int h) {
     return f;
 }
 
-double median_seconds(const Film& source, const PostStep& step, int repeats) {
+double best_seconds(const Film& source, const PostStep& step, int repeats) {
     std::vector<double> t;
     for (int i = 0; i < repeats; ++i) {
         Film f = source;  // copied outside the timed part
@@ -35,8 +35,8 @@ double median_seconds(const Film& source, const PostStep& step, int repeats) {
         apply_post({step}, f);
         t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
-    std::sort(t.begin(), t.end());
-    return t[t.size() / 2];
+    // The fastest run: load from other processes only ever adds time.
+    return *std::min_element(t.begin(), t.end());
 }
 
 struct Case {
@@ -54,12 +54,14 @@ PostStep make(PostStep::Kind kind) {
 
 int main(int argc, char** argv) {
     const int w = argc > 2 ? std::atoi(argv[1]) : 1024, h = argc > 2 ? std::atoi(argv[2]) : 768;
-    const int repeats = argc > 3 ? std::max(1, std::atoi(argv[3])) : 5;
+    const int repeats = argc > 3 ? std::max(1, std::atoi(argv[3])) : 9;
     int oiio_threads = 0;
     OIIO::getattribute("threads", oiio_threads);
-    std::printf("bench/post: %dx%d noise film (%.3f Mpixel), median of %d runs, display space unless said, "
+    std::printf("bench/post: %dx%d noise film (%.3f Mpixel), best of %d runs, display space unless said, "
                 "OIIO %s with %d threads (%u hardware)\n",
                 w, h, double(w) * h * 1e-6, repeats, OIIO_VERSION_STRING, oiio_threads, std::thread::hardware_concurrency());
+    double load[1] = {0};
+    if (getloadavg(load, 1) == 1) std::printf("  load average %.2f when started (figures are noisier above the core count)\n", load[0]);
     const Film source = noise_film(w, h);
     const double mpix = double(w) * double(h) * 1e-6;
 
@@ -68,9 +70,9 @@ int main(int argc, char** argv) {
     bc.contrast = 1.5;
     PostStep bc_linear = bc;
     bc_linear.space = PostStep::Space::linear;
-    std::printf("  %-22s %9.2f ms/Mpixel\n", "brightness_contrast", median_seconds(source, bc, repeats) * 1e3 / mpix);
+    std::printf("  %-22s %9.2f ms/Mpixel\n", "brightness_contrast", best_seconds(source, bc, repeats) * 1e3 / mpix);
     std::printf("  %-22s %9.2f ms/Mpixel  (no sRGB encode/decode)\n", "brightness_contrast lin",
-                median_seconds(source, bc_linear, repeats) * 1e3 / mpix);
+                best_seconds(source, bc_linear, repeats) * 1e3 / mpix);
 
     PostStep gauss = make(PostStep::Kind::smooth);
     gauss.smooth = PostStep::SmoothKernel::binomial;
@@ -88,7 +90,7 @@ int main(int argc, char** argv) {
         for (int size : {3, 5, 7}) {
             PostStep s = c.step;
             s.size = size;
-            std::printf(" %12.2f", median_seconds(source, s, repeats) * 1e3 / mpix);
+            std::printf(" %12.2f", best_seconds(source, s, repeats) * 1e3 / mpix);
         }
         std::printf("\n");
     }

@@ -70,7 +70,8 @@ void check(const ImageBuf& result, const PostStep& step) {
         throw Error(step.loc, std::string("post ") + post_kind_name(step.kind) + ": " + result.geterror());
 }
 
-// Kernel already scaled, so convolve must not normalise it again (it would divide by 0).
+// The kernel comes scaled, so convolve must not normalise it: convolve's `normalize` divides by
+// the weight sum even when it is 0 (make_kernel skips zero-sum kernels; convolve does not).
 ImageBuf correlate(const ImageBuf& src, const post::Kernel& k) {
     return IBA::convolve(src, kernel_image(k), /*normalize=*/false);
 }
