@@ -110,7 +110,7 @@ ObjectSet build_object_set(const Volume& data, const Volume* labels, std::vector
             std::vector<std::string> names;
             for (const ObjectDesc& q : objects) names.push_back(q.name);
             const std::string hint = did_you_mean(d.modulate.object, names);
-            throw Error(d.loc, "object '" + d.name + "': modulate.object names no object: \"" + d.modulate.object + "\"" +
+            throw Error(d.modulate.loc, "object '" + d.name + "': modulate.object names no object: \"" + d.modulate.object + "\"" +
                                    (hint.empty() ? "" : " (" + hint + ")"));
         }
         for (size_t q = 0; q < o; ++q)  // two objects modulated by the same one share its field

@@ -37,8 +37,9 @@ std::pair<float, float> parse_pair(TableReader& r, const char* key, bool strictl
 }
 
 ModulationDesc parse_modulation(const toml::table& t, const std::string& file) {
-    TableReader r(t, file, "[volume.object].modulate", {"by", "object", "range"});
+    TableReader r(t, file, "[volume.object].modulate", {"by", "object", "range", "invert"});
     ModulationDesc m;
+    m.loc = r.loc();
     auto by = r.choice("by", {"value", "gradient", "distance"});
     if (!by) r.fail("by", "is required: \"value\", \"gradient\" or \"distance\"");
     m.by = *by == "value" ? ModulateBy::value : *by == "gradient" ? ModulateBy::gradient : ModulateBy::distance;
@@ -48,6 +49,7 @@ ModulationDesc parse_modulation(const toml::table& t, const std::string& file) {
     if (m.by != ModulateBy::distance && r.has("object")) r.fail("object", "applies only to by = \"distance\"");
     if (!r.has("range")) r.fail("range", "is required: [lo, hi] over which the modulation ramps");
     std::tie(m.lo, m.hi) = parse_pair(r, "range", true);
+    if (auto v = r.boolean("invert")) m.invert = *v;
     r.finish();
     return m;
 }

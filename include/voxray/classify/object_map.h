@@ -30,17 +30,19 @@ enum class LocalMode { dvr, mip, isosurface, xray, contour };
 const std::vector<std::string>& local_mode_names();  // "dvr", "mip", "isosurface", "xray", "contour"
 LocalMode parse_local_mode(const std::string& name);  // one of local_mode_names()
 
-// Per-sample opacity modulation (seed 001 §III-D): by the data value or the normalised gradient
-// magnitude, m = ramp over [lo, hi] (0 below, 1 above); by the distance (mm) to another object,
-// m = 1 - ramp over [lo, hi] (near is opaque, far is transparent).
+// Per-sample opacity modulation (seed 001 §III-D) by x = the data value, the normalised
+// gradient magnitude or the distance (mm) to another object: m = ramp over [lo, hi] (0 below,
+// 1 above), or 1 - ramp with `invert` (e.g. near the other object opaque, far transparent).
 enum class ModulateBy { none, value, gradient, distance };
 struct ModulationDesc {
     ModulateBy by = ModulateBy::none;
     std::string object;  // distance: the other object's name
     float lo = 0.f, hi = 1.f;
+    bool invert = false;
+    SourceLoc loc;  // the modulate table, for messages
     float operator()(float x) const {
-        const float r = hi > lo ? std::clamp((x - lo) / (hi - lo), 0.f, 1.f) : (x >= lo ? 1.f : 0.f);
-        return by == ModulateBy::distance ? 1.f - r : r;
+        const float r = std::clamp((x - lo) / (hi - lo), 0.f, 1.f);  // hi > lo (parsed so)
+        return invert ? 1.f - r : r;
     }
 };
 

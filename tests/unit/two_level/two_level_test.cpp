@@ -182,12 +182,12 @@ TEST(TwoLevel, ModulationByValueScalesEachSampleOpacity) {
 }
 
 TEST(TwoLevel, ModulationByDistanceToAnotherObject) {
-    // B's sample at z = 20 + i lies i + 1 mm from A (z <= 19): m = 1 - (i + 1) / 40.
+    // B's sample at z = 20 + i lies i + 1 mm from A (z <= 19): m = 1 - (i + 1) / 40 (inverted ramp).
     float transmitted = 1.f;
     for (int i = 0; i < 20; ++i) transmitted *= 1.f - 0.1f * (1.f - float(i + 1) / 40.f);
     const float a_b = 1.f - transmitted;
     const PixelSample px =
-        trace_text(scene_text("dvr", objects("", "modulate = { by = \"distance\", object = \"a\", range = [0, 40] }")), slabs(100, 200));
+        trace_text(scene_text("dvr", objects("", "modulate = { by = \"distance\", object = \"a\", range = [0, 40], invert = true }")), slabs(100, 200));
     expect_pixel(px, Vec4f(0.5f, 0.5f * a_b, 0.f, 0.5f + 0.5f * a_b), "B modulated by distance to A");
 }
 
