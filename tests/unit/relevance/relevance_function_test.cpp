@@ -107,3 +107,23 @@ TEST(RelevanceFunctions, BoundaryNeedsGradientAndNoLaplacian) {
     // Quadratic: gradient 8/14 > 0.5 but |Laplacian| = 1 (normalised) is not below t2.
     expect_sums(map_of(RelevanceFunction::boundary, field(quadratic), 0.5f, 0.05f), "boundary, quadratic", 0.0, 0.0);
 }
+
+TEST(AdaptiveDvr, WeightedRelevanceKeepsThePrintedPowerForm) {
+    // Seed eq. 3 read as T0 (1 - T0)^(Σ_{j<i} δ(j)) (docs/seed-readings.md), not the product
+    // Π (1 - T0 δ(j)); the two agree for binary δ only. Kinked ramp, ray at x = -4: 31 samples
+    // of δ = 1/3, n = 31/3, T0 = 3/31. Power form: alpha = Σ_{i<31} (1/3) T0 (1 - T0)^(i/3)
+    // = 0.629211485; the product form would give Σ (1/3) T0 (1 - T0/3)^i = 0.638135160.
+    RenderDesc r;
+    r.mode = RayMode::adaptive_dvr;
+    r.relevance.function = RelevanceFunction::gradient;
+    r.relevance.t_max = 1.f;
+    SceneDesc d = mode_scene(r);
+    d.volumes[0].shading = false;
+    ModeRig rig(d, field(kinked));
+    Rng rng(1, 0, 0);
+    SampleCounters c;
+    const float a = rig.integrator->trace(rig.camera->generate(3.5f, 4.5f), rng, c).rgba.a;
+    std::printf("weighted δ: alpha %.9f (power form 0.629211485, product form 0.638135160)\n", a);
+    EXPECT_NEAR(a, 0.629211485, 2e-6);
+    EXPECT_GT(std::abs(a - 0.638135160), 5e-3);
+}
