@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
     SceneDesc single = load(size, {});
     ObjectDesc all = single.volumes[0].objects[1];
     all.range = {0.f, 1000.f};
+    all.modulate = ModulationDesc{};
     single.volumes[0].objects = {all};
     single.volumes[0].opacity = all.classifier;
     const SceneDesc two_level = load(size, {});

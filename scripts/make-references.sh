@@ -22,6 +22,7 @@ render voxelized-sphere.toml 160 80
 render colour-ramp.toml 160 108
 render adaptive-dvr.toml 160 160
 render post-edges.toml 160 160
+render focus-context.toml 160 120
 if [ -d ../shared/data ]; then
   render ct-head.toml 160 160
   render cranium-hybrid.toml 160 160

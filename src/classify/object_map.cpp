@@ -7,7 +7,7 @@
 namespace voxray {
 
 size_t ObjectSet::size_bytes() const {
-    size_t bytes = ids.size() * sizeof(uint16_t);
+    size_t bytes = (ids.size() + cell_object.size()) * sizeof(uint16_t);
     std::vector<const std::vector<float>*> counted;
     for (const auto& d : distance)
         if (d && std::find(counted.begin(), counted.end(), d.get()) == counted.end()) {

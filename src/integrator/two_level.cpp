@@ -15,8 +15,10 @@
 // each dvr sample's (step-corrected) alpha, the xray integrand, and the mip/contour/isosurface
 // representative by m at its sample. Global level: each representative, times the object's
 // opacity, is composited front to back ("dvr"), or the one with the largest alpha is shown
-// ("mip": MIP of MIP). Samples in no object are empty; macrocells without object voxels are
-// skipped; the global composite stops at the volume's termination opacity.
+// ("mip": MIP of MIP). Samples in no object are empty; macrocells where no sample can contribute
+// (build_scene: no object voxel, or only DVR objects transparent over the cell's values) are
+// skipped; the global composite stops once its opacity, with the open segment's, reaches the
+// volume's termination opacity.
 #include <cmath>
 
 #include "modes.h"
@@ -92,9 +94,11 @@ public:
                 out.depth = rep.depth;
             }
         };
+        // A skipped cell contributes nothing; it ends the segment unless all of it is the
+        // segment's own object (a transparent stretch inside a DVR object).
         auto visit = [&](size_t cell, float, float) {
             if (m_obj.occupied[cell]) return true;
-            close();
+            if (seg.key < 0 || m_set.cell_object[cell] != seg.object + 1 || (seg.key & 1)) close();
             return false;
         };
         auto sample = [&](float t, const Vec3f& p) {
@@ -122,7 +126,10 @@ public:
             }
             ++samples;
             add(seg, t, p, ray, ctx, counters);
-            return !(m_global == TwoLevelGlobal::dvr && alpha >= m_obj.termination);
+            // Early ray termination counts the open segment's opacity too (dvr, isosurface).
+            if (m_global != TwoLevelGlobal::dvr) return true;
+            const float open = seg.mode == LocalMode::dvr || seg.mode == LocalMode::isosurface ? od.opacity * seg.alpha : 0.f;
+            return alpha + (1.f - alpha) * open < m_obj.termination;
         };
         counters.skipped_cells += march_ray(m_obj.macrocells, r, m_frame.dt, jitter, visit, sample);
         close();
@@ -149,12 +156,12 @@ private:
 
     void add(Segment& s, float t, const Vec3f& p, const Ray& ray, const ShadingContext& ctx, SampleCounters& counters) const {
         const ObjectDesc& od = m_set.objects[s.object];
+        if ((s.mode == LocalMode::dvr && s.alpha >= m_obj.termination) || (s.mode == LocalMode::isosurface && s.hit)) return;
         const float f = m_sampler.value(p);
         if (!std::isfinite(f)) return;
         const Vec3f gradient = needs_gradient(od, s.mode) ? m_frame.gradient_to_world * m_sampler.gradient(p) : Vec3f(0.f);
         switch (s.mode) {
             case LocalMode::dvr: {
-                if (s.alpha >= m_obj.termination) return;
                 const OpacityClassifier& tf = od.classifier ? *od.classifier : m_obj.opacity;
                 float a = tf(f, glm::length(gradient) * m_obj.gradient_normalisation);
                 if (!(a > 0.f)) return;
@@ -192,7 +199,6 @@ private:
                 s.value += f * m_frame.dt * modulation(od, s.object, f, p, gradient);
                 return;
             case LocalMode::isosurface: {
-                if (s.hit) return;
                 const float g = f - m_set.isos[s.object];
                 if (g >= 0.f) {
                     s.hit = true;

@@ -1,4 +1,5 @@
 // SceneDesc -> RenderScene: load what the scene names and build only what it uses.
+#include <bit>
 #include <chrono>
 
 #include "build_surfaces.h"
@@ -118,25 +119,53 @@ std::shared_ptr<const Volume> load_labels(const VolumeDesc& d, const VolumeReadO
     }
 }
 
-// Per macrocell: does any object voxel lie in it? (Two-level rays skip the others.)
-std::vector<uint8_t> object_occupancy(const MacrocellGrid& cells, const ObjectSet& set) {
-    std::vector<uint8_t> occupied(size_t(cells.cells().x) * size_t(cells.cells().y) * size_t(cells.cells().z), 0);
+// Per macrocell: can a sample in it contribute? It holds a voxel of an object that is not
+// drawn in DVR (mip, xray, contour, isosurface and clipped parts see every sample of their
+// segment), or of a DVR object whose transfer function is non-zero over the cell's value range.
+// Two-level rays skip the other cells (their segments end there anyway).
+// Also fills set.cell_object: the one object all of a cell's voxels belong to, else 0.
+std::vector<uint8_t> object_occupancy(const VolumeObject& obj, ObjectSet& set) {
+    const MacrocellGrid& cells = obj.macrocells;
+    const size_t count = size_t(cells.cells().x) * size_t(cells.cells().y) * size_t(cells.cells().z);
+    std::vector<uint8_t> occupied(count, 0);
+    std::vector<uint64_t> dvr_objects(count, 0);  // bit o: DVR object o has a voxel in the cell
+    constexpr uint32_t kUnset = 0xffffffffu, kMixed = 0xfffffffeu;
+    std::vector<uint32_t> sole(count, kUnset);
     const int C = MacrocellGrid::kCellSize;
     const Vec3i n = cells.cells();
+    auto needs_every_sample = [](const ObjectDesc& o) {
+        if (o.mode != LocalMode::dvr) return true;
+        for (const ObjectClip& c : o.clips)
+            if (c.mode && *c.mode != LocalMode::dvr) return true;
+        return false;
+    };
     size_t v = 0;
     for (int k = 0; k < set.dims.z; ++k)
         for (int j = 0; j < set.dims.y; ++j)
             for (int i = 0; i < set.dims.x; ++i, ++v) {
-                if (set.ids[v] == 0) continue;
+                const uint16_t id = set.ids[v];
+                const bool every = id != 0 && (id > 64 || needs_every_sample(set.objects[id - 1u]));
                 // A voxel on a cell face belongs to the cells on both sides.
                 for (int dz = 0; dz < 2; ++dz)
                     for (int dy = 0; dy < 2; ++dy)
                         for (int dx = 0; dx < 2; ++dx) {
                             const Vec3i c(i / C - (dx && i % C == 0), j / C - (dy && j % C == 0), k / C - (dz && k % C == 0));
                             if (c.x < 0 || c.y < 0 || c.z < 0 || c.x >= n.x || c.y >= n.y || c.z >= n.z) continue;
-                            occupied[cells.cell_index(c.x, c.y, c.z)] = 1;
+                            const size_t cell = cells.cell_index(c.x, c.y, c.z);
+                            sole[cell] = sole[cell] == kUnset || sole[cell] == id ? id : kMixed;
+                            if (id == 0) continue;
+                            if (every) occupied[cell] = 1;
+                            else dvr_objects[cell] |= uint64_t(1) << (id - 1u);
                         }
             }
+    for (size_t cell = 0; cell < count; ++cell)
+        for (uint64_t bits = dvr_objects[cell]; bits && !occupied[cell]; bits &= bits - 1) {
+            const ObjectDesc& o = set.objects[size_t(std::countr_zero(bits))];
+            const OpacityClassifier& tf = o.classifier ? *o.classifier : obj.opacity;
+            if (tf.max_alpha(cells.min(cell), cells.max(cell)) > 0.f) occupied[cell] = 1;
+        }
+    set.cell_object.resize(count);
+    for (size_t cell = 0; cell < count; ++cell) set.cell_object[cell] = sole[cell] < 65536u ? uint16_t(sole[cell]) : 0;
     return occupied;
 }
 
@@ -236,11 +265,12 @@ RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
             }
             const std::shared_ptr<const Volume> labels = !d.label_volume && !d.labels.empty() ? load_labels(d, {}) : d.label_volume;
             try {
-                obj.objects = std::make_shared<const ObjectSet>(build_object_set(obj.volume, labels.get(), std::move(objects)));
+                ObjectSet set = build_object_set(obj.volume, labels.get(), std::move(objects));
+                obj.occupied = object_occupancy(obj, set);
+                obj.objects = std::make_shared<const ObjectSet>(std::move(set));
             } catch (const Error& e) {
                 throw Error(std::string(e.what()) + (d.labels.empty() ? "" : "\n  (labels: " + d.labels + ")"));
             }
-            obj.occupied = object_occupancy(obj.macrocells, *obj.objects);
             // Contours, gradient modulation and gradient transfer functions see |grad f| normalised.
             bool gradient = false;
             for (const ObjectDesc& o : d.objects)

@@ -88,4 +88,11 @@ check "sweep varies render.relevance keys of the adaptive-dvr scene" bash -c "
     --set film.width=24 --set film.height=24 --repeats 1 -o sw-adaptive -q &&
   test \$(wc -l < sw-adaptive/results.csv) -eq 5 && grep -q 'render.relevance.function=gradient' sw-adaptive/results.csv"
 
+# Two-level volume rendering (seed 001): the global mode is sweepable.
+focus_scene="$(cd "$(dirname "$0")/../.." && pwd)/scenes/focus-context.toml"
+check "sweep varies render.two_level.global of the focus-context scene" bash -c "
+  '$voxray' sweep '$focus_scene' --vary render.two_level.global=dvr,mip \\
+    --set film.width=24 --set film.height=24 --repeats 1 -o sw-two-level -q &&
+  test \$(wc -l < sw-two-level/results.csv) -eq 3 && grep -q 'render.two_level.global=mip' sw-two-level/results.csv"
+
 finish_checks "cli"

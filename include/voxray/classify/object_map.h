@@ -83,6 +83,9 @@ struct ObjectSet {
     // Per object: the Euclidean distance (mm) of each data voxel to the object its
     // modulation names, or empty when it modulates by something else.
     std::vector<std::shared_ptr<const std::vector<float>>> distance;
+    // Per macrocell (filled by build_scene with the occupancy): the one object every voxel of
+    // the cell belongs to, else 0. A two-level ray that skips such a cell keeps its segment open.
+    std::vector<uint16_t> cell_object;
     size_t size_bytes() const;
 
     uint16_t id_at(const Vec3f& p) const {  // p in data index space, nearest voxel
