@@ -4,6 +4,7 @@
 #   tests/cli/cli_test.sh VOXRAY_BINARY
 set -uo pipefail
 voxray=$1
+repo=$(cd "$(dirname "$0")/../.." && pwd)  # before the cd below: $0 may be relative
 source "$(dirname "$0")/check_lib.sh"
 cd "$work"
 
@@ -81,15 +82,14 @@ check "a bad [[post]] key cites file:line:col with a suggestion" bash -c "
   ! '$voxray' render post-bad.toml -o x.png 2> err.txt && grep -q \"post-bad.toml:5:1: .*did you mean 'size'\" err.txt"
 
 # Relevance-adaptive opacity (seed 000): its keys are sweepable.
-# (from the directory the script was started in: $0 may be relative, and we are in $work)
-adaptive_scene="$({ cd "$OLDPWD" 2>/dev/null; cd "$(dirname "$0")/../.."; } && pwd)/scenes/adaptive-dvr.toml"
+adaptive_scene="$repo/scenes/adaptive-dvr.toml"
 check "sweep varies render.relevance keys of the adaptive-dvr scene" bash -c "
   '$voxray' sweep '$adaptive_scene' --vary render.relevance.function=binary,gradient --vary render.relevance.t_max=0.05,0.2 \\
     --set film.width=24 --set film.height=24 --repeats 1 -o sw-adaptive -q &&
   test \$(wc -l < sw-adaptive/results.csv) -eq 5 && grep -q 'render.relevance.function=gradient' sw-adaptive/results.csv"
 
 # Two-level volume rendering (seed 001): the global mode is sweepable.
-focus_scene="$(cd "$(dirname "$0")/../.." && pwd)/scenes/focus-context.toml"
+focus_scene="$repo/scenes/focus-context.toml"
 check "sweep varies render.two_level.global of the focus-context scene" bash -c "
   '$voxray' sweep '$focus_scene' --vary render.two_level.global=dvr,mip \\
     --set film.width=24 --set film.height=24 --repeats 1 -o sw-two-level -q &&
