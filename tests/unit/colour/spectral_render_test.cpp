@@ -244,6 +244,9 @@ TEST(SpectralRender, EveryIntegratorRendersInEveryColourMode) {
     const Case cases[] = {
         {"dvr", "window", ""}, {"mip", "window", ""}, {"mip", "classified", ""}, {"minip", "window", ""},
         {"sum", "classified", ""}, {"average", "window", ""}, {"isosurface", "window", ""}, {"absorption", "window", ""},
+        {"adaptive_dvr", "window", ""}, {"adaptive_additive", "window", ""},
+        {"two_level", "window", "[[volume.object]]\nname = \"shell\"\nrange = [0, 120]\nmode = \"mip\"\ncolor = [0.3, 0.5, 0.9]\nopacity = 0.5\n"
+                                "[[volume.object]]\nname = \"core\"\nrange = [120, 256]\nmode = \"dvr\""},
         {"dvr", "window", "[[csg]]\nname = \"b\"\nmaterial = { color = [0.2, 0.8, 0.3], opacity = 0.6 }\ntree = { primitive = \"box\", min = [-5, -5, -5], max = [5, 5, 20] }"},
     };
     for (const Case& c : cases) {
@@ -255,7 +258,7 @@ TEST(SpectralRender, EveryIntegratorRendersInEveryColourMode) {
             bool finite = true;
             for (const Vec4f& p : f.rgba)
                 finite = finite && std::isfinite(p.r) && std::isfinite(p.g) && std::isfinite(p.b) && std::isfinite(p.a);
-            std::printf("%-10s %-10s %-4s %-8s vs rgb: mean |diff| %.4f, max %.4f\n", c.ray, c.proj, *c.surface ? "+csg" : "",
+            std::printf("%-10s %-10s %-4s %-8s vs rgb: mean |diff| %.4f, max %.4f\n", c.ray, c.proj, std::string(c.surface).find("[[csg]]") != std::string::npos ? "+csg" : "",
                         mode, d.mean_abs, d.max_abs);
             EXPECT_TRUE(finite) << c.ray << " " << mode;
             // minip of this phantom is the empty outside everywhere: blank in every mode.
