@@ -119,7 +119,13 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
         j["samples_per_second"] = rs.seconds > 0 ? double(rs.counters.volume_samples) / rs.seconds : 0.0;
         j["memory_mib"] = {{"peak", peak_memory_mib()},
                            {"volumes", double(scene.stats.volume_bytes) / (1 << 20)},
+                           {"fields", double(scene.stats.field_bytes) / (1 << 20)},
                            {"acceleration", double(scene.stats.acceleration_bytes) / (1 << 20)}};
+        // Multifield classification: what each field is, its memory and what making it cost.
+        j["fields"] = nlohmann::json::array();
+        for (const FieldStat& f : scene.stats.fields)
+            j["fields"].push_back({{"name", f.name}, {"what", f.what}, {"dims", {f.dims.x, f.dims.y, f.dims.z}},
+                                   {"mib", double(f.bytes) / (1 << 20)}, {"seconds", f.seconds}, {"state", f.state}});
         if (global.json) {
             std::cout << j.dump(2) << "\n";
         } else {
@@ -128,14 +134,17 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
                          "phases   parse %.3fs  load %.3fs  build %.3fs  render %.3fs  write %.3fs\n"
                          "rays     %llu (%.2f M/s)\n"
                          "samples  %llu (%.1f M/s), shaded %llu, macrocells skipped %llu\n"
-                         "memory   peak %.1f MiB (volumes %.1f MiB, macrocells %.2f MiB)\n",
+                         "memory   peak %.1f MiB (volumes %.1f MiB, fields %.1f MiB, macrocells %.2f MiB)\n",
                          s["parse"].get<double>(), s["load"].get<double>(), s["build"].get<double>(),
                          s["render"].get<double>(), s["write"].get<double>(),
                          (unsigned long long)rs.counters.rays, j["rays_per_second"].get<double>() * 1e-6,
                          (unsigned long long)rs.counters.volume_samples, j["samples_per_second"].get<double>() * 1e-6,
                          (unsigned long long)rs.counters.shaded_samples, (unsigned long long)rs.counters.skipped_cells,
                          j["memory_mib"]["peak"].get<double>(), j["memory_mib"]["volumes"].get<double>(),
-                         j["memory_mib"]["acceleration"].get<double>());
+                         j["memory_mib"]["fields"].get<double>(), j["memory_mib"]["acceleration"].get<double>());
+            for (const FieldStat& f : scene.stats.fields)
+                std::fprintf(stderr, "field    %s: %s, %dx%dx%d f32, %.1f MiB, %s in %.3fs\n", f.name.c_str(), f.what.c_str(),
+                             f.dims.x, f.dims.y, f.dims.z, double(f.bytes) / (1 << 20), f.state.c_str(), f.seconds);
         }
     }
     return rs.cancelled ? 130 : 0;

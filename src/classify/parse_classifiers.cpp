@@ -186,7 +186,22 @@ LinearMaterial parse_linear_material(TableReader& r) {
 
 }  // namespace
 
-OpacityClassifier parse_opacity_classifier(const toml::table& table, const std::string& file) {
+namespace {
+// The method's keys plus `field` when the caller takes one; reads it.
+TableReader classifier_reader(const toml::table& table, const std::string& file, const char* where,
+                              std::vector<std::string> keys, ClassifierField* field) {
+    if (field) keys.push_back("field");
+    TableReader r(table, file, where, std::move(keys));
+    if (field)
+        if (auto name = r.string("field")) {
+            if (name->empty()) r.fail("field", "must name a [[field]] (or the volume itself)");
+            *field = ClassifierField{*name, r.loc("field")};
+        }
+    return r;
+}
+}  // namespace
+
+OpacityClassifier parse_opacity_classifier(const toml::table& table, const std::string& file, ClassifierField* field) {
     // The method decides which keys the table may hold, so that a did-you-mean names keys of
     // the chosen classifier only.
     const char* where = "[volume.opacity]";
@@ -194,27 +209,27 @@ OpacityClassifier parse_opacity_classifier(const toml::table& table, const std::
                                    .choice("method", {"linear", "levoy-isovalue", "levoy-boundary", "tf1d", "tf2d"})
                                    .value_or("linear");
     if (method == "levoy-isovalue") {
-        TableReader r(table, file, where, {"method", "isovalues"});
+        TableReader r = classifier_reader(table, file, where, {"method", "isovalues"}, field);
         return parse_levoy_isovalue(r);
     }
     if (method == "levoy-boundary") {
-        TableReader r(table, file, where, {"method", "points", "h"});
+        TableReader r = classifier_reader(table, file, where, {"method", "points", "h"}, field);
         return parse_levoy_boundary(r);
     }
     if (method == "tf1d") {
-        TableReader r(table, file, where, {"method", "points", "outside"});
+        TableReader r = classifier_reader(table, file, where, {"method", "points", "outside"}, field);
         return parse_tf1d(r);
     }
     if (method == "tf2d") {
-        TableReader r(table, file, where, {"method", "widgets"});
+        TableReader r = classifier_reader(table, file, where, {"method", "widgets"}, field);
         return parse_tf2d(r);
     }
-    TableReader r(table, file, where, {"method", "points"});
+    TableReader r = classifier_reader(table, file, where, {"method", "points"}, field);
     return parse_linear_opacity(r);
 }
 
-LinearMaterial parse_material_classifier(const toml::table& table, const std::string& file) {
-    TableReader r(table, file, "[volume.material]", {"method", "points"});
+LinearMaterial parse_material_classifier(const toml::table& table, const std::string& file, ClassifierField* field) {
+    TableReader r = classifier_reader(table, file, "[volume.material]", {"method", "points"}, field);
     r.choice("method", {"linear"});
     return parse_linear_material(r);
 }

@@ -10,8 +10,10 @@
 // really differ: the RGB of a filter's power is not the power of its RGB (docs/colour.md).
 // Cells with no opacity are skipped (they absorb nothing).
 #include <cmath>
+#include <optional>
 
 #include "modes.h"
+#include "field_probe.h"
 #include "ray_march.h"
 #include "voxray/volume/sampler.h"
 
@@ -26,7 +28,14 @@ public:
         : m_obj(obj), m_frame(obj), m_sampler(obj.volume, obj.sampling, obj.sampling_data.get()),
           m_material(palette.volume_materials.at(size_t(&obj - scene.volumes.data()))),
           m_background(palette.background), m_inv_length(1.f / scene.desc.render.absorption_length),
-          m_needs_gradient(obj.opacity.needs_gradient()) {}
+          m_needs_gradient(obj.opacity.needs_gradient()), m_gradient_normalisation(obj.gradient_normalisation) {
+        // Multifield: how much material from one field, its colour from another.
+        if (obj.opacity_field >= 0) {
+            m_opacity_probe.emplace(scene.fields.at(size_t(obj.opacity_field)), obj.volume.geometry());
+            m_gradient_normalisation = m_opacity_probe->field().gradient_normalisation;
+        }
+        if (obj.material_field >= 0) m_material_probe.emplace(scene.fields.at(size_t(obj.material_field)), obj.volume.geometry());
+    }
 
     const char* name() const override { return "absorption"; }
 
@@ -75,12 +84,15 @@ private:
     // Extinction per mm at index-space point p; NaN values absorb nothing.
     Vec3f sigma(const Vec3f& p, uint64_t& samples) const {
         ++samples;
-        const float f = m_sampler.value(p);
+        const float f = m_opacity_probe ? m_opacity_probe->value(p) : m_sampler.value(p);
         if (!std::isfinite(f)) return Vec3f(0.f);
-        const float g = m_needs_gradient ? glm::length(m_frame.gradient_to_world * m_sampler.gradient(p)) * m_obj.gradient_normalisation : 0.f;
-        const float a = m_obj.opacity(f, g);
+        const Vec3f grad = !m_needs_gradient ? Vec3f(0.f)
+                           : m_opacity_probe ? m_opacity_probe->gradient(p)
+                                             : m_frame.gradient_to_world * m_sampler.gradient(p);
+        const float a = m_obj.opacity(f, glm::length(grad) * m_gradient_normalisation);
         if (!(a > 0.f)) return Vec3f(0.f);
-        const Vec3f tau = glm::clamp(m_material(f).color, Vec3f(1e-30f), Vec3f(1.f));
+        const float fm = m_material_probe ? m_material_probe->value(p) : m_opacity_probe ? m_sampler.value(p) : f;
+        const Vec3f tau = glm::clamp(m_material(fm).color, Vec3f(1e-30f), Vec3f(1.f));
         return -a * m_inv_length * Vec3f(std::log(tau.r), std::log(tau.g), std::log(tau.b));
     }
 
@@ -91,6 +103,8 @@ private:
     Vec3f m_background;
     float m_inv_length;
     bool m_needs_gradient;
+    float m_gradient_normalisation;
+    std::optional<FieldProbe> m_opacity_probe, m_material_probe;
 };
 
 }  // namespace

@@ -6,7 +6,9 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
 
+#include "field_probe.h"
 #include "ray_march.h"
 #include "voxray/integrator/depth_cue.h"
 #include "voxray/integrator/integrator.h"
@@ -37,7 +39,18 @@ public:
           m_material(palette.volume_materials.at(size_t(&obj - scene.volumes.data()))),
           m_aov_threshold(scene.desc.render.aov_threshold), m_classifier_needs_gradient(obj.opacity.needs_gradient()),
           m_lights(resolve_lights(palette.lights, camera_forward)), m_cue(scene.desc.render.depth_cue),
-          m_background(palette.background), m_white(palette.white) {}
+          m_background(palette.background), m_white(palette.white),
+          m_gradient_normalisation(obj.gradient_normalisation), m_zero_gradient(obj.zero_gradient) {
+        // Multifield classification: opacity (and the shading gradient, which follows the
+        // opacity) and colour may come from other fields.
+        if (obj.opacity_field >= 0) {
+            const SceneField& f = scene.fields.at(size_t(obj.opacity_field));
+            m_opacity_probe.emplace(f, obj.volume.geometry());
+            m_gradient_normalisation = f.gradient_normalisation;
+            m_zero_gradient = f.zero_gradient;
+        }
+        if (obj.material_field >= 0) m_material_probe.emplace(scene.fields.at(size_t(obj.material_field)), obj.volume.geometry());
+    }
 
     const ResolvedLights& lights() const { return m_lights; }
     const VolumeObject& object() const { return m_obj; }
@@ -63,7 +76,7 @@ public:
 
         auto visit = [&](size_t cell, float, float) { return m_obj.occupied[cell] != 0; };
         auto sample = [&](float t, const Vec3f& p) {
-            const float f = m_sampler.value(p);
+            const float f = opacity_value(p);
             ++samples;
             // Gradient-dependent classifiers need |grad f| first; the others get it only when
             // the sample turns out visible.
@@ -71,23 +84,23 @@ public:
             bool have_gradient = false;
             float a;
             if (m_classifier_needs_gradient) {
-                gradient = m_frame.gradient_to_world * m_sampler.gradient(p);
+                gradient = opacity_gradient(p);
                 have_gradient = true;
-                a = m_obj.opacity(f, glm::length(gradient) * m_obj.gradient_normalisation);
+                a = m_obj.opacity(f, glm::length(gradient) * m_gradient_normalisation);
             } else {
                 a = m_obj.opacity(f, 0.f);
             }
             if (a <= 0.f) return true;
             a = correct_opacity(a, m_obj.step_voxels);
-            const Material m = m_material(f);
+            const Material m = m_material(material_value(p, f));
             const bool need_gradient = m_obj.shading || (!st.aov_set && st.alpha + (1.f - st.alpha) * a >= m_aov_threshold);
-            if (need_gradient && !have_gradient) gradient = m_frame.gradient_to_world * m_sampler.gradient(p);
+            if (need_gradient && !have_gradient) gradient = opacity_gradient(p);
             Vec3f c;
             if (m_obj.shading) {
                 ++shaded;
                 const Vec3f world = ray.at(t);
                 ctx.visibility = visibility(world);
-                c = shade_blinn_phong(m, gradient, m_obj.zero_gradient, world, ctx);
+                c = shade_blinn_phong(m, gradient, m_zero_gradient, world, ctx);
             } else {
                 c = m.color * m_white;  // unshaded: the colour as seen in unit white light
             }
@@ -98,7 +111,7 @@ public:
                 st.aov_set = true;
                 out.depth = t;
                 const float g = glm::length(gradient);
-                out.normal = g > m_obj.zero_gradient ? -gradient / g : Vec3f(0.f);
+                out.normal = g > m_zero_gradient ? -gradient / g : Vec3f(0.f);
                 out.object_id = m_obj.object_id;
             }
             alive = st.alpha < m_obj.termination;
@@ -121,12 +134,10 @@ public:
         uint64_t samples = 0;
         auto visit = [&](size_t cell, float, float) { return m_obj.occupied[cell] != 0; };
         auto sample = [&](float, const Vec3f& p) {
-            const float f = m_sampler.value(p);
+            const float f = opacity_value(p);
             ++samples;
-            float a = m_classifier_needs_gradient
-                          ? m_obj.opacity(f, glm::length(m_frame.gradient_to_world * m_sampler.gradient(p)) *
-                                                 m_obj.gradient_normalisation)
-                          : m_obj.opacity(f, 0.f);
+            float a = m_classifier_needs_gradient ? m_obj.opacity(f, glm::length(opacity_gradient(p)) * m_gradient_normalisation)
+                                                  : m_obj.opacity(f, 0.f);
             if (a <= 0.f) return true;
             transmitted *= 1.f - correct_opacity(a, m_obj.step_voxels);
             return transmitted > 0.01f;
@@ -137,6 +148,17 @@ public:
     }
 
 private:
+    // The value the opacity classifier reads, its world gradient, and the value the material
+    // reads (`own` is the opacity's value, reused when both read the volume itself).
+    float opacity_value(const Vec3f& p) const { return m_opacity_probe ? m_opacity_probe->value(p) : m_sampler.value(p); }
+    Vec3f opacity_gradient(const Vec3f& p) const {
+        return m_opacity_probe ? m_opacity_probe->gradient(p) : m_frame.gradient_to_world * m_sampler.gradient(p);
+    }
+    float material_value(const Vec3f& p, float own) const {
+        if (m_material_probe) return m_material_probe->value(p);
+        return m_opacity_probe ? m_sampler.value(p) : own;
+    }
+
     const VolumeObject& m_obj;
     VolumeFrame m_frame;
     Sampler<T> m_sampler;
@@ -147,6 +169,9 @@ private:
     DepthCueDesc m_cue;
     Vec3f m_background;
     Vec3f m_white;
+    float m_gradient_normalisation;
+    float m_zero_gradient;
+    std::optional<FieldProbe> m_opacity_probe, m_material_probe;
 };
 
 }  // namespace voxray

@@ -11,7 +11,10 @@
 // The hit is shaded by Blinn-Phong from the gradient there, with the material at iso, and
 // depth-cued; the depth AOV is the refined distance. A feature thinner than the step can lie
 // between two samples of equal sign and is missed (pinned in ray_mode_failure_test.cpp).
+#include <optional>
+
 #include "modes.h"
+#include "field_probe.h"
 #include "ray_march.h"
 #include "voxray/integrator/depth_cue.h"
 #include "voxray/shading/blinn_phong.h"
@@ -32,7 +35,10 @@ public:
           m_steps(scene.desc.render.refine_steps) {
         const RenderDesc& r = scene.desc.render;
         m_iso = r.iso_set ? r.iso : float(0.5 * (obj.volume.min_value() + obj.volume.max_value()));
-        m_material = palette.volume_materials.at(size_t(&obj - scene.volumes.data()))(m_iso);
+        m_materials = palette.volume_materials.at(size_t(&obj - scene.volumes.data()));
+        m_material = m_materials(m_iso);
+        // Multifield: the surface is found on the volume's values and coloured by another field's.
+        if (obj.material_field >= 0) m_material_probe.emplace(scene.fields.at(size_t(obj.material_field)), obj.volume.geometry());
     }
 
     const char* name() const override { return "isosurface"; }
@@ -85,7 +91,8 @@ public:
             const Vec3f gradient = m_frame.gradient_to_world * m_sampler.gradient(p);
             ShadingContext ctx{-ray.dir, m_lights.lights.data(), int(m_lights.lights.size()), m_lights.ambient};
             ctx.white = m_white;
-            Vec3f c = shade_blinn_phong(m_material, gradient, m_obj.zero_gradient, ray.at(t), ctx);
+            const Material m = m_material_probe ? m_materials(m_material_probe->value(p)) : m_material;
+            Vec3f c = shade_blinn_phong(m, gradient, m_obj.zero_gradient, ray.at(t), ctx);
             if (m_cue.mode != DepthCueMode::none) c = apply_depth_cue(m_cue, m_background, c, t);
             out.rgba = Vec4f(c, 1.f);
             out.depth = t;
@@ -131,7 +138,9 @@ private:
     Refinement m_refinement;
     int m_steps;
     float m_iso = 0.f;
-    Material m_material;
+    LinearMaterial m_materials;
+    Material m_material;  // at iso, when the colour comes from the volume itself
+    std::optional<FieldProbe> m_material_probe;
 };
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include <bit>
 #include <chrono>
 
+#include "build_fields.h"
 #include "build_surfaces.h"
 #include "voxray/scene/render_scene.h"
 #include "voxray/volume/filters/volume_filters.h"
@@ -95,8 +96,8 @@ void check_volume_count(const SceneDesc& desc) {
         throw Error(SourceLoc{desc.path, 1, 1}, "the scene has nothing to render: add a [[volume]], [[mesh]] or [[csg]]");
     if (desc.volumes.size() > 1)
         throw Error(desc.volumes[1].loc,
-                    "this version renders one volume per scene; several registered volumes come with multifield "
-                    "classification");
+                    "a scene draws one [[volume]]; give further volumes as [[field]] tables (registered by their world "
+                    "coordinates) and name them in [volume.opacity] field = ... or [volume.material] field = ...");
 }
 
 // Two-level rendering: objects and the two_level mode go together.
@@ -190,7 +191,12 @@ LinearMaterial default_material(double lo, double hi) {
     return LinearMaterial({{a, bone, 0.f}, {a + default_width(a, float(hi)), bone, 0.f}});
 }
 
-RenderScene build_scene(const SceneDesc& desc, const VolumeReadOptions& read_options) {
+namespace {
+RenderScene build_scene_from(const SceneDesc& desc, std::vector<Volume> volumes, FieldCache* cache,
+                             const VolumeReadOptions& read_options, const std::string& drawn_key);
+}  // namespace
+
+RenderScene build_scene(const SceneDesc& desc, const VolumeReadOptions& read_options, FieldCache* cache) {
     check_volume_count(desc);
     check_objects(desc);
     auto t0 = std::chrono::steady_clock::now();
@@ -201,13 +207,22 @@ RenderScene build_scene(const SceneDesc& desc, const VolumeReadOptions& read_opt
     for (VolumeDesc& d : with_labels.volumes)
         if (!d.labels.empty() && !d.label_volume) d.label_volume = load_labels(d, read_options);
     const double load_seconds = seconds_since(t0);
-    RenderScene scene = build_scene(with_labels, std::move(volumes));
+    RenderScene scene = build_scene_from(with_labels, std::move(volumes), cache, read_options,
+                                         desc.volumes.empty() ? std::string() : desc.volumes.front().data_key);
     scene.stats.load_seconds = load_seconds;
     scene.warnings.insert(scene.warnings.begin(), warnings.begin(), warnings.end());
     return scene;
 }
 
-RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
+RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes, FieldCache* cache,
+                        const VolumeReadOptions& read_options) {
+    return build_scene_from(desc, std::move(volumes), cache, read_options, std::string());
+}
+
+namespace {
+
+RenderScene build_scene_from(const SceneDesc& desc, std::vector<Volume> volumes, FieldCache* cache,
+                             const VolumeReadOptions& read_options, const std::string& drawn_key) {
     if (volumes.size() != desc.volumes.size()) throw Error("build_scene: one volume per [[volume]] entry is needed");
     check_volume_count(desc);
     check_objects(desc);
@@ -224,14 +239,28 @@ RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
         scene.volumes.push_back(std::move(obj));
     }
 
+    // The fields the classifiers read, made now (and only those); a private cache when the
+    // caller keeps none, so nothing outlives this build but what the scene holds.
+    FieldCache own_cache;
+    FieldCache& fields = cache ? *cache : own_cache;
+    fields.begin_build();
+    std::vector<std::string> field_warnings;
+    build_fields(desc, scene, fields, drawn_key,
+                 [&](const VolumeDesc& d) { return load_volume(desc, d, read_options, field_warnings); });
+    fields.end_build();
+    scene.warnings.insert(scene.warnings.end(), field_warnings.begin(), field_warnings.end());
+
     auto t1 = std::chrono::steady_clock::now();
     const FilmColourTransform to_film = film_colour_transform(desc.film.colour, desc.film.working_space);
     for (size_t i = 0; i < scene.volumes.size(); ++i) {
         const VolumeDesc& d = desc.volumes[i];
         VolumeObject& obj = scene.volumes[i];
         const double lo = obj.volume.min_value(), hi = obj.volume.max_value();
-        obj.opacity = d.opacity ? *d.opacity : default_opacity(lo, hi);
-        obj.material = in_film(d.material ? *d.material : default_material(lo, hi), to_film);
+        // A classifier reading another field is placed on that field's values by default.
+        const Volume& opacity_values = obj.opacity_field >= 0 ? *scene.fields[size_t(obj.opacity_field)].volume : obj.volume;
+        const Volume& material_values = obj.material_field >= 0 ? *scene.fields[size_t(obj.material_field)].volume : obj.volume;
+        obj.opacity = d.opacity ? *d.opacity : default_opacity(opacity_values.min_value(), opacity_values.max_value());
+        obj.material = in_film(d.material ? *d.material : default_material(material_values.min_value(), material_values.max_value()), to_film);
         if (desc.film.colour == ColourMode::luv) obj.material.interpolate_colour_in_luv(desc.film.working_space);
         obj.step_voxels = d.step;
         obj.jitter = d.jitter;
@@ -244,14 +273,21 @@ RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
         // A gradient this small against the data's range per millimetre is numerical noise:
         // shade such samples as unlit-flat (shading/blinn_phong.h).
         obj.zero_gradient = float(1e-6 * std::max(hi - lo, 1e-12) / obj.volume.geometry().min_spacing());
-        if (obj.opacity.needs_gradient()) {
+        if (obj.opacity.needs_gradient() && obj.opacity_field < 0) {
             const double g = max_gradient_magnitude(obj.volume, obj.sampling, obj.sampling_data.get());
             obj.gradient_normalisation = g > 0.0 ? float(1.0 / g) : 0.f;
             // The Levoy isovalue classifier's thickness is in voxels: give it value per voxel.
             obj.opacity.set_gradient_max(float(g * obj.volume.geometry().min_spacing()));
+        } else if (obj.opacity.needs_gradient()) {
+            SceneField& f = scene.fields[size_t(obj.opacity_field)];
+            const double g = max_gradient_magnitude(*f.volume, f.sampling, f.sampling_data.get());
+            f.gradient_normalisation = g > 0.0 ? float(1.0 / g) : 0.f;
+            obj.opacity.set_gradient_max(float(g * f.volume->geometry().min_spacing()));
         }
         obj.macrocells = MacrocellGrid(obj.volume);
-        obj.occupied = obj.macrocells.occupancy([&](float a, float b) { return obj.opacity.max_alpha(a, b); });
+        obj.occupied = obj.opacity_field >= 0
+                           ? field_occupancy(obj, scene.fields[size_t(obj.opacity_field)], obj.opacity)
+                           : obj.macrocells.occupancy([&](float a, float b) { return obj.opacity.max_alpha(a, b); });
         if (!d.objects.empty()) {
             std::vector<ObjectDesc> objects = d.objects;
             for (ObjectDesc& o : objects) {
@@ -314,5 +350,7 @@ RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes) {
     scene.stats.build_seconds = seconds_since(t1);
     return scene;
 }
+
+}  // namespace
 
 }  // namespace voxray

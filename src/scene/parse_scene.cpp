@@ -5,8 +5,10 @@
 #include <sstream>
 
 #include "overrides.h"
+#include "parse_fields.h"
 #include "parse_objects.h"
 #include "parse_surfaces.h"
+#include "parse_volume_source.h"
 #include "voxray/classify/parse_classifiers.h"
 #include "voxray/scene/parse_colour.h"
 #include "voxray/scene/toml_reader.h"
@@ -26,12 +28,6 @@ std::vector<std::string> with_keys(std::vector<std::string> keys, const std::vec
     return keys;
 }
 
-std::string resolve_path(const std::string& scene_path, const std::string& file) {
-    namespace fs = std::filesystem;
-    fs::path p(file);
-    if (p.is_absolute() || scene_path.empty() || scene_path.front() == '<') return p.string();
-    return (fs::path(scene_path).parent_path() / p).lexically_normal().string();
-}
 
 // Calls f(table, 1-based index) for each table of the array `key` ([[key]] sections).
 template <class F>
@@ -92,106 +88,14 @@ void parse_camera(TableReader r, SceneDesc& scene) {
 }
 
 
-RawLayout parse_raw(TableReader r) {
-    RawLayout raw;
-    auto dims = r.numbers("dims", 3, 3);
-    if (!dims) r.fail("dims", "is required for raw files (e.g. dims = [256, 256, 128])");
-    for (int a = 0; a < 3; ++a) {
-        double d = (*dims)[a];
-        if (d < 1 || d > 1e6 || d != std::floor(d)) r.fail("dims", "must be positive whole numbers");
-        raw.dims[a] = int(d);
-    }
-    auto type = r.string("type");
-    if (!type) r.fail("type", "is required for raw files (u8, i8, u16, i16, u32, i32, f32)");
-    auto t = parse_voxel_type(*type);
-    if (!t) {
-        std::vector<std::string> names;
-        for (const char* const* n = voxel_type_names(); *n; ++n) names.emplace_back(*n);
-        std::string hint = did_you_mean(*type, names);
-        r.fail("type", "unknown voxel type \"" + *type + "\"; use u8, i8, u16, i16, u32, i32 or f32" +
-                           (hint.empty() ? "" : " (" + hint + ")"));
-    }
-    raw.type = *t;
-    if (auto v = r.vec3("spacing", true)) {
-        if (!(v->x > 0 && v->y > 0 && v->z > 0)) r.fail("spacing", "must be positive");
-        raw.spacing = *v;
-    }
-    if (auto v = r.vec3("origin")) raw.origin = *v;
-    if (auto v = r.boolean("big_endian")) raw.big_endian = *v;
-    if (auto v = r.integer("header_bytes", 0, std::numeric_limits<long long>::max())) raw.header_bytes = uint64_t(*v);
-    if (auto v = r.boolean("gzip")) raw.gzip = *v;
-    r.finish();
-    return raw;
-}
 
-PhantomSpec parse_phantom(TableReader r) {
-    PhantomSpec spec;
-    auto kind = r.choice("kind", phantom_kind_names());
-    if (!kind) r.fail("kind", "is required: one of sphere, torus, marschner-lobb, shepp-logan");
-    parse_phantom_kind(*kind, spec.kind);
-    if (r.has("dims") && r.table().get("dims")->is_integer()) {
-        spec.dims = Vec3i(int(*r.integer("dims", 1, 4096)));
-    } else if (auto v = r.numbers("dims", 1, 3)) {
-        for (double d : *v)
-            if (d < 1 || d > 4096 || d != std::floor(d)) r.fail("dims", "must be whole numbers in [1, 4096]");
-        spec.dims = v->size() == 1 ? Vec3i(int((*v)[0])) : Vec3i(int((*v)[0]), int((*v)[1]), int((*v)[2]));
-        if (v->size() == 2) r.fail("dims", "give one number or three");
-    }
-    if (auto type = r.string("type")) {
-        auto t = parse_voxel_type(*type);
-        if (!t) r.fail("type", "unknown voxel type \"" + *type + "\"; use u8, i8, u16, i16, u32, i32 or f32");
-        spec.type = *t;
-    }
-    if (auto v = r.vec3("spacing", true)) {
-        if (!(v->x > 0 && v->y > 0 && v->z > 0)) r.fail("spacing", "must be positive");
-        spec.spacing = *v;
-    }
-    if (auto v = r.number("blur", 0.0)) spec.blur_mm = *v;
-    if (auto v = r.number("noise", 0.0)) spec.noise = *v;
-    if (auto v = r.integer("seed", 0, std::numeric_limits<long long>::max())) spec.seed = uint64_t(*v);
-    if (auto v = r.number("background")) spec.background = *v;
-    if (auto v = r.number("material")) spec.material = *v;
-    r.finish();
-    return spec;
-}
 
-VoxelizeSource parse_voxelize(TableReader r) {
-    VoxelizeSource v;
-    v.loc = r.loc();
-    auto object = r.string("object");
-    if (!object) r.fail("object", "is required: the name of a [[csg]] solid or [[mesh]] to voxelize");
-    v.object = *object;
-    if (auto s = r.number("spacing", 1e-6)) v.options.spacing = *s;
-    if (auto m = r.choice("mode", {"binary", "antialiased", "sdf"})) parse_voxelize_mode(*m, v.options.mode);
-    if (auto n = r.integer("supersample", 1, 64)) v.options.supersample = int(*n);
-    if (auto n = r.integer("padding", 0, 1000)) v.options.padding = int(*n);
-    if (auto n = r.integer("directions", 1, 7)) {
-        if (*n % 2 == 0) r.fail("directions", "must be odd (a majority vote)");
-        v.options.directions = int(*n);
-    }
-    r.finish();
-    return v;
-}
 
 VolumeDesc parse_volume(TableReader r, const std::string& scene_path, int index) {
     VolumeDesc v;
     v.loc = r.loc();
     v.name = r.string("name").value_or("volume" + std::to_string(index));
-    auto file = r.string("file");
-    const toml::table* phantom = r.subtable("phantom");
-    const toml::table* voxelize = r.subtable("voxelize");
-    if (int(bool(file)) + int(phantom != nullptr) + int(voxelize != nullptr) > 1)
-        r.fail(voxelize ? "voxelize" : "phantom", "give one of file, [volume.phantom] and [volume.voxelize]");
-    if (!file && !phantom && !voxelize)
-        r.fail("file", "a volume needs a file = \"...\", a [volume.phantom] or a [volume.voxelize] table");
-    if (voxelize) v.voxelize = parse_voxelize(TableReader(*voxelize, r.file(), "[volume.voxelize]", {"object", "spacing", "mode", "supersample", "padding", "directions"}));
-    if (file) v.file = resolve_path(scene_path, *file);
-    if (phantom) v.phantom = parse_phantom(TableReader(*phantom, r.file(), "[volume.phantom]", {"kind", "dims", "type", "spacing", "blur", "noise", "seed", "background", "material"}));
-    if (const toml::table* raw = r.subtable("raw"))
-        v.raw = parse_raw(TableReader(*raw, r.file(), "[volume.raw]", {"dims", "type", "spacing", "origin", "big_endian", "header_bytes", "gzip"}));
-    if (auto t = r.vec3("translate")) v.translate = *t;
-    v.sampling = parse_sampling_desc(r);
-    v.filters = parse_filters(r);
+    scene::parse_volume_source(r, scene_path, v, "volume");
     if (auto s = r.number("step", 1e-3, 64.0)) v.step = float(*s);
     if (auto s = r.boolean("jitter")) v.jitter = *s;
     if (auto s = r.boolean("shading")) v.shading = *s;
@@ -213,8 +117,28 @@ VolumeDesc parse_volume(TableReader r, const std::string& scene_path, int index)
             v.clip_planes.push_back(plane);
         }
     }
-    if (const toml::table* t = r.subtable("opacity")) v.opacity = parse_opacity_classifier(*t, r.file());
-    if (const toml::table* t = r.subtable("material")) v.material = parse_material_classifier(*t, r.file());
+    // A table with nothing but `field` keeps the default classification, placed on that field.
+    auto only_field = [](const toml::table& t) { return t.size() == 1 && t.contains("field"); };
+    auto read_field = [&](const toml::table& t, const char* where) {
+        TableReader f(t, r.file(), where, {"field"});
+        const std::string name = f.string("field").value_or("");
+        if (name.empty()) f.fail("field", "must name a [[field]] (or the volume itself)");
+        return ClassifierField{name, f.loc("field")};
+    };
+    ClassifierField field;
+    if (const toml::table* t = r.subtable("opacity")) {
+        if (only_field(*t)) field = read_field(*t, "[volume.opacity]");
+        else v.opacity = parse_opacity_classifier(*t, r.file(), &field);
+        v.opacity_field = field.name;
+        v.opacity_field_loc = field.loc;
+    }
+    if (const toml::table* t = r.subtable("material")) {
+        field = {};
+        if (only_field(*t)) field = read_field(*t, "[volume.material]");
+        else v.material = parse_material_classifier(*t, r.file(), &field);
+        v.material_field = field.name;
+        v.material_field_loc = field.loc;
+    }
     scene::parse_objects(r, scene_path.empty() || scene_path.front() == '<' ? std::string() : std::filesystem::path(scene_path).parent_path().string(), v);
     r.finish();
     return v;
@@ -255,7 +179,7 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
 
     SceneDesc scene;
     scene.path = path;
-    TableReader top(root, path, "scene", {"film", "camera", "render", "volume", "light", "mesh", "csg", "clip", "post"});
+    TableReader top(root, path, "scene", {"film", "camera", "render", "volume", "field", "light", "mesh", "csg", "clip", "post"});
     if (const toml::table* t = top.subtable("film"))
         parse_film(TableReader(*t, path, "[film]", {"width", "height", "spp", "seed", "background", "transparent", "colour", "spectral", "working_space"}), scene.film);
     if (const toml::table* t = top.subtable("camera"))
@@ -270,9 +194,8 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
             if (!t) throw Error(scene::loc_of(n, path), "volume: expected [[volume]] tables");
             scene.volumes.push_back(parse_volume(
                 TableReader(*t, path, "[[volume]] #" + std::to_string(i),
-                            with_keys({"name", "file", "phantom", "voxelize", "raw", "translate", "step", "jitter", "shading",
-                                       "termination", "clip", "opacity", "material"},
-                                      with_keys(with_keys(sampling_keys(), filter_keys()), scene::object_volume_keys()))),
+                            with_keys({"name", "step", "jitter", "shading", "termination", "clip", "opacity", "material"},
+                                      with_keys(scene::volume_source_keys(), scene::object_volume_keys()))),
                 path, i));
         }
     }
@@ -300,7 +223,11 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
     for_each_table(top, "post", [&](const toml::table& t, int i) {
         scene.post.push_back(parse_post_step(t, path, "[[post]] #" + std::to_string(i)));
     });
+    for_each_table(top, "field", [&](const toml::table& t, int i) {
+        scene.fields.push_back(scene::parse_field(TableReader(t, path, "[[field]] #" + std::to_string(i), scene::field_keys()), path, i));
+    });
     top.finish();
+    scene::check_field_names(scene);
     return scene;
 }
 

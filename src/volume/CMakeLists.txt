@@ -2,3 +2,4 @@ target_sources(voxray_lib PRIVATE voxel_type.cpp voxel_buffer.cpp volume.cpp mac
 add_subdirectory(io)
 add_subdirectory(phantom)
 add_subdirectory(filters)
+add_subdirectory(fields)

@@ -53,10 +53,10 @@ voxray_add_fuzzer(fuzz_tiff fuzz_tiff.cpp)
 # fuzz build still compiles no renderer.
 set(_scene_sources)
 foreach(_src IN LISTS _voxray_sources)
-  if(_src MATCHES "/src/scene/(toml_reader|overrides|parse_scene|parse_surfaces|parse_objects|parse_colour|parse_transform|default_scene)\\.cpp$"
+  if(_src MATCHES "/src/scene/(toml_reader|overrides|parse_scene|parse_surfaces|parse_objects|parse_fields|parse_volume_source|parse_colour|parse_transform|default_scene)\\.cpp$"
      OR _src MATCHES "/src/csg/(parse_csg|primitives/[^/]+)\\.cpp$" OR _src MATCHES "/src/voxelize/voxelize_mode\\.cpp$"
      OR _src MATCHES "/src/shading/colormap\\.cpp$" OR _src MATCHES "/src/colour/[^/]+\\.cpp$"
-     OR _src MATCHES "/src/integrator/parse_render\\.cpp$"
+     OR _src MATCHES "/src/integrator/parse_render\\.cpp$" OR _src MATCHES "/src/volume/(distance_transform|fields/derive_field)\\.cpp$"
      OR _src MATCHES "/src/(classify|volume/phantom|volume/filters|post)/[^/]+\\.cpp$")
     list(APPEND _scene_sources ${_src})
   endif()

@@ -7,11 +7,20 @@
 
 #include "voxray/classify/linear_material.h"
 #include "voxray/classify/opacity_classifier.h"
+#include "voxray/core/error.h"
 
 namespace voxray {
 
 // `method` picks the classifier (documented in docs/scene-format.md); errors cite file:line:col.
-OpacityClassifier parse_opacity_classifier(const toml::table& table, const std::string& file);
-LinearMaterial parse_material_classifier(const toml::table& table, const std::string& file);
+// With `field` given, the table may also hold `field = "name"` (multifield classification: the
+// [[field]] the classifier reads); it is stored there with its location, else left empty.
+struct ClassifierField {
+    std::string name;
+    SourceLoc loc;
+};
+OpacityClassifier parse_opacity_classifier(const toml::table& table, const std::string& file,
+                                           ClassifierField* field = nullptr);
+LinearMaterial parse_material_classifier(const toml::table& table, const std::string& file,
+                                         ClassifierField* field = nullptr);
 
 }  // namespace voxray

@@ -10,9 +10,34 @@
 #include "voxray/camera/camera.h"
 #include "voxray/scene/scene_desc.h"
 #include "voxray/surface/surface_scene.h"
+#include "voxray/volume/fields/field_cache.h"
 #include "voxray/volume/macrocell_grid.h"
 
 namespace voxray {
+
+// A field a classifier reads (multifield classification, seed 004): f32 on its own grid,
+// registered with the drawn volume by world coordinates (integrator/field_probe.h samples it).
+struct SceneField {
+    std::string name;
+    std::shared_ptr<const Volume> volume;
+    SamplingDesc sampling;
+    std::shared_ptr<const SamplingData> sampling_data;
+    float outside = 0.f;                 // the value at points outside its grid
+    float gradient_normalisation = 0.f;  // 1 / largest |grad| (world units), when a classifier needs it
+    float zero_gradient = 0.f;           // |grad| below which a sample shaded by it is unshaded
+};
+
+// What --stats reports per field: how it was made, what it holds, what it cost.
+struct FieldStat {
+    std::string name;
+    std::string what;      // "file ct2.nrrd", "gradient_magnitude of ct", ...
+    Vec3i dims{0};
+    size_t bytes = 0;
+    double seconds = 0.0;  // loading or computing it in this build; 0 when cached
+    // "loaded" | "computed" | "cached" (from an earlier build of this process) | "freed" (an
+    // intermediate: used to make another field, then released)
+    std::string state;
+};
 
 // One volume with everything the ray caster needs about it.
 struct VolumeObject {
@@ -36,6 +61,10 @@ struct VolumeObject {
     uint32_t object_id = 1;
     // Two-level rendering: the volume's objects (null when it has none).
     std::shared_ptr<const ObjectSet> objects;
+    // Multifield classification: the RenderScene::fields entry the opacity classifier and the
+    // material read; -1: this volume's own values.
+    int opacity_field = -1;
+    int material_field = -1;
 };
 
 struct BuildStats {
@@ -44,12 +73,15 @@ struct BuildStats {
     size_t volume_bytes = 0;
     size_t acceleration_bytes = 0;
     size_t object_bytes = 0;     // two-level rendering: object ids and distance fields
+    size_t field_bytes = 0;      // multifield: the fields the scene renders with
+    std::vector<FieldStat> fields;
 };
 
 struct RenderScene {
     SceneDesc desc;
     CameraDesc camera;  // resolved (auto framing applied)
     std::vector<VolumeObject> volumes;
+    std::vector<SceneField> fields;  // the [[field]]s classifiers use (only those)
     std::vector<Light> lights;  // resolved defaults; headlights still flagged
     SurfaceScene surfaces;      // meshes and CSG solids; empty (no Embree) for a mesh-free scene
     std::vector<std::string> warnings;  // what loaded but is suspect (e.g. an open mesh)
@@ -57,10 +89,14 @@ struct RenderScene {
     BuildStats stats;
 };
 
-RenderScene build_scene(const SceneDesc& desc, const VolumeReadOptions& read_options = {});
+// `cache` (optional) keeps the scene's fields for later builds of this process (voxray sweep
+// renders many variations of one scene); without one every field is made afresh.
+RenderScene build_scene(const SceneDesc& desc, const VolumeReadOptions& read_options = {}, FieldCache* cache = nullptr);
 // The same with the volumes already in memory (one per desc.volumes entry, in order), for
-// tests and for analysis commands that render what they computed.
-RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes);
+// tests and for analysis commands that render what they computed. Fields derived from an
+// in-memory volume are not cached (the scene text does not say what it holds).
+RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes, FieldCache* cache = nullptr,
+                        const VolumeReadOptions& read_options = {});
 
 // The documented default classification for a volume whose scene gives none, placed on its
 // value range [lo, hi]: transparent below 30% of the range, rising to alpha 0.6 at the top;

@@ -19,6 +19,7 @@
 #include "voxray/volume/io/read_volume.h"
 #include "voxray/volume/phantom/phantom.h"
 #include "voxray/volume/filters/filter_desc.h"
+#include "voxray/volume/fields/derive_field.h"
 #include "voxray/volume/sampling.h"
 #include "voxray/voxelize/voxelize.h"
 #include "voxray/colour/colour_mode.h"
@@ -85,6 +86,29 @@ struct VolumeDesc {
     std::vector<ObjectDesc> objects;
     std::string labels;
     std::shared_ptr<const Volume> label_volume;
+    // Multifield classification (seed 004): the [[field]] whose value the opacity classifier
+    // reads (`[volume.opacity] field = ...`) and the one the material reads; empty: this
+    // volume's own values. The locations are of those keys, for messages.
+    std::string opacity_field, material_field;
+    SourceLoc opacity_field_loc, material_field_loc;
+    // What the volume's data depends on (file, raw layout, phantom, filters, translate), as
+    // text: the cache key of fields derived from it. Empty: not cacheable (voxelized).
+    std::string data_key;
+};
+
+// A named scalar field the classifiers may read ([[field]], seed 004): loaded from a file or
+// a phantom on its own grid (registered with the drawn volume by world coordinates), or derived
+// from the drawn volume or another field (volume/fields/derive_field.h). Held as f32.
+struct FieldDesc {
+    std::string name;
+    SourceLoc loc;
+    VolumeDesc source;                    // loaded: file/raw/phantom/translate/filters; sampling
+    std::optional<DeriveOp> derive;       // derived: the operator, and the name it applies to
+    std::string from;
+    SourceLoc from_loc;
+    DeriveParams params;
+    // The value read at points outside the field's grid; absent: the field's minimum.
+    std::optional<double> outside;
 };
 
 
@@ -140,6 +164,7 @@ struct SceneDesc {
     Vec3d auto_view_dir{-0.6, -1.0, -0.45};  // from the eye towards the scene, for auto framing
     RenderDesc render;
     std::vector<VolumeDesc> volumes;
+    std::vector<FieldDesc> fields;  // [[field]]: named fields for multifield classification
     std::vector<Light> lights;  // empty: one headlight plus a little ambient
     std::vector<MeshDesc> meshes;
     std::vector<CsgDesc> solids;

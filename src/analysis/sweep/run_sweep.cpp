@@ -20,11 +20,12 @@ struct Rendered {
     double seconds = 0;
 };
 
-Rendered render_with(const SweepOptions& options, const std::vector<std::string>& extra, int repeats) {
+// One cache for the whole sweep: a field the varied keys leave alone is made once.
+Rendered render_with(const SweepOptions& options, const std::vector<std::string>& extra, int repeats, FieldCache& fields) {
     std::vector<std::string> overrides = options.base_overrides;
     overrides.insert(overrides.end(), extra.begin(), extra.end());
     const SceneDesc desc = load_scene_file(options.scene, overrides);
-    const RenderScene scene = build_scene(desc);
+    const RenderScene scene = build_scene(desc, VolumeReadOptions{}, &fields);
     Rendered out;
     std::vector<double> times;
     for (int r = 0; r < std::max(1, repeats); ++r) {
@@ -64,6 +65,7 @@ Film read_exr_film(const std::string& path) {
 
 SweepRun run_sweep(const SweepOptions& options) {
     SweepRun run;
+    FieldCache fields;
     Film reference;
     if (!options.reference_exr.empty()) {
         reference = read_exr_film(options.reference_exr);
@@ -71,13 +73,13 @@ SweepRun run_sweep(const SweepOptions& options) {
     } else {
         const std::vector<std::string> ref = sweep_reference_overrides(options);
         if (!options.quiet) std::fprintf(stderr, "sweep: reference %s\n", join(ref).c_str());
-        reference = render_with(options, ref, 1).film;
+        reference = render_with(options, ref, 1, fields).film;
         run.reference = "rendered: " + join(ref);
     }
     const auto combos = sweep_combinations(options.axes);
     for (size_t i = 0; i < combos.size(); ++i) {
         if (!options.quiet) std::fprintf(stderr, "sweep: %zu/%zu %s\n", i + 1, combos.size(), join(combos[i]).c_str());
-        const Rendered r = render_with(options, combos[i], options.repeats);
+        const Rendered r = render_with(options, combos[i], options.repeats, fields);
         SweepPoint p;
         p.overrides = combos[i];
         p.seconds = r.seconds;

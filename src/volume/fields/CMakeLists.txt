@@ -1,0 +1,1 @@
+target_sources(voxray_lib PRIVATE derive_field.cpp field_cache.cpp)
