@@ -12,6 +12,8 @@ mkdir -p "$out"
 "$voxray" render scenes/marschner-lobb.toml --width 320 --height 320 -q -o "$out/marschner-lobb.png"
 "$voxray" render scenes/hybrid.toml --width 480 --height 360 --spp 4 -q -o "$out/hybrid.png"
 "$voxray" render scenes/voxelized-sphere.toml --width 480 --height 240 --spp 4 -q -o "$out/voxelized-sphere.png"
+"$voxray" render scenes/focus-context.toml --width 480 --height 360 -q -o "$out/focus-context.png"
+"$voxray" render scenes/multifield.toml --width 480 --height 360 -q -o "$out/multifield.png"
 "$voxray" render scenes/csg-plate.toml --width 320 --height 320 --set 'camera.position=[14,-18,-26]' --set camera.view_height=30 -q -o "$out/csg-plate.png"
 # docs/colour.md: the same ramp with film.colour = rgb (left) and luv (right).
 tmp=$(mktemp -d)

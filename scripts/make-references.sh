@@ -23,6 +23,7 @@ render colour-ramp.toml 160 108
 render adaptive-dvr.toml 160 160
 render post-edges.toml 160 160
 render focus-context.toml 160 120
+render multifield.toml 160 120
 if [ -d ../shared/data ]; then
   render ct-head.toml 160 160
   render cranium-hybrid.toml 160 160

@@ -95,4 +95,18 @@ check "sweep varies render.two_level.global of the focus-context scene" bash -c 
     --set film.width=24 --set film.height=24 --repeats 1 -o sw-two-level -q &&
   test \$(wc -l < sw-two-level/results.csv) -eq 3 && grep -q 'render.two_level.global=mip' sw-two-level/results.csv"
 
+# Multifield classification (seed 004): --stats and --json report each field; the colour
+# field's reconstruction is sweepable.
+multifield_scene="$repo/scenes/multifield.toml"
+check "render --stats reports the multifield scene's field with its memory" bash -c "
+  '$voxray' render '$multifield_scene' --width 32 --height 24 --stats -q -o mf.png 2> stats.txt &&
+  grep -q '^field    temperature: phantom, 56x56x56 f32, 0.7 MiB, loaded in' stats.txt"
+check "render --json lists the fields with their MiB and state" bash -c "
+  '$voxray' render '$multifield_scene' --width 32 --height 24 --json -o mf.png > mf.json &&
+  python3 -c 'import json,sys; f=json.load(open(\"mf.json\"))[\"fields\"][0]; sys.exit(not (f[\"name\"]==\"temperature\" and f[\"state\"]==\"loaded\" and abs(f[\"mib\"]-0.67)<0.01))'"
+check "sweep varies the colour field's reconstruction" bash -c "
+  '$voxray' sweep '$multifield_scene' --vary field.reconstruction=nearest,trilinear \\
+    --set film.width=24 --set film.height=24 --set film.spp=1 --repeats 1 -o sw-multifield -q &&
+  test \$(wc -l < sw-multifield/results.csv) -eq 3 && grep -q 'field.reconstruction=nearest' sw-multifield/results.csv"
+
 finish_checks "cli"

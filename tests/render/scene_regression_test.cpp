@@ -30,7 +30,7 @@ struct SceneCase {
 const SceneCase kScenes[] = {
     {"default.toml", false}, {"sphere-ortho.toml", false}, {"torus-lights.toml", false},
     {"marschner-lobb.toml", false}, {"csg-plate.toml", false}, {"hybrid.toml", false},
-    {"voxelized-sphere.toml", false}, {"colour-ramp.toml", false}, {"adaptive-dvr.toml", false}, {"post-edges.toml", false}, {"focus-context.toml", false}, {"ct-head.toml", true}, {"cranium-hybrid.toml", true},
+    {"voxelized-sphere.toml", false}, {"colour-ramp.toml", false}, {"adaptive-dvr.toml", false}, {"post-edges.toml", false}, {"focus-context.toml", false}, {"multifield.toml", false}, {"ct-head.toml", true}, {"cranium-hybrid.toml", true},
 };
 
 std::string source_dir() { return VOXRAY_SOURCE_DIR; }
