@@ -1,0 +1,6 @@
+# voxray mill (issue 8): G-code programs (gcode/) and the voxel stock they cut (cutting/).
+foreach(part gcode cutting)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
