@@ -302,7 +302,7 @@ Volume voxelize(const Bounds3f& bounds, const LineTracer& trace, const DistanceQ
     const GridGeometry grid = voxelize_grid(bounds, options);  // validates, checks memory
     const uint64_t count = grid.voxel_count();
     const Vec3i dims = grid.dims;
-    const double h = options.spacing;
+    const double h = grid.spacing.x;  // options.spacing, or a given grid's one spacing
     const float band = options.sdf_band > 0.f ? options.sdf_band : float(4.0 * h);
 
     const bool aa = options.mode == VoxelizeMode::antialiased;
@@ -425,9 +425,12 @@ uint64_t voxelize_memory_bytes(const GridGeometry& grid, const VoxelizeOptions& 
 GridGeometry voxelize_grid(const Bounds3f& bounds, const VoxelizeOptions& options) {
     validate(options);
     if (options.grid) {
-        if (options.mode != VoxelizeMode::binary)
-            throw Error(std::string("voxelize: a given grid supports binary mode only, not ") + voxelize_mode_name(options.mode));
         const GridGeometry& g = *options.grid;
+        // The signed distance's surface samples and band assume one spacing on axis-aligned rows.
+        const bool cubic = g.spacing.x == g.spacing.y && g.spacing.x == g.spacing.z && g.direction == Mat3d(1.0);
+        if (options.mode == VoxelizeMode::antialiased || (options.mode == VoxelizeMode::sdf && !cubic))
+            throw Error(std::string("voxelize: a given grid supports binary mode, and sdf on an axis-aligned grid with one "
+                                    "spacing; not ") + voxelize_mode_name(options.mode) + (cubic ? "" : " on this grid"));
         if (voxelize_memory_bytes(g, options) > options.max_memory_bytes)
             throw Error("voxelize: the given grid needs more memory than the limit");
         return g;

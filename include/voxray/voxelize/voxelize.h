@@ -44,9 +44,11 @@ struct VoxelizeOptions {
     int padding = 2;  // voxels added around the solid's bounds on every side (>= 0)
     uint64_t max_memory_bytes = uint64_t(4) << 30;  // refuse grids whose buffers exceed this
     bool quiet = true;  // no Progress line (the CLI sets it from -q / a non-terminal stderr)
-    // Binary mode only: voxelize onto this grid (any spacing, direction and extent -- e.g. a CT's
-    // own grid, to compare the mesh's inside with the scan voxel for voxel) instead of a grid
-    // made from the solid's bounds; spacing and padding are then unused.
+    // Voxelize onto this grid instead of a grid made from the solid's bounds (spacing and
+    // padding are then unused): binary mode on any grid (any spacing, direction and extent --
+    // e.g. a CT's own grid, to compare the mesh's inside with the scan voxel for voxel); sdf mode
+    // on an axis-aligned grid with one spacing (e.g. a mill stock's grid, to compare the part
+    // with what the tool left).
     std::optional<GridGeometry> grid;
 };
 

@@ -443,6 +443,38 @@ TEST(VoxelizeCsg, OntoAGivenAnisotropicGrid) {
     EXPECT_NEAR(stats.inside_volume_mm3 / truth, 1.0, 0.01);
     o.mode = VoxelizeMode::antialiased;
     EXPECT_THROW(voxelize_csg(sphere, o), Error);
+    o.mode = VoxelizeMode::sdf;  // sdf needs one spacing on axis-aligned rows
+    EXPECT_THROW(voxelize_csg(sphere, o), Error);
+}
+
+// The signed distance onto a given axis-aligned grid of one spacing whose origin is off the
+// solid's own lattice (a mill stock's grid): within a voxel of the surface it is the sphere's
+// closed-form distance |x - c| - r.
+TEST(VoxelizeCsg, SignedDistanceOntoAGivenCubicGrid) {
+    const Vec3f c(1.3f, -0.4f, 2.2f);
+    const CsgSolid sphere(csg_sphere(c, 10.f));
+    GridGeometry g;
+    g.dims = Vec3i(40, 44, 36);
+    g.spacing = Vec3d(0.6);
+    g.origin = Vec3d(-11.07, -13.31, -8.45);
+    VoxelizeOptions o;
+    o.grid = g;
+    o.mode = VoxelizeMode::sdf;
+    const Volume v = voxelize_csg(sphere, o);
+    ASSERT_EQ(v.dims(), g.dims);
+    EXPECT_EQ(v.geometry().origin, g.origin);
+    double worst = 0.0;
+    int near = 0;
+    for (int k = 0; k < g.dims.z; ++k)
+        for (int j = 0; j < g.dims.y; ++j)
+            for (int i = 0; i < g.dims.x; ++i) {
+                const double truth = glm::length(g.world_from_index(Vec3d(i, j, k)) - Vec3d(c)) - 10.0;
+                if (std::abs(truth) > 0.6) continue;
+                ++near;
+                worst = std::max(worst, std::abs(v.value(i, j, k) - truth));
+            }
+    EXPECT_GT(near, 1000);
+    EXPECT_LT(worst, 0.05 * 0.6) << "worst |sdf - closed form| within a voxel of the surface: " << worst;
 }
 
 }  // namespace
