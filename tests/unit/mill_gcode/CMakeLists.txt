@@ -1,0 +1,1 @@
+target_sources(voxray_tests PRIVATE gcode_words_test.cpp gcode_arcs_test.cpp malformed_gcode_test.cpp)
