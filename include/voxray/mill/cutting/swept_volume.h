@@ -1,0 +1,39 @@
+// Signed distance to a tool part swept along a linear move of the tip from a to b:
+//     swept(x) = min over t in [0,1] of  sdf(x - a - t (b - a))
+// Each part is convex, so f(t) = sdf(x - a - t d) is convex in t (a convex function of an affine
+// map). Outside the swept solid the minimum is its exact distance; inside it is minus the depth
+// below the deepest single tool position, exact to first order near the surface (and exact for
+// horizontal and vertical moves, below).
+//
+// Closed forms:
+//   horizontal (b.z == a.z): h = x.z - a.z is the same for every t and the profile distance is
+//     nondecreasing in rho, so t* minimises rho: the 2-D closest point of x.xy on the segment
+//     a.xy-b.xy,  t* = clamp(((x - a).xy . d.xy) / |d.xy|^2, 0, 1).
+//   vertical (b.xy == a.xy): the swept solid is the part at the lower end with its profile
+//     lengthened upwards by |b.z - a.z|; its exact signed distance (inside too).
+//   ramps: f'(t) = g . (-d) with g the 3-D gradient of the part's distance (profile_distance)
+//     is nondecreasing; its sign change is bracketed on [0,1] and found by regula falsi
+//     (Illinois) with bisection steps as a guard, until the bracket is shorter than
+//     kSweptTolerance / |d|. As f is |d|-Lipschitz in t, the returned value is at most
+//     kSweptTolerance above the true minimum (and never below it).
+#pragma once
+
+#include "voxray/mill/cutting/tool.h"
+
+namespace voxray::mill {
+
+constexpr double kSweptTolerance = 1e-6;  // mm, for ramps
+
+// One profile swept along a->b.
+double swept_profile_sdf(const Profile& profile, const Vec3d& a, const Vec3d& b, const Vec3d& x);
+
+// The cutting part (flutes) swept along a->b: what the move removes.
+inline double swept_sdf(const Tool& tool, const Vec3d& a, const Vec3d& b, const Vec3d& x) {
+    return swept_profile_sdf(tool.cutter(), a, b, x);
+}
+
+// The shank and, if any, the holder swept along a->b (the union: the min of both): what must not
+// touch material.
+double swept_body_sdf(const Tool& tool, const Vec3d& a, const Vec3d& b, const Vec3d& x);
+
+}  // namespace voxray::mill

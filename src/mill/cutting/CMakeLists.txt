@@ -1,0 +1,2 @@
+# The cutting core of voxray mill: tools, their swept volumes, the voxel stock they cut.
+target_sources(voxray_lib PRIVATE tool.cpp tool_table.cpp swept_volume.cpp)

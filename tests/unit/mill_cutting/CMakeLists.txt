@@ -1,0 +1,1 @@
+target_sources(voxray_tests PRIVATE tool_test.cpp tool_table_test.cpp swept_volume_test.cpp)
