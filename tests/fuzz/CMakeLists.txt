@@ -74,3 +74,11 @@ target_include_directories(voxray_fuzz_mesh_lib PUBLIC ${PROJECT_SOURCE_DIR}/inc
 target_link_libraries(voxray_fuzz_mesh_lib PUBLIC voxray_flags glm::glm TBB::tbb ZLIB::ZLIB
                       tinyobjloader::tinyobjloader voxray_lib3mf)
 voxray_add_fuzzer(fuzz_mesh fuzz_mesh.cpp LIBS voxray_fuzz_mesh_lib)
+
+# The G-code reader of voxray mill: src/core and src/mill/gcode only.
+set(_gcode_sources ${_voxray_sources})
+list(FILTER _gcode_sources INCLUDE REGEX "/src/(core|mill/gcode)/[^/]+\\.cpp$")
+add_library(voxray_fuzz_gcode_lib STATIC ${_gcode_sources})
+target_include_directories(voxray_fuzz_gcode_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(voxray_fuzz_gcode_lib PUBLIC voxray_flags glm::glm TBB::tbb)
+voxray_add_fuzzer(fuzz_gcode fuzz_gcode.cpp LIBS voxray_fuzz_gcode_lib)

@@ -98,3 +98,47 @@ def tiff(pages=1):
 
 put("fuzz_tiff", "one_page.tif", tiff(1))
 put("fuzz_tiff", "three_pages.tif", tiff(3))
+
+
+# G-code (fuzz_gcode): valid programs over the accepted subset, then the malformed corpus.
+put("fuzz_gcode", "pocket.nc", """%
+O0042 (POCKET AND BOSS)
+(T1 D=6 FLAT END MILL)
+N10 G21 G90 G17 G40 G49 G80 G94
+N20 T1 M6
+N30 S8000 M3 M8
+N40 G54 G0 X-5 Y-5 Z10
+N50 G43 H1 Z5
+N60 G1 Z-1 F200
+N70 X25 F600
+N80 Y25
+N90 G3 X15 Y35 I-10 J0
+N100 G2 X5 Y25 R10
+N110 G3 X15 Y15 R-10
+N120 G2 I5 J0
+N130 G1 Z-2 ; a plunge (the line alone would repeat G2 and need a centre)
+N140 G1 X-5
+N150 G0 Z10
+N160 M5 M9
+N170 G53 G0 Z0
+N180 M30
+%
+""")
+put("fuzz_gcode", "planes_inch.nc", """g20 g91.1
+g0 x0 y0 z1
+g18 g2 x1 z0 i0.5 k-0.5 f20
+g19 g3 y1 z1 j0 k1
+g17 g90.1 g3 x0 y0 i0.5 j0.5
+g91 g1 x.5 y-.25 z+0.1
+g90 g55 x1.
+g4 p0.5
+g64 p0.001
+g61.1
+m2
+""")
+put("fuzz_gcode", "helix.nc", "G21\nG0 X10 Y0 Z0\nG1 F100\nG3 X10 Y0 Z-3 I-10 J0\nG2 X-10 Y0 Z-4 R10\nG2 X10 Y0 R-10.0005\n")
+_malformed_gcode = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "malformed-gcode")
+for _name in sorted(os.listdir(_malformed_gcode)):
+    if _name.endswith(".nc"):
+        with open(os.path.join(_malformed_gcode, _name), "rb") as f:
+            put("fuzz_gcode", "malformed-" + _name, f.read())
