@@ -14,11 +14,6 @@ namespace {
 
 bool is_arc(const Move& m) { return m.kind == MoveKind::arc_cw || m.kind == MoveKind::arc_ccw; }
 
-double end_radius(const Move& arc) {
-    const PlaneAxes p = plane_axes(arc.plane);
-    return std::hypot(arc.to[p.u] - arc.centre[p.u], arc.to[p.v] - arc.centre[p.v]);
-}
-
 void check_arc(const Move& arc, double chord_tolerance) {
     const std::string where = "line " + std::to_string(arc.line) + ": ";
     if (!is_arc(arc)) throw Error(where + "arc_points needs an arc, got a " + to_string(arc.kind) + " move");
@@ -29,6 +24,11 @@ void check_arc(const Move& arc, double chord_tolerance) {
 
 }  // namespace
 
+double gcode_detail::arc_end_radius(const Move& arc) {
+    const PlaneAxes p = plane_axes(arc.plane);
+    return std::hypot(arc.to[p.u] - arc.centre[p.u], arc.to[p.v] - arc.centre[p.v]);
+}
+
 double arc_radius(const Move& arc) {
     const PlaneAxes p = plane_axes(arc.plane);
     return std::hypot(arc.from[p.u] - arc.centre[p.u], arc.from[p.v] - arc.centre[p.v]);
@@ -36,13 +36,13 @@ double arc_radius(const Move& arc) {
 
 double arc_length(const Move& arc) {
     const PlaneAxes p = plane_axes(arc.plane);
-    const double around = 0.5 * (arc_radius(arc) + end_radius(arc)) * std::abs(arc.sweep);
+    const double around = 0.5 * (arc_radius(arc) + arc_end_radius(arc)) * std::abs(arc.sweep);
     return std::hypot(around, arc.to[p.n] - arc.from[p.n]);
 }
 
 size_t arc_chord_count(const Move& arc, double chord_tolerance) {
     check_arc(arc, chord_tolerance);
-    const double r = std::max(arc_radius(arc), end_radius(arc));
+    const double r = std::max(arc_radius(arc), arc_end_radius(arc));
     if (!(r > 0.0)) return 1;
     const double phi_max = std::min(kPi, 2.0 * std::acos(std::max(-1.0, 1.0 - chord_tolerance / r)));
     const double count = std::max(1.0, std::ceil(std::abs(arc.sweep) / phi_max));
@@ -56,7 +56,7 @@ size_t arc_chord_count(const Move& arc, double chord_tolerance) {
 std::vector<Vec3d> arc_points(const Move& arc, double chord_tolerance) {
     const size_t n = arc_chord_count(arc, chord_tolerance);
     const PlaneAxes p = plane_axes(arc.plane);
-    const double r0 = arc_radius(arc), r1 = end_radius(arc);
+    const double r0 = arc_radius(arc), r1 = arc_end_radius(arc);
     const double a0 = std::atan2(arc.from[p.v] - arc.centre[p.v], arc.from[p.u] - arc.centre[p.u]);
     std::vector<Vec3d> points(n);
     for (size_t i = 1; i < n; ++i) {

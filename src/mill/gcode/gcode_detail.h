@@ -32,6 +32,9 @@ std::string unsupported_m(int code10);
 // "G90.1", "M30".
 std::string code_name(char letter, int code10);
 
+// The distance of an arc's end from its centre, in the plane (arc_radius is the start's).
+double arc_end_radius(const Move& arc);
+
 // Fills the counts, lengths and bounds of a program from its moves.
 void summarize(GcodeProgram& program);
 

@@ -55,8 +55,7 @@ double read_number(std::string_view line, size_t& i, char letter, int letter_col
     if (i < line.size() && (line[i] == 'e' || line[i] == 'E') && i + 1 < line.size() &&
         (std::isdigit(static_cast<unsigned char>(line[i + 1])) || line[i + 1] == '-' || line[i + 1] == '+'))
         throw LineError(letter_col, word + ": exponents are not G-code ('" + std::string(text) + "e...')");
-    // from_chars takes neither a leading '+' nor a bare trailing point before nothing (it does),
-    // so strip the sign and apply it.
+    // from_chars refuses a leading '+', so the sign is stripped and applied here.
     std::string_view body = text;
     const bool negative = body[0] == '-';
     if (body[0] == '+' || body[0] == '-') body.remove_prefix(1);

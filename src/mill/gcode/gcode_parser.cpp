@@ -341,9 +341,10 @@ GcodeProgram parse_gcode(const std::string& text, const std::string& file, const
             const Block block = make_block(lex_gcode_line(source));
             ends = LineRunner(block, next, options, line).run(moved, tool_changed);
         } catch (const LineError& e) {
-            const std::string where = SourceLoc{file, line, e.col}.str() + ": " + e.what();
-            if (!options.skip_unsupported) throw Error(SourceLoc{file, line, e.col}, e.what());
-            if (program.warnings.size() < kGcodeMaxWarnings) program.warnings.push_back(where + "; line skipped");
+            const SourceLoc where{file, line, e.col};
+            if (!options.skip_unsupported) throw Error(where, e.what());
+            if (program.warnings.size() < kGcodeMaxWarnings)
+                program.warnings.push_back(where.str() + ": " + e.what() + "; line skipped");
             else ++program.warnings_dropped;
             continue;
         }

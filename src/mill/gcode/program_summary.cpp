@@ -16,7 +16,7 @@ void expand(GcodeProgram& program, const Vec3d& q) {
 void expand_by_arc_extremes(GcodeProgram& program, const Move& arc) {
     const PlaneAxes p = plane_axes(arc.plane);
     const double r0 = arc_radius(arc);
-    const double r1 = std::hypot(arc.to[p.u] - arc.centre[p.u], arc.to[p.v] - arc.centre[p.v]);
+    const double r1 = arc_end_radius(arc);
     const double a0 = std::atan2(arc.from[p.v] - arc.centre[p.v], arc.from[p.u] - arc.centre[p.u]);
     const double turn = std::abs(arc.sweep);
     if (!(turn > 0.0)) return;
