@@ -71,10 +71,16 @@ int code10_of(const Word& w) {
     return int(rounded);
 }
 
+std::string plain(double v) {
+    char text[48];
+    std::snprintf(text, sizeof text, "%.10g", v);
+    return text;
+}
+
 int whole(const Block& b, char c) {
     const double v = b[c];
     if (v < 0 || v != std::floor(v) || v > 1e8)
-        throw LineError(b.col_of(c), std::string(1, c) + ": expected a whole number >= 0");
+        throw LineError(b.col_of(c), std::string(1, c) + ": expected a whole number from 0 to 100000000, got " + plain(v));
     return int(v);
 }
 
