@@ -112,6 +112,20 @@ TEST(GcodeArcs, FullCircles) {
     EXPECT_NE(error_of("G0 X10\nG2 X10 Y0 R5\n").find("arc.nc:2:11: an R arc cannot end where it starts"), std::string::npos);
 }
 
+TEST(GcodeArcs, BoxHoldsTheArcsExtremesInZx) {
+    // G18 counter-clockwise half turn from (X0, Z10) about the origin: Z turns towards +X, so
+    // the arc passes (X10, Z0) on its way to (X0, Z-10). The box is X 0..10, Z -10..10.
+    const GcodeProgram p = parse_gcode("G0 Z10\nG18 G3 X0 Z-10 K-10\n", "arc.nc");
+    ASSERT_EQ(p.arc_count, 1u);
+    expect_near(p.bounds_lo, Vec3d(0, 0, -10));
+    expect_near(p.bounds_hi, Vec3d(10, 0, 10));
+    EXPECT_NEAR(p.cut_length, 10 * kPi, 1e-9);
+    // Halfway along, the chords are at X10.
+    const std::vector<Vec3d> points = arc_points(p.moves[1], 0.01);
+    ASSERT_EQ(points.size() % 2, 0u);
+    expect_near(points[points.size() / 2 - 1], Vec3d(10, 0, 0));
+}
+
 TEST(GcodeArcs, HelixMovesTheNormalAxisLinearly) {
     // Half a turn about the origin, radius 10, dropping 2 in Z.
     const Move m = only_arc("G0 X10\nG3 X-10 Y0 Z-2 I-10\n");

@@ -60,7 +60,7 @@ TEST(GcodeWords, TwoDigitCodesSpacesCaseAndNumberForms) {
 
 TEST(GcodeWords, CommentsBlankLinesTapeMarksAndLineNumbers) {
     const GcodeProgram p = parse(
-        "%\n"
+        "\xEF\xBB\xBF%\n"  // a UTF-8 byte-order mark first
         "O1000 (PART-7; a semicolon inside parentheses)\n"
         "\n"
         "   \t\n"
