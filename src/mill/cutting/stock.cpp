@@ -90,6 +90,7 @@ Stock::Stock(const GridGeometry& g, const Sdf& material_sdf, const StockOptions&
                     ", more than the memory cap of " + mib(double(options.memory_cap_bytes)));
     m_state.assign(size_t(bricks), State::air);
     m_bricks.resize(size_t(bricks));
+    m_layer_live.assign(size_t(m_bdims.z), 0);
 
     // sdf is 1-Lipschitz: a brick whose centre is further than band + half its diagonal from the
     // surface is uniform.
@@ -104,6 +105,7 @@ Stock::Stock(const GridGeometry& g, const Sdf& material_sdf, const StockOptions&
                 if (s - half_diag >= m_band) continue;  // air
                 if (s + half_diag <= -m_band) {
                     m_state[id] = State::material;
+                    ++m_layer_live[size_t(bk)];
                     continue;
                 }
                 bool all_air = true, all_material = true;
@@ -119,6 +121,7 @@ Stock::Stock(const GridGeometry& g, const Sdf& material_sdf, const StockOptions&
                             all_material &= q == kMaterialQ;
                         }
                 if (all_air) continue;
+                ++m_layer_live[size_t(bk)];
                 if (all_material) {
                     m_state[id] = State::material;
                     continue;

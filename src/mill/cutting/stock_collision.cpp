@@ -19,6 +19,10 @@ CollisionStats Stock::collision(const Tool& tool, const Vec3d& a, const Vec3d& b
     const double inv_h = 1.0 / m_h;
     double sum = 0.0;
     for (int k = r.lo.z; k <= r.hi.z; ++k) {
+        if (m_layer_live[size_t(k / kBrick)] == 0) {
+            k |= kBrick - 1;  // an all-air brick layer
+            continue;
+        }
         const double z = m_geometry.origin.z + m_h * k;
         for (int j = r.lo.y; j <= r.hi.y; ++j) {
             const double y = m_geometry.origin.y + m_h * j;

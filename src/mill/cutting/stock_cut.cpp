@@ -38,7 +38,9 @@ CutStats Stock::cut(const Tool& tool, const Vec3d& a, const Vec3d& b) {
     }
     const int layers = b1.z - b0.z + 1;
     std::vector<CutStats> per_layer(static_cast<size_t>(layers));
-    auto run = [&](int l) { per_layer[size_t(l)] = cut_layer(cutter, a, b, r, b0.z + l); };
+    auto run = [&](int l) {
+        if (m_layer_live[size_t(b0.z + l)] > 0) per_layer[size_t(l)] = cut_layer(cutter, a, b, r, b0.z + l);
+    };
     const uint64_t voxels = uint64_t(r.hi.x - r.lo.x + 1) * uint64_t(r.hi.y - r.lo.y + 1) * uint64_t(r.hi.z - r.lo.z + 1);
     // Layers own disjoint bricks; below ~256k voxels in reach a task costs more than it saves.
     if (m_options.parallel && layers > 1 && voxels > (uint64_t(1) << 18))
@@ -118,6 +120,7 @@ CutStats Stock::cut_layer(const Profile& cutter, const Vec3d& a, const Vec3d& b,
         if (!all_air) continue;
         m_bricks[id].reset();
         m_state[id] = State::air;
+        --m_layer_live[size_t(bk)];  // this layer's own counter: no race between layers
         ++st.bricks_freed;
     }
     return st;

@@ -127,6 +127,9 @@ private:
     Vec3i m_bdims{0};
     std::vector<State> m_state;
     std::vector<std::unique_ptr<Brick>> m_bricks;
+    // Bricks not all air, per brick z-layer: a move skips the layers above the stock (most of a
+    // long tool's height) without scanning their rows.
+    std::vector<uint32_t> m_layer_live;
     uint64_t m_allocated = 0;  // bricks holding voxels
 };
 
