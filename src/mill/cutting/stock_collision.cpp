@@ -6,6 +6,7 @@
 namespace voxray::mill {
 
 CollisionStats Stock::collision(const Tool& tool, const Vec3d& a, const Vec3d& b) const {
+    check_move(a, b);
     CollisionStats out;
     // The body occupies a voxel in part when s < h/2 (occupancy clamp(1/2 - s/h, 0, 1)).
     const double pad = 0.5 * m_h;

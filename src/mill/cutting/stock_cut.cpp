@@ -21,7 +21,15 @@ Stock::Range Stock::sweep_range(const Profile& part, const Vec3d& a, const Vec3d
     return r;
 }
 
+void Stock::check_move(const Vec3d& a, const Vec3d& b) {
+    // A NaN would slip through the clamps of sweep_range into int conversions.
+    auto finite = [](const Vec3d& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+    if (!finite(a) || !finite(b))
+        throw Error("stock: a move's end points must be finite numbers");
+}
+
 CutStats Stock::cut(const Tool& tool, const Vec3d& a, const Vec3d& b) {
+    check_move(a, b);
     const Profile cutter = tool.cutter();
     const Range r = sweep_range(cutter, a, b, m_band);
     if (r.empty()) return {};

@@ -217,6 +217,9 @@ TEST(MillStock, MoveInAirTouchesNothing) {
     EXPECT_DOUBLE_EQ(st.removed_mm3, 0.0);
     const BrickCounts after = s.brick_counts();
     EXPECT_EQ(after.allocated, before.allocated);
-    // A move entirely outside the grid is a no-op too.
+    // A move entirely outside the grid is a no-op too; a non-finite one an error.
+    const Vec3d nan(std::numeric_limits<double>::quiet_NaN());
+    EXPECT_NE(error_of([&] { s.cut(ball, nan, Vec3d(0)); }).find("must be finite"), std::string::npos);
+    EXPECT_NE(error_of([&] { s.collision(ball, Vec3d(0), Vec3d(1, 0, kInfinity)); }).find("must be finite"), std::string::npos);
     EXPECT_EQ(s.cut(ball, Vec3d(-100, -100, -100), Vec3d(-90, -100, -100)).voxels_visited, 0u);
 }

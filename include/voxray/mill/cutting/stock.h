@@ -118,6 +118,7 @@ private:
     bool fits(uint64_t more_bricks) const;  // within the memory cap with that many more bricks?
     void check_allocation(uint64_t more_bricks) const;  // throws when it does not fit
     // Voxel indices whose centres may lie within `pad` of a part swept a->b.
+    static void check_move(const Vec3d& a, const Vec3d& b);  // throws on non-finite end points
     Range sweep_range(const Profile& part, const Vec3d& a, const Vec3d& b, double pad) const;
     CutStats cut_layer(const Profile& cutter, const Vec3d& a, const Vec3d& b, const Range& range, int bk);
 
