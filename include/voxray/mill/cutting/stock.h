@@ -12,10 +12,10 @@
 // cut(tool, a, b): phi <- max(phi, -swept_sdf(tool, a, b, x)) for every voxel within band of the
 // swept solid; voxels deep inside become air. Work grows with the swept volume: per row (j,k)
 // only the x-interval where the swept bounding cylinder of the cutter, widened by band, can be
-// is scanned; uniform-air bricks are skipped whole and voxels already at +band are skipped;
-// along a row the swept distance is 1-Lipschitz, so one evaluation s decides the next
-// |s| - band voxels without evaluating them (s > band: unchanged; s < -band: air). Bricks
-// that a cut leaves all air are freed.
+// is scanned; brick z-layers without material and uniform-air bricks are skipped whole, voxels
+// already at +band are skipped; along a row the swept distance is 1-Lipschitz, so one
+// evaluation s decides the next (|s| - band)/h voxels without evaluating them (s > band:
+// unchanged; s < -band: air). Bricks that a cut leaves all air are freed.
 //
 // Sub-voxel occupancy, for removed volumes: occ(phi) = clamp(1/2 - phi/h, 0, 1) with h the voxel
 // size (exact for a plane along a grid axis). Material volume = h^3 * sum of occ.
