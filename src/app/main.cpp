@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
         add_mesh_command(app, global),
         add_compare_command(app, global),
         add_post_command(app, global),
+        add_mill_command(app, global),
     };
     try {
         app.parse(argc, argv);

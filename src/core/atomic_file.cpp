@@ -1,5 +1,6 @@
 #include "voxray/core/atomic_file.h"
 
+#include <fstream>
 #include <random>
 #include <system_error>
 
@@ -40,6 +41,15 @@ void write_atomically(const std::string& target, const std::function<void(const 
         discard();
         throw Error(target + ": cannot replace it with the written file: " + ec.message());
     }
+}
+
+void write_text_atomically(const std::string& target, const std::string& text) {
+    write_atomically(target, [&](const std::string& temp) {
+        std::ofstream f(temp, std::ios::binary);
+        f << text;
+        f.close();
+        if (!f) throw Error("cannot write " + temp);
+    });
 }
 
 }  // namespace voxray

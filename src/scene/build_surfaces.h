@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "voxray/scene/scene_desc.h"
+#include "voxray/scene/voxelize_object.h"
 #include "voxray/surface/surface_scene.h"
 
 namespace voxray {
@@ -11,8 +12,6 @@ namespace voxray {
 // One [[csg]] solid with its mesh operands loaded (units applied) and traced by their BVHs.
 std::shared_ptr<const CsgSolid> build_csg_solid(const CsgDesc& c, std::vector<std::string>& warnings);
 
-// The volume of a [volume.voxelize] source: the named [[csg]] or [[mesh]], voxelized.
-Volume voxelize_scene_object(const SceneDesc& desc, const VoxelizeSource& source, std::vector<std::string>& warnings);
 
 // The Embree frame scene of the scene's [[mesh]]es and [[csg]] solids. Object ids start at
 // `first_object_id` (volumes take the ids before it). Reader warnings are appended to `warnings`.

@@ -16,6 +16,7 @@
 #include "voxray/volume/filters/volume_filters.h"
 #include "voxray/volume/parse_sampling.h"
 #include "voxray/scene/scene_desc.h"
+#include "voxray/scene/scene_extension.h"
 
 namespace voxray {
 
@@ -168,6 +169,11 @@ Light parse_light(TableReader r) {
 }  // namespace
 
 SceneDesc parse_scene(const std::string& text, const std::string& path, const std::vector<std::string>& overrides) {
+    return parse_scene(text, path, overrides, SceneExtension{});
+}
+
+SceneDesc parse_scene(const std::string& text, const std::string& path, const std::vector<std::string>& overrides,
+                      const SceneExtension& extension) {
     toml::table root;
     try {
         root = toml::parse(text, std::string_view(path));
@@ -179,7 +185,12 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
 
     SceneDesc scene;
     scene.path = path;
-    TableReader top(root, path, "scene", {"film", "camera", "render", "volume", "field", "light", "mesh", "csg", "clip", "post"});
+    // A mill scene read by `voxray render`: say which command it is for rather than "unknown key".
+    if (extension.keys.empty() && root.contains("mill"))
+        throw Error(scene::loc_of(*root.get("mill"), path), "[mill] is read by `voxray mill SCENE -o DIR`, not by render");
+    TableReader top(root, path, "scene",
+                    with_keys({"film", "camera", "render", "volume", "field", "light", "mesh", "csg", "clip", "post"}, extension.keys));
+    if (extension.parse) extension.parse(root, path);
     if (const toml::table* t = top.subtable("film"))
         parse_film(TableReader(*t, path, "[film]", {"width", "height", "spp", "seed", "background", "transparent", "colour", "spectral", "working_space"}), scene.film);
     if (const toml::table* t = top.subtable("camera"))
@@ -232,12 +243,16 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
 }
 
 SceneDesc load_scene_file(const std::string& path, const std::vector<std::string>& overrides) {
+    return load_scene_file(path, overrides, SceneExtension{});
+}
+
+SceneDesc load_scene_file(const std::string& path, const std::vector<std::string>& overrides, const SceneExtension& extension) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(SourceLoc{path}, "cannot open scene file");
     std::ostringstream text;
     text << in.rdbuf();
     if (text.str().size() > (16u << 20)) throw Error(SourceLoc{path}, "scene file is larger than 16 MiB");
-    return parse_scene(text.str(), path, overrides);
+    return parse_scene(text.str(), path, overrides, extension);
 }
 
 }  // namespace voxray

@@ -17,4 +17,7 @@ std::filesystem::path temporary_path_beside(const std::filesystem::path& target)
 // temporary is removed and a voxray::Error "target: reason" is thrown.
 void write_atomically(const std::string& target, const std::function<void(const std::string& temp)>& write);
 
+// `text` as the whole content of `target`, atomically.
+void write_text_atomically(const std::string& target, const std::string& text);
+
 }  // namespace voxray

@@ -183,14 +183,6 @@ Film render_desc(SceneDesc& desc, std::vector<Volume> volumes) {
     return film;
 }
 
-void write_text(const std::string& path, const std::string& text) {
-    write_atomically(path, [&](const std::string& temp) {
-        std::ofstream f(temp, std::ios::binary);
-        f << text;
-        f.close();
-        if (!f) throw Error("cannot write " + temp);
-    });
-}
 
 // Appends a number in the shortest form that reads back exactly (std::to_chars): fast for the
 // millions of rows a CT compare has, and exact.
@@ -339,7 +331,7 @@ CompareReportFiles write_compare_report(const CompareResult& r, Volume&& volume,
     t0 = std::chrono::steady_clock::now();
 
     const std::string json = compare_json(r, in);
-    write_text(path("report.json"), json + "\n");
+    write_text_atomically(path("report.json"), json + "\n");
     files.written.push_back(path("report.json"));
     progress.advance();
     write_samples_csv(r, path("samples.csv"));

@@ -1,0 +1,268 @@
+// The files of a mill run: see voxray/mill/report/mill_report.h.
+#include "voxray/mill/report/mill_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "voxray/core/atomic_file.h"
+#include "voxray/core/error.h"
+#include "voxray/core/progress.h"
+#include "voxray/film/image_output.h"
+#include "voxray/integrator/render.h"
+#include "voxray/report/embed.h"
+#include "voxray/report/html_report.h"
+#include "voxray/report/svg_charts.h"
+#include "voxray/scene/render_scene.h"
+#include "voxray/volume/io/read_volume.h"
+
+namespace voxray::mill {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string fmt(double v, int digits = 4) {
+    std::ostringstream s;
+    s.precision(digits);
+    s << v;
+    return s.str();
+}
+std::string mm(double v) { return std::isfinite(v) ? fmt(v) + " mm" : "n/a"; }
+
+
+// The thickness colours: the tolerance band green around the allowance, a diverging map from
+// gouge (blue) to excess (red) over +-5 tolerances.
+ColorByDesc thickness_colors(const MillJob& job) {
+    ColorByDesc c;
+    c.scalar = "deviation";
+    c.lo = float(-5.0 * job.tolerance);
+    c.hi = float(5.0 * job.tolerance);
+    c.band = float(job.tolerance);
+    return c;
+}
+
+std::string render_settings(int w, int h, const Vec3d& view_dir) {
+    std::ostringstream s;
+    s << "[film]\nwidth = " << w << "\nheight = " << h << "\nspp = 2\nbackground = 0.08\n"
+      << "[camera]\nfov = 28\nview_dir = [" << view_dir.x << ", " << view_dir.y << ", " << view_dir.z << "]\nup = [0, 0, 1]\n"
+      << "[[light]]\ntype = \"headlight\"\nintensity = 0.7\n"
+      << "[[light]]\ntype = \"directional\"\ndirection = [0.3, 0.5, -0.8]\nintensity = 0.3\n"
+      << "[[light]]\ntype = \"ambient\"\nintensity = 0.45\n";
+    return s.str();
+}
+
+Film render_desc(const SceneDesc& desc, std::vector<Volume> volumes) {
+    const RenderScene scene = build_scene(desc, std::move(volumes));
+    Film film(desc.film.width, desc.film.height, AovSet{});
+    RenderOptions o;
+    o.quiet = true;
+    render(scene, film, o);
+    return film;
+}
+
+nlohmann::json region_json(const MillRegion& r) {
+    return {{"type", r.patch.excess ? "residue" : "gouge"}, {"zone", zone_name(r.zone)},
+            {"area_mm2", r.patch.area_mm2}, {"deviation_mm", r.patch.extreme_mm},
+            {"at", {r.patch.extreme_at.x, r.patch.extreme_at.y, r.patch.extreme_at.z}},
+            {"centre", {r.patch.centre.x, r.patch.centre.y, r.patch.centre.z}}, {"gcode_lines", r.lines}};
+}
+
+}  // namespace
+
+bool mill_passes(const MillRun& run) {
+    return run.verify.gouge_regions == 0 && run.simulation.events.empty() && !run.simulation.cancelled;
+}
+
+nlohmann::json mill_json(const MillJob& job, const MillRun& run) {
+    const SimulateResult& s = run.simulation;
+    const VerifyResult& v = run.verify;
+    nlohmann::json j;
+    j["scene"] = job.path;
+    j["gcode"] = job.gcode;
+    j["verdict"] = mill_passes(run) ? "pass" : "fail";
+    j["complete"] = !s.cancelled;
+    j["voxel_mm"] = job.voxel;
+    j["allowance_mm"] = job.allowance;
+    j["tolerance_mm"] = job.tolerance;
+    j["chord_tolerance_mm"] = job.chords();
+    const Vec3i d = run.stock->geometry().dims;
+    j["stock"] = {{"dims", {d.x, d.y, d.z}}, {"memory_mib", double(run.stock->memory_bytes()) / (1 << 20)},
+                  {"material_mm3", run.stock->material_volume()}};
+    j["program"] = {{"lines", run.program.lines}, {"moves", run.program.moves.size()}, {"rapids", run.program.rapid_count},
+                    {"linear", run.program.linear_count}, {"arcs", run.program.arc_count},
+                    {"cut_length_mm", run.program.cut_length}, {"rapid_length_mm", run.program.rapid_length},
+                    {"warnings", run.warnings}};
+    j["simulation"] = {{"moves_done", s.moves_done}, {"segments", s.segments}, {"seconds", s.seconds},
+                       {"moves_per_second", s.seconds > 0 ? double(s.moves_done) / s.seconds : 0.0},
+                       {"removed_mm3", s.removed_mm3}, {"last_line", s.last_line},
+                       {"voxels_visited", s.work.voxels_visited}, {"voxels_evaluated", s.work.voxels_evaluated}};
+    j["tools"] = nlohmann::json::array();
+    for (const ToolUse& u : s.tools) j["tools"].push_back({{"tool", u.tool}, {"moves", u.moves}, {"removed_mm3", u.removed_mm3}});
+    j["events"] = nlohmann::json::array();
+    for (const MillEvent& e : s.events)
+        j["events"].push_back({{"what", to_string(e.kind)}, {"line", e.line}, {"tool", e.tool}, {"volume_mm3", e.volume_mm3}});
+    j["residue"] = {{"volume_mm3", v.residue_volume_mm3}, {"max_thickness_mm", v.max_thickness}, {"regions", v.excess_regions}};
+    j["gouges"] = {{"volume_mm3", v.gouge_volume_mm3}, {"max_depth_mm", v.max_gouge_depth}, {"regions", v.gouge_regions}};
+    nlohmann::json zones;
+    for (int z = -3; z <= 3; ++z) zones[zone_name(z)] = v.zone_area_mm2[z + 3];
+    j["zone_area_mm2"] = zones;
+    j["surface_area_mm2"] = v.surface_area_mm2;
+    j["regions"] = nlohmann::json::array();
+    for (const MillRegion& r : v.regions) j["regions"].push_back(region_json(r));
+    j["seconds"] = {{"part", run.seconds_part}, {"simulate", s.seconds}, {"verify", run.seconds_verify}};
+    return j;
+}
+
+void write_mill_outputs(const MillJob& job, const MillRun& run, const std::string& dir, const MillReportOptions& options) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw Error(dir + ": cannot create the output folder: " + ec.message());
+    auto path = [&](const std::string& name) { return (fs::path(dir) / name).string(); };
+    const VerifyResult& v = run.verify;
+    Progress progress("report", options.renders ? 9 : 5, "files", options.quiet);
+    write_nrrd(v.residue, path("residue.nrrd"));
+    progress.advance();
+    write_nrrd(v.thickness, path("thickness.nrrd"));
+    progress.advance();
+    write_nrrd(v.labels, path("labels.nrrd"));
+    progress.advance();
+    const nlohmann::json json = mill_json(job, run);
+    write_text_atomically(path("report.json"), json.dump(2) + "\n");
+    progress.advance();
+
+    // Renders: the part coloured by its deviation from the allowance (residue red, gouges blue,
+    // on size green), from three views; then the residue as a volume coloured by thickness.
+    const ColorByDesc colors = thickness_colors(job);
+    MeshDesc part;
+    part.name = "part";
+    part.file = "<mill part>";
+    part.mesh = std::make_shared<TriangleMesh>(v.part_surface);
+    std::vector<float> deviation(v.vertex_thickness.size());
+    for (size_t i = 0; i < deviation.size(); ++i) deviation[i] = float(v.vertex_thickness[i] - job.allowance);
+    part.vertex_scalar = std::make_shared<std::vector<float>>(std::move(deviation));
+    part.color_by = colors;
+    part.material.specular = 0.15f;
+    part.material.shininess = 30.f;
+    struct View {
+        const char* caption;
+        Vec3d dir;
+    };
+    const View views[] = {{"oblique", {-0.55, 0.75, -0.7}}, {"top (looking along −z)", {0.0001, 0.0001, -1}},
+                          {"front (looking along +y)", {0, 1, -0.25}}};
+    std::vector<report::ReportImage> images;
+    report::ReportImage volume_image;
+    if (options.renders) {
+        for (const View& view : views) {
+            SceneDesc desc = parse_scene(render_settings(options.render_width, options.render_height, view.dir), "<mill report>");
+            desc.meshes.push_back(part);
+            const Film film = render_desc(desc, {});
+            images.push_back({report::encode_png(film), std::string("the part coloured by residue thickness, ") + view.caption,
+                              view.caption});
+            progress.advance();
+        }
+        // The residue as true volume: opacity from its signed distance, colour from the thickness
+        // field (multifield classification), over the part in grey.
+        const double h = job.voxel, t = job.tolerance;
+        std::ostringstream s;
+        s << render_settings(options.render_width * 4 / 3, options.render_height * 4 / 3, views[0].dir)
+          << "[[volume]]\nname = \"residue\"\nfile = \"<memory>\"\nstep = 0.5\n"
+          << "[volume.opacity]\npoints = [{ value = " << -h << ", alpha = 0.9 }, { value = " << 0.5 * h << ", alpha = 0 }]\n"
+          << "[volume.material]\nfield = \"thickness\"\npoints = [{ value = 0, color = [0.2, 0.4, 1.0] }, { value = " << t
+          << ", color = [0.2, 0.8, 0.3] }, { value = " << 5 * t << ", color = [1.0, 0.85, 0.2] }, { value = " << 20 * t
+          << ", color = [1.0, 0.2, 0.1] }]\n"
+          << "[[field]]\nname = \"thickness\"\nfile = \"" << path("thickness.nrrd") << "\"\nreconstruction = \"nearest\"\n";
+        SceneDesc desc = parse_scene(s.str(), "<mill report>");
+        MeshDesc grey = part;
+        grey.color_by.reset();
+        grey.vertex_scalar.reset();
+        grey.material.color = Vec3f(0.55f);
+        desc.meshes.push_back(grey);
+        std::vector<Volume> vols;
+        vols.push_back(v.residue);
+        const Film film = render_desc(desc, std::move(vols));
+        write_image(film, path("residue.png"), OutputOptions{});
+        volume_image = {report::encode_png(film), "the residue as a volume coloured by its thickness over the grey part",
+                        "residue drawn as volume, coloured by thickness (blue thin, green = tolerance, yellow 5x, red 20x)"};
+        progress.advance();
+    }
+
+    report::HtmlReport page("voxray mill: " + fs::path(job.gcode).filename().string() + " on " + job.part);
+    const SimulateResult& sim = run.simulation;
+    std::ostringstream verdict;
+    verdict << v.gouge_regions << " gouge region(s) (deepest " << mm(v.max_gouge_depth) << "), " << sim.events.size()
+            << " collision / rapid-cut event(s); residue up to " << mm(v.max_thickness) << " over the allowance of "
+            << mm(job.allowance) << " (tolerance ±" << mm(job.tolerance) << ")"
+            << (sim.cancelled ? "; the simulation was interrupted at line " + std::to_string(sim.last_line) : "") << ".";
+    page.verdict(mill_passes(run), verdict.str());
+    page.heading("Summary");
+    const Vec3i d = run.stock->geometry().dims;
+    page.table({"", "value"},
+               {{"program", job.gcode + " (" + std::to_string(run.program.lines) + " lines, " +
+                                std::to_string(run.program.moves.size()) + " moves)"},
+                {"stock grid", std::to_string(d.x) + " × " + std::to_string(d.y) + " × " + std::to_string(d.z) + " voxels of " +
+                                   mm(job.voxel) + ", " + fmt(double(run.stock->memory_bytes()) / (1 << 20), 3) + " MiB"},
+                {"simulation", fmt(sim.seconds, 3) + " s, " + fmt(sim.seconds > 0 ? sim.moves_done / sim.seconds : 0.0, 4) +
+                                   " moves/s, " + std::to_string(sim.segments) + " cuts"},
+                {"material removed", fmt(sim.removed_mm3, 6) + " mm³"},
+                {"residue", fmt(v.residue_volume_mm3, 6) + " mm³, max thickness " + mm(v.max_thickness)},
+                {"gouges", fmt(v.gouge_volume_mm3, 6) + " mm³, max depth " + mm(v.max_gouge_depth)}});
+    std::vector<std::vector<std::string>> zone_rows;
+    for (int z = 3; z >= -3; --z)
+        zone_rows.push_back({zone_name(z), fmt(v.zone_area_mm2[z + 3], 5),
+                             v.surface_area_mm2 > 0 ? fmt(100.0 * v.zone_area_mm2[z + 3] / v.surface_area_mm2, 3) + " %" : "-"});
+    page.table({"zone", "area (mm²)", "share"}, zone_rows,
+               "deviation d = thickness − allowance, t the tolerance: on size |d| ≤ t; 1: up to 2t; 2: up to 5t; 3: beyond");
+    if (!images.empty()) page.images_row(images, "the part's surface coloured by residue thickness over the allowance");
+    if (!volume_image.png.empty()) page.image(volume_image);
+    page.heading("Events");
+    if (sim.events.empty()) page.paragraph("No collision of shank or holder with material, no rapid move cutting.");
+    else {
+        std::vector<std::vector<std::string>> rows;
+        for (const MillEvent& e : sim.events)
+            rows.push_back({std::to_string(e.line), to_string(e.kind), "T" + std::to_string(e.tool), fmt(e.volume_mm3, 4)});
+        page.table({"G-code line", "what", "tool", "volume (mm³)"}, rows);
+    }
+    page.heading("Regions beyond the tolerance");
+    std::vector<std::vector<std::string>> rows;
+    for (const MillRegion& r : v.regions) {
+        std::string lines;
+        for (size_t i = 0; i < r.lines.size() && i < 8; ++i) lines += (i ? ", " : "") + std::to_string(r.lines[i]);
+        if (r.lines.size() > 8) lines += ", …";
+        const Vec3d& at = r.patch.extreme_at;
+        rows.push_back({r.patch.excess ? "residue" : "gouge", zone_name(r.zone), fmt(r.patch.area_mm2, 4), fmt(r.patch.extreme_mm, 4),
+                        "(" + fmt(at.x, 4) + ", " + fmt(at.y, 4) + ", " + fmt(at.z, 4) + ")", lines.empty() ? "-" : lines});
+    }
+    if (rows.empty()) page.paragraph("None: the whole surface is on size.");
+    else page.table({"type", "zone", "area (mm²)", "deviation (mm)", "at", "G-code lines"}, rows);
+    // Thickness histogram over the part's surface (area-weighted by vertex).
+    report::HistogramChart hist;
+    const int bins = 40;
+    const double lo = -5.0 * job.tolerance + job.allowance, hi = std::max(v.max_thickness, job.allowance + 5.0 * job.tolerance);
+    for (int i = 0; i <= bins; ++i) hist.edges.push_back(lo + (hi - lo) * i / bins);
+    hist.counts.assign(bins, 0.0);
+    std::vector<double> vertex_area(v.part_surface.positions.size(), 0.0);
+    const auto& P = v.part_surface.positions;
+    for (const Triangle& tri : v.part_surface.triangles) {
+        const double a = 0.5 * glm::length(glm::cross(Vec3d(P[tri[1]] - P[tri[0]]), Vec3d(P[tri[2]] - P[tri[0]]))) / 3.0;
+        for (int k = 0; k < 3; ++k) vertex_area[tri[k]] += a;
+    }
+    for (size_t i = 0; i < vertex_area.size(); ++i) {
+        const int b = std::clamp(int((v.vertex_thickness[i] - lo) / (hi - lo) * bins), 0, bins - 1);
+        hist.counts[size_t(b)] += vertex_area[i];
+    }
+    hist.band = std::make_pair(job.allowance - job.tolerance, job.allowance + job.tolerance);
+    hist.title = "Residue thickness over the part's surface (area-weighted)";
+    hist.x_label = "thickness along the surface normal (mm): negative = gouge";
+    hist.y_label = "area (mm²)";
+    page.svg(report::svg_histogram(hist));
+    page.paragraph("Files: residue.nrrd (the residue's signed distance), thickness.nrrd, labels.nrrd (0 air, 1 part, 2 residue, "
+                   "3 gouge, 4 uncut stock), report.json. Command: " + options.command_line);
+    page.write(path("report.html"));
+    progress.advance();
+    progress.finish();
+}
+
+}  // namespace voxray::mill

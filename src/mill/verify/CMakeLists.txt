@@ -1,0 +1,1 @@
+target_sources(voxray_lib PRIVATE verify.cpp)

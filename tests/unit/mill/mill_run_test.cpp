@@ -1,0 +1,181 @@
+// End to end: a 20 x 20 x 10 mm block whose nominal part is the block minus a 3 mm deep slot;
+// programs that cut it exactly, leave residue, plunge into the part, rapid through material and
+// drive the shank into the stock. Expected figures come from the geometry, not from the code.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <fstream>
+
+#include "../io/io_test_util.h"
+#include "voxray/mill/report/mill_report.h"
+#include "voxray/mill/simulate/mill_run.h"
+
+using namespace voxray;
+using namespace voxray::mill;
+
+namespace {
+
+// The part: the block [0,20]^2 x [-10,0] minus the slot x in [4,16], y in [7,13], z in [-3,1]
+// -- what a 6 mm flat end mill cuts along y = 10 from x = 7 to 13 at z = -3.
+const char* kScene = R"(
+[mill]
+gcode = "prog.nc"
+part = "slotted"
+voxel = 0.1
+tolerance = 0.05
+[mill.stock]
+box = { min = [0, 0, -10], max = [20, 20, 0] }
+[[tool]]
+number = 1
+type = "flat"
+diameter = 6
+flute_length = 5
+shank_diameter = 6
+shank_length = 20
+[[csg]]
+name = "slotted"
+[csg.tree]
+op = "difference"
+children = [
+  { primitive = "box", min = [0, 0, -10], max = [20, 20, 0] },
+  { primitive = "box", min = [4, 7, -3], max = [16, 13, 1] },
+]
+)";
+
+struct Job {
+    test::TempDir dir;
+    MillJob job;
+};
+
+std::unique_ptr<Job> job_with(const std::string& program, const std::vector<std::string>& sets = {}) {
+    auto j = std::make_unique<Job>();
+    std::ofstream(j->dir.file("prog.nc")) << program;
+    std::ofstream(j->dir.file("scene.toml")) << kScene;
+    j->job = load_mill_job(j->dir.file("scene.toml"), sets);
+    return j;
+}
+
+MillRun quiet_run(const MillJob& job, const std::atomic<bool>* cancel = nullptr) {
+    MillRunOptions o;
+    o.quiet = true;
+    o.cancel = cancel;
+    return run_mill(job, o);
+}
+
+// The slot cut exactly: the straight part of the slot is flat-ended, its ends are round (the
+// tool is round) while the part's slot is square: residue in its four corners, nothing else.
+const char* kSlot = "G21 G90\nT1 M6\nG0 X7 Y10 Z2\nG1 Z-3 F200\nG1 X13\nG0 Z5\nM30\n";
+
+}  // namespace
+
+TEST(MillRun, AnExactSlotLeavesOnlyTheRoundToolsCornerResidue) {
+    const auto j = job_with(kSlot);
+    const MillRun run = quiet_run(j->job);
+    EXPECT_EQ(run.simulation.moves_done, run.program.moves.size());
+    EXPECT_TRUE(run.simulation.events.empty());
+    EXPECT_EQ(run.verify.gouge_regions, 0u) << "max gouge depth " << run.verify.max_gouge_depth;
+    EXPECT_LT(run.verify.max_gouge_depth, 0.05);
+    // Removed: the slot's stadium, 6 x 6 + pi 3^2, 3 mm deep.
+    const double removed = (36.0 + kPi * 9.0) * 3.0;
+    EXPECT_NEAR(run.simulation.removed_mm3, removed, 0.01 * removed);
+    // Residue: the square ends minus the half discs, (6 x 3 - pi 9 / 2) x 2 ends x 3 mm deep.
+    const double residue = 2.0 * (18.0 - kPi * 4.5) * 3.0;
+    EXPECT_NEAR(run.verify.residue_volume_mm3, residue, 0.03 * residue) << "residue " << run.verify.residue_volume_mm3;
+    // Thickness along the normal: on size on the slot's floor and where the tool's round end
+    // touched the end wall (x = 4 on the centre line); 3 mm up through a corner's column.
+    const Stock& stock = *run.stock;
+    EXPECT_NEAR(thickness_along_normal(stock, Vec3d(10, 10, -3), Vec3d(0, 0, 1), 20.0), 0.0, 0.01);
+    EXPECT_NEAR(thickness_along_normal(stock, Vec3d(4, 10, -1.5), Vec3d(1, 0, 0), 20.0), 0.0, 0.01);
+    EXPECT_NEAR(thickness_along_normal(stock, Vec3d(4.2, 7.2, -3), Vec3d(0, 0, 1), 20.0), 3.0, 0.01);
+    // ... and in the corner, along the wall's normal: to the tool's arc, centre (7, 10), r 3.
+    const double to_arc = 7.0 - std::sqrt(9.0 - 2.8 * 2.8) - 4.0;  // at y = 7.2, from the wall x = 4
+    EXPECT_NEAR(thickness_along_normal(stock, Vec3d(4, 7.2, -1.5), Vec3d(1, 0, 0), 20.0), to_arc, 0.01);
+    EXPECT_GE(run.verify.max_thickness, 3.0 - 0.01);
+    EXPECT_EQ(run.verify.excess_regions, 4u);
+    for (const MillRegion& r : run.verify.regions) EXPECT_EQ(r.zone, 3) << zone_name(r.zone);
+    EXPECT_TRUE(mill_passes(run));
+}
+
+TEST(MillRun, APlungeIntoThePartIsAGougeOfTheRightDepthAtItsLine) {
+    // Line 7 plunges 1.2 mm below the slot's floor at x = 10.
+    const auto j = job_with("G21 G90\nT1 M6\nG0 X7 Y10 Z2\nG1 Z-3 F200\nG1 X13\nG0 Z2\nG0 X10\nG1 Z-4.2\nG0 Z5\nM30\n");
+    const MillRun run = quiet_run(j->job);
+    EXPECT_EQ(run.verify.gouge_regions, 1u);
+    EXPECT_NEAR(run.verify.max_gouge_depth, 1.2, 0.1 * 0.1) << "voxel 0.1: within a tenth of a voxel";
+    ASSERT_FALSE(run.verify.regions.empty());
+    const MillRegion* gouge = nullptr;
+    for (const MillRegion& r : run.verify.regions)
+        if (!r.patch.excess) gouge = &r;
+    ASSERT_NE(gouge, nullptr);
+    EXPECT_EQ(gouge->zone, -3);
+    // The plunge G1 Z-4.2 (line 8) made it; the retract G0 Z5 (line 9) passes through it.
+    EXPECT_EQ(gouge->lines, (std::vector<int>{8, 9}));
+    // The gouge's volume: a 6 mm disc 1.2 mm deep.
+    EXPECT_NEAR(run.verify.gouge_volume_mm3, kPi * 9.0 * 1.2, 0.05 * kPi * 9.0 * 1.2);
+    EXPECT_FALSE(mill_passes(run));
+}
+
+TEST(MillRun, ARapidThroughMaterialAndAShankInTheStockAreReportedAtTheirLines) {
+    // Line 4 is a rapid at z = -1 across the block's edge; line 6 ramps 7 mm deep, past the
+    // 5 mm flutes, so the shank enters material the flutes never cut; line 7, the rapid retract,
+    // then drags the shank and flutes through that material too.
+    const auto j = job_with("G21 G90\nT1 M6\nG0 X-5 Y10 Z-1\nG0 X3\nG0 Z5\nG1 X10 Y10 Z-7 F100\nG0 Z5\nM30\n");
+    const MillRun run = quiet_run(j->job);
+    bool rapid = false, shank = false;
+    for (const MillEvent& e : run.simulation.events) {
+        if (e.kind == MillEvent::Kind::rapid_cut && e.line == 4) {
+            // The flat end entered the block up to x = 3 (+ its radius), 1 mm deep: a 3 x 6 mm
+            // rectangle and a half disc of radius 3.
+            EXPECT_NEAR(e.volume_mm3, 18.0 + 4.5 * kPi, 0.02 * (18.0 + 4.5 * kPi));
+            rapid = true;
+        }
+        if (e.kind == MillEvent::Kind::collision && e.line == 6) shank = true;
+        EXPECT_TRUE(e.line == 4 || e.line == 6 || e.line == 7) << to_string(e.kind) << " at line " << e.line;
+    }
+    EXPECT_TRUE(rapid);
+    EXPECT_TRUE(shank);
+    EXPECT_FALSE(mill_passes(run));
+}
+
+TEST(MillRun, InterruptedRunsVerifyWhatWasSimulated) {
+    const auto j = job_with(kSlot);
+    std::atomic<bool> cancel{true};
+    const MillRun run = quiet_run(j->job, &cancel);
+    EXPECT_TRUE(run.simulation.cancelled);
+    EXPECT_EQ(run.simulation.moves_done, 0u);
+    // Nothing was cut: the slot is all residue, 12 x 6 x 3 mm.
+    EXPECT_NEAR(run.verify.residue_volume_mm3, 216.0, 0.02 * 216.0);
+    EXPECT_FALSE(mill_passes(run));
+}
+
+TEST(MillRun, AnUnknownToolIsAnErrorAtItsLine) {
+    const auto j = job_with("G21 G90\nT7 M6\nG0 X7 Y10 Z2\nM30\n");
+    try {
+        quiet_run(j->job);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("prog.nc:3: T7 is not in the tool table"), std::string::npos) << e.what();
+    }
+}
+
+TEST(MillRun, WritesEveryFileAndAReportThatNamesTheFigures) {
+    const auto j = job_with(kSlot);
+    const MillRun run = quiet_run(j->job);
+    MillReportOptions o;
+    o.render_width = 64;
+    o.render_height = 48;
+    const std::string out = j->dir.file("out");
+    write_mill_outputs(j->job, run, out, o);
+    for (const char* f : {"residue.nrrd", "thickness.nrrd", "labels.nrrd", "report.json", "report.html", "residue.png"})
+        EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+    const Volume labels = read_volume(out + "/labels.nrrd");
+    EXPECT_EQ(labels.type(), VoxelType::u8);
+    EXPECT_EQ(labels.dims(), run.stock->geometry().dims);
+    const nlohmann::json json = mill_json(j->job, run);
+    EXPECT_EQ(json["verdict"], "pass");
+    EXPECT_EQ(json["regions"].size(), 4u);
+    std::ifstream html(out + "/report.html");
+    const std::string page((std::istreambuf_iterator<char>(html)), std::istreambuf_iterator<char>());
+    EXPECT_NE(page.find("excess 3"), std::string::npos);
+    EXPECT_NE(page.find("data:image/png;base64,"), std::string::npos);
+}
