@@ -128,6 +128,23 @@ TEST(MillSweep, BallRampBelowItsCentresIsACapsule) {
     EXPECT_LE(worst, kSweptTolerance);
 }
 
+TEST(MillSweep, BallRampNearTheFluteTopMatchesBruteForce) {
+    // A ball's ramps take a closed form (the parallelogram of sphere centres) certified by the
+    // cutter's own distance; near the flat top of the flutes the certificate fails and the
+    // general minimiser answers. Both must agree with brute force there.
+    const Tool ball = ball_end_mill(6, 8);
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const Vec3d a(0, 0, 0), b(6, 2, -1.5);
+    double worst = 0.0;
+    for (int n = 0; n < 400; ++n) {
+        const double t = 0.5 + 0.5 * u(rng);
+        const Vec3d x = a + t * (b - a) + Vec3d(4.0 * u(rng), 4.0 * u(rng), 8.0 + 1.5 * u(rng));
+        worst = std::max(worst, std::abs(swept_sdf(ball, a, b, x) - brute_swept(ball.cutter(), a, b, x)));
+    }
+    EXPECT_LE(worst, 2e-6);
+}
+
 TEST(MillSweep, BodyIsTheShankAndHolder) {
     Tool t = flat_end_mill(6, 10);
     t.shank_length = 20;

@@ -11,11 +11,17 @@
 //     a.xy-b.xy,  t* = clamp(((x - a).xy . d.xy) / |d.xy|^2, 0, 1).
 //   vertical (b.xy == a.xy): the swept solid is the part at the lower end with its profile
 //     lengthened upwards by |b.z - a.z|; its exact signed distance (inside too).
+//   ball ramps: the ball end mill lies inside C, the points within R of its segment of sphere
+//     centres; C swept along d is the set within R of a parallelogram, so min_t f >= dist(x,
+//     parallelogram) - R, attained at the parallelogram's closest t* whenever f(t*) equals it
+//     (everywhere but near the flat top of the flutes). That certificate is checked; else:
 //   ramps: f'(t) = g . (-d) with g the 3-D gradient of the part's distance (profile_distance)
-//     is nondecreasing; its sign change is bracketed on [0,1] and found by regula falsi
-//     (Illinois) with bisection steps as a guard, until the bracket is shorter than
-//     kSweptTolerance / |d|. As f is |d|-Lipschitz in t, the returned value is at most
-//     kSweptTolerance above the true minimum (and never below it).
+//     is nondecreasing. Once f'(0) < 0 < f'(1), the tangents at the ends of the bracket bound
+//     f from below where they cross (convexity); the next point is that crossing (a
+//     cutting-plane step, with bisection when the bracket shrinks too little), until the best
+//     value is within kSweptTolerance of the bound or the bracket is shorter than
+//     kSweptTolerance / |d| (f is |d|-Lipschitz in t). The value returned is f at some t: never
+//     below the true minimum and at most kSweptTolerance above it.
 #pragma once
 
 #include "voxray/mill/cutting/tool.h"
