@@ -35,7 +35,7 @@ for name in "${fuzzers[@]}"; do
   extra=()
   [ -d "$seeds/$name" ] && extra+=("$seeds/$name")
   # The scene parser starts from the example scenes and the malformed-scene corpus.
-  [ "$name" = fuzz_scene ] && extra+=(scenes tests/data/malformed-scenes)
+  [ "$name" = fuzz_scene ] && extra+=(scenes tests/data/malformed-scenes tests/data/malformed-mill)
   # The first folder collects new inputs; the others are read-only seeds.
   echo "== $name for ${seconds}s"
   if ! "$exe" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 \

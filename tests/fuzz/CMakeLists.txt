@@ -57,7 +57,8 @@ foreach(_src IN LISTS _voxray_sources)
      OR _src MATCHES "/src/csg/(parse_csg|primitives/[^/]+)\\.cpp$" OR _src MATCHES "/src/voxelize/voxelize_mode\\.cpp$"
      OR _src MATCHES "/src/shading/colormap\\.cpp$" OR _src MATCHES "/src/colour/[^/]+\\.cpp$"
      OR _src MATCHES "/src/integrator/parse_render\\.cpp$" OR _src MATCHES "/src/volume/(distance_transform|fields/derive_field)\\.cpp$"
-     OR _src MATCHES "/src/(classify|volume/phantom|volume/filters|post)/[^/]+\\.cpp$")
+     OR _src MATCHES "/src/(classify|volume/phantom|volume/filters|post)/[^/]+\\.cpp$"
+     OR _src MATCHES "/src/mill/simulate/mill_job\\.cpp$" OR _src MATCHES "/src/mill/cutting/(tool|tool_table)\\.cpp$")
     list(APPEND _scene_sources ${_src})
   endif()
 endforeach()

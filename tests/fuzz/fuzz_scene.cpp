@@ -1,10 +1,11 @@
 // libFuzzer target: the scene parser (TOML -> SceneDesc, with a --set override) on arbitrary
-// text. Any voxray::Error is a correct answer; anything else -- a crash, a sanitizer report, an
+// text, and the same text read as a mill scene ([mill], [[tool]]: mill/simulate/mill_job.h). Any voxray::Error is a correct answer; anything else -- a crash, a sanitizer report, an
 // exception of another type -- is a finding. Seeds: scenes/*.toml and tests/data/malformed-scenes.
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 
+#include "voxray/mill/simulate/mill_job.h"
 #include "voxray/scene/scene_desc.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -14,6 +15,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     for (const auto& overrides : {std::vector<std::string>{}, std::vector<std::string>{first_line}}) {
         try {
             voxray::parse_scene(text, "fuzz.toml", overrides);
+        } catch (const voxray::Error&) {
+        }
+        try {
+            voxray::mill::parse_mill_job(text, "fuzz.toml", overrides);
         } catch (const voxray::Error&) {
         }
     }
