@@ -12,6 +12,7 @@
 #include "voxray/core/progress.h"
 #include "voxray/film/image_output.h"
 #include "voxray/integrator/render.h"
+#include "voxray/mesh/write_mesh.h"
 #include "voxray/report/embed.h"
 #include "voxray/report/html_report.h"
 #include "voxray/report/svg_charts.h"
@@ -122,12 +123,15 @@ void write_mill_outputs(const MillJob& job, const MillRun& run, const std::strin
     if (ec) throw Error(dir + ": cannot create the output folder: " + ec.message());
     auto path = [&](const std::string& name) { return (fs::path(dir) / name).string(); };
     const VerifyResult& v = run.verify;
-    Progress progress("report", options.renders ? 9 : 5, "files", options.quiet);
+    Progress progress("report", options.renders ? 10 : 6, "files", options.quiet);
     write_nrrd(v.residue, path("residue.nrrd"));
     progress.advance();
     write_nrrd(v.thickness, path("thickness.nrrd"));
     progress.advance();
     write_nrrd(v.labels, path("labels.nrrd"));
+    progress.advance();
+    // The part's surface with the residue thickness at each vertex (mm; negative: gouge depth).
+    write_mesh(v.part_surface, path("part-thickness.ply"), {VertexScalar{"thickness", v.vertex_thickness}});
     progress.advance();
     const nlohmann::json json = mill_json(job, run);
     write_text_atomically(path("report.json"), json.dump(2) + "\n");
@@ -259,7 +263,8 @@ void write_mill_outputs(const MillJob& job, const MillRun& run, const std::strin
     hist.y_label = "area (mm²)";
     page.svg(report::svg_histogram(hist));
     page.paragraph("Files: residue.nrrd (the residue's signed distance), thickness.nrrd, labels.nrrd (0 air, 1 part, 2 residue, "
-                   "3 gouge, 4 uncut stock), report.json. Command: " + options.command_line);
+                   "3 gouge, 4 uncut stock), part-thickness.ply (the part's surface, vertex property thickness), report.json. "
+                   "Command: " + options.command_line);
     page.write(path("report.html"));
     progress.advance();
     progress.finish();

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <fstream>
 
 #include "../io/io_test_util.h"
@@ -137,6 +138,33 @@ TEST(MillRun, ARapidThroughMaterialAndAShankInTheStockAreReportedAtTheirLines) {
     EXPECT_FALSE(mill_passes(run));
 }
 
+TEST(MillRun, AFullCircleG2CutsAWallOfItsRadius) {
+    // A G2 full circle of the tool centre, radius 3.5 about (10, 10), 2 mm deep with the 6 mm
+    // flat: a round pocket of radius 6.5 (a 3.5 mm spot in its middle is left standing: 3.5 - 3
+    // = 0.5 mm). Chords at the default tolerance (voxel / 10 = 0.01 mm) cut inside the circle
+    // by at most that sagitta.
+    const auto j = job_with("G21 G90\nT1 M6\nG0 X6.5 Y10 Z2\nG1 Z-2 F200\nG2 X6.5 Y10 I3.5 J0\nG0 Z5\nM30\n");
+    const MillRun run = quiet_run(j->job);
+    const Stock& stock = *run.stock;
+    for (const double angle : {0.0, 0.7, 1.9, 3.3, 4.4, 5.8}) {
+        const Vec3d dir(std::cos(angle), std::sin(angle), 0.0);
+        // Along the ray from the centre at z = -1: the wall is where phi crosses 0 beyond r = 4.
+        double lo = 4.0, hi = 9.0;
+        for (int it = 0; it < 40; ++it) {
+            const double m = 0.5 * (lo + hi);
+            (stock.sample(Vec3d(10, 10, -1) + m * dir) > 0 ? lo : hi) = m;
+        }
+        EXPECT_NEAR(lo, 6.5, 0.1 * 0.1 + 0.01) << "angle " << angle;
+        // The island: radius 0.5.
+        lo = 0.0, hi = 3.0;
+        for (int it = 0; it < 40; ++it) {
+            const double m = 0.5 * (lo + hi);
+            (stock.sample(Vec3d(10, 10, -1) + m * dir) < 0 ? lo : hi) = m;
+        }
+        EXPECT_NEAR(lo, 0.5, 0.1 * 0.1 + 0.01) << "angle " << angle;
+    }
+}
+
 TEST(MillRun, InterruptedRunsVerifyWhatWasSimulated) {
     const auto j = job_with(kSlot);
     std::atomic<bool> cancel{true};
@@ -166,7 +194,7 @@ TEST(MillRun, WritesEveryFileAndAReportThatNamesTheFigures) {
     o.render_height = 48;
     const std::string out = j->dir.file("out");
     write_mill_outputs(j->job, run, out, o);
-    for (const char* f : {"residue.nrrd", "thickness.nrrd", "labels.nrrd", "report.json", "report.html", "residue.png"})
+    for (const char* f : {"residue.nrrd", "thickness.nrrd", "labels.nrrd", "part-thickness.ply", "report.json", "report.html", "residue.png"})
         EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
     const Volume labels = read_volume(out + "/labels.nrrd");
     EXPECT_EQ(labels.type(), VoxelType::u8);

@@ -2,6 +2,8 @@
 //   residue.nrrd    f32, the residue solid's signed distance (mm, negative inside residue)
 //   thickness.nrrd  f32, the residue layer's thickness through each residue voxel (mm)
 //   labels.nrrd     u8, verify.h's Label per voxel (air, part, residue, gouge, uncut stock)
+//   part-thickness.ply  the part's surface with the residue thickness per vertex (`thickness`,
+//                   mm; negative = gouge depth)
 //   report.json     the figures below, machine-readable
 //   report.html     self-contained: verdict, summary, events and regions with their G-code
 //                   lines, the thickness histogram, renders of the part coloured by thickness
@@ -29,7 +31,7 @@ bool mill_passes(const MillRun& run);
 
 nlohmann::json mill_json(const MillJob& job, const MillRun& run);
 
-// Writes the five files into `dir` (created if missing).
+// Writes the files into `dir` (created if missing).
 void write_mill_outputs(const MillJob& job, const MillRun& run, const std::string& dir, const MillReportOptions& options);
 
 }  // namespace voxray::mill
