@@ -90,7 +90,7 @@ bool ball_ramp(const Profile& pr, const Vec3d& a, const Vec3d& d, const Vec3d& x
     edge(Vec3d(0.0), d, 0.0, 1.0);
     const double bound = best - R;
     const Vec3d p = x - a - t_best * d;
-    const double f = profile_sdf(pr, std::hypot(p.x, p.y), p.z);
+    const double f = profile_sdf(pr, std::sqrt(p.x * p.x + p.y * p.y), p.z);
     if (f > bound + 1e-12 * (1.0 + std::abs(bound))) return false;
     out = f;
     return true;

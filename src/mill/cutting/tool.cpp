@@ -4,6 +4,12 @@
 
 namespace voxray::mill {
 
+namespace {
+// sqrt(x^2 + y^2) without std::hypot's care for overflow, which costs more than the rest of a
+// profile evaluation; tool coordinates are millimetres, far from overflow.
+inline double norm2(double x, double y) { return std::sqrt(x * x + y * y); }
+}  // namespace
+
 const char* tool_type_name(ToolType type) {
     switch (type) {
         case ToolType::flat: return "flat";
@@ -38,10 +44,10 @@ ProfileDistance profile_distance(const Profile& pr, double rho, double h) {
 double profile_sdf(const Profile& pr, double rho, double h) {
     const double r = pr.corner_radius;
     const double cx = pr.radius - r, cy = pr.h0 + r;
-    if (r > 0.0 && rho > cx && h < cy) return std::hypot(rho - cx, h - cy) - r;
+    if (r > 0.0 && rho > cx && h < cy) return norm2(rho - cx, h - cy) - r;
     const double dx = rho - pr.radius;
     const double dy = std::max(pr.h0 - h, h - pr.h1);
-    return std::hypot(std::max(dx, 0.0), std::max(dy, 0.0)) + std::min(std::max(dx, dy), 0.0);
+    return norm2(std::max(dx, 0.0), std::max(dy, 0.0)) + std::min(std::max(dx, dy), 0.0);
 }
 
 double Tool::max_radius() const {
@@ -117,7 +123,7 @@ void validate_tool(const Tool& t) {
 }
 
 namespace {
-double rho_of(const Vec3d& p) { return std::hypot(p.x, p.y); }
+double rho_of(const Vec3d& p) { return norm2(p.x, p.y); }
 }  // namespace
 
 double cutter_sdf(const Tool& tool, const Vec3d& p) { return profile_sdf(tool.cutter(), rho_of(p), p.z); }
