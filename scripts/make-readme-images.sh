@@ -17,6 +17,9 @@ mkdir -p "$out"
 "$voxray" render scenes/csg-plate.toml --width 320 --height 320 --set 'camera.position=[14,-18,-26]' --set camera.view_height=30 -q -o "$out/csg-plate.png"
 # docs/colour.md: the same ramp with film.colour = rgb (left) and luv (right).
 tmp=$(mktemp -d)
+# voxray mill on the example: the part coloured by residue thickness over the allowance.
+"$voxray" mill scenes/mill-pocket-boss.toml -q -o "$tmp/mill" || true  # exit 3 would still write the report
+cp "$tmp/mill/part.png" "$out/mill-residue.png"
 for mode in rgb luv; do
   "$voxray" render scenes/colour-ramp.toml --set film.colour=$mode -q -o "$tmp/$mode.png"
 done

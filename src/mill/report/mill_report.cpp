@@ -163,6 +163,7 @@ void write_mill_outputs(const MillJob& job, const MillRun& run, const std::strin
             SceneDesc desc = parse_scene(render_settings(options.render_width, options.render_height, view.dir), "<mill report>");
             desc.meshes.push_back(part);
             const Film film = render_desc(desc, {});
+            if (&view == &views[0]) write_image(film, path("part.png"), OutputOptions{});
             images.push_back({report::encode_png(film), std::string("the part coloured by residue thickness, ") + view.caption,
                               view.caption});
             progress.advance();

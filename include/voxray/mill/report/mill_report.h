@@ -4,6 +4,7 @@
 //   labels.nrrd     u8, verify.h's Label per voxel (air, part, residue, gouge, uncut stock)
 //   part-thickness.ply  the part's surface with the residue thickness per vertex (`thickness`,
 //                   mm; negative = gouge depth)
+//   part.png, residue.png  the oblique renders of the report, as files
 //   report.json     the figures below, machine-readable
 //   report.html     self-contained: verdict, summary, events and regions with their G-code
 //                   lines, the thickness histogram, renders of the part coloured by thickness
