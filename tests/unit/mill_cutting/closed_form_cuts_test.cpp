@@ -252,3 +252,37 @@ TEST(MillClosedForm, BandHoldsTheDistanceToTheCut) {
         EXPECT_LE(worst, 0.05 * kH) << m.name;
     }
 }
+
+TEST(MillClosedForm, BullRampBandHoldsTheMinimisersDistance) {
+    // No closed form for a bull-nose ramp: the band must hold minus the minimum over t of the
+    // cutter's distance, found here by brute force (t sampled every 1/2000, then refined).
+    const Tool bull = bull_nose_mill(6, 1, 12);
+    const Vec3d a(2, 4.0, -1.2), b(18, 8.1, -2.9);
+    Stock s = Stock::box(Vec3d(0, 0, -6), Vec3d(20, 12, 0), kH);
+    s.cut(bull, a, b);
+    auto brute = [&](const Vec3d& x) {
+        auto f = [&](double t) { return cutter_sdf(bull, x - a - t * (b - a)); };
+        int best = 0;
+        double fb = f(0.0);
+        for (int i = 1; i <= 2000; ++i)
+            if (double v = f(i / 2000.0); v < fb) fb = v, best = i;
+        for (int i = 0; i <= 200; ++i) fb = std::min(fb, f(std::clamp((best - 1 + i / 100.0) / 2000.0, 0.0, 1.0)));
+        return fb;
+    };
+    const GridGeometry& g = s.geometry();
+    double worst = 0.0;
+    int checked = 0;
+    for (int k = 0; k < g.dims.z; k += 2)
+        for (int j = 0; j < g.dims.y; j += 3)
+            for (int i = index_of(s, 0, 8.0); i <= index_of(s, 0, 12.0); i += 3) {
+                const Vec3d p = g.world_from_index(Vec3d(i, j, k));
+                if (p.z > -0.6 || p.z < -5.4 || p.y < 0.6 || p.y > 11.4) continue;  // off the stock's faces
+                const double phi = s.sdf(i, j, k);
+                if (std::abs(phi) >= s.band() - kH) continue;
+                worst = std::max(worst, std::abs(phi + brute(p)));
+                ++checked;
+            }
+    figure("bull-nose ramp band vs brute force", worst);
+    EXPECT_GT(checked, 300);
+    EXPECT_LE(worst, 0.05 * kH);
+}
