@@ -111,6 +111,7 @@ nlohmann::json mill_json(const MillJob& job, const MillRun& run) {
     for (int z = -3; z <= 3; ++z) zones[zone_name(z)] = v.zone_area_mm2[z + 3];
     j["zone_area_mm2"] = zones;
     j["surface_area_mm2"] = v.surface_area_mm2;
+    j["part_outside_stock"] = {{"area_mm2", v.no_stock_area_mm2}, {"volume_mm3", v.no_stock_volume_mm3}};
     j["regions"] = nlohmann::json::array();
     for (const MillRegion& r : v.regions) j["regions"].push_back(region_json(r));
     j["seconds"] = {{"part", run.seconds_part}, {"simulate", s.seconds}, {"verify", run.seconds_verify}};
@@ -213,7 +214,8 @@ void write_mill_outputs(const MillJob& job, const MillRun& run, const std::strin
                                    " moves/s, " + std::to_string(sim.segments) + " cuts"},
                 {"material removed", fmt(sim.removed_mm3, 6) + " mm³"},
                 {"residue", fmt(v.residue_volume_mm3, 6) + " mm³, max thickness " + mm(v.max_thickness)},
-                {"gouges", fmt(v.gouge_volume_mm3, 6) + " mm³, max depth " + mm(v.max_gouge_depth)}});
+                {"gouges", fmt(v.gouge_volume_mm3, 6) + " mm³, max depth " + mm(v.max_gouge_depth)},
+                {"part outside the raw stock", fmt(v.no_stock_area_mm2, 4) + " mm² of surface, " + fmt(v.no_stock_volume_mm3, 4) + " mm³"}});
     std::vector<std::vector<std::string>> zone_rows;
     for (int z = 3; z >= -3; --z)
         zone_rows.push_back({zone_name(z), fmt(v.zone_area_mm2[z + 3], 5),
@@ -255,6 +257,7 @@ void write_mill_outputs(const MillJob& job, const MillRun& run, const std::strin
         for (int k = 0; k < 3; ++k) vertex_area[tri[k]] += a;
     }
     for (size_t i = 0; i < vertex_area.size(); ++i) {
+        if (!std::isfinite(v.vertex_thickness[i])) continue;
         const int b = std::clamp(int((v.vertex_thickness[i] - lo) / (hi - lo) * bins), 0, bins - 1);
         hist.counts[size_t(b)] += vertex_area[i];
     }
@@ -264,7 +267,7 @@ void write_mill_outputs(const MillJob& job, const MillRun& run, const std::strin
     hist.y_label = "area (mm²)";
     page.svg(report::svg_histogram(hist));
     page.paragraph("Files: residue.nrrd (the residue's signed distance), thickness.nrrd, labels.nrrd (0 air, 1 part, 2 residue, "
-                   "3 gouge, 4 uncut stock), part-thickness.ply (the part's surface, vertex property thickness), report.json. "
+                   "3 gouge, 4 uncut stock, 5 part outside the raw stock), part-thickness.ply (the part's surface, vertex property thickness), report.json. "
                    "Command: " + options.command_line);
     page.write(path("report.html"));
     progress.advance();

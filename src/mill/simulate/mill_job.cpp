@@ -26,10 +26,15 @@ StockDesc parse_stock(TableReader r) {
     s.loc = r.loc();
     const toml::table* box = r.subtable("box");
     const toml::table* cyl = r.subtable("cylinder");
-    if (bool(box) == bool(cyl))
-        r.fail(box ? "cylinder" : "box", "give one of box = { min = [x, y, z], max = [x, y, z] } and "
-                                         "cylinder = { base = [x, y, z], radius = R, height = H }");
-    if (box) {
+    const std::optional<std::string> object = r.string("object");
+    if (int(bool(box)) + int(bool(cyl)) + int(bool(object)) != 1)
+        r.fail(box && cyl ? "cylinder" : object ? "object" : "box",
+               "give one of box = { min = [x, y, z], max = [x, y, z] }, cylinder = { base = [x, y, z], radius = R, "
+               "height = H } and object = \"name\" (a closed [[mesh]] or [[csg]] of the scene)");
+    if (object) {
+        s.shape = StockShape::object;
+        s.object = *object;
+    } else if (box) {
         TableReader b(*box, r.file(), "[mill.stock] box", {"min", "max"});
         auto lo = b.vec3("min"), hi = b.vec3("max");
         if (!lo || !hi) b.fail(lo ? "max" : "min", "is required");
@@ -78,20 +83,19 @@ void parse_mill(TableReader r, MillJob& job) {
     if (auto v = r.vec3("start")) job.start = *v;
     const toml::table* stock = r.subtable("stock");
     if (!stock) r.fail("stock", "is required: [mill.stock] with a box or a cylinder");
-    job.stock = parse_stock(TableReader(*stock, r.file(), "[mill.stock]", {"box", "cylinder"}));
+    job.stock = parse_stock(TableReader(*stock, r.file(), "[mill.stock]", {"box", "cylinder", "object"}));
     r.finish();
 }
 
-// The part must be one of the scene's solids or meshes.
-void check_part(const MillJob& job) {
+// The part (and an object stock) must be one of the scene's solids or meshes.
+void check_object(const MillJob& job, const std::string& name, const SourceLoc& loc, const char* key) {
     std::vector<std::string> names;
     for (const CsgDesc& c : job.scene.solids) names.push_back(c.name);
     for (const MeshDesc& m : job.scene.meshes) names.push_back(m.name);
     for (const std::string& n : names)
-        if (n == job.part) return;
-    const std::string hint = did_you_mean(job.part, names);
-    throw Error(job.part_loc, "[mill] part = \"" + job.part + "\": no [[csg]] or [[mesh]] has this name" +
-                                  (hint.empty() ? "" : "; " + hint));
+        if (n == name) return;
+    const std::string hint = did_you_mean(name, names);
+    throw Error(loc, std::string(key) + " = \"" + name + "\": no [[csg]] or [[mesh]] has this name" + (hint.empty() ? "" : "; " + hint));
 }
 
 }  // namespace
@@ -122,7 +126,8 @@ MillJob parse_mill_job(const std::string& text, const std::string& path, const s
     };
     job.scene = parse_scene(text, path, overrides, ext);
     if (!have_mill) throw Error(SourceLoc{path, 1, 1}, "a mill scene needs a [mill] table (gcode, part, [mill.stock])");
-    check_part(job);
+    check_object(job, job.part, job.part_loc, "[mill] part");
+    if (job.stock.shape == StockShape::object) check_object(job, job.stock.object, job.stock.loc, "[mill.stock] object");
     return job;
 }
 

@@ -2,6 +2,7 @@
 #include "voxray/mill/verify/verify.h"
 
 #include <cmath>
+#include <limits>
 
 #include <tbb/parallel_for.h>
 
@@ -85,6 +86,8 @@ VerifyResult verify_part(const Stock& stock, const Stock::Sdf& initial, const Vo
                 phi[v] = float(s);
                 const bool material = s < 0, in_part = ps[v] < 0;
                 uint8_t l = material ? (in_part ? kPart : kResidue) : (in_part ? kGouge : kAir);
+                // Part material the raw stock never held is not a gouge.
+                if (l == kGouge && initial(g.world_from_index(Vec3d(i, j, k))) >= 0.0) l = kNoStock;
                 // Never cut: phi still the stock's original distance (to int16 quantisation).
                 if (l == kResidue && std::abs(s) < stock.band() &&
                     std::abs(s - std::clamp(initial(g.world_from_index(Vec3d(i, j, k))), -stock.band(), stock.band())) < 1e-3 * h)
@@ -121,7 +124,8 @@ VerifyResult verify_part(const Stock& stock, const Stock::Sdf& initial, const Vo
                 th[v] = 0.f;
             }
             r.residue_volume_mm3 += voxel_mm3 * share(-ps[v], -phi[v]);
-            r.gouge_volume_mm3 += voxel_mm3 * share(-phi[v], -ps[v]);
+            if (label[v] == kNoStock) r.no_stock_volume_mm3 += voxel_mm3;
+            else r.gouge_volume_mm3 += voxel_mm3 * share(-phi[v], -ps[v]);
             r.part_volume_mm3 += voxel_mm3 * std::clamp(0.5 - std::max(phi[v], ps[v]) / h, 0.0, 1.0);
         }
     }
@@ -144,11 +148,13 @@ VerifyResult verify_part(const Stock& stock, const Stock::Sdf& initial, const Vo
             r.vertex_thickness[i] = 0.f;
             return;
         }
-        r.vertex_thickness[i] = float(thickness_along_normal(stock, p, grad / len, max_mm));
+        r.vertex_thickness[i] = initial(p) > 0.05 * h ? std::numeric_limits<float>::quiet_NaN()
+                                                     : float(thickness_along_normal(stock, p, grad / len, max_mm));
     });
     std::vector<float> deviation(r.vertex_thickness.size());
     for (size_t i = 0; i < deviation.size(); ++i) {
-        deviation[i] = float(r.vertex_thickness[i] - options.allowance);
+        deviation[i] = float(r.vertex_thickness[i] - options.allowance);  // NaN stays NaN: no data
+        if (!std::isfinite(r.vertex_thickness[i])) continue;
         r.max_thickness = std::max(r.max_thickness, double(r.vertex_thickness[i]));
         r.max_gouge_depth = std::max(r.max_gouge_depth, -double(r.vertex_thickness[i]));
     }
@@ -157,8 +163,9 @@ VerifyResult verify_part(const Stock& stock, const Stock::Sdf& initial, const Vo
     for (const Triangle& t : r.part_surface.triangles) {
         const double area = 0.5 * glm::length(glm::cross(Vec3d(P[t[1]] - P[t[0]]), Vec3d(P[t[2]] - P[t[0]])));
         const double mean = (deviation[t[0]] + deviation[t[1]] + deviation[t[2]]) / 3.0;
-        r.zone_area_mm2[zone_of(mean, options.tolerance) + 3] += area;
         r.surface_area_mm2 += area;
+        if (!std::isfinite(mean)) r.no_stock_area_mm2 += area;
+        else r.zone_area_mm2[zone_of(mean, options.tolerance) + 3] += area;
     }
     for (const DeviationRegion& patch : deviation_regions(r.part_surface, deviation, options.tolerance, options.max_regions)) {
         MillRegion m;

@@ -48,10 +48,11 @@ struct Job {
     MillJob job;
 };
 
-std::unique_ptr<Job> job_with(const std::string& program, const std::vector<std::string>& sets = {}) {
+std::unique_ptr<Job> job_with(const std::string& program, const std::vector<std::string>& sets = {},
+                              const std::string& scene = kScene) {
     auto j = std::make_unique<Job>();
     std::ofstream(j->dir.file("prog.nc")) << program;
-    std::ofstream(j->dir.file("scene.toml")) << kScene;
+    std::ofstream(j->dir.file("scene.toml")) << scene;
     j->job = load_mill_job(j->dir.file("scene.toml"), sets);
     return j;
 }
@@ -163,6 +164,26 @@ TEST(MillRun, AFullCircleG2CutsAWallOfItsRadius) {
         }
         EXPECT_NEAR(lo, 0.5, 0.1 * 0.1 + 0.01) << "angle " << angle;
     }
+}
+
+TEST(MillRun, AStockFromASceneObjectCutsLikeTheSameBox) {
+    // The stock as a [[csg]] box instead of [mill.stock] box: voxelized, the same cut.
+    std::string scene = kScene;
+    scene.replace(scene.find("box = { min = [0, 0, -10], max = [20, 20, 0] }"), 46, "object = \"blank\"");
+    scene += "[[csg]]\nname = \"blank\"\n[csg.tree]\nprimitive = \"box\"\nmin = [0, 0, -10]\nmax = [20, 20, 0]\n";
+    const auto box = job_with(kSlot), object = job_with(kSlot, {}, scene);
+    ASSERT_EQ(object->job.stock.shape, StockShape::object);
+    const MillRun a = quiet_run(box->job), b = quiet_run(object->job);
+    EXPECT_NEAR(b.simulation.removed_mm3, a.simulation.removed_mm3, 0.005 * a.simulation.removed_mm3);
+    EXPECT_NEAR(b.verify.residue_volume_mm3, a.verify.residue_volume_mm3, 0.03 * a.verify.residue_volume_mm3);
+    EXPECT_NEAR(b.stock->material_volume(), a.stock->material_volume(), 0.002 * a.stock->material_volume());
+    // The voxelized stock's edges and corners are rounded by about half a voxel: the part's
+    // sharp edges there lie outside the raw stock -- reported as such, not as gouges (12 edges
+    // of 20 mm, a strip of ~0.06 mm each: under 2 % of the part's surface).
+    EXPECT_EQ(b.verify.gouge_regions, 0u);
+    EXPECT_GT(b.verify.no_stock_area_mm2, 0.0);
+    EXPECT_LT(b.verify.no_stock_area_mm2, 0.02 * b.verify.surface_area_mm2);
+    EXPECT_EQ(a.verify.no_stock_area_mm2, 0.0);
 }
 
 TEST(MillRun, InterruptedRunsVerifyWhatWasSimulated) {

@@ -15,7 +15,8 @@
 //                                     # the middle of the stock's top)
 //     [mill.stock]
 //     box = { min = [0, 0, -20], max = [60, 40, 0] }     # or
-//     cylinder = { base = [30, 20, -20], radius = 25, height = 20 }
+//     cylinder = { base = [30, 20, -20], radius = 25, height = 20 }    # or
+//     object = "casting"                                 # a closed [[mesh]] or [[csg]] of the scene
 //
 // Errors cite file:line:col with a did-you-mean (scene::TableReader).
 #pragma once
@@ -30,15 +31,16 @@
 
 namespace voxray::mill {
 
-enum class StockShape { box, cylinder };
+enum class StockShape { box, cylinder, object };
 
 struct StockDesc {
     StockShape shape = StockShape::box;
     Vec3d lo{0.0}, hi{0.0};  // box
     Vec3d base{0.0};         // cylinder along +z: base centre, radius, height
     double radius = 0.0, height = 0.0;
+    std::string object;      // a [[mesh]] or [[csg]] name (a casting, a previous operation's result)
     SourceLoc loc;
-    // The box around the stock, mm.
+    // The box around a box or cylinder stock, mm (an object's is known once it is voxelized).
     Vec3d bounds_lo() const;
     Vec3d bounds_hi() const;
 };

@@ -38,6 +38,7 @@ enum Label : uint8_t {
     kResidue = 2,      // stock left outside the part
     kGouge = 3,        // part material the tool removed
     kUncutStock = 4,   // residue at the stock's original faces (never touched by a tool)
+    kNoStock = 5,      // part outside the raw stock: no tool could have left material there
 };
 
 // -3..3: gouge 3 .. gouge 1, 0 on size, excess 1 .. excess 3.
@@ -64,7 +65,10 @@ struct VerifyResult {
     Volume residue;    // f32: the residue solid's signed distance max(phi, -part) (negative inside residue)
     Volume thickness;  // f32: the residue layer's thickness through each residue voxel, mm (0 elsewhere)
     TriangleMesh part_surface;
-    std::vector<float> vertex_thickness;  // per part_surface vertex, mm: residue > 0, gouge < 0
+    // Per part_surface vertex, mm: residue > 0, gouge < 0; NaN where the part lies outside the
+    // raw stock by more than 0.05 voxel (the part surface's own extraction error): nothing to
+    // measure there, the stock does not hold it.
+    std::vector<float> vertex_thickness;
     std::vector<MillRegion> regions;      // largest first
     // By sub-voxel occupancy: each voxel's share of the residue (gouge) interval between the
     // part's and the stock's surfaces along the normal, [-part, -phi] ([-phi, -part]) in the
@@ -76,6 +80,8 @@ struct VerifyResult {
     size_t gouge_regions = 0, excess_regions = 0;
     double zone_area_mm2[7] = {0, 0, 0, 0, 0, 0, 0};  // by zone + 3
     double surface_area_mm2 = 0.0;
+    double no_stock_area_mm2 = 0.0;  // part surface outside the raw stock
+    double no_stock_volume_mm3 = 0.0;
 };
 
 // `initial` is the stock's signed distance before any cut (to tell uncut faces); `part` the
