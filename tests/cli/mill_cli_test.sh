@@ -27,6 +27,14 @@ zones = j['zone_area_mm2']
 assert zones['excess 2'] > 10 and zones['on size'] > 5000, zones
 assert j['simulation']['moves_done'] == j['program']['moves'] > 300, j['simulation']
 "
+check "colour_by = tool: the faces by the tool that made them (T2 the floor, T3 the walls, the top uncut)" bash -c "
+  '$voxray' mill '$source_dir/scenes/mill-pocket-boss.toml' --set 'mill.colour_by=\"tool\"' --no-renders -q -o by-tool &&
+  python3 -c \"
+import json
+a = json.load(open('by-tool/report.json'))['surface_by_tool_mm2']
+assert set(a) == {'T2', 'T3', 'uncut'}, a
+assert a['T3'] > a['T2'] > 100 and a['uncut'] > a['T3'], a
+\""
 check "the mill report opens in Chromium with every image" bash "$source_dir/scripts/check-report-in-browser.sh" example/report.html "$shot_dir/mill-report-screenshot.png"
 
 # The part is a whole 20 x 20 x 10 block (an STL): the slot the program cuts is a gouge, and the

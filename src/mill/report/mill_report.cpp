@@ -2,6 +2,8 @@
 #include "voxray/mill/report/mill_report.h"
 
 #include <algorithm>
+#include <limits>
+#include <map>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -64,6 +66,45 @@ Film render_desc(const SceneDesc& desc, std::vector<Volume> volumes) {
     return film;
 }
 
+// The categories of colour_by = tool | operation: 1..n along viridis, NaN (grey) for uncut.
+ColorByDesc category_colors(const MillRun& run, const std::string& by) {
+    ColorByDesc c;
+    c.scalar = by;
+    c.map = ColorMapKind::viridis;
+    int n = 1;
+    if (by == "tool") n = int(run.cut_by.tools.size());
+    else
+        for (int op : run.cut_by.vertex_operation) n = std::max(n, op);
+    c.lo = 1.f;
+    c.hi = float(std::max(n, 2));
+    return c;
+}
+
+// What the part's vertices are coloured by: deviation from the allowance, or the category index.
+std::vector<float> part_scalar(const MillJob& job, const MillRun& run) {
+    const VerifyResult& v = run.verify;
+    std::vector<float> out(v.vertex_thickness.size(), std::numeric_limits<float>::quiet_NaN());
+    for (size_t i = 0; i < out.size(); ++i) {
+        if (job.colour_by == "deviation") {
+            out[i] = float(v.vertex_thickness[i] - job.allowance);
+        } else if (job.colour_by == "tool") {
+            const auto& t = run.cut_by.tools;
+            const auto it = std::find(t.begin(), t.end(), run.cut_by.vertex_tool[i]);
+            if (run.cut_by.vertex_tool[i] != 0 && it != t.end()) out[i] = float(1 + (it - t.begin()));
+        } else if (run.cut_by.vertex_operation[i] != 0) {
+            out[i] = float(run.cut_by.vertex_operation[i]);
+        }
+    }
+    return out;
+}
+
+std::string css_of(const ColorByDesc& c, double value) {
+    const Vec3f s = color_map_srgb(c.map, float((value - c.lo) / (c.hi - c.lo)));
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "rgb(%d,%d,%d)", int(std::lround(255 * s.r)), int(std::lround(255 * s.g)), int(std::lround(255 * s.b)));
+    return buf;
+}
+
 nlohmann::json region_json(const MillRegion& r) {
     return {{"type", r.patch.excess ? "residue" : "gouge"}, {"zone", zone_name(r.zone)},
             {"area_mm2", r.patch.area_mm2}, {"deviation_mm", r.patch.extreme_mm},
@@ -112,6 +153,19 @@ nlohmann::json mill_json(const MillJob& job, const MillRun& run) {
     j["zone_area_mm2"] = zones;
     j["surface_area_mm2"] = v.surface_area_mm2;
     j["part_outside_stock"] = {{"area_mm2", v.no_stock_area_mm2}, {"volume_mm3", v.no_stock_volume_mm3}};
+    // The part's surface area by the tool that made it (vertex shares of the triangles' areas).
+    {
+        std::map<std::string, double> by_tool;
+        const auto& P = v.part_surface.positions;
+        for (const Triangle& t : v.part_surface.triangles) {
+            const double a = 0.5 * glm::length(glm::cross(Vec3d(P[t[1]] - P[t[0]]), Vec3d(P[t[2]] - P[t[0]]))) / 3.0;
+            for (int k = 0; k < 3; ++k) {
+                const int tool = run.cut_by.vertex_tool.empty() ? 0 : run.cut_by.vertex_tool[t[k]];
+                by_tool[tool == 0 ? "uncut" : "T" + std::to_string(tool)] += a;
+            }
+        }
+        j["surface_by_tool_mm2"] = by_tool;
+    }
     j["regions"] = nlohmann::json::array();
     for (const MillRegion& r : v.regions) j["regions"].push_back(region_json(r));
     j["seconds"] = {{"part", run.seconds_part}, {"simulate", s.seconds}, {"verify", run.seconds_verify}};
@@ -132,7 +186,11 @@ void write_mill_outputs(const MillJob& job, const MillRun& run, const std::strin
     write_nrrd(v.labels, path("labels.nrrd"));
     progress.advance();
     // The part's surface with the residue thickness at each vertex (mm; negative: gouge depth).
-    write_mesh(v.part_surface, path("part-thickness.ply"), {VertexScalar{"thickness", v.vertex_thickness}});
+    auto as_float = [](const std::vector<int>& values) { return std::vector<float>(values.begin(), values.end()); };
+    write_mesh(v.part_surface, path("part-thickness.ply"),
+               {VertexScalar{"thickness", v.vertex_thickness}, VertexScalar{"tool", as_float(run.cut_by.vertex_tool)},
+                VertexScalar{"operation", as_float(run.cut_by.vertex_operation)},
+                VertexScalar{"gcode_line", as_float(run.cut_by.vertex_line)}});
     progress.advance();
     const nlohmann::json json = mill_json(job, run);
     write_text_atomically(path("report.json"), json.dump(2) + "\n");
@@ -140,14 +198,14 @@ void write_mill_outputs(const MillJob& job, const MillRun& run, const std::strin
 
     // Renders: the part coloured by its deviation from the allowance (residue red, gouges blue,
     // on size green), from three views; then the residue as a volume coloured by thickness.
-    const ColorByDesc colors = thickness_colors(job);
+    // colour_by = "tool" | "operation": each face in the colour of the tool (the operation) that
+    // made it, grey where no tool touched the raw stock.
+    const ColorByDesc colors = job.colour_by == "deviation" ? thickness_colors(job) : category_colors(run, job.colour_by);
     MeshDesc part;
     part.name = "part";
     part.file = "<mill part>";
     part.mesh = std::make_shared<TriangleMesh>(v.part_surface);
-    std::vector<float> deviation(v.vertex_thickness.size());
-    for (size_t i = 0; i < deviation.size(); ++i) deviation[i] = float(v.vertex_thickness[i] - job.allowance);
-    part.vertex_scalar = std::make_shared<std::vector<float>>(std::move(deviation));
+    part.vertex_scalar = std::make_shared<std::vector<float>>(part_scalar(job, run));
     part.color_by = colors;
     part.material.specular = 0.15f;
     part.material.shininess = 30.f;
@@ -165,7 +223,7 @@ void write_mill_outputs(const MillJob& job, const MillRun& run, const std::strin
             desc.meshes.push_back(part);
             const Film film = render_desc(desc, {});
             if (&view == &views[0]) write_image(film, path("part.png"), OutputOptions{});
-            images.push_back({report::encode_png(film), std::string("the part coloured by residue thickness, ") + view.caption,
+            images.push_back({report::encode_png(film), "the part coloured by " + job.colour_by + ", " + std::string(view.caption),
                               view.caption});
             progress.advance();
         }
@@ -222,7 +280,27 @@ void write_mill_outputs(const MillJob& job, const MillRun& run, const std::strin
                              v.surface_area_mm2 > 0 ? fmt(100.0 * v.zone_area_mm2[z + 3] / v.surface_area_mm2, 3) + " %" : "-"});
     page.table({"zone", "area (mm²)", "share"}, zone_rows,
                "deviation d = thickness − allowance, t the tolerance: on size |d| ≤ t; 1: up to 2t; 2: up to 5t; 3: beyond");
-    if (!images.empty()) page.images_row(images, "the part's surface coloured by residue thickness over the allowance");
+    if (!images.empty()) {
+        if (job.colour_by == "deviation") {
+            page.images_row(images, "the part's surface coloured by residue thickness over the allowance (green on size, red "
+                                    "excess, blue gouge)");
+        } else {
+            page.images_row(images, "the part's surface coloured by the " + job.colour_by +
+                                        " that made each face (grey: the raw stock's own faces, never cut)");
+            std::vector<std::vector<std::string>> legend;
+            const int n = int(colors.hi);
+            for (int k = 1; k <= n; ++k) {
+                std::string what = job.colour_by == "tool" && size_t(k) <= run.cut_by.tools.size()
+                                       ? "T" + std::to_string(run.cut_by.tools[size_t(k - 1)])
+                                       : "operation " + std::to_string(k);
+                if (job.colour_by == "tool")
+                    if (const Tool* t = job.tools.find(run.cut_by.tools[size_t(std::min(k, int(run.cut_by.tools.size())) - 1)]))
+                        what += " " + t->name;
+                legend.push_back({what, css_of(colors, k)});
+            }
+            page.table({job.colour_by, "colour (sRGB)"}, legend);
+        }
+    }
     if (!volume_image.png.empty()) page.image(volume_image);
     page.heading("Events");
     if (sim.events.empty()) page.paragraph("No collision of shank or holder with material, no rapid move cutting.");
@@ -267,7 +345,8 @@ void write_mill_outputs(const MillJob& job, const MillRun& run, const std::strin
     hist.y_label = "area (mm²)";
     page.svg(report::svg_histogram(hist));
     page.paragraph("Files: residue.nrrd (the residue's signed distance), thickness.nrrd, labels.nrrd (0 air, 1 part, 2 residue, "
-                   "3 gouge, 4 uncut stock, 5 part outside the raw stock), part-thickness.ply (the part's surface, vertex property thickness), report.json. "
+                   "3 gouge, 4 uncut stock, 5 part outside the raw stock), part-thickness.ply (the part's surface; vertex properties "
+                   "thickness, tool, operation, gcode_line), report.json. "
                    "Command: " + options.command_line);
     page.write(path("report.html"));
     progress.advance();

@@ -81,6 +81,7 @@ void parse_mill(TableReader r, MillJob& job) {
         o.finish();
     }
     if (auto v = r.vec3("start")) job.start = *v;
+    if (auto v = r.choice("colour_by", {"deviation", "tool", "operation"})) job.colour_by = *v;
     const toml::table* stock = r.subtable("stock");
     if (!stock) r.fail("stock", "is required: [mill.stock] with a box or a cylinder");
     job.stock = parse_stock(TableReader(*stock, r.file(), "[mill.stock]", {"box", "cylinder", "object"}));
@@ -118,7 +119,7 @@ MillJob parse_mill_job(const std::string& text, const std::string& path, const s
             const toml::table* t = m->as_table();
             if (!t) throw Error(scene::loc_of(*m, file), "mill: expected a [mill] table");
             parse_mill(TableReader(*t, file, "[mill]", {"gcode", "part", "voxel", "allowance", "tolerance", "chord_tolerance",
-                                                        "skip_unsupported", "work_offsets", "start", "stock"}),
+                                                        "skip_unsupported", "work_offsets", "start", "colour_by", "stock"}),
                        job);
             have_mill = true;
         }

@@ -85,6 +85,7 @@ MillRun run_mill(const MillJob& job, const MillRunOptions& options) {
     vopts.tolerance = job.tolerance;
     run.verify = verify_part(*run.stock, run.initial, run.part, vopts);
     attribute_gouges(run.verify.regions, run.program, job.tools, job.chords());
+    run.cut_by = cut_by(run.verify, run.program, job.tools, job.chords(), job.voxel);
     run.seconds_verify = since(t_verify);
     return run;
 }

@@ -1,1 +1,1 @@
-target_sources(voxray_lib PRIVATE verify.cpp)
+target_sources(voxray_lib PRIVATE verify.cpp cut_by.cpp)

@@ -186,6 +186,45 @@ TEST(MillRun, AStockFromASceneObjectCutsLikeTheSameBox) {
     EXPECT_EQ(a.verify.no_stock_area_mm2, 0.0);
 }
 
+TEST(MillRun, EachFaceKnowsTheToolOperationAndLineThatMadeIt) {
+    // T1 plunges (line 4) and cuts the slot (line 5); T2, a 4 mm ball, then cuts a shallow groove along y at x = 17,
+    // outside the part's slot (a gouge, on purpose) in operation 2 (line 9).
+    const std::string scene = std::string(kScene) +
+                              "[[tool]]\nnumber = 2\ntype = \"ball\"\ndiameter = 4\nflute_length = 6\nshank_length = 20\n";
+    const auto j = job_with("G21 G90\nT1 M6\nG0 X7 Y10 Z2\nG1 Z-3 F200\nG1 X13\nG0 Z5\nT2 M6\nG0 X17 Y3 Z-0.5\nG1 Y17\nG0 Z5\nM30\n",
+                            {}, scene);
+    const MillRun run = quiet_run(j->job);
+    EXPECT_EQ(run.cut_by.tools, (std::vector<int>{1, 2}));
+    const auto& P = run.verify.part_surface.positions;
+    size_t plunge = 0, slot = 0, groove = 0, top = 0;
+    for (size_t i = 0; i < P.size(); ++i) {
+        const Vec3d p(P[i]);
+        const bool floor = std::abs(p.z + 3) < 0.01;
+        if (floor && (p.x - 7) * (p.x - 7) + (p.y - 10) * (p.y - 10) < 2.5 * 2.5) {  // under the plunge (line 4)
+            EXPECT_EQ(run.cut_by.vertex_tool[i], 1);
+            EXPECT_EQ(run.cut_by.vertex_line[i], 4);
+            ++plunge;
+        } else if (floor && p.x > 10.5 && p.x < 12.5 && std::abs(p.y - 10) < 2) {  // swept by the slot's pass
+            EXPECT_EQ(run.cut_by.vertex_tool[i], 1);
+            EXPECT_EQ(run.cut_by.vertex_operation[i], 1);
+            EXPECT_EQ(run.cut_by.vertex_line[i], 5);
+            ++slot;
+        } else if (std::abs(p.z) < 0.01 && std::abs(p.x - 17) < 0.5 && p.y > 5 && p.y < 15) {  // the groove, over the top face
+            EXPECT_EQ(run.cut_by.vertex_tool[i], 2);
+            EXPECT_EQ(run.cut_by.vertex_operation[i], 2);
+            EXPECT_EQ(run.cut_by.vertex_line[i], 9);
+            ++groove;
+        } else if (std::abs(p.z) < 0.01 && p.x < 3 && p.y < 3) {  // the raw stock's top, never cut
+            EXPECT_EQ(run.cut_by.vertex_tool[i], 0);
+            ++top;
+        }
+    }
+    EXPECT_GT(plunge, 10u);
+    EXPECT_GT(slot, 10u);
+    EXPECT_GT(groove, 10u);
+    EXPECT_GT(top, 10u);
+}
+
 TEST(MillRun, InterruptedRunsVerifyWhatWasSimulated) {
     const auto j = job_with(kSlot);
     std::atomic<bool> cancel{true};

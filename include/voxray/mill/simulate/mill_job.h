@@ -11,6 +11,7 @@
 //     chord_tolerance = 0.01          # mm, arcs as chords (default: voxel / 10)
 //     skip_unsupported = false        # G-code lines the reader cannot take become warnings
 //     work_offsets = { G54 = [0, 0, 0] }
+//     colour_by = "deviation"         # the report's part views: "deviation" | "tool" | "operation"
 //     start = [30, 20, 10]            # the tool tip before the first move (default: 10 mm above
 //                                     # the middle of the stock's top)
 //     [mill.stock]
@@ -59,6 +60,7 @@ struct MillJob {
     bool skip_unsupported = false;
     std::map<int, Vec3d> work_offsets;  // 54..59
     std::optional<Vec3d> start;         // the tip before the first move; absent: above the stock
+    std::string colour_by = "deviation";  // the report's part views: deviation, tool or operation
     ToolTable tools;
     SceneDesc scene;           // the part, camera, lights, film: what the report renders
 

@@ -8,6 +8,7 @@
 
 #include "voxray/mill/simulate/mill_job.h"
 #include "voxray/mill/simulate/simulate.h"
+#include "voxray/mill/verify/cut_by.h"
 #include "voxray/mill/verify/verify.h"
 
 namespace voxray::mill {
@@ -24,6 +25,7 @@ struct MillRun {
     Volume part;          // the part's signed distance on stock->geometry(), mm, negative inside
     SimulateResult simulation;
     VerifyResult verify;
+    CutBy cut_by;         // which tool, operation and line made each face of the part's surface
     std::vector<std::string> warnings;  // G-code lines skipped, part mesh defects
     double seconds_part = 0.0, seconds_verify = 0.0;
 };
