@@ -15,7 +15,7 @@ cd "$work"
 check "the example scene passes with every file written" bash -c "
   '$voxray' mill '$source_dir/scenes/mill-pocket-boss.toml' -o example 2> err.txt &&
   grep -q PASS err.txt &&
-  for f in residue.nrrd thickness.nrrd labels.nrrd report.json report.html residue.png; do
+  for f in stock.nrrd residue.nrrd thickness.nrrd labels.nrrd part-thickness.ply report.json report.html part.png residue.png; do
     test -s example/\$f || { echo missing \$f; exit 1; }; done"
 check "the example's report.json: corner residue, scallops, no gouge" python3 -c "
 import json

@@ -178,12 +178,14 @@ void write_mill_outputs(const MillJob& job, const MillRun& run, const std::strin
     if (ec) throw Error(dir + ": cannot create the output folder: " + ec.message());
     auto path = [&](const std::string& name) { return (fs::path(dir) / name).string(); };
     const VerifyResult& v = run.verify;
-    Progress progress("report", options.renders ? 10 : 6, "files", options.quiet);
+    Progress progress("report", options.renders ? 11 : 7, "files", options.quiet);
     write_nrrd(v.residue, path("residue.nrrd"));
     progress.advance();
     write_nrrd(v.thickness, path("thickness.nrrd"));
     progress.advance();
     write_nrrd(v.labels, path("labels.nrrd"));
+    progress.advance();
+    write_nrrd(run.stock->to_volume(), path("stock.nrrd"));  // the remaining stock's signed distance
     progress.advance();
     // The part's surface with the residue thickness at each vertex (mm; negative: gouge depth).
     auto as_float = [](const std::vector<int>& values) { return std::vector<float>(values.begin(), values.end()); };
@@ -344,7 +346,7 @@ void write_mill_outputs(const MillJob& job, const MillRun& run, const std::strin
     hist.x_label = "thickness along the surface normal (mm): negative = gouge";
     hist.y_label = "area (mm²)";
     page.svg(report::svg_histogram(hist));
-    page.paragraph("Files: residue.nrrd (the residue's signed distance), thickness.nrrd, labels.nrrd (0 air, 1 part, 2 residue, "
+    page.paragraph("Files: stock.nrrd (the remaining stock's signed distance), residue.nrrd (the residue's), thickness.nrrd, labels.nrrd (0 air, 1 part, 2 residue, "
                    "3 gouge, 4 uncut stock, 5 part outside the raw stock), part-thickness.ply (the part's surface; vertex properties "
                    "thickness, tool, operation, gcode_line), report.json. "
                    "Command: " + options.command_line);

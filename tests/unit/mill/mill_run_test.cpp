@@ -254,7 +254,7 @@ TEST(MillRun, WritesEveryFileAndAReportThatNamesTheFigures) {
     o.render_height = 48;
     const std::string out = j->dir.file("out");
     write_mill_outputs(j->job, run, out, o);
-    for (const char* f : {"residue.nrrd", "thickness.nrrd", "labels.nrrd", "part-thickness.ply", "report.json", "report.html", "part.png", "residue.png"})
+    for (const char* f : {"stock.nrrd", "residue.nrrd", "thickness.nrrd", "labels.nrrd", "part-thickness.ply", "report.json", "report.html", "part.png", "residue.png"})
         EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
     const Volume labels = read_volume(out + "/labels.nrrd");
     EXPECT_EQ(labels.type(), VoxelType::u8);

@@ -1,4 +1,5 @@
 // What `voxray mill` writes into its output folder (issue 8 "Output"):
+//   stock.nrrd      f32, the remaining stock's signed distance (mm, negative in material, +-band)
 //   residue.nrrd    f32, the residue solid's signed distance (mm, negative inside residue)
 //   thickness.nrrd  f32, the residue layer's thickness through each residue voxel (mm)
 //   labels.nrrd     u8, verify.h's Label per voxel (air, part, residue, gouge, uncut stock)
