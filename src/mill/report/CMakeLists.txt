@@ -1,1 +1,1 @@
-target_sources(voxray_lib PRIVATE mill_report.cpp)
+target_sources(voxray_lib PRIVATE mill_report.cpp mill_json.cpp)
