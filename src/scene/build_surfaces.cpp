@@ -100,6 +100,15 @@ std::shared_ptr<const CsgSolid> build_csg_solid(const CsgDesc& c, std::vector<st
     return std::shared_ptr<const CsgSolid>(solid.get(), [solid, tracer](const CsgSolid*) {});
 }
 
+std::shared_ptr<TriangleMesh> scene_mesh_in_world(const MeshDesc& m, std::vector<std::string>& warnings) {
+    // Where it is drawn: units and transform applied to a copy of the vertices.
+    std::shared_ptr<TriangleMesh> mesh =
+        m.mesh ? std::make_shared<TriangleMesh>(*m.mesh) : load_mesh(m.file, "mesh '" + m.name + "'", m.loc, warnings);
+    const Mat4d world = m.world_from_object * glm::scale(Mat4d(1.0), Vec3d(m.mm_per_unit));
+    for (Vec3f& p : mesh->positions) p = Vec3f(Vec3d(world * glm::dvec4(Vec3d(p), 1.0)));
+    return mesh;
+}
+
 Volume voxelize_scene_object(const SceneDesc& desc, const VoxelizeSource& source, std::vector<std::string>& warnings) {
     std::vector<std::string> names;
     for (const CsgDesc& c : desc.solids) {
@@ -111,11 +120,7 @@ Volume voxelize_scene_object(const SceneDesc& desc, const VoxelizeSource& source
             names.push_back(m.name);
             continue;
         }
-        // Voxelized where it is drawn: units and transform applied to a copy of the vertices.
-        std::shared_ptr<TriangleMesh> mesh = load_mesh(m.file, "mesh '" + m.name + "'", m.loc, warnings);
-        const Mat4d world = m.world_from_object * glm::scale(Mat4d(1.0), Vec3d(m.mm_per_unit));
-        for (Vec3f& p : mesh->positions) p = Vec3f(Vec3d(world * glm::dvec4(Vec3d(p), 1.0)));
-        return voxelize_mesh(MeshBvh(std::move(mesh)), source.options);
+        return voxelize_mesh(MeshBvh(scene_mesh_in_world(m, warnings)), source.options);
     }
     const std::string hint = did_you_mean(source.object, names);
     throw Error(source.loc, "[volume.voxelize] object '" + source.object + "' is not a [[csg]] or [[mesh]] name of this scene" +

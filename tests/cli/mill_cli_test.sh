@@ -38,7 +38,8 @@ assert a['T3'] > a['T2'] > 100 and a['uncut'] > a['T3'], a
 check "the mill report opens in Chromium with every image" bash "$source_dir/scripts/check-report-in-browser.sh" example/report.html "$shot_dir/mill-report-screenshot.png"
 
 # The part is a whole 20 x 20 x 10 block (an STL): the slot the program cuts is a gouge, and the
-# ramp of line 6 deepens it to 4 mm.
+# ramp of line 6 deepens it to 4 mm below the top -- 3 mm from the nearest material left (the
+# slot's walls), which is the gouge's depth.
 cat > tools.toml <<'TOML'
 [[tool]]
 number = 1
@@ -63,17 +64,17 @@ with open("block.stl", "wb") as out:
         for p in t: out.write(struct.pack("<3f", *p))
         out.write(b"\0\0")
 PY
-check "the flag form: a program that cuts into the part exits 3 with the gouge's lines" bash -c "
+check "the flag form: a program that cuts into the part exits 3 with the gouge's depth and lines" bash -c "
   '$voxray' mill --gcode plunge.nc --part block.stl --tools tools.toml --stock box:0,0,-10,20,20,0 --voxel 0.2 \\
     --no-renders --json -q -o flags > flags.json; test \$? -eq 3 &&
   python3 -c \"
 import json
 j = json.load(open('flags.json'))
 assert j['verdict'] == 'fail' and j['gouges']['regions'] >= 1, j['gouges']
-assert abs(j['gouges']['max_depth_mm'] - 4.0) < 0.05, j['gouges']
+assert abs(j['gouges']['max_depth_mm'] - 3.0) < 0.1 + 0.01, j['gouges']  # half a 0.2 mm voxel
 lines = sorted({l for r in j['regions'] if r['type'] == 'gouge' for l in r['gcode_lines']})
 assert 6 in lines, lines
-\" && test -s flags/report.html"
+\" && test -s flags/report.html && test -s flags/part-mesh-thickness.ply"
 
 printf '[mill]\ngcode = "plunge.nc"\npart = "blok"\n[mill.stock]\nbox = { min = [0, 0, -10], max = [20, 20, 0] }\n[[mesh]]\nname = "block"\nfile = "block.stl"\n' > bad-part.toml
 check "an unknown part name cites file:line:col with a suggestion and writes nothing" bash -c "

@@ -135,6 +135,10 @@ void write_mill_outputs(const MillJob& job, const MillRun& run, const std::strin
                 VertexScalar{"operation", as_float(run.cut_by.vertex_operation)},
                 VertexScalar{"gcode_line", as_float(run.cut_by.vertex_line)}});
     progress.advance();
+    if (run.part_mesh) {  // a mesh part: the thickness on its own vertices too
+        write_mesh(*run.part_mesh, path("part-mesh-thickness.ply"), {VertexScalar{"thickness", run.part_mesh_thickness}});
+        progress.advance();
+    }
     const nlohmann::json json = mill_json(job, run);
     write_text_atomically(path("report.json"), json.dump(2) + "\n");
     progress.advance();
@@ -289,7 +293,7 @@ void write_mill_outputs(const MillJob& job, const MillRun& run, const std::strin
     page.svg(report::svg_histogram(hist));
     page.paragraph("Files: stock.nrrd (the remaining stock's signed distance), residue.nrrd (the residue's), thickness.nrrd, labels.nrrd (0 air, 1 part, 2 residue, "
                    "3 gouge, 4 uncut stock, 5 part outside the raw stock), part-thickness.ply (the part's surface; vertex properties "
-                   "thickness, tool, operation, gcode_line), report.json. "
+                   "thickness, tool, operation, gcode_line), part-mesh-thickness.ply (a mesh part's own vertices), report.json. "
                    "Command: " + options.command_line);
     page.write(path("report.html"));
     progress.advance();

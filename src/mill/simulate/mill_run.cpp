@@ -86,6 +86,12 @@ MillRun run_mill(const MillJob& job, const MillRunOptions& options) {
     run.verify = verify_part(*run.stock, run.initial, run.part, vopts);
     attribute_gouges(run.verify.regions, run.program, job.tools, job.chords());
     run.cut_by = cut_by(run.verify, run.program, job.tools, job.chords(), job.voxel);
+    for (const MeshDesc& m : job.scene.meshes)
+        if (m.name == job.part) {
+            std::vector<std::string> again;  // its reader warnings were said when it was voxelized
+            run.part_mesh = scene_mesh_in_world(m, again);
+            run.part_mesh_thickness = thickness_at_vertices(*run.stock, run.initial, run.part, *run.part_mesh);
+        }
     run.seconds_verify = since(t_verify);
     return run;
 }

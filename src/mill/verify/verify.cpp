@@ -136,21 +136,7 @@ VerifyResult verify_part(const Stock& stock, const Stock::Sdf& initial, const Vo
     iso.iso = 0.f;
     r.part_surface = extract_isosurface(inside, iso);
     const Sampler<float> sampler(part);
-    const Vec3d extent = Vec3d(g.dims - 1) * h;
-    const double max_mm = glm::length(extent);
-    r.vertex_thickness.resize(r.part_surface.positions.size());
-    tbb::parallel_for(size_t(0), r.part_surface.positions.size(), [&](size_t i) {
-        const Vec3d p(r.part_surface.positions[i]);
-        const Vec3f q(g.index_from_world(p));
-        Vec3d grad = Vec3d(sampler.gradient(q));
-        const double len = glm::length(grad);
-        if (!(len > 0)) {
-            r.vertex_thickness[i] = 0.f;
-            return;
-        }
-        r.vertex_thickness[i] = initial(p) > 0.05 * h ? std::numeric_limits<float>::quiet_NaN()
-                                                     : float(thickness_along_normal(stock, p, grad / len, max_mm));
-    });
+    r.vertex_thickness = thickness_at_vertices(stock, initial, part, r.part_surface);
     std::vector<float> deviation(r.vertex_thickness.size());
     for (size_t i = 0; i < deviation.size(); ++i) {
         deviation[i] = float(r.vertex_thickness[i] - options.allowance);  // NaN stays NaN: no data
@@ -182,6 +168,52 @@ VerifyResult verify_part(const Stock& stock, const Stock::Sdf& initial, const Vo
         r.regions.push_back(std::move(m));
     }
     return r;
+}
+
+std::vector<float> thickness_at_vertices(const Stock& stock, const Stock::Sdf& initial, const Volume& part,
+                                         const TriangleMesh& mesh) {
+    const GridGeometry& g = stock.geometry();
+    const double h = stock.voxel_size();
+    const Sampler<float> sampler(part);
+    const double max_mm = glm::length(Vec3d(g.dims - 1) * h);
+    // A gouge's depth is the distance from the design surface to the nearest remaining material:
+    // phi itself inside the narrow band (sub-voxel), beyond it the distance transform of the
+    // material voxels (to half a voxel) -- or the depth along the inward normal (sub-voxel) when
+    // that agrees with it within a voxel, as for a plunge or an overcut face. Along the normal
+    // alone it would be ill-posed: a side face whose slab was cut away reads the part's width.
+    std::vector<uint8_t> material(g.voxel_count());
+    for (int k = 0; k < g.dims.z; ++k)
+        for (int j = 0; j < g.dims.y; ++j)
+            for (int i = 0; i < g.dims.x; ++i) material[(size_t(k) * g.dims.y + j) * g.dims.x + i] = stock.sdf(i, j, k) < 0;
+    const std::vector<float> to_material = distance_to(material, g);
+    auto gouge_depth = [&](const Vec3d& p, double phi) {
+        if (phi < stock.band() - h) return phi;
+        const Vec3i v = glm::clamp(Vec3i(glm::round(g.index_from_world(p))), Vec3i(0), g.dims - 1);
+        return std::max(phi, double(to_material[(size_t(v.z) * g.dims.y + v.y) * g.dims.x + v.x]));
+    };
+    std::vector<float> out(mesh.positions.size());
+    tbb::parallel_for(size_t(0), mesh.positions.size(), [&](size_t i) {
+        const Vec3d p(mesh.positions[i]);
+        const Vec3d q = g.index_from_world(p);
+        const bool in_grid = q.x >= 0 && q.y >= 0 && q.z >= 0 && q.x <= g.dims.x - 1 && q.y <= g.dims.y - 1 && q.z <= g.dims.z - 1;
+        const Vec3d grad = in_grid ? Vec3d(sampler.gradient(Vec3f(q))) : Vec3d(0.0);
+        const double len = glm::length(grad);
+        // Outside the raw stock (beyond 0.05 voxel: the surface's own extraction error) there is
+        // nothing to measure.
+        if (!(len > 0) || initial(p) > 0.05 * h) {
+            out[i] = std::numeric_limits<float>::quiet_NaN();
+            return;
+        }
+        const double phi = stock.sample(p);
+        const double along = thickness_along_normal(stock, p, grad / len, max_mm);
+        if (phi <= 0) {
+            out[i] = float(along);
+            return;
+        }
+        const double nearest = gouge_depth(p, phi);
+        out[i] = float(-(-along <= nearest + h ? -along : nearest));
+    });
+    return out;
 }
 
 void attribute_gouges(std::vector<MillRegion>& regions, const GcodeProgram& program, const ToolTable& tools,

@@ -9,6 +9,7 @@
 
 #include "../io/io_test_util.h"
 #include "voxray/mill/report/mill_report.h"
+#include "voxray/mesh/write_mesh.h"
 #include "voxray/mill/simulate/mill_run.h"
 
 using namespace voxray;
@@ -223,6 +224,57 @@ TEST(MillRun, EachFaceKnowsTheToolOperationAndLineThatMadeIt) {
     EXPECT_GT(slot, 10u);
     EXPECT_GT(groove, 10u);
     EXPECT_GT(top, 10u);
+}
+
+TEST(MillRun, AMeshPartGetsTheThicknessAtItsOwnVertices) {
+    // The part is the whole block as a mesh whose top and bottom faces are 5 x 5 grids of
+    // vertices (the sides meet them at T-junctions: closed, as the voxelizer needs); the program
+    // faces the top 0.5 mm down (rows 4 mm apart with a 6 mm flat, past every edge). The top
+    // face's inner vertices lie 0.5 mm above the cut (thickness -0.5: a gouge), the bottom's on
+    // the untouched stock face (0). (At the corners the normal is the diagonal of the three
+    // faces: no single thickness.)
+    test::TempDir dir;
+    TriangleMesh block;
+    auto grid_face = [&](float z, bool up) {
+        const uint32_t base = uint32_t(block.positions.size());
+        for (int j = 0; j <= 4; ++j)
+            for (int i = 0; i <= 4; ++i) block.positions.push_back(Vec3f(5.f * i, 5.f * j, z));
+        for (uint32_t j = 0; j < 4; ++j)
+            for (uint32_t i = 0; i < 4; ++i) {
+                const uint32_t a = base + j * 5 + i, b = a + 1, c = a + 6, d = a + 5;
+                if (up) block.triangles.insert(block.triangles.end(), {Triangle(a, b, c), Triangle(a, c, d)});
+                else block.triangles.insert(block.triangles.end(), {Triangle(a, c, b), Triangle(a, d, c)});
+            }
+    };
+    grid_face(-10.f, false);  // vertices 0..24
+    grid_face(0.f, true);     // 25..49
+    const uint32_t c0 = 0, c1 = 4, c2 = 24, c3 = 20, t0 = 25, t1 = 29, t2 = 49, t3 = 45;  // the corners
+    block.triangles.insert(block.triangles.end(), {Triangle(c0, c1, t1), Triangle(c0, t1, t0), Triangle(c1, c2, t2), Triangle(c1, t2, t1),
+                                                   Triangle(c2, c3, t3), Triangle(c2, t3, t2), Triangle(c3, c0, t0), Triangle(c3, t0, t3)});
+    write_mesh(block, dir.file("block.stl"));
+    std::string program = "G21 G90\nT1 M6\nG0 X-4 Y-2 Z2\nG1 Z-0.5 F300\n";
+    for (int row = 0; row <= 6; ++row)
+        program += "G1 Y" + std::to_string(-2 + 4 * row) + "\nG1 X" + std::string(row % 2 ? "-4" : "24") + "\n";
+    program += "G0 Z5\nM30\n";
+    std::string scene = kScene;
+    scene = scene.substr(0, scene.find("[[csg]]")) + "[[mesh]]\nname = \"slotted\"\nfile = \"block.stl\"\n";
+    std::ofstream(dir.file("prog.nc")) << program;
+    std::ofstream(dir.file("scene.toml")) << scene;
+    const MillRun run = quiet_run(load_mill_job(dir.file("scene.toml")));
+    ASSERT_TRUE(run.part_mesh);
+    ASSERT_EQ(run.part_mesh_thickness.size(), run.part_mesh->positions.size());
+    int checked = 0;
+    for (size_t i = 0; i < run.part_mesh->positions.size(); ++i) {
+        const Vec3f p = run.part_mesh->positions[i];
+        if (p.x < 1 || p.x > 19 || p.y < 1 || p.y > 19) continue;  // the inner 3 x 3 of each grid
+        EXPECT_NEAR(run.part_mesh_thickness[i], p.z == 0.f ? -0.5f : 0.f, 0.01) << "vertex " << i << " z " << p.z;
+        ++checked;
+    }
+    EXPECT_EQ(checked, 18);
+    // Every point of the removed slab's design surface lies 0.5 mm from what is left; near the
+    // block's edges the normal tilts and the depth along it may be taken (it agrees within the
+    // voxel the rule allows).
+    EXPECT_NEAR(run.verify.max_gouge_depth, 0.5, 0.1 + 0.01);
 }
 
 TEST(MillRun, InterruptedRunsVerifyWhatWasSimulated) {

@@ -26,6 +26,9 @@ struct MillRun {
     SimulateResult simulation;
     VerifyResult verify;
     CutBy cut_by;         // which tool, operation and line made each face of the part's surface
+    // A [[mesh]] part: its own triangles (world mm) and the thickness at their vertices.
+    std::shared_ptr<const TriangleMesh> part_mesh;
+    std::vector<float> part_mesh_thickness;
     std::vector<std::string> warnings;  // G-code lines skipped, part mesh defects
     double seconds_part = 0.0, seconds_verify = 0.0;
 };

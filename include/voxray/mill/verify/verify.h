@@ -4,10 +4,12 @@
 //   residue  stock material outside the part: phi < 0 and part > 0
 //   gouge    part material the tool removed:   phi > 0 and part < 0
 //
-// Thickness is measured along the part's surface normal: from each vertex of the part's surface
-// (extracted from its signed distance, sub-voxel) the stock's surface is found by sphere tracing
-// phi outwards (residue thickness > 0) or, where the vertex lies in air, inwards (gouge depth,
-// reported as a negative thickness), refined by bisection on trilinear phi to 1e-3 voxel.
+// Residue thickness is measured along the part's surface normal: from each vertex of the part's
+// surface (extracted from its signed distance, sub-voxel) the stock's surface is found by sphere
+// tracing phi outwards, refined by bisection on trilinear phi to 1e-3 voxel. Where the vertex
+// lies in air (a gouge) its depth -- reported as a negative thickness -- is the distance to the
+// nearest remaining material: phi within the narrow band, a distance transform beyond (to half
+// a voxel), or the inward depth along the normal when that agrees with it within a voxel.
 //
 // Tolerance zones, as CAM verifiers show them, on the deviation d = thickness - allowance with
 // the tolerance t:
@@ -92,6 +94,13 @@ VerifyResult verify_part(const Stock& stock, const Stock::Sdf& initial, const Vo
 // > 0 the distance to the stock surface outwards through residue, < 0 minus the depth of air
 // inwards (a gouge), 0 when p lies on the stock surface. Searches at most max_mm.
 double thickness_along_normal(const Stock& stock, const Vec3d& p, const Vec3d& n, double max_mm);
+
+// The thickness (gouges: minus the depth) at the vertices of a mesh of the part (a [[mesh]] part's own triangles:
+// per-vertex residue on the part mesh), normals from the part's signed distance; NaN where the
+// vertex lies outside the raw stock. The regions and statistics stay on VerifyResult's dense
+// extracted surface: a CAD mesh's large triangles would miss what happens inside them.
+std::vector<float> thickness_at_vertices(const Stock& stock, const Stock::Sdf& initial, const Volume& part,
+                                         const TriangleMesh& mesh);
 
 // For each gouge region: the G-code lines whose cutter, swept along the move (arcs as chords),
 // contains the region's `inside` point.
