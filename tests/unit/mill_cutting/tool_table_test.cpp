@@ -2,8 +2,7 @@
 // tests/data/malformed-tools failing with the message EXPECTED.tsv gives.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
+#include "../corpus_test_util.h"
 
 #include "voxray/mill/cutting/tool_table.h"
 
@@ -60,30 +59,14 @@ TEST(MillToolTable, ReadsEveryKeyAndDefaults) {
 }
 
 TEST(MillToolTable, MalformedTablesFailWithTheirMessage) {
-    const std::string dir = std::string(VOXRAY_TEST_DATA_DIR) + "/malformed-tools";
-    std::ifstream expected_file(dir + "/EXPECTED.tsv");
-    ASSERT_TRUE(expected_file) << "missing " << dir << "/EXPECTED.tsv";
-    std::string line;
-    int checked = 0;
-    while (std::getline(expected_file, line)) {
-        if (line.empty() || line[0] == '#') continue;
-        const size_t tab = line.find('\t');
-        ASSERT_NE(tab, std::string::npos) << line;
-        const std::string name = line.substr(0, tab), expected = line.substr(tab + 1);
-        std::string message = "(no error)";
-        try {
-            read_tool_table_file(dir + "/" + name);
-        } catch (const Error& e) {
-            message = e.what();
-        }
-        EXPECT_NE(message.find(expected), std::string::npos) << name << "\n  got: " << message << "\n  want: " << expected;
-        EXPECT_NE(message.find(name), std::string::npos) << "the message must name the file: " << message;
-        ++checked;
-    }
+    const int checked = test::for_each_corpus_entry(
+        std::string(VOXRAY_TEST_DATA_DIR) + "/malformed-tools", ".toml",
+        [](const std::string& path, const std::string& name, const std::string& expected) {
+            const std::string message = test::error_message([&] { read_tool_table_file(path); });
+            EXPECT_NE(message.find(expected), std::string::npos) << name << "\n  got: " << message << "\n  want: " << expected;
+            EXPECT_NE(message.find(name), std::string::npos) << "the message must name the file: " << message;
+        });
     EXPECT_GE(checked, 20);
-    int files = 0;
-    for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.path().extension() == ".toml";
-    EXPECT_EQ(files, checked) << "every .toml in the folder is listed in EXPECTED.tsv";
 }
 
 TEST(MillToolTable, MissingFileIsAnError) {
