@@ -40,7 +40,8 @@ public:
           m_aov_threshold(scene.desc.render.aov_threshold), m_classifier_needs_gradient(obj.opacity.needs_gradient()),
           m_lights(resolve_lights(palette.lights, camera_forward)), m_cue(scene.desc.render.depth_cue),
           m_background(palette.background), m_white(palette.white),
-          m_gradient_normalisation(obj.gradient_normalisation), m_zero_gradient(obj.zero_gradient) {
+          m_gradient_normalisation(obj.gradient_normalisation), m_zero_gradient(obj.zero_gradient),
+          m_step_ratio(obj.opacity_step_ratio()) {
         // Multifield classification: opacity (and the shading gradient, which follows the
         // opacity) and colour may come from other fields.
         if (obj.opacity_field >= 0) {
@@ -91,7 +92,7 @@ public:
                 a = m_obj.opacity(f, 0.f);
             }
             if (a <= 0.f) return true;
-            a = correct_opacity(a, m_obj.step_voxels);
+            a = correct_opacity(a, m_step_ratio);
             const Material m = m_material(material_value(p, f));
             const bool need_gradient = m_obj.shading || (!st.aov_set && st.alpha + (1.f - st.alpha) * a >= m_aov_threshold);
             if (need_gradient && !have_gradient) gradient = opacity_gradient(p);
@@ -139,7 +140,7 @@ public:
             float a = m_classifier_needs_gradient ? m_obj.opacity(f, glm::length(opacity_gradient(p)) * m_gradient_normalisation)
                                                   : m_obj.opacity(f, 0.f);
             if (a <= 0.f) return true;
-            transmitted *= 1.f - correct_opacity(a, m_obj.step_voxels);
+            transmitted *= 1.f - correct_opacity(a, m_step_ratio);
             return transmitted > 0.01f;
         };
         counters.skipped_cells += march_ray(m_obj.macrocells, part, m_frame.dt, 0.f, visit, sample);
@@ -171,6 +172,7 @@ private:
     Vec3f m_white;
     float m_gradient_normalisation;
     float m_zero_gradient;
+    float m_step_ratio;  // step / opacity unit distance: the exponent of the opacity correction
     std::optional<FieldProbe> m_opacity_probe, m_material_probe;
 };
 

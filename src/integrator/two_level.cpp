@@ -57,7 +57,7 @@ public:
     TwoLevelIntegrator(const VolumeObject& obj, const RenderScene& scene, const ScenePalette& palette, const Vec3f& camera_forward)
         : m_obj(obj), m_set(*obj.objects), m_frame(obj), m_sampler(obj.volume, obj.sampling, obj.sampling_data.get()),
           m_global(scene.desc.render.two_level_global), m_lights(resolve_lights(palette.lights, camera_forward)),
-          m_white(palette.white) {
+          m_white(palette.white), m_step_ratio(obj.opacity_step_ratio()) {
         const size_t v = size_t(&obj - scene.volumes.data());
         m_materials = palette.object_materials.at(v);
         m_colors = palette.object_colors.at(v);
@@ -165,7 +165,7 @@ private:
                 const OpacityClassifier& tf = od.classifier ? *od.classifier : m_obj.opacity;
                 float a = tf(f, glm::length(gradient) * m_obj.gradient_normalisation);
                 if (!(a > 0.f)) return;
-                a = correct_opacity(a, m_obj.step_voxels) * modulation(od, s.object, f, p, gradient);
+                a = correct_opacity(a, m_step_ratio) * modulation(od, s.object, f, p, gradient);
                 const Material m = m_materials[s.object](f);
                 Vec3f c;
                 if (m_obj.shading) {
@@ -252,6 +252,7 @@ private:
     TwoLevelGlobal m_global;
     ResolvedLights m_lights;
     Vec3f m_white;
+    float m_step_ratio;  // step / opacity unit distance
     std::vector<LinearMaterial> m_materials;
     std::vector<Vec3f> m_colors;
 };

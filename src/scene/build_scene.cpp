@@ -263,6 +263,7 @@ RenderScene build_scene_from(const SceneDesc& desc, std::vector<Volume> volumes,
         obj.material = in_film(d.material ? *d.material : default_material(material_values.min_value(), material_values.max_value()), to_film);
         if (desc.film.colour == ColourMode::luv) obj.material.interpolate_colour_in_luv(desc.film.working_space);
         obj.step_voxels = d.step;
+        obj.opacity_unit_mm = d.opacity_unit_distance ? *d.opacity_unit_distance : float(obj.volume.geometry().min_spacing());
         obj.jitter = d.jitter;
         obj.shading = d.shading;
         obj.termination = d.termination;
@@ -284,7 +285,7 @@ RenderScene build_scene_from(const SceneDesc& desc, std::vector<Volume> volumes,
             f.gradient_normalisation = g > 0.0 ? float(1.0 / g) : 0.f;
             obj.opacity.set_gradient_max(float(g * f.volume->geometry().min_spacing()));
         }
-        obj.macrocells = MacrocellGrid(obj.volume);
+        obj.macrocells = MacrocellGrid(obj.volume, obj.sampling, obj.sampling_data.get());
         obj.occupied = obj.opacity_field >= 0
                            ? field_occupancy(obj, scene.fields[size_t(obj.opacity_field)], obj.opacity)
                            : obj.macrocells.occupancy([&](float a, float b) { return obj.opacity.max_alpha(a, b); });

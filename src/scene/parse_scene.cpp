@@ -98,6 +98,7 @@ VolumeDesc parse_volume(TableReader r, const std::string& scene_path, int index)
     v.name = r.string("name").value_or("volume" + std::to_string(index));
     scene::parse_volume_source(r, scene_path, v, "volume");
     if (auto s = r.number("step", 1e-3, 64.0)) v.step = float(*s);
+    if (auto s = r.number("opacity_unit_distance", 1e-6, 1e6)) v.opacity_unit_distance = float(*s);
     if (auto s = r.boolean("jitter")) v.jitter = *s;
     if (auto s = r.boolean("shading")) v.shading = *s;
     if (auto s = r.number("termination", 0.0, 1.0)) v.termination = float(*s);
@@ -205,7 +206,7 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
             if (!t) throw Error(scene::loc_of(n, path), "volume: expected [[volume]] tables");
             scene.volumes.push_back(parse_volume(
                 TableReader(*t, path, "[[volume]] #" + std::to_string(i),
-                            with_keys({"name", "step", "jitter", "shading", "termination", "clip", "opacity", "material"},
+                            with_keys({"name", "step", "opacity_unit_distance", "jitter", "shading", "termination", "clip", "opacity", "material"},
                                       with_keys(scene::volume_source_keys(), scene::object_volume_keys()))),
                 path, i));
         }

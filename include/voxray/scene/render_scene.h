@@ -50,6 +50,12 @@ struct VolumeObject {
     MacrocellGrid macrocells;
     std::vector<uint8_t> occupied;  // per macrocell: any opacity under this classification?
     float step_voxels = 0.5f;
+    // The length (mm) over which a classifier's alpha is the opacity (opacity_unit_distance;
+    // the smallest spacing by default). A ray-caster step of dt mm sees 1 - (1 - alpha)^(dt/l),
+    // the path tracer's extinction is -ln(1 - alpha) / l.
+    float opacity_unit_mm = 1.f;
+    // dt / opacity_unit_mm: the exponent of the ray caster's opacity correction.
+    float opacity_step_ratio() const { return step_voxels * float(volume.geometry().min_spacing()) / opacity_unit_mm; }
     bool jitter = false;
     bool shading = true;
     float termination = 0.99f;

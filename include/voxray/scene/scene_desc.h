@@ -74,6 +74,9 @@ struct VolumeDesc {
     SamplingDesc sampling;               // reconstruction filter and gradient estimator
     std::vector<FilterDesc> filters;     // manipulation stage, applied in order on load
     float step = 0.5f;                   // voxels (of the smallest spacing)
+    // The length (mm) a classifier's alpha is the opacity of (VTK's scalar opacity unit
+    // distance); absent: the volume's smallest spacing, i.e. one voxel.
+    std::optional<float> opacity_unit_distance;
     bool jitter = false;                 // randomise each ray's first sample within one step
     bool shading = true;
     float termination = 0.99f;           // early ray termination at this accumulated opacity

@@ -1,27 +1,46 @@
-// Min/max of the voxel values over coarse cells, for empty-space skipping. A cell of size C
-// covers index range [c*C, (c+1)*C] on each axis (both ends: trilinear samples inside the cell
-// are convex combinations of exactly those voxels), so a classifier that is transparent over
-// [min, max] is transparent for every sample in the cell. NaN voxels are ignored.
+// Bounds of the reconstructed field over coarse cells, for empty-space skipping (the ray caster)
+// and majorants (the path tracer). A cell of size C covers index range [c*C, (c+1)*C] on each
+// axis, and [min, max] bounds every value the volume's reconstruction filter can return at a
+// point of that range -- not just the voxels in it:
+//   nearest, trilinear      the voxels of [c*C, (c+1)*C] (both ends: trilinear samples are convex
+//                           combinations of exactly those voxels)
+//   tricubic B-spline       the voxels of [c*C - 1, (c+1)*C + 1] (the 4-tap support reaches one
+//                           voxel further; non-negative weights keep it a convex combination),
+//                           or with prefilter the B-spline coefficients over that range
+//   Catmull-Rom             that range widened by 0.4766 (max - min) on both sides: the filter
+//                           has negative lobes, up to (1.25^3 - 1) / 2 of the weight
+// so a classifier that is transparent over [min, max] is transparent at every sample in the
+// cell. NaN voxels are ignored. tests/unit/volume/macrocell_bounds_test.cpp samples every filter
+// at random points of every cell against these bounds.
 #pragma once
 
 #include <vector>
 
 #include "voxray/core/math.h"
+#include "voxray/volume/sampling.h"
 #include "voxray/volume/volume.h"
 
 namespace voxray {
 
+struct SamplingData;
+
 class MacrocellGrid {
 public:
     static constexpr int kCellSize = 8;
+    // The negative weight a Catmull-Rom tensor filter can carry: per axis |w0| + |w3| <= 1/8,
+    // so sum |w| <= 1.25^3 and the negative part is at most (1.25^3 - 1) / 2.
+    static constexpr float kCatmullRomOvershoot = 0.4765625f;
 
     MacrocellGrid() = default;
-    explicit MacrocellGrid(const Volume& volume);  // parallel over cell slabs
+    // Parallel over cell slabs. `data` holds the prefiltered coefficients when the sampling
+    // asks for them (prepare_sampling).
+    explicit MacrocellGrid(const Volume& volume, const SamplingDesc& sampling = {}, const SamplingData* data = nullptr);
 
     const Vec3i& cells() const { return m_cells; }
     size_t cell_index(int x, int y, int z) const {
         return (size_t(z) * size_t(m_cells.y) + size_t(y)) * size_t(m_cells.x) + size_t(x);
     }
+    size_t cell_count() const { return m_min.size(); }
     float min(size_t cell) const { return m_min[cell]; }
     float max(size_t cell) const { return m_max[cell]; }
 
