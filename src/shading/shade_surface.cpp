@@ -49,7 +49,7 @@ Vec3f shade_surface(const SurfaceMaterial& m, const Vec3f& n, const Vec3f& posit
         const float ndl = glm::dot(n, l);
         if (ndl <= 0.f) continue;
         const Vec3f radiance = light.radiance() * vis;
-        if (m.model == SurfaceModel::pbr) {
+        if (m.model != SurfaceModel::blinn_phong) {  // the path tracer's models shade with the pbr lobe here
             out += radiance * pbr_lobe(m, n, l, ctx.to_viewer, ndl);
         } else {
             const Vec3f h = glm::normalize(l + ctx.to_viewer);

@@ -3,12 +3,18 @@
 // an opacity for translucent surfaces composited with the volume around them.
 #pragma once
 
+#include <string>
+
 #include "voxray/core/math.h"
 #include "voxray/shading/blinn_phong.h"
 
 namespace voxray {
 
-enum class SurfaceModel { blinn_phong, pbr };
+// blinn_phong and pbr are the ray caster's models; the path tracer maps them to BSDFs
+// (shading/bsdf/surface_bsdf.h) and has four of its own: lambertian, conductor (rough metal,
+// GGX), dielectric (rough glass/resin: reflection and refraction) and plastic (a dielectric
+// coating over a diffuse base). The ray caster shades those four with the pbr lobe.
+enum class SurfaceModel { blinn_phong, pbr, lambertian, conductor, dielectric, plastic };
 
 struct SurfaceMaterial {
     SurfaceModel model = SurfaceModel::blinn_phong;
@@ -19,6 +25,9 @@ struct SurfaceMaterial {
     // pbr
     float roughness = 0.4f;         // GGX alpha = roughness^2
     float metallic = 0.f;           // 0: dielectric with F0 = 0.04; 1: F0 = color
+    // path tracer models
+    float ior = 1.5f;               // dielectric, plastic: index of refraction inside / outside
+    std::string metal;              // conductor: a named metal's complex IOR; empty: F0 = color (Schlick)
 };
 
 // Radiance leaving a surface point towards the viewer. `normal` faces the viewer (the caller

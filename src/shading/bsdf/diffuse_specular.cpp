@@ -1,0 +1,69 @@
+// The coupled diffuse + GGX specular BSDF (shading/bsdf/diffuse_specular.h).
+#include "voxray/shading/bsdf/diffuse_specular.h"
+
+#include "voxray/shading/bsdf/fresnel.h"
+
+namespace voxray {
+
+namespace {
+constexpr float kDiffuseNorm = 21.f / (20.f * kPiF);  // 1 / integral of (1 - (1 - mu)^5) 2 mu dmu, over pi
+}
+
+float DiffuseSpecular::specular_probability(float cos_o) const {
+    const float w_s = average(fresnel_schlick(m_f0, cos_o));
+    const float w_d = average(m_diffuse) * diffuse_coupling(cos_o);
+    return w_s + w_d > 0.f ? w_s / (w_s + w_d) : 1.f;
+}
+
+BsdfEval DiffuseSpecular::eval(const Vec3f& wo, const Vec3f& wi, TransportMode) const {
+    if (grazing(wo) || !same_hemisphere(wo, wi)) return {};
+    const Vec3f o = wo.z < 0.f ? flip_z(wo) : wo;
+    const Vec3f i = wo.z < 0.f ? flip_z(wi) : wi;
+    const float p_s = specular_probability(o.z);
+    BsdfEval e;
+    e.f_cos = m_diffuse * (kDiffuseNorm * diffuse_coupling(i.z) * diffuse_coupling(o.z) * i.z);
+    e.pdf = (1.f - p_s) * i.z * kInvPiF;
+    if (!m_distrib.effectively_smooth()) {
+        const Vec3f m = glm::normalize(o + i);
+        const float d = m_distrib.d(m);
+        const float inv_4cos_o = 1.f / (4.f * o.z);
+        e.f_cos += fresnel_schlick(m_f0, glm::dot(o, m)) * (d * m_distrib.g2(o, i) * inv_4cos_o);
+        e.pdf += p_s * m_distrib.g1(o) * d * inv_4cos_o;
+    }
+    return e;
+}
+
+BsdfSample DiffuseSpecular::sample(const Vec3f& wo, float u_lobe, Vec2f u, TransportMode mode) const {
+    if (grazing(wo)) return {};
+    const bool below = wo.z < 0.f;
+    const Vec3f o = below ? flip_z(wo) : wo;
+    const float p_s = specular_probability(o.z);
+    BsdfSample s;
+    if (u_lobe < p_s && m_distrib.effectively_smooth()) {
+        s.wi = reflect_z(o);
+        s.weight = fresnel_schlick(m_f0, o.z) / p_s;
+        s.pdf = p_s;
+        s.lobe = BsdfLobe::reflection | BsdfLobe::specular;
+    } else {
+        Vec3f i;
+        if (u_lobe < p_s) {
+            const Vec3f m = m_distrib.sample_visible(o, u);
+            if (!(glm::dot(o, m) > 0.f)) return {};
+            i = reflect(o, m);
+            s.lobe = BsdfLobe::reflection | BsdfLobe::glossy;
+        } else {
+            i = sample_cosine_hemisphere(u);
+            s.lobe = BsdfLobe::reflection | BsdfLobe::diffuse;
+        }
+        if (!(i.z > 0.f)) return {};
+        const BsdfEval e = eval(o, i, mode);  // one-sample mixture: whole f over whole pdf
+        if (!(e.pdf > 0.f) || std::isinf(e.pdf)) return {};
+        s.wi = i;
+        s.weight = e.f_cos / e.pdf;
+        s.pdf = e.pdf;
+    }
+    if (below) s.wi = flip_z(s.wi);
+    return s;
+}
+
+}  // namespace voxray

@@ -1,0 +1,75 @@
+// The rough plastic (shading/bsdf/rough_plastic.h).
+#include "voxray/shading/bsdf/rough_plastic.h"
+
+#include "voxray/shading/bsdf/fresnel.h"
+
+namespace voxray {
+
+RoughPlastic::RoughPlastic(const Vec3f& diffuse, float eta, float alpha)
+    : m_diffuse(glm::clamp(diffuse, Vec3f(0.f), Vec3f(1.f))), m_eta(eta > 0.f ? eta : 1.f), m_distrib(alpha) {
+    m_f_int = diffuse_fresnel_internal(m_eta);
+    const Vec3f denom = Vec3f(1.f) - m_diffuse * m_f_int;  // > 0: rho <= 1 and F_int < 1
+    m_diffuse_scale = m_diffuse / (kPiF * m_eta * m_eta * denom);
+    m_diffuse_weight = average(m_diffuse * (1.f - m_f_int) / denom);
+}
+
+float RoughPlastic::specular_probability(float f_o) const {
+    const float w_s = f_o, w_d = (1.f - f_o) * m_diffuse_weight;
+    return w_s + w_d > 0.f ? w_s / (w_s + w_d) : 1.f;
+}
+
+BsdfEval RoughPlastic::eval(const Vec3f& wo, const Vec3f& wi, TransportMode) const {
+    if (grazing(wo) || !same_hemisphere(wo, wi)) return {};
+    const Vec3f o = wo.z < 0.f ? flip_z(wo) : wo;
+    const Vec3f i = wo.z < 0.f ? flip_z(wi) : wi;
+    const float f_o = fresnel_dielectric(o.z, m_eta), f_i = fresnel_dielectric(i.z, m_eta);
+    const float p_s = specular_probability(f_o);
+    BsdfEval e;
+    e.f_cos = m_diffuse_scale * ((1.f - f_i) * (1.f - f_o) * i.z);
+    e.pdf = (1.f - p_s) * i.z * kInvPiF;
+    if (!m_distrib.effectively_smooth()) {
+        const Vec3f m = glm::normalize(o + i);
+        const float d = m_distrib.d(m);
+        const float inv_4cos_o = 1.f / (4.f * o.z);
+        e.f_cos += Vec3f(fresnel_dielectric(glm::dot(o, m), m_eta) * d * m_distrib.g2(o, i) * inv_4cos_o);
+        e.pdf += p_s * m_distrib.g1(o) * d * inv_4cos_o;
+    }
+    return e;
+}
+
+BsdfSample RoughPlastic::sample(const Vec3f& wo, float u_lobe, Vec2f u, TransportMode mode) const {
+    if (grazing(wo)) return {};
+    const bool below = wo.z < 0.f;
+    const Vec3f o = below ? flip_z(wo) : wo;
+    const float f_o = fresnel_dielectric(o.z, m_eta);
+    const float p_s = specular_probability(f_o);
+    BsdfSample s;
+    if (u_lobe < p_s && m_distrib.effectively_smooth()) {
+        s.wi = reflect_z(o);
+        s.weight = Vec3f(f_o / p_s);
+        s.pdf = p_s;
+        s.lobe = BsdfLobe::reflection | BsdfLobe::specular;
+    } else {
+        Vec3f i;
+        if (u_lobe < p_s) {
+            const Vec3f m = m_distrib.sample_visible(o, u);
+            if (!(glm::dot(o, m) > 0.f)) return {};
+            i = reflect(o, m);
+            s.lobe = BsdfLobe::reflection | BsdfLobe::glossy;
+        } else {
+            i = sample_cosine_hemisphere(u);
+            s.lobe = BsdfLobe::reflection | BsdfLobe::diffuse;
+        }
+        if (!(i.z > 0.f)) return {};
+        // One-sample mixture: the weight is the whole f over the whole mixture pdf.
+        const BsdfEval e = eval(o, i, mode);
+        if (!(e.pdf > 0.f) || std::isinf(e.pdf)) return {};
+        s.wi = i;
+        s.weight = e.f_cos / e.pdf;
+        s.pdf = e.pdf;
+    }
+    if (below) s.wi = flip_z(s.wi);
+    return s;
+}
+
+}  // namespace voxray
