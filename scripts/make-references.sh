@@ -6,11 +6,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 voxray=${1:-build/voxray}
-render() {  # render SCENE WIDTH HEIGHT
-  local stem
-  stem=$(basename "$1" .toml)
-  "$voxray" render "scenes/$1" --width "$2" --height "$3" -q -o "reference/$stem.exr"
-  echo "reference/$stem.exr  <-  voxray render scenes/$1 --width $2 --height $3 -o reference/$stem.exr"
+render() {  # render SCENE WIDTH HEIGHT [MORE ARGS]
+  local stem scene=$1 w=$2 h=$3
+  shift 3
+  stem=$(basename "$scene" .toml)
+  "$voxray" render "scenes/$scene" --width "$w" --height "$h" "$@" -q -o "reference/$stem.exr"
+  echo "reference/$stem.exr  <-  voxray render scenes/$scene --width $w --height $h $* -o reference/$stem.exr"
 }
 render default.toml 160 120
 render sphere-ortho.toml 160 160
@@ -24,7 +25,15 @@ render adaptive-dvr.toml 160 160
 render post-edges.toml 160 160
 render focus-context.toml 160 120
 render multifield.toml 160 120
+# The path-traced scenes: converged references (1024 samples per pixel; the test compares its
+# own 16-sample render with them within their noise, tests/render/path_scene_regression_test.cpp).
+render path-head.toml 160 120 --spp 1024
+# The path tracer's unbiasedness test (tests/unit/path/convergence_test.cpp).
+"$voxray" render tests/data/path/heterogeneous.toml --spp 65536 -q -o reference/path-heterogeneous.exr
+echo "reference/path-heterogeneous.exr  <-  voxray render tests/data/path/heterogeneous.toml --spp 65536 -o reference/path-heterogeneous.exr"
 if [ -d ../shared/data ]; then
   render ct-head.toml 160 160
   render cranium-hybrid.toml 160 160
+  render cranium-path.toml 128 128 --spp 1024
+  render cranium-print.toml 200 120 --spp 1024
 fi

@@ -38,6 +38,8 @@ struct CompareArgs {
     double search_mm = 0.0;
     bool no_overlap = false;
     double max_memory_gib = 16.0;
+    std::string render = "ray";  // the report views' integrator: ray | path
+    int spp = 0;                 // their samples per pixel (0: the integrator's default)
     std::vector<std::string> argv;
 };
 
@@ -103,6 +105,8 @@ int run_compare_command(const CompareArgs& a, const GlobalOptions& global) {
     in.mesh_units = a.mesh_units;
     in.mesh_space = a.mesh_space;
     in.quiet = !talk;
+    report::parse_report_integrator(a.render, in.render.integrator);
+    in.render.spp = a.spp;
     const CompareReportFiles files = write_compare_report(r, std::move(volume), in, a.output);
 
     if (global.json) {
@@ -151,6 +155,9 @@ Command add_compare_command(CLI::App& root, GlobalOptions& global) {
     sub->add_option("--search", a->search_mm, "Farther than this (mm) from a surface is no data (0: 10 voxels)")
         ->capture_default_str();
     sub->add_flag("--no-overlap", a->no_overlap, "Skip the volume overlap (Dice, Jaccard)");
+    sub->add_option("--render", a->render, "The report views' integrator: ray (the ray caster, quick) | path (the path tracer)")
+        ->check(CLI::IsMember({"ray", "path"}))->capture_default_str();
+    sub->add_option("--spp", a->spp, "Samples per pixel of the report views (default: 4 ray, 64 path)")->check(CLI::Range(1, 65536));
     sub->add_option("--max-memory", a->max_memory_gib, "Refuse volumes larger than this many GiB")->capture_default_str();
     sub->add_flag("--json", global.json, "Print every figure as JSON on stdout");
     sub->add_flag("-q,--quiet", global.quiet, "No output unless there is an error");

@@ -32,6 +32,8 @@ struct MillArgs {
     double voxel = 0.0, allowance = -1.0, tolerance = 0.0;
     std::vector<std::string> sets;
     bool no_renders = false;
+    std::string render = "ray";  // the report renders' integrator: ray | path
+    int spp = 0;
     std::vector<std::string> argv;
 };
 
@@ -104,6 +106,8 @@ int run_mill_command(const MillArgs& a, const GlobalOptions& global) {
     mill::MillReportOptions rep;
     rep.quiet = ro.quiet;
     rep.renders = !a.no_renders;
+    report::parse_report_integrator(a.render, rep.render.integrator);
+    rep.render.spp = a.spp;
     for (const std::string& s : a.argv) rep.command_line += (rep.command_line.empty() ? "" : " ") + s;
     mill::write_mill_outputs(job, run, a.output, rep);
 
@@ -144,6 +148,9 @@ Command add_mill_command(CLI::App& root, GlobalOptions& global) {
     sub->add_option("--tolerance", args->tolerance, "Tolerance band, mm (mill.tolerance)")->check(CLI::PositiveNumber);
     sub->add_option("--set", args->sets, "Override a scene key, e.g. --set mill.voxel=0.1");
     sub->add_flag("--no-renders", args->no_renders, "report.html without the renders (faster)");
+    sub->add_option("--render", args->render, "The report renders' integrator: ray (the ray caster, quick) | path (the path tracer)")
+        ->check(CLI::IsMember({"ray", "path"}))->capture_default_str();
+    sub->add_option("--spp", args->spp, "Samples per pixel of the report renders (default: 2 ray, 64 path)")->check(CLI::Range(1, 65536));
     sub->add_flag("--json", global.json, "Print the report's figures as JSON on stdout");
     sub->add_flag("-q,--quiet", global.quiet, "No progress output");
     return Command{sub, [args, &global] {

@@ -85,6 +85,9 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
     apply_post(desc.post, film);
 
     OutputOptions oopts;
+    // A path-traced EXR keeps full float precision: it is an estimate (a reference, a sum to
+    // continue), and half would round its low-noise tail.
+    oopts.exr_half = desc.render.mode != RayMode::path;
     oopts.display = args.display;
     oopts.view = args.view;
     const std::string out = rs.cancelled ? partial_path(args.output) : args.output;
@@ -107,7 +110,7 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
         j["height"] = film.height();
         j["spp"] = desc.film.spp;
         j["threads"] = rs.threads;
-        j["integrator"] = "dvr";
+        j["integrator"] = desc.render.mode == RayMode::path ? "path" : "dvr";
         j["warnings"] = scene.warnings;
         j["seconds"] = {{"parse", parse_s}, {"load", scene.stats.load_seconds}, {"build", scene.stats.build_seconds},
                         {"render", rs.seconds}, {"write", write_s}};
@@ -120,7 +123,20 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
         j["memory_mib"] = {{"peak", peak_memory_mib()},
                            {"volumes", double(scene.stats.volume_bytes) / (1 << 20)},
                            {"fields", double(scene.stats.field_bytes) / (1 << 20)},
-                           {"acceleration", double(scene.stats.acceleration_bytes) / (1 << 20)}};
+                           {"acceleration", double(scene.stats.acceleration_bytes) / (1 << 20)},
+                           {"majorants", double(scene.stats.medium_bytes) / (1 << 20)},
+                           {"environment", double(scene.stats.environment_bytes) / (1 << 20)}};
+        const bool path = desc.render.mode == RayMode::path;
+        if (path) {
+            // A path is one camera sample; its events are the scattering vertices.
+            j["path"] = {{"paths", rs.counters.rays},
+                         {"paths_per_second", j["rays_per_second"]},
+                         {"scatter_events", rs.counters.scatter_events},
+                         {"shadow_rays", rs.counters.shadow_rays},
+                         {"tentative_collisions", rs.counters.volume_samples},
+                         {"majorant_violations", rs.counters.majorant_violations},
+                         {"max_depth", desc.render.path.max_depth}};
+        }
         // Multifield classification: what each field is, its memory and what making it cost.
         j["fields"] = nlohmann::json::array();
         for (const FieldStat& f : scene.stats.fields)
@@ -142,6 +158,16 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
                          (unsigned long long)rs.counters.shaded_samples, (unsigned long long)rs.counters.skipped_cells,
                          j["memory_mib"]["peak"].get<double>(), j["memory_mib"]["volumes"].get<double>(),
                          j["memory_mib"]["fields"].get<double>(), j["memory_mib"]["acceleration"].get<double>());
+            if (path)
+                std::fprintf(stderr,
+                             "paths    %llu (%.2f M/s), %.2f scattering events and %.2f shadow rays per path, "
+                             "%llu tentative collisions, %llu above their majorant\n"
+                             "         majorant grid %.2f MiB, environment %.2f MiB\n",
+                             (unsigned long long)rs.counters.rays, j["rays_per_second"].get<double>() * 1e-6,
+                             rs.counters.rays ? double(rs.counters.scatter_events) / double(rs.counters.rays) : 0.0,
+                             rs.counters.rays ? double(rs.counters.shadow_rays) / double(rs.counters.rays) : 0.0,
+                             (unsigned long long)rs.counters.volume_samples, (unsigned long long)rs.counters.majorant_violations,
+                             j["memory_mib"]["majorants"].get<double>(), j["memory_mib"]["environment"].get<double>());
             for (const FieldStat& f : scene.stats.fields)
                 std::fprintf(stderr, "field    %s: %s, %dx%dx%d f32, %.1f MiB, %s in %.3fs\n", f.name.c_str(), f.what.c_str(),
                              f.dims.x, f.dims.y, f.dims.z, double(f.bytes) / (1 << 20), f.state.c_str(), f.seconds);

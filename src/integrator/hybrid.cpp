@@ -14,21 +14,11 @@
 
 #include "dvr_marcher.h"
 #include "voxray/shading/surface_material.h"
+#include "voxray/surface/surface_colour.h"
 
 namespace voxray {
 
 namespace {
-
-// The object's material with the colour of its per-vertex scalar at the hit: the scalar is
-// interpolated (Embree's u, v weight the triangle's second and third corners), then mapped.
-// `m` and `color_by` are the palette's for this object.
-SurfaceMaterial with_vertex_color(const SurfaceObject& obj, SurfaceMaterial m, const ColorByDesc& color_by,
-                                  const SurfaceHit& hit) {
-    const Triangle& tri = obj.mesh->mesh().triangles[hit.primitive];
-    const std::vector<float>& s = *obj.vertex_scalar;
-    m.color = color_for(color_by, (1.f - hit.u - hit.v) * s[tri.x] + hit.u * s[tri.y] + hit.v * s[tri.z]);
-    return m;
-}
 
 constexpr int kMaxShadowLights = 16;
 

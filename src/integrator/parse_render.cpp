@@ -49,16 +49,18 @@ RelevanceDesc parse_relevance(const toml::table& table, const std::string& file)
 RenderDesc parse_render_desc(const toml::table& table, const std::string& file) {
     scene::TableReader r(table, file, "[render]",
                          {"mode", "aov_threshold", "colour", "window", "normalisation", "iso", "refinement",
-                          "refine_steps", "depth_cue", "shadows", "absorption_length", "relevance", "two_level"});
+                          "refine_steps", "depth_cue", "shadows", "absorption_length", "relevance", "two_level", "path"});
     RenderDesc render;
     if (auto v = r.choice("mode", {"dvr", "mip", "minip", "sum", "average", "isosurface", "absorption", "adaptive_dvr",
-                                     "adaptive_additive", "two_level"})) {
+                                     "adaptive_additive", "two_level", "path"})) {
         const std::string& m = *v;
         render.mode = m == "mip" ? RayMode::mip : m == "minip" ? RayMode::minip : m == "sum" ? RayMode::sum
                     : m == "average" ? RayMode::average : m == "isosurface" ? RayMode::isosurface
                     : m == "absorption" ? RayMode::absorption : m == "adaptive_dvr" ? RayMode::adaptive_dvr
-                    : m == "adaptive_additive" ? RayMode::adaptive_additive : m == "two_level" ? RayMode::two_level : RayMode::dvr;
+                    : m == "adaptive_additive" ? RayMode::adaptive_additive : m == "two_level" ? RayMode::two_level
+                    : m == "path" ? RayMode::path : RayMode::dvr;
     }
+    render.mode_loc = r.loc("mode");
     if (auto v = r.number("aov_threshold", 1e-6, 1.0)) render.aov_threshold = float(*v);
     if (auto v = r.choice("colour", {"window", "classified"}))
         render.colour = *v == "classified" ? ProjectionColour::classified : ProjectionColour::window;
@@ -83,6 +85,15 @@ RenderDesc parse_render_desc(const toml::table& table, const std::string& file) 
         scene::TableReader tl(*t, file, "[render].two_level", {"global"});
         if (auto v = tl.choice("global", {"dvr", "mip"})) render.two_level_global = *v == "mip" ? TwoLevelGlobal::mip : TwoLevelGlobal::dvr;
         tl.finish();
+    }
+    if (const toml::table* t = r.subtable("path")) {
+        scene::TableReader p(*t, file, "[render].path", {"max_depth", "rr_depth", "max_transparent", "strategy"});
+        if (auto v = p.choice("strategy", {"mis", "light", "bsdf"}))
+            render.path.strategy = *v == "light" ? LightStrategy::light : *v == "bsdf" ? LightStrategy::bsdf : LightStrategy::mis;
+        if (auto v = p.integer("max_depth", 0, 1024)) render.path.max_depth = int(*v);
+        if (auto v = p.integer("rr_depth", 0, 1024)) render.path.rr_depth = int(*v);
+        if (auto v = p.integer("max_transparent", 0, 1024)) render.path.max_transparent = int(*v);
+        p.finish();
     }
     r.finish();
     return render;

@@ -21,9 +21,15 @@ namespace voxray {
 namespace {
 
 // The camera ray of pixel (x, y), sample `sample`, drawing the sub-pixel offset from `rng`.
-Ray camera_ray(const FilmDesc& film, const Camera& camera, int x, int y, int sample, Rng& rng) {
+// The ray caster stratifies over the pixel by the sample count; the path tracer draws each
+// sample's offset alone (a box filter of one pixel, as Cycles' peer scene uses), so sample N
+// does not depend on how many samples the render takes -- a render can be continued.
+Ray camera_ray(const FilmDesc& film, const Camera& camera, int x, int y, int sample, Rng& rng, bool progressive) {
     float jx = 0.5f, jy = 0.5f;
-    if (film.spp > 1) {
+    if (progressive) {
+        jx = rng.uniform();
+        jy = rng.uniform();
+    } else if (film.spp > 1) {
         // Stratified over a sqrt(spp) grid (the last strata wrap when spp is not square).
         const int n = std::max(1, int(std::sqrt(float(film.spp))));
         const int sx = sample % n, sy = (sample / n) % n;
@@ -43,7 +49,7 @@ PixelSample render_pixel_sample(const RenderScene& scene, const Camera& camera, 
                                 int x, int y, int sample, SampleCounters& counters) {
     const FilmDesc& film = scene.desc.film;
     Rng rng = pixel_rng(film, x, y, sample);
-    const Ray ray = camera_ray(film, camera, x, y, sample, rng);
+    const Ray ray = camera_ray(film, camera, x, y, sample, rng, scene.desc.render.mode == RayMode::path);
     return integrator.trace(ray, rng, counters);
 }
 
@@ -67,6 +73,9 @@ RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, F
     const FilmDesc& fd = scene.desc.film;
     const Camera camera(scene.camera, film.width(), film.height());
     const std::unique_ptr<Integrator> integrator = make_integrator(scene, camera, palette);
+    const bool progressive = scene.desc.render.mode == RayMode::path;
+    // The path tracer shows the environment (or the background) where camera rays escape itself.
+    const bool composite_background = !fd.transparent && !integrator->includes_background();
 
     const int ts = options.tile_size;
     const int tiles_x = (film.width() + ts - 1) / ts, tiles_y = (film.height() + ts - 1) / ts;
@@ -74,7 +83,7 @@ RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, F
     stats.tiles_total = tiles_x * tiles_y;
     std::atomic<int> tiles_done{0};
     tbb::enumerable_thread_specific<SampleCounters> counters;
-    const float inv_spp = 1.f / float(samples.end - samples.begin);
+    const double inv_spp = 1.0 / double(samples.end - samples.begin);
     std::optional<glm::mat3> to_working;
     if (fd.colour == ColourMode::xyz) to_working = working_from_film(fd.colour, fd.working_space);
 
@@ -92,9 +101,9 @@ RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, F
                     for (int bx = x0; bx < x1; bx += 4) {
                         const int bw = std::min(4, x1 - bx), bh = std::min(4, y1 - by);
                         const int n = bw * bh;
-                        Vec4f sum[RayPacket::kSize];
+                        glm::dvec4 sum[RayPacket::kSize];  // double: thousands of path samples per pixel
                         PixelSample first[RayPacket::kSize], out[RayPacket::kSize];
-                        for (int i = 0; i < n; ++i) sum[i] = Vec4f(0.f);
+                        for (int i = 0; i < n; ++i) sum[i] = glm::dvec4(0.0);
                         for (int s = samples.begin; s < samples.end; ++s) {
                             RayPacket packet;
                             alignas(Rng) unsigned char rng_storage[RayPacket::kSize * sizeof(Rng)];
@@ -103,19 +112,20 @@ RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, F
                             for (int i = 0; i < n; ++i) {
                                 const int x = bx + i % bw, y = by + i / bw;
                                 Rng* rng = new (&rngs[i]) Rng(pixel_rng(fd, x, y, s));
-                                packet.rays[i] = camera_ray(fd, camera, x, y, s, *rng);
+                                packet.rays[i] = camera_ray(fd, camera, x, y, s, *rng, progressive);
                                 packet.rngs[i] = rng;
                             }
                             integrator->trace_packet(packet, out, local);
                             for (int i = 0; i < n; ++i) {
-                                sum[i] += out[i].rgba;
+                                sum[i] += glm::dvec4(out[i].rgba);
                                 if (s == samples.begin) first[i] = out[i];  // AOVs come from the first sample: no averaged ids
                             }
                         }
                         for (int i = 0; i < n; ++i) {
                             const int x = bx + i % bw, y = by + i / bw;
-                            Vec4f c = sum[i] * inv_spp;
-                            if (!fd.transparent) c = Vec4f(Vec3f(c) + (1.f - c.a) * palette.background, 1.f);
+                            Vec4f c = Vec4f(sum[i] * inv_spp);
+                            if (composite_background) c = Vec4f(Vec3f(c) + (1.f - c.a) * palette.background, 1.f);
+                            else if (!fd.transparent) c.a = 1.f;
                             // The film holds the working space whatever space colour was computed in.
                             if (to_working) c = Vec4f(*to_working * Vec3f(c), c.a);
                             const size_t idx = film.pixel_index(x, y);
@@ -133,12 +143,7 @@ RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, F
     });
     stats.tiles_done = tiles_done.load();
     stats.cancelled = stats.tiles_done < stats.tiles_total;
-    for (const SampleCounters& c : counters) {
-        stats.counters.rays += c.rays;
-        stats.counters.volume_samples += c.volume_samples;
-        stats.counters.shaded_samples += c.shaded_samples;
-        stats.counters.skipped_cells += c.skipped_cells;
-    }
+    for (const SampleCounters& c : counters) stats.counters.add(c);
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return stats;
 }

@@ -32,10 +32,7 @@ RenderStats render_spectral(const RenderScene& scene, Film& film, const RenderOp
         stats.tiles_done += s.tiles_done;
         stats.threads = s.threads;
         stats.cancelled = stats.cancelled || s.cancelled;
-        stats.counters.rays += s.counters.rays;
-        stats.counters.volume_samples += s.counters.volume_samples;
-        stats.counters.shaded_samples += s.counters.shaded_samples;
-        stats.counters.skipped_cells += s.counters.skipped_cells;
+        stats.counters.add(s.counters);
         Mat3d weights(0.0);  // channel values -> XYZ, this pass's share of the pixel included
         for (int c = 0; c < 3; ++c) weights[c] = pass.channels[size_t(c)].xyz_weight * pass.share;
         white += weights * Vec3d(palette.white);

@@ -5,4 +5,5 @@ target_sources(voxray_lib PRIVATE
   svg_histogram.cpp
   svg_colour_legend.cpp
   page_template.cpp
-  html_report.cpp)
+  html_report.cpp
+  report_render.cpp)

@@ -13,24 +13,25 @@ namespace voxray {
 
 namespace {
 
-// Which modes read fields: the DVR marcher (dvr, and hybrid with surfaces) and absorption read
-// both; the isosurface is found on the volume's own values, so it takes only its colour from
-// a field.
+// Which modes read fields: the DVR marcher (dvr, and hybrid with surfaces), absorption and the
+// path tracer's medium read both; the isosurface is found on the volume's own values, so it
+// takes only its colour from a field.
 const char* ray_mode_name(RayMode m) {
     static const char* const names[] = {"dvr", "mip", "minip", "sum", "average", "isosurface", "absorption",
-                                        "adaptive_dvr", "adaptive_additive", "two_level"};
+                                        "adaptive_dvr", "adaptive_additive", "two_level", "path"};
+    static_assert(sizeof names / sizeof names[0] == size_t(RayMode::path) + 1, "a name for every RayMode");
     return names[size_t(m)];
 }
 
 void check_mode(const SceneDesc& desc, const VolumeDesc& v) {
     const RayMode m = desc.render.mode;
-    if (!v.opacity_field.empty() && v.opacity_field != v.name && m != RayMode::dvr && m != RayMode::absorption)
+    const bool reads_both = m == RayMode::dvr || m == RayMode::absorption || m == RayMode::path;
+    if (!v.opacity_field.empty() && v.opacity_field != v.name && !reads_both)
         throw Error(v.opacity_field_loc, "[volume.opacity] field: opacity from another field is drawn by [render] mode = "
-                                         "\"dvr\" or \"absorption\", not \"" + std::string(ray_mode_name(m)) + "\"");
-    if (!v.material_field.empty() && v.material_field != v.name && m != RayMode::dvr && m != RayMode::absorption &&
-        m != RayMode::isosurface)
+                                         "\"dvr\", \"absorption\" or \"path\", not \"" + std::string(ray_mode_name(m)) + "\"");
+    if (!v.material_field.empty() && v.material_field != v.name && !reads_both && m != RayMode::isosurface)
         throw Error(v.material_field_loc, "[volume.material] field: colour from another field is drawn by [render] mode = "
-                                          "\"dvr\", \"absorption\" or \"isosurface\", not \"" + std::string(ray_mode_name(m)) + "\"");
+                                          "\"dvr\", \"absorption\", \"isosurface\" or \"path\", not \"" + std::string(ray_mode_name(m)) + "\"");
 }
 
 std::string describe_params(DeriveOp op, const DeriveParams& p) {
@@ -159,6 +160,14 @@ void build_fields(const SceneDesc& desc, RenderScene& scene, FieldCache& cache, 
 }
 
 std::vector<uint8_t> field_occupancy(const VolumeObject& obj, const SceneField& f, const OpacityClassifier& opacity) {
+    const std::vector<Vec2f> ranges = field_cell_ranges(obj, f);
+    std::vector<uint8_t> occupied(ranges.size(), 0);
+    for (size_t c = 0; c < ranges.size(); ++c)
+        occupied[c] = ranges[c].x <= ranges[c].y && opacity.max_alpha(ranges[c].x, ranges[c].y) > 0.f;
+    return occupied;
+}
+
+std::vector<Vec2f> field_cell_ranges(const VolumeObject& obj, const SceneField& f) {
     const MacrocellGrid& cells = obj.macrocells;
     const Vec3i n = cells.cells();
     const GridGeometry& drawn = obj.volume.geometry();
@@ -169,7 +178,7 @@ std::vector<uint8_t> field_occupancy(const VolumeObject& obj, const SceneField& 
     const int widen = cubic ? 2 : 1;
     const float* data = f.volume->data<float>();
     const double C = MacrocellGrid::kCellSize;
-    std::vector<uint8_t> occupied(size_t(n.x) * size_t(n.y) * size_t(n.z), 0);
+    std::vector<Vec2f> ranges(size_t(n.x) * size_t(n.y) * size_t(n.z));
     for (int z = 0; z < n.z; ++z)
         for (int y = 0; y < n.y; ++y)
             for (int x = 0; x < n.x; ++x) {
@@ -208,9 +217,9 @@ std::vector<uint8_t> field_occupancy(const VolumeObject& obj, const SceneField& 
                     lo -= spread;
                     hi += spread;
                 }
-                occupied[cells.cell_index(x, y, z)] = lo <= hi && opacity.max_alpha(lo, hi) > 0.f;
+                ranges[cells.cell_index(x, y, z)] = Vec2f(lo, hi);
             }
-    return occupied;
+    return ranges;
 }
 
 }  // namespace voxray

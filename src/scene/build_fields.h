@@ -22,5 +22,8 @@ void build_fields(const SceneDesc& desc, RenderScene& scene, FieldCache& cache, 
 // the field's values in the cell's world box? Conservative: the box is widened by the
 // reconstruction's support, and a box reaching outside the field's grid includes `outside`.
 std::vector<uint8_t> field_occupancy(const VolumeObject& obj, const SceneField& f, const OpacityClassifier& opacity);
+// The value range [lo, hi] of field f over each macrocell of obj, as field_occupancy bounds it
+// (lo > hi: the cell sees no value); the path tracer's majorants are built from it.
+std::vector<Vec2f> field_cell_ranges(const VolumeObject& obj, const SceneField& f);
 
 }  // namespace voxray

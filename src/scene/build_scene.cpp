@@ -89,6 +89,29 @@ LinearMaterial in_film(const LinearMaterial& m, const FilmColourTransform& to_fi
     return LinearMaterial(std::move(points));
 }
 
+// The ray caster's reading of the path tracer's lights (shading/light.h): an environment lights
+// as an ambient light of its mean radiance, sphere and rect lights as point lights at their
+// centres (a rect towards its front); a sun's angular radius is ignored.
+std::vector<Light> ray_caster_lights(std::vector<Light> lights, EnvironmentMapCache& maps) {
+    for (Light& l : lights) {
+        if (l.type == LightType::environment) {
+            if (!l.file.empty()) l.color *= maps.get(l.file, l.loc)->mean_radiance();
+            l.type = LightType::ambient;
+        } else if (l.type == LightType::sphere || l.type == LightType::rect) {
+            l.type = LightType::point;
+        }
+    }
+    return lights;
+}
+
+// Path tracing reads colours as RGB: spectral paths come with the progressive renderer.
+void check_path_mode(const SceneDesc& desc) {
+    if (desc.render.mode != RayMode::path) return;
+    if (desc.film.colour == ColourMode::spectral || desc.film.colour == ColourMode::xyz)
+        throw Error(desc.render.mode_loc.file.empty() ? SourceLoc{desc.path, 1, 1} : desc.render.mode_loc, "[render] mode = \"path\" computes in film.colour = \"rgb\" (or \"luv\" "
+                                                "transfer-function colours); spectral and XYZ paths are not implemented yet");
+}
+
 // Checked before anything is loaded, so a bad scene fails at once. (Not at parsing: programs
 // parse a scene's settings and add in-memory meshes before building it.)
 void check_volume_count(const SceneDesc& desc) {
@@ -199,6 +222,7 @@ RenderScene build_scene_from(const SceneDesc& desc, std::vector<Volume> volumes,
 RenderScene build_scene(const SceneDesc& desc, const VolumeReadOptions& read_options, FieldCache* cache) {
     check_volume_count(desc);
     check_objects(desc);
+    check_path_mode(desc);
     auto t0 = std::chrono::steady_clock::now();
     std::vector<Volume> volumes;
     std::vector<std::string> warnings;
@@ -226,6 +250,7 @@ RenderScene build_scene_from(const SceneDesc& desc, std::vector<Volume> volumes,
     if (volumes.size() != desc.volumes.size()) throw Error("build_scene: one volume per [[volume]] entry is needed");
     check_volume_count(desc);
     check_objects(desc);
+    check_path_mode(desc);
     RenderScene scene;
     scene.desc = desc;
     scene.camera = desc.camera;
@@ -289,6 +314,24 @@ RenderScene build_scene_from(const SceneDesc& desc, std::vector<Volume> volumes,
         obj.occupied = obj.opacity_field >= 0
                            ? field_occupancy(obj, scene.fields[size_t(obj.opacity_field)], obj.opacity)
                            : obj.macrocells.occupancy([&](float a, float b) { return obj.opacity.max_alpha(a, b); });
+        if (desc.render.mode == RayMode::path) {
+            // Surface-like scattering weighs the gradient normalised as the classifiers see it.
+            if (d.medium.surface_scattering > 0.f && obj.gradient_normalisation == 0.f && obj.opacity_field < 0) {
+                const double g = max_gradient_magnitude(obj.volume, obj.sampling, obj.sampling_data.get());
+                obj.gradient_normalisation = g > 0.0 ? float(1.0 / g) : 0.f;
+            } else if (d.medium.surface_scattering > 0.f && obj.opacity_field >= 0) {
+                SceneField& f = scene.fields[size_t(obj.opacity_field)];
+                if (f.gradient_normalisation == 0.f) {
+                    const double g = max_gradient_magnitude(*f.volume, f.sampling, f.sampling_data.get());
+                    f.gradient_normalisation = g > 0.0 ? float(1.0 / g) : 0.f;
+                }
+            }
+            std::vector<Vec2f> ranges;
+            if (obj.opacity_field >= 0) ranges = field_cell_ranges(obj, scene.fields[size_t(obj.opacity_field)]);
+            obj.medium = std::make_shared<const MediumGrids>(
+                build_medium_grids(obj, d.medium, obj.opacity_field >= 0 ? &ranges : nullptr));
+            scene.stats.medium_bytes += obj.medium->size_bytes();
+        }
         if (!d.objects.empty()) {
             std::vector<ObjectDesc> objects = d.objects;
             for (ObjectDesc& o : objects) {
@@ -336,11 +379,16 @@ RenderScene build_scene_from(const SceneDesc& desc, std::vector<Volume> volumes,
 
     scene.lights = desc.lights;
     if (scene.lights.empty()) {
+        // A headlight and some ambient light. The path tracer reads intensities physically
+        // (shading/light.h): a headlight of irradiance pi shows a white Lambertian surface facing
+        // the camera at 1, as the ray caster's unit headlight does, under a faint uniform sky.
+        const bool path = desc.render.mode == RayMode::path;
         Light head;
         head.headlight = true;
+        head.intensity = path ? float(kPi) : 1.f;
         Light ambient;
         ambient.type = LightType::ambient;
-        ambient.intensity = 1.f;
+        ambient.intensity = path ? 0.1f : 1.f;
         scene.lights = {head, ambient};
     }
     for (Light& l : scene.lights) l.color = to_film(l.color, l.spectrum != nullptr);
@@ -348,6 +396,15 @@ RenderScene build_scene_from(const SceneDesc& desc, std::vector<Volume> volumes,
     if (desc.camera_auto) frame_camera(desc, scene.bounds, scene.camera);
     else if (scene.camera.projection == Projection::orthographic && scene.camera.view_height <= 0.0)
         scene.camera.view_height = 1.05 * double(glm::length(scene.bounds.extent()));
+    // Environment maps are read now, so a bad file fails before rendering and --stats sees them.
+    scene.environment_maps = std::make_shared<EnvironmentMapCache>();
+    if (desc.render.mode == RayMode::path) {
+        const Vec3f forward = Vec3f(glm::normalize(scene.camera.look_at - scene.camera.position));
+        for (const PathLight& l : make_path_lights(scene.lights, forward, scene.environment_maps.get()))
+            scene.stats.environment_bytes += l.size_bytes();
+    } else {
+        scene.lights = ray_caster_lights(scene.lights, *scene.environment_maps);
+    }
     scene.stats.build_seconds = seconds_since(t1);
     return scene;
 }

@@ -92,6 +92,10 @@ void parse_camera(TableReader r, SceneDesc& scene) {
 
 
 
+std::string scene_dir_of(const std::string& path) {
+    return path.empty() || path.front() == '<' ? std::string() : std::filesystem::path(path).parent_path().string();
+}
+
 VolumeDesc parse_volume(TableReader r, const std::string& scene_path, int index) {
     VolumeDesc v;
     v.loc = r.loc();
@@ -141,28 +145,69 @@ VolumeDesc parse_volume(TableReader r, const std::string& scene_path, int index)
         v.material_field = field.name;
         v.material_field_loc = field.loc;
     }
+    v.medium.loc = v.loc;
+    if (const toml::table* t = r.subtable("medium")) v.medium = parse_medium(*t, r.file());
     scene::parse_objects(r, scene_path.empty() || scene_path.front() == '<' ? std::string() : std::filesystem::path(scene_path).parent_path().string(), v);
     r.finish();
     return v;
 }
 
-Light parse_light(TableReader r) {
+// [[light]]: shading/light.h gives what each type's keys mean to each integrator.
+Light parse_light(TableReader r, const std::string& scene_dir) {
     Light l;
-    auto type = r.choice("type", {"directional", "point", "ambient", "headlight"});
+    l.loc = r.loc();
+    auto type = r.choice("type", {"directional", "point", "ambient", "headlight", "sphere", "rect", "environment"});
     std::string t = type.value_or("directional");
-    l.type = t == "point" ? LightType::point : t == "ambient" ? LightType::ambient : LightType::directional;
+    l.type = t == "point" ? LightType::point : t == "ambient" ? LightType::ambient : t == "sphere" ? LightType::sphere
+           : t == "rect" ? LightType::rect : t == "environment" ? LightType::environment : LightType::directional;
     l.headlight = t == "headlight";
+    // Keys that belong to other types are errors, not silently ignored.
+    auto only_for = [&](const char* key, bool allowed, const char* types) {
+        if (r.has(key) && !allowed) r.fail(key, "is a key of " + std::string(types) + " lights, not of type \"" + t + "\"");
+    };
+    only_for("angular_radius", l.type == LightType::directional && !l.headlight, "directional");
+    only_for("radius", l.type == LightType::sphere, "sphere");
+    only_for("edge_u", l.type == LightType::rect, "rect");
+    only_for("edge_v", l.type == LightType::rect, "rect");
+    only_for("two_sided", l.type == LightType::rect, "rect");
+    only_for("file", l.type == LightType::environment, "environment");
+    only_for("rotation", l.type == LightType::environment, "environment");
     if (auto d = r.vec3("direction")) {
         if (glm::length(*d) == 0.0) r.fail("direction", "must not be the zero vector");
         l.direction = Vec3f(glm::normalize(*d));
     }
     if (auto p = r.vec3("position")) l.position = Vec3f(*p);
-    if (l.type == LightType::point && !r.has("position")) r.fail("position", "a point light needs a position");
+    const bool placed = l.type == LightType::point || l.type == LightType::sphere || l.type == LightType::rect;
+    if (placed && !r.has("position")) r.fail("position", "a " + t + " light needs a position (its centre, mm)");
     if (auto c = scene::parse_colour(r, "color", scene::ColourRole::emission)) {
         l.color = c->rgb;
         l.spectrum = c->spectrum;
+        if (std::max({l.color.x, l.color.y, l.color.z}) <= 0.f) r.fail("color", "a light with a black colour has no power");
     }
-    if (auto i = r.number("intensity", 0.0)) l.intensity = float(*i);
+    if (auto i = r.number("intensity", 0.0)) {
+        if (!(*i > 0.0)) r.fail("intensity", "a light of intensity 0 has no power: give a value > 0 or remove the light");
+        l.intensity = float(*i);
+    }
+    if (auto a = r.number("angular_radius", 0.0, 89.9)) l.angular_radius = float(*a * kPi / 180.0);
+    if (l.type == LightType::sphere) {
+        auto radius = r.number("radius", 0.0, 1e9);
+        if (!radius || !(*radius > 0.0)) r.fail("radius", "a sphere light needs a radius > 0 (mm)");
+        l.radius = float(*radius);
+    }
+    if (l.type == LightType::rect) {
+        auto u = r.vec3("edge_u"), v = r.vec3("edge_v");
+        if (!u || !v) r.fail(u ? "edge_v" : "edge_u", "a rect light needs both edges, edge_u and edge_v (mm), e.g. [100, 0, 0]");
+        if (glm::length(glm::cross(*u, *v)) == 0.0) r.fail("edge_v", "must not be parallel to edge_u (the rect has no area)");
+        l.edge_u = Vec3f(*u);
+        l.edge_v = Vec3f(*v);
+        if (auto b = r.boolean("two_sided")) l.two_sided = *b;
+    }
+    if (auto f = r.string("file")) {
+        if (f->empty()) r.fail("file", "must name a lat-long environment map (.exr, .hdr, .png, ...)");
+        l.file = scene::resolve_scene_path(scene_dir, *f);
+        l.loc = r.loc("file");  // what goes wrong with an environment light is its map
+    }
+    if (auto rot = r.number("rotation", -1e6, 1e6)) l.rotation_deg = float(*rot);
     r.finish();
     return l;
 }
@@ -206,7 +251,7 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
             if (!t) throw Error(scene::loc_of(n, path), "volume: expected [[volume]] tables");
             scene.volumes.push_back(parse_volume(
                 TableReader(*t, path, "[[volume]] #" + std::to_string(i),
-                            with_keys({"name", "step", "opacity_unit_distance", "jitter", "shading", "termination", "clip", "opacity", "material"},
+                            with_keys({"name", "step", "opacity_unit_distance", "jitter", "shading", "termination", "clip", "opacity", "material", "medium"},
                                       with_keys(scene::volume_source_keys(), scene::object_volume_keys()))),
                 path, i));
         }
@@ -218,7 +263,10 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
             const toml::table* t = n.as_table();
             if (!t) throw Error(scene::loc_of(n, path), "light: expected [[light]] tables");
             scene.lights.push_back(parse_light(TableReader(*t, path, "[[light]] #" + std::to_string(i),
-                                                           {"type", "direction", "position", "color", "intensity"})));
+                                                           {"type", "direction", "position", "color", "intensity",
+                                                            "angular_radius", "radius", "edge_u", "edge_v", "two_sided",
+                                                            "file", "rotation"}),
+                                               scene_dir_of(path)));
         }
     }
     const std::string scene_dir =

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "voxray/scene/parse_colour.h"
+#include "voxray/shading/bsdf/metals.h"
 #include "voxray/csg/parse_csg.h"
 #include "voxray/scene/parse_transform.h"
 
@@ -28,7 +29,12 @@ std::string resolve_scene_path(const std::string& scene_dir, const std::string& 
 
 SurfaceMaterial parse_surface_material(TableReader r, std::shared_ptr<const Spectrum>& color_spectrum) {
     SurfaceMaterial m;
-    if (auto v = r.choice("model", {"blinn-phong", "pbr"})) m.model = *v == "pbr" ? SurfaceModel::pbr : SurfaceModel::blinn_phong;
+    if (auto v = r.choice("model", {"blinn-phong", "pbr", "lambertian", "conductor", "dielectric", "plastic"})) {
+        const std::string& s = *v;
+        m.model = s == "pbr" ? SurfaceModel::pbr : s == "lambertian" ? SurfaceModel::lambertian
+                : s == "conductor" ? SurfaceModel::conductor : s == "dielectric" ? SurfaceModel::dielectric
+                : s == "plastic" ? SurfaceModel::plastic : SurfaceModel::blinn_phong;
+    }
     if (auto c = parse_colour(r, "color", ColourRole::reflectance)) {
         m.color = c->rgb;
         color_spectrum = c->spectrum;
@@ -40,13 +46,32 @@ SurfaceMaterial parse_surface_material(TableReader r, std::shared_ptr<const Spec
     if (auto v = r.number("shininess", 0.0, 1e4)) m.shininess = float(*v);
     if (auto v = r.number("roughness", 0.0, 1.0)) m.roughness = float(*v);
     if (auto v = r.number("metallic", 0.0, 1.0)) m.metallic = float(*v);
+    if (r.has("ior")) {
+        const double ior = *r.number("ior");
+        if (!(ior > 0.0) || ior > 10.0)
+            r.fail("ior", "an index of refraction lies in (0, 10] (glass 1.5, water 1.33, resins 1.5-1.6), got " + std::to_string(ior));
+        if (m.model != SurfaceModel::dielectric && m.model != SurfaceModel::plastic)
+            r.fail("ior", "is read by model = \"dielectric\" and \"plastic\"");
+        m.ior = float(ior);
+    }
+    if (auto v = r.string("metal")) {
+        if (m.model != SurfaceModel::conductor) r.fail("metal", "is read by model = \"conductor\"");
+        Vec3f eta, k;
+        if (!conductor_ior(*v, eta, k)) {
+            std::string known;
+            for (const std::string& name : known_metals()) known += (known.empty() ? "" : ", ") + name;
+            const std::string hint = did_you_mean(*v, known_metals());
+            r.fail("metal", "unknown metal '" + *v + "'" + (hint.empty() ? "" : " (" + hint + ")") + "; known: " + known);
+        }
+        m.metal = *v;
+    }
     r.finish();
     return m;
 }
 
 const std::vector<std::string>& surface_material_keys() {
-    static const std::vector<std::string> keys = {"model",    "color",     "opacity",   "ambient", "diffuse",
-                                                  "specular", "shininess", "roughness", "metallic"};
+    static const std::vector<std::string> keys = {"model",    "color",     "opacity",   "ambient",  "diffuse", "specular",
+                                                  "shininess", "roughness", "metallic", "ior",     "metal"};
     return keys;
 }
 

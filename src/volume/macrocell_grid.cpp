@@ -34,9 +34,10 @@ void box_range(const T* data, const Vec3i& dims, Vec3i lo, Vec3i hi, float& out_
 
 }  // namespace
 
-MacrocellGrid::MacrocellGrid(const Volume& volume, const SamplingDesc& sampling, const SamplingData* data) {
+MacrocellGrid::MacrocellGrid(const Volume& volume, const SamplingDesc& sampling, const SamplingData* data, int cell_size)
+    : m_cell_size(std::max(1, cell_size)) {
     const Vec3i dims = volume.dims();
-    const int C = kCellSize;
+    const int C = m_cell_size;
     // Cells cover sample intervals, of which there are dims-1 per axis (at least one cell).
     auto count = [&](int n) { return std::max(1, (n - 1 + C - 1) / C); };
     m_cells = Vec3i(count(dims.x), count(dims.y), count(dims.z));

@@ -109,4 +109,27 @@ check "sweep varies the colour field's reconstruction" bash -c "
     --set film.width=24 --set film.height=24 --set film.spp=1 --repeats 1 -o sw-multifield -q &&
   test \$(wc -l < sw-multifield/results.csv) -eq 3 && grep -q 'field.reconstruction=nearest' sw-multifield/results.csv"
 
+# The path tracer (issue 14): a render, its --stats and --json figures, a float EXR, and a sweep
+# of its sample count against a path-traced reference (RMSE falls with the samples).
+printf '[film]\nwidth = 24\nheight = 24\n[render]\nmode = "path"\n[[volume]]\nphantom = { kind = "sphere", dims = 24 }\n[[light]]\ntype = "environment"\nintensity = 0.5\n[[light]]\ntype = "directional"\ndirection = [0, 1, -1]\nintensity = 3\n' > path.toml
+check "render mode = path writes an image and reports paths in --stats" bash -c "
+  '$voxray' render path.toml --spp 4 --stats -q -o path.png 2> stats.txt && test -s path.png &&
+  grep -q '^paths    2304 (' stats.txt && grep -q '0 above their majorant' stats.txt && grep -q '^         majorant grid' stats.txt"
+check "render mode = path --json has the path figures" bash -c "
+  '$voxray' render path.toml --spp 2 --json -o path-j.png > path.json &&
+  python3 -c 'import json,sys; j=json.load(open(\"path.json\")); p=j[\"path\"]; sys.exit(not (j[\"integrator\"]==\"path\" and p[\"paths\"]==1152 and p[\"majorant_violations\"]==0 and p[\"scatter_events\"]>0))'"
+check "a path-traced EXR is float" bash -c "
+  '$voxray' render path.toml --spp 2 -q -o path.exr && oiiotool --info -v path.exr | grep -q 'R (float), G (float), B (float), A (float)'"
+check "sweep the path tracer's spp against its own reference: RMSE falls" bash -c "
+  '$voxray' sweep path.toml --vary film.spp=1,16 --reference-spp 256 --repeats 1 -o sw-path -q &&
+  python3 -c '
+import csv
+rows = list(csv.DictReader(open(\"sw-path/results.csv\")))
+e = {r[\"settings\"]: float(r[\"rmse\"]) for r in rows}
+assert e[\"film.spp=16\"] < 0.5 * e[\"film.spp=1\"], e
+'"
+check "render mode = path with an unreadable environment map exits 1 naming file:line:col" bash -c "
+  printf '[render]\nmode = \"path\"\n[[volume]]\nphantom = { kind = \"sphere\", dims = 8 }\n[[light]]\ntype = \"environment\"\nfile = \"sky.exr\"\n' > badsky.toml &&
+  echo 'not an image' > sky.exr && ! '$voxray' render badsky.toml -o badsky.png 2> err.txt && grep -q 'badsky.toml:7:8: ' err.txt && test ! -e badsky.png"
+
 finish_checks "cli"

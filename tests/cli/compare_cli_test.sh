@@ -53,6 +53,12 @@ assert {r['direction'] for r in rows} == {'mesh_to_iso', 'iso_to_mesh'}
 "
 check "deviation.ply has the scalar" bash -c "head -c 400 same/deviation.ply | grep -q 'property float deviation'"
 check "the report opens in Chromium with every image" bash "$source_dir/scripts/check-report-in-browser.sh" same/report.html "$shot_dir/compare-report-screenshot.png"
+check "--render path draws the report's views with the path tracer" bash -c "
+  '$voxray' compare sphere.nrrd sphere.stl --iso 500 --tolerance 0.05 --render path --spp 2 -q -o path-views &&
+  test -s path-views/hybrid.png && test -s path-views/deviation_front.png &&
+  ! cmp -s path-views/hybrid.png same/hybrid.png"
+check "--render takes ray or path only" bash -c "
+  ! '$voxray' compare sphere.nrrd sphere.stl --render cycles -o x 2> err.txt && grep -q 'cycles' err.txt"
 check "a 5% larger mesh fails with exit 3" bash -c "
   '$voxray' compare sphere.nrrd bigger.stl --iso 500 --tolerance 0.1 -o bigger 2> err.txt; test \$? -eq 3 &&
   grep -q FAIL err.txt && test -s bigger/report.html"

@@ -35,6 +35,9 @@ a = json.load(open('by-tool/report.json'))['surface_by_tool_mm2']
 assert set(a) == {'T2', 'T3', 'uncut'}, a
 assert a['T3'] > a['T2'] > 100 and a['uncut'] > a['T3'], a
 \""
+check "--render path draws the mill report's renders with the path tracer" bash -c "
+  '$voxray' mill '$source_dir/scenes/mill-pocket-boss.toml' --render path --spp 2 -q -o by-path &&
+  test -s by-path/part.png && test -s by-path/residue.png && ! cmp -s by-path/part.png example/part.png"
 check "the mill report opens in Chromium with every image" bash "$source_dir/scripts/check-report-in-browser.sh" example/report.html "$shot_dir/mill-report-screenshot.png"
 
 # The part is a whole 20 x 20 x 10 block (an STL): the slot the program cuts is a gouge, and the

@@ -55,7 +55,8 @@ set(_scene_sources)
 foreach(_src IN LISTS _voxray_sources)
   if(_src MATCHES "/src/scene/(toml_reader|overrides|parse_scene|parse_surfaces|parse_objects|parse_fields|parse_volume_source|parse_colour|parse_transform|default_scene)\\.cpp$"
      OR _src MATCHES "/src/csg/(parse_csg|primitives/[^/]+)\\.cpp$" OR _src MATCHES "/src/voxelize/voxelize_mode\\.cpp$"
-     OR _src MATCHES "/src/shading/colormap\\.cpp$" OR _src MATCHES "/src/colour/[^/]+\\.cpp$"
+     OR _src MATCHES "/src/shading/colormap\\.cpp$" OR _src MATCHES "/src/shading/bsdf/metals\\.cpp$"
+     OR _src MATCHES "/src/colour/[^/]+\\.cpp$"
      OR _src MATCHES "/src/integrator/parse_render\\.cpp$" OR _src MATCHES "/src/volume/(distance_transform|fields/derive_field)\\.cpp$"
      OR _src MATCHES "/src/(classify|volume/phantom|volume/filters|post)/[^/]+\\.cpp$"
      OR _src MATCHES "/src/mill/simulate/mill_job\\.cpp$" OR _src MATCHES "/src/mill/cutting/(tool|tool_table)\\.cpp$")
@@ -83,3 +84,11 @@ add_library(voxray_fuzz_gcode_lib STATIC ${_gcode_sources})
 target_include_directories(voxray_fuzz_gcode_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(voxray_fuzz_gcode_lib PUBLIC voxray_flags glm::glm TBB::tbb)
 voxray_add_fuzzer(fuzz_gcode fuzz_gcode.cpp LIBS voxray_fuzz_gcode_lib)
+
+# Environment maps of the path tracer: src/core and the map reader with its distribution.
+set(_env_sources ${_voxray_sources})
+list(FILTER _env_sources INCLUDE REGEX "/src/(core/[^/]+|shading/lights/(environment_map|load_environment_map))\\.cpp$")
+add_library(voxray_fuzz_env_lib STATIC ${_env_sources})
+target_include_directories(voxray_fuzz_env_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(voxray_fuzz_env_lib PUBLIC voxray_flags glm::glm TBB::tbb OpenImageIO::OpenImageIO)
+voxray_add_fuzzer(fuzz_environment_map fuzz_environment_map.cpp LIBS voxray_fuzz_env_lib)

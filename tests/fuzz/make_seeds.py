@@ -142,3 +142,17 @@ for _name in sorted(os.listdir(_malformed_gcode)):
     if _name.endswith(".nc"):
         with open(os.path.join(_malformed_gcode, _name), "rb") as f:
             put("fuzz_gcode", "malformed-" + _name, f.read())
+
+
+# Environment maps: Radiance RGBE (.hdr) lat-long images, a valid 8 x 4 sky and broken ones
+# (not 2:1, a huge header, all black, a truncated scanline).
+def rgbe_image(w, h, pixel, truncate=0):
+    data = b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y %d +X %d\n" % (h, w) + bytes(pixel) * (w * h)
+    return data[: len(data) - truncate] if truncate else data
+
+
+put("fuzz_environment_map", "sky_8x4.hdr", rgbe_image(8, 4, [128, 140, 200, 128]))
+put("fuzz_environment_map", "sky_3x2.hdr", rgbe_image(3, 2, [128, 128, 128, 129]))
+put("fuzz_environment_map", "black_4x2.hdr", rgbe_image(4, 2, [0, 0, 0, 0]))
+put("fuzz_environment_map", "truncated_8x4.hdr", rgbe_image(8, 4, [100, 100, 100, 130], truncate=9))
+put("fuzz_environment_map", "huge.hdr", b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 200000 +X 400000\n" + bytes(16))

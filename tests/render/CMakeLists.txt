@@ -1,1 +1,1 @@
-target_sources(voxray_tests PRIVATE image_compare.cpp scene_regression_test.cpp voxelized_sphere_test.cpp)
+target_sources(voxray_tests PRIVATE image_compare.cpp scene_regression_test.cpp path_scene_regression_test.cpp voxelized_sphere_test.cpp)

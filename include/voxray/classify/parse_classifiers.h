@@ -1,4 +1,4 @@
-// Scene keys of the classification stage: [volume.opacity] and [volume.material].
+// Scene keys of the classification stage: [volume.opacity], [volume.material] and [volume.medium].
 #pragma once
 
 #include <string>
@@ -6,6 +6,7 @@
 #include <toml++/toml.h>
 
 #include "voxray/classify/linear_material.h"
+#include "voxray/classify/medium.h"
 #include "voxray/classify/opacity_classifier.h"
 #include "voxray/core/error.h"
 
@@ -22,5 +23,7 @@ OpacityClassifier parse_opacity_classifier(const toml::table& table, const std::
                                            ClassifierField* field = nullptr);
 LinearMaterial parse_material_classifier(const toml::table& table, const std::string& file,
                                          ClassifierField* field = nullptr);
+// [volume.medium]: the path tracer's participating medium (src/classify/parse_medium.cpp).
+MediumDesc parse_medium(const toml::table& table, const std::string& file);
 
 }  // namespace voxray

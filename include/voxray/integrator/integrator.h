@@ -29,6 +29,21 @@ struct SampleCounters {
     uint64_t volume_samples = 0;     // reconstructions + classifications
     uint64_t shaded_samples = 0;     // of those, samples that were shaded (gradient computed)
     uint64_t skipped_cells = 0;      // macrocells skipped as empty
+    // The path tracer: scattering events (volume and surface), shadow rays, and tentative
+    // collisions where sigma_t exceeded its majorant (a broken bound; must stay 0).
+    uint64_t scatter_events = 0;
+    uint64_t shadow_rays = 0;
+    uint64_t majorant_violations = 0;
+
+    void add(const SampleCounters& o) {
+        rays += o.rays;
+        volume_samples += o.volume_samples;
+        shaded_samples += o.shaded_samples;
+        skipped_cells += o.skipped_cells;
+        scatter_events += o.scatter_events;
+        shadow_rays += o.shadow_rays;
+        majorant_violations += o.majorant_violations;
+    }
 };
 
 // Up to 16 coherent camera rays (a 4x4 pixel block, one sample each), each with its own Rng.
@@ -44,6 +59,9 @@ public:
     virtual ~Integrator() = default;
     virtual const char* name() const = 0;
     virtual PixelSample trace(const Ray& ray, Rng& rng, SampleCounters& counters) const = 0;
+    // True when trace() already puts what escaping camera rays see into the colour (the path
+    // tracer's environment); otherwise the frame loop composites the background behind alpha.
+    virtual bool includes_background() const { return false; }
     // A packet of camera rays; integrators that trace surfaces use Embree's packet traversal
     // for the first hit. The default traces each ray alone (same result, same Rng use).
     virtual void trace_packet(const RayPacket& packet, PixelSample* out, SampleCounters& counters) const {

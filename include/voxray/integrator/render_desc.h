@@ -7,12 +7,14 @@
 
 #include <toml++/toml.h>
 
+#include "voxray/core/error.h"
 #include "voxray/integrator/relevance.h"
 
 namespace voxray {
 
 // The ray-processing modes, one file each in src/integrator/.
-enum class RayMode { dvr, mip, minip, sum, average, isosurface, absorption, adaptive_dvr, adaptive_additive, two_level };
+// `path` is the volumetric path tracer (src/integrator/path/), the others ray cast.
+enum class RayMode { dvr, mip, minip, sum, average, isosurface, absorption, adaptive_dvr, adaptive_additive, two_level, path };
 
 // How the projection modes (mip, minip, average) turn their value into a colour: a grey ramp
 // over `window`, or the volume's classification of the value.
@@ -38,8 +40,25 @@ struct DepthCueDesc {
     float end = 1000.f;     // linear: mm where only the background is left
 };
 
+// How the path tracer gathers light at a scattering event: both strategies combined by
+// multiple importance sampling (the default), or one alone -- light sampling (next-event
+// estimation) only, or BSDF/phase sampling only (lights found by hitting them; delta lights
+// then contribute nothing). All three converge to the same image; the tests compare them.
+enum class LightStrategy { mis, light, bsdf };
+
+// [render.path]: the path tracer's settings (docs/path-tracing.md).
+struct PathDesc {
+    LightStrategy strategy = LightStrategy::mis;
+    int max_depth = 16;   // scattering events (volume or surface) per path; light is gathered at each
+    int rr_depth = 3;     // Russian roulette from this many events on (unbiased: survivors are reweighted)
+    // Stochastic pass-throughs of surfaces with opacity < 1 that a path may make without
+    // counting them as events (Cycles' transparent bounces).
+    int max_transparent = 32;
+};
+
 struct RenderDesc {
     RayMode mode = RayMode::dvr;
+    SourceLoc mode_loc;  // where the scene chose it (for messages about what the mode cannot do)
     float aov_threshold = 0.5f;  // depth/normal AOVs are taken where opacity first reaches this
     ProjectionColour colour = ProjectionColour::window;
     // Grey ramp [lo, hi] -> [0, 1]; absent: the volume's value range (for sum with
@@ -60,6 +79,7 @@ struct RenderDesc {
     RelevanceDesc relevance;
     // two_level: [render.two_level] global = "dvr" | "mip".
     TwoLevelGlobal two_level_global = TwoLevelGlobal::dvr;
+    PathDesc path;
 };
 
 // [render] -> RenderDesc; errors cite file:line:col (src/integrator/parse_render.cpp).

@@ -12,6 +12,8 @@
 #include "voxray/surface/surface_scene.h"
 #include "voxray/volume/fields/field_cache.h"
 #include "voxray/volume/macrocell_grid.h"
+#include "voxray/integrator/medium_grids.h"
+#include "voxray/shading/lights/make_path_lights.h"
 
 namespace voxray {
 
@@ -71,6 +73,8 @@ struct VolumeObject {
     // material read; -1: this volume's own values.
     int opacity_field = -1;
     int material_field = -1;
+    // The path tracer's medium (majorants, pre-classified sigma_t); built for mode = "path" only.
+    std::shared_ptr<const MediumGrids> medium;
 };
 
 struct BuildStats {
@@ -80,6 +84,8 @@ struct BuildStats {
     size_t acceleration_bytes = 0;
     size_t object_bytes = 0;     // two-level rendering: object ids and distance fields
     size_t field_bytes = 0;      // multifield: the fields the scene renders with
+    size_t medium_bytes = 0;     // path tracer: majorant grids and pre-classified sigma_t
+    size_t environment_bytes = 0;  // path tracer: environment maps and their sampling distributions
     std::vector<FieldStat> fields;
 };
 
@@ -89,6 +95,8 @@ struct RenderScene {
     std::vector<VolumeObject> volumes;
     std::vector<SceneField> fields;  // the [[field]]s classifiers use (only those)
     std::vector<Light> lights;  // resolved defaults; headlights still flagged
+    // The environment maps the lights read, loaded once by build_scene (path mode).
+    std::shared_ptr<EnvironmentMapCache> environment_maps;
     SurfaceScene surfaces;      // meshes and CSG solids; empty (no Embree) for a mesh-free scene
     std::vector<std::string> warnings;  // what loaded but is suspect (e.g. an open mesh)
     Bounds3f bounds;            // world bounds of everything renderable

@@ -9,6 +9,7 @@
 
 #include "voxray/camera/camera.h"
 #include "voxray/classify/linear_material.h"
+#include "voxray/classify/medium.h"
 #include "voxray/classify/object_map.h"
 #include "voxray/classify/opacity_classifier.h"
 #include "voxray/csg/csg_tree.h"
@@ -84,6 +85,9 @@ struct VolumeDesc {
     // Absent: the documented defaults, placed on the volume's value range when it is loaded.
     std::optional<OpacityClassifier> opacity;
     std::optional<LinearMaterial> material;
+    // [volume.medium]: what the path tracer sees (classify/medium.h); defaults derive it from
+    // the opacity and material classification.
+    MediumDesc medium;
     // Two-level rendering ([[volume.object]], seed 001): the objects, and the label volume they
     // are picked from (`labels`, resolved path; or given in memory) -- absent: threshold ranges.
     std::vector<ObjectDesc> objects;

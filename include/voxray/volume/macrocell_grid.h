@@ -26,7 +26,7 @@ struct SamplingData;
 
 class MacrocellGrid {
 public:
-    static constexpr int kCellSize = 8;
+    static constexpr int kCellSize = 8;  // the ray caster's cells; the path tracer's majorants choose their own
     // The negative weight a Catmull-Rom tensor filter can carry: per axis |w0| + |w3| <= 1/8,
     // so sum |w| <= 1.25^3 and the negative part is at most (1.25^3 - 1) / 2.
     static constexpr float kCatmullRomOvershoot = 0.4765625f;
@@ -34,7 +34,10 @@ public:
     MacrocellGrid() = default;
     // Parallel over cell slabs. `data` holds the prefiltered coefficients when the sampling
     // asks for them (prepare_sampling).
-    explicit MacrocellGrid(const Volume& volume, const SamplingDesc& sampling = {}, const SamplingData* data = nullptr);
+    explicit MacrocellGrid(const Volume& volume, const SamplingDesc& sampling = {}, const SamplingData* data = nullptr,
+                           int cell_size = kCellSize);
+
+    int cell_size() const { return m_cell_size; }
 
     const Vec3i& cells() const { return m_cells; }
     size_t cell_index(int x, int y, int z) const {
@@ -58,6 +61,7 @@ public:
 
 private:
     Vec3i m_cells{0};
+    int m_cell_size = kCellSize;
     std::vector<float> m_min, m_max;
 };
 

@@ -150,15 +150,12 @@ report::ColourLegend deviation_legend(const ColorByDesc& c, double tolerance) {
 }
 
 // Settings of the report renders: a headlight and fill so every view is lit from the camera.
-std::string render_scene_text(int w, int h, const Vec3d& view_dir, const Vec3d& up) {
+std::string render_scene_text(int w, int h, const Vec3d& view_dir, const Vec3d& up, const report::ReportRender& r) {
     std::ostringstream s;
-    s << "[film]\nwidth = " << w << "\nheight = " << h << "\nspp = 4\n"
+    s << "[film]\nwidth = " << w << "\nheight = " << h << "\nspp = " << report::report_spp(r, 4) << "\n"
       << "[camera]\nfov = 30\nview_dir = [" << view_dir.x << ", " << view_dir.y << ", " << view_dir.z << "]\nup = [" << up.x
       << ", " << up.y << ", " << up.z << "]\n"
-      << "[render]\nshadows = false\n"
-      << "[[light]]\ntype = \"headlight\"\nintensity = 0.75\n"
-      << "[[light]]\ntype = \"directional\"\ndirection = [0.3, 0.5, -0.8]\nintensity = 0.25\n"
-      << "[[light]]\ntype = \"ambient\"\nintensity = 0.45\n";
+      << report::report_render_and_lights(r, false, 0.75f, 0.25f, 0.45f);
     return s.str();
 }
 
@@ -295,7 +292,7 @@ CompareReportFiles write_compare_report(const CompareResult& r, Volume&& volume,
     const MeshDesc mesh = deviation_mesh(r, colors);      // one copy of the mesh for every render
     std::vector<report::ReportImage> view_images;
     for (const View& v : views) {
-        SceneDesc desc = parse_scene(render_scene_text(in.render_width, in.render_height, v.dir, v.up), "<compare report>");
+        SceneDesc desc = parse_scene(render_scene_text(in.render_width, in.render_height, v.dir, v.up, in.render), "<compare report>");
         desc.meshes.push_back(mesh);
         const Film film = render_desc(desc, {});
         write_image(film, path(v.file), OutputOptions{});
@@ -309,7 +306,7 @@ CompareReportFiles write_compare_report(const CompareResult& r, Volume&& volume,
         const double lo = volume.min_value(), hi = volume.max_value(), iso = r.iso;
         const double w = 0.15 * (hi - lo);
         std::ostringstream s;
-        s << render_scene_text(in.render_width * 4 / 3, in.render_height * 4 / 3, {-0.6, 0.8, -0.45}, {0, 0, 1})
+        s << render_scene_text(in.render_width * 4 / 3, in.render_height * 4 / 3, {-0.6, 0.8, -0.45}, {0, 0, 1}, in.render)
           << "[[volume]]\nname = \"scan\"\nfile = \"<memory>\"\nstep = 0.5\n"
           << "[volume.opacity]\npoints = [{ value = " << lo << ", alpha = 0 }, { value = " << std::max(lo, iso - w)
           << ", alpha = 0 }, { value = " << iso << ", alpha = 0.06 }, { value = " << std::max(iso + 1e-6 * (hi - lo), hi)

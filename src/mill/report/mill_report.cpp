@@ -47,13 +47,11 @@ ColorByDesc thickness_colors(const MillJob& job) {
     return c;
 }
 
-std::string render_settings(int w, int h, const Vec3d& view_dir) {
+std::string render_settings(int w, int h, const Vec3d& view_dir, const report::ReportRender& r) {
     std::ostringstream s;
-    s << "[film]\nwidth = " << w << "\nheight = " << h << "\nspp = 2\nbackground = 0.08\n"
+    s << "[film]\nwidth = " << w << "\nheight = " << h << "\nspp = " << report::report_spp(r, 2) << "\nbackground = 0.08\n"
       << "[camera]\nfov = 28\nview_dir = [" << view_dir.x << ", " << view_dir.y << ", " << view_dir.z << "]\nup = [0, 0, 1]\n"
-      << "[[light]]\ntype = \"headlight\"\nintensity = 0.7\n"
-      << "[[light]]\ntype = \"directional\"\ndirection = [0.3, 0.5, -0.8]\nintensity = 0.3\n"
-      << "[[light]]\ntype = \"ambient\"\nintensity = 0.45\n";
+      << report::report_render_and_lights(r, true, 0.7f, 0.3f, 0.45f);
     return s.str();
 }
 
@@ -166,7 +164,8 @@ void write_mill_outputs(const MillJob& job, const MillRun& run, const std::strin
     report::ReportImage volume_image;
     if (options.renders) {
         for (const View& view : views) {
-            SceneDesc desc = parse_scene(render_settings(options.render_width, options.render_height, view.dir), "<mill report>");
+            SceneDesc desc =
+                parse_scene(render_settings(options.render_width, options.render_height, view.dir, options.render), "<mill report>");
             desc.meshes.push_back(part);
             const Film film = render_desc(desc, {});
             if (&view == &views[0]) write_image(film, path("part.png"), OutputOptions{});
@@ -178,7 +177,7 @@ void write_mill_outputs(const MillJob& job, const MillRun& run, const std::strin
         // field (multifield classification), over the part in grey.
         const double h = job.voxel, t = job.tolerance;
         std::ostringstream s;
-        s << render_settings(options.render_width * 4 / 3, options.render_height * 4 / 3, views[0].dir)
+        s << render_settings(options.render_width * 4 / 3, options.render_height * 4 / 3, views[0].dir, options.render)
           << "[[volume]]\nname = \"residue\"\nfile = \"<memory>\"\nstep = 0.5\n"
           << "[volume.opacity]\npoints = [{ value = " << -h << ", alpha = 0.9 }, { value = " << 0.5 * h << ", alpha = 0 }]\n"
           << "[volume.material]\nfield = \"thickness\"\npoints = [{ value = 0, color = [0.2, 0.4, 1.0] }, { value = " << t

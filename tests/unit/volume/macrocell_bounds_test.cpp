@@ -6,11 +6,14 @@
 #include <gtest/gtest.h>
 
 #include "../render_core/ray_mode_util.h"
+#include "every_filter.h"
 #include "voxray/core/rng.h"
 #include "voxray/volume/macrocell_grid.h"
 #include "voxray/volume/sampler.h"
 
 using namespace voxray;
+using test_filters::FilterCase;
+using test_filters::every_reconstruction_filter;
 
 namespace {
 
@@ -26,22 +29,6 @@ Volume sparse_spikes(Vec3i dims, uint64_t seed) {
             for (int i = 0; i < dims.x; ++i) v.set_value(i, j, k, rng.uniform() < 0.01f ? 200.0 + 55.0 * rng.uniform() : 0.0);
     v.update_range();
     return v;
-}
-
-struct FilterCase {
-    const char* name;
-    SamplingDesc desc;
-};
-
-std::vector<FilterCase> filter_cases() {
-    SamplingDesc nearest, trilinear, bspline, prefiltered, catmull;
-    nearest.reconstruction = Reconstruction::nearest;
-    bspline.reconstruction = Reconstruction::tricubic_bspline;
-    prefiltered.reconstruction = Reconstruction::tricubic_bspline;
-    prefiltered.prefilter = true;
-    catmull.reconstruction = Reconstruction::catmull_rom;
-    return {{"nearest", nearest}, {"trilinear", trilinear}, {"tricubic-bspline", bspline},
-            {"tricubic-bspline+prefilter", prefiltered}, {"catmull-rom", catmull}};
 }
 
 // The largest excess of a sampled value over its cell's bounds (0 when every sample is inside),
@@ -76,7 +63,7 @@ double worst_excess(const Volume& v, const SamplingDesc& desc, const SamplingDat
 
 TEST(MacrocellBounds, HoldForEveryReconstructionFilter) {
     const Volume v = sparse_spikes(Vec3i(33, 27, 20), 3);
-    for (const FilterCase& fc : filter_cases()) {
+    for (const FilterCase& fc : every_reconstruction_filter()) {
         const auto data = prepare_sampling(v, fc.desc);
         const MacrocellGrid cells(v, fc.desc, data.get());
         // Float rounding of the filter sums only: far below a grey level.
@@ -89,7 +76,7 @@ TEST(MacrocellBounds, HoldForEveryReconstructionFilter) {
 TEST(MacrocellBounds, OwnVoxelsBoundFailsForCubicFilters) {
     const Volume v = sparse_spikes(Vec3i(33, 27, 20), 3);
     const MacrocellGrid own_voxels(v);  // the trilinear bound
-    for (const FilterCase& fc : filter_cases()) {
+    for (const FilterCase& fc : every_reconstruction_filter()) {
         const auto data = prepare_sampling(v, fc.desc);
         const double excess = worst_excess(v, fc.desc, data.get(), own_voxels, 300);
         if (fc.desc.reconstruction == Reconstruction::nearest || fc.desc.reconstruction == Reconstruction::trilinear)

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "voxray/analysis/compare/compare.h"
+#include "voxray/report/report_render.h"
 
 namespace voxray {
 
@@ -22,6 +23,7 @@ struct CompareReportInputs {
     CompareOptions options;
     std::string mesh_units = "mm", mesh_space = "lps";
     int render_width = 480, render_height = 360;
+    report::ReportRender render;  // ray caster (default) or path tracer for the views
     bool quiet = true;
 };
 

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "voxray/mill/simulate/mill_run.h"
+#include "voxray/report/report_render.h"
 
 namespace voxray::mill {
 
@@ -25,6 +26,7 @@ struct MillReportOptions {
     std::string command_line;
     int render_width = 480, render_height = 360;
     bool renders = true;  // report.html without renders when false (tests, quick runs)
+    report::ReportRender render;  // ray caster (default) or path tracer for the renders
     bool quiet = true;
 };
 

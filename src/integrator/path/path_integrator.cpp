@@ -1,0 +1,380 @@
+// The volumetric path tracer: unbiased light transport through the classified volume (a
+// null-scattering participating medium, tracking.h) and the Embree surfaces (BSDFs), lit by the
+// scene's lights with next-event estimation and multiple importance sampling.
+//
+// Per path segment: the nearest surface hit (Embree) and emitter hit (sphere and rect lights,
+// analytic) bound the segment; delta tracking looks for a real collision in the medium before
+// that bound. A collision scatters by the phase function -- or, with surface-like scattering,
+// by a BRDF about the gradient normal (Kroes et al. 2012) -- a surface by its BSDF, an emitter
+// adds its radiance, and a ray that leaves the scene sees the infinite lights. At every
+// scattering event one light is sampled (power PMF), its shadow ray crossing the medium by ratio
+// tracking and translucent surfaces by their opacity, and combined with the BSDF/phase sample
+// by the power heuristic (PATHTRACER-ANCHORS §5). Russian roulette after rr_depth events, at
+// most max_depth events.
+//
+// Nesting rule: the medium fills its grid everywhere (minus clips); surfaces are interfaces in
+// it, never containers. A ray refracted into a closed glass mesh inside the CT still crosses
+// the CT's medium inside the mesh. Surfaces with opacity < 1 are passed through with
+// probability 1 - opacity (without counting an event), so they also let shadow rays through
+// by that factor.
+//
+// Random numbers: one counter-based stream per (pixel, sample) (core/rng.h), so an image is the
+// same for any thread count and sample N of a pixel is independent of how many came before.
+#include "path_integrator.h"
+
+#include <optional>
+
+#include "tracking.h"
+#include "volume_medium.h"
+#include "voxray/core/sampling.h"
+#include "voxray/shading/bsdf/phase_function.h"
+#include "voxray/shading/bsdf/surface_bsdf.h"
+#include "voxray/shading/lights/light_sampler.h"
+#include "voxray/shading/lights/make_path_lights.h"
+#include "voxray/surface/surface_colour.h"
+
+namespace voxray {
+
+namespace {
+
+// A step off a surface along its geometric normal, relative to the point's magnitude so it holds
+// at any scene scale.
+Vec3f offset_from(const Vec3f& p, const Vec3f& n_geo, const Vec3f& dir) {
+    const float eps = 1e-5f * (1.f + std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}));
+    return p + (glm::dot(n_geo, dir) > 0.f ? eps : -eps) * n_geo;
+}
+
+PhaseFunction make_phase(const MediumDesc& m) {
+    if (m.phase == PhaseKind::henyey_greenstein) return HenyeyGreenstein(m.g);
+    return Isotropic();
+}
+
+// What a path carries from one event to the next.
+struct PathState {
+    Vec3f beta{1.f};          // throughput
+    int depth = 0;            // scattering events so far
+    int transparent = 0;      // surfaces passed through
+    bool specular = true;     // the last event was a delta lobe (or the camera): emitters count whole
+    float prev_pdf = 0.f;     // solid-angle density of the direction that led here (for MIS)
+    Vec3f prev_p{0.f};        // where that direction was drawn
+    float camera_t = 0.f;     // distance travelled along the camera ray (depth AOV)
+};
+
+template <class T>
+class PathIntegrator final : public Integrator {
+public:
+    PathIntegrator(const RenderScene& scene, const Camera& camera, const ScenePalette& palette)
+        : m_scene(scene), m_surfaces(scene.surfaces), m_clips(scene.desc.clips), m_desc(scene.desc.render.path),
+          m_materials(palette.surface_materials), m_background(palette.background),
+          m_transparent_film(scene.desc.film.transparent) {
+        for (size_t i = 0; i < m_surfaces.objects().size(); ++i) {
+            m_color_by.push_back(m_surfaces.objects()[i].color_by);
+            m_color_by.back().to_film = palette.color_by_to_film.at(i);
+            // One BSDF per object, made here (a named metal's table lookup included); objects
+            // coloured per vertex get theirs at each hit.
+            m_bsdfs.push_back(make_surface_bsdf(m_materials[i], m_materials[i].color));
+        }
+        if (!scene.volumes.empty()) {
+            const VolumeObject& obj = scene.volumes.front();
+            const VolumeDesc& vd = scene.desc.volumes.front();
+            m_medium.emplace(obj, vd.medium, palette.volume_materials.at(0));
+            m_medium->set_fields(scene);
+            m_phase = make_phase(vd.medium);
+            m_surface_scattering = vd.medium.surface_scattering;
+            m_surface_alpha = vd.medium.surface_roughness * vd.medium.surface_roughness;
+            m_surface_specular = vd.medium.surface_specular;
+            m_volume_id = obj.object_id;
+        }
+        m_lights = make_path_lights(palette.lights, camera.forward(), scene.environment_maps.get());
+        for (size_t i = 0; i < m_lights.size(); ++i) {
+            if (m_lights[i].is_infinite()) m_infinite.push_back(int(i));
+            else if (!m_lights[i].is_delta()) m_area.push_back(int(i));
+        }
+        const float radius = scene.bounds.empty() ? 1.f : 0.5f * glm::length(scene.bounds.extent());
+        m_light_sampler = LightSampler(m_lights, std::max(radius, 1e-3f));
+        for (const Light& l : scene.lights) m_environment_visible = m_environment_visible || l.type == LightType::environment;
+    }
+
+    const char* name() const override { return "path"; }
+    bool includes_background() const override { return true; }
+
+    PixelSample trace(const Ray& camera_ray, Rng& rng, SampleCounters& counters) const override {
+        PixelSample out;
+        ++counters.rays;
+        TrackingCounters tc;
+        PathState s;
+        Vec3f L(0.f);
+        Ray ray = camera_ray;
+        bool first = true;  // no event yet: the camera ray's AOVs and alpha are still open
+        for (;;) {
+            SurfaceHit hit;
+            const bool surface = !m_surfaces.empty() && m_surfaces.next_hit(ray, 0.f, kInfinity, hit);
+            float t_end = surface ? hit.t : kInfinity;
+            int emitter = -1;
+            for (int i : m_area) {
+                float t;
+                if (m_lights[size_t(i)].intersect(ray, t_end, t)) { t_end = t; emitter = i; }
+            }
+
+            // The medium before whatever bounds the segment.
+            if (m_medium) {
+                const IndexRay ir = m_medium->index_ray(ray);
+                const float t = ir.iv.empty() ? kInfinity : collide(ray, ir, t_end, rng, tc);
+                if (t < kInfinity) {
+                    if (first) open_event(out, s.camera_t + t, volume_normal(ir.at(t)), m_volume_id, first);
+                    if (s.depth >= m_desc.max_depth) break;
+                    L += scatter_in_medium(ray, ir.at(t), ray.at(t), s, rng, counters, tc);
+                    if (!continue_path(s, rng)) break;
+                    continue;
+                }
+            }
+
+            if (emitter >= 0) {
+                const PathLight& light = m_lights[size_t(emitter)];
+                const float w = emission_weight(s, m_light_sampler.pmf(emitter) * light.pdf(s.prev_p, ray.dir));
+                L += s.beta * light.emitted(ray.origin, ray.dir) * w;
+                if (first) open_event(out, s.camera_t + t_end, Vec3f(0.f), 0, first);
+                break;
+            }
+
+            if (!surface) {
+                L += escaped(ray, s, first);
+                break;
+            }
+
+            // A surface.
+            const SurfaceObject& obj = m_surfaces.objects()[hit.object];
+            const SurfaceMaterial material =
+                obj.vertex_scalar ? with_vertex_color(obj, m_materials[hit.object], m_color_by[hit.object], hit)
+                                  : m_materials[hit.object];
+            const Vec3f p = ray.at(hit.t);
+            if (material.opacity < 1.f && rng.uniform() >= material.opacity) {
+                // Passed through: the same direction goes on, no event.
+                if (++s.transparent > m_desc.max_transparent) break;
+                if (first) s.camera_t += hit.t;
+                ray.origin = offset_from(p, hit.normal, ray.dir);
+                continue;
+            }
+            if (first) open_event(out, s.camera_t + hit.t, hit.normal, obj.object_id, first);
+            if (s.depth >= m_desc.max_depth) break;
+            L += scatter_at_surface(ray, hit, material, p, s, rng, counters, tc);
+            if (!continue_path(s, rng)) break;
+        }
+        counters.volume_samples += tc.tentative;
+        counters.majorant_violations += tc.bound_violations;
+        out.rgba = Vec4f(L, first ? 0.f : 1.f);
+        if (!std::isfinite(L.x + L.y + L.z)) out.rgba = Vec4f(0.f, 0.f, 0.f, out.rgba.a);  // never a NaN pixel
+        return out;
+    }
+
+private:
+    // The camera ray's first event: alpha 1 and the AOVs.
+    static void open_event(PixelSample& out, float t, const Vec3f& normal, uint32_t id, bool& first) {
+        out.depth = t;
+        out.normal = normal;
+        out.object_id = id;
+        first = false;
+    }
+
+    Vec3f volume_normal(const Vec3f& p) const {
+        const Vec3f g = m_medium->gradient_world(p);
+        const float len = glm::length(g);
+        return len > m_medium->zero_gradient() ? -g / len : Vec3f(0.f);
+    }
+
+    // The first real collision in [0, tmax) within the medium's kept parts, or +inf.
+    float collide(const Ray& ray, const IndexRay& ir, float tmax, Rng& rng, TrackingCounters& tc) const {
+        if (m_clips.empty()) return sample_collision(*m_medium, ir, 0.f, tmax, rng, tc);
+        const ClipIntervals kept = kept_intervals(m_clips, ray, std::max(0.f, ir.iv.t0), std::min(tmax, ir.iv.t1), false);
+        for (int i = 0; i < kept.count; ++i) {
+            const float t = sample_collision(*m_medium, ir, kept.kept[i].t0, kept.kept[i].t1, rng, tc);
+            if (t < kInfinity) return t;
+        }
+        return kInfinity;
+    }
+
+    // Transmittance from ray.origin over [0, distance): surfaces (opaque ones block, translucent
+    // ones pass their 1 - opacity), other emitters (block), and the medium by ratio tracking.
+    float shadow(const Ray& ray, float distance, int target, Rng& rng, SampleCounters& counters, TrackingCounters& tc) const {
+        ++counters.shadow_rays;
+        const float reach = distance < kInfinity ? distance * (1.f - 1e-4f) : kInfinity;
+        float tr = m_surfaces.empty() ? 1.f : m_surfaces.transmittance(ray, 0.f, reach);
+        if (tr <= 0.f) return 0.f;
+        for (int i : m_area) {
+            float t;
+            if (i != target && m_lights[size_t(i)].intersect(ray, reach, t)) return 0.f;
+        }
+        if (!m_medium) return tr;
+        const IndexRay ir = m_medium->index_ray(ray);
+        if (ir.iv.empty()) return tr;
+        if (m_clips.empty()) return tr * ratio_transmittance(*m_medium, ir, 0.f, reach, rng, tc);
+        const ClipIntervals kept = kept_intervals(m_clips, ray, std::max(0.f, ir.iv.t0), std::min(reach, ir.iv.t1), false);
+        for (int i = 0; i < kept.count && tr > 0.f; ++i)
+            tr *= ratio_transmittance(*m_medium, ir, kept.kept[i].t0, kept.kept[i].t1, rng, tc);
+        return tr;
+    }
+
+    // Next-event estimation from p: one light by the power PMF, MIS-weighted against the
+    // scattering function `eval(wi) -> {f_cos, pdf}`. `origin(wi)` is where its shadow ray starts.
+    template <class Eval, class Origin>
+    Vec3f direct_light(const Vec3f& p, Eval&& eval, Origin&& origin, Rng& rng, SampleCounters& counters,
+                       TrackingCounters& tc) const {
+        const LightSampler::Pick pick = m_light_sampler.pick(rng.uniform());
+        const Vec2f u(rng.uniform(), rng.uniform());
+        if (pick.index < 0 || m_desc.strategy == LightStrategy::bsdf) return Vec3f(0.f);
+        const PathLight& light = m_lights[size_t(pick.index)];
+        const LightSample ls = light.sample(p, u);
+        if (!ls.valid()) return Vec3f(0.f);
+        const BsdfEval f = eval(ls.wi);
+        if (f.f_cos == Vec3f(0.f)) return Vec3f(0.f);
+        const float tr = shadow(Ray{origin(ls.wi), ls.wi}, ls.distance, pick.index, rng, counters, tc);
+        if (tr <= 0.f) return Vec3f(0.f);
+        const float light_pdf = pick.pmf * ls.pdf;
+        const float w = ls.delta || m_desc.strategy == LightStrategy::light ? 1.f : power_heuristic(light_pdf, f.pdf);
+        return f.f_cos * ls.radiance * (tr * w / light_pdf);
+    }
+
+    // A real collision at p (index pi, world pw): absorption by the albedo, light gathered, and
+    // the next direction from the phase function or the surface-like lobe.
+    Vec3f scatter_in_medium(Ray& ray, const Vec3f& pi, const Vec3f& pw, PathState& s, Rng& rng, SampleCounters& counters,
+                            TrackingCounters& tc) const {
+        ++counters.scatter_events;
+        s.beta *= m_medium->albedo(pi);
+        const Vec3f wo = -ray.dir;
+        Vec3f L(0.f);
+        // Surface-like scattering where the gradient is strong (off unless the scene asks).
+        if (m_surface_scattering > 0.f) {
+            const Vec3f g = m_medium->gradient_world(pi);
+            const float len = glm::length(g);
+            const float p_surface = 1.f - std::exp(-m_surface_scattering * m_medium->normalised(g));
+            if (len > m_medium->zero_gradient() && rng.uniform() < p_surface) {
+                Vec3f n = -g / len;
+                if (glm::dot(n, wo) < 0.f) n = -n;
+                const Frame frame = Frame::from_normal(n);
+                // The lobe's colour is the medium's albedo (already in beta): a white base.
+                const Bsdf bsdf = make_diffuse_specular(Vec3f(1.f - m_surface_specular), Vec3f(m_surface_specular), m_surface_alpha);
+                const Vec3f wo_l = frame.to_local(wo);
+                L += s.beta * direct_light(
+                                  pw, [&](const Vec3f& wi) { return bsdf.eval(wo_l, frame.to_local(wi)); },
+                                  [&](const Vec3f&) { return pw; }, rng, counters, tc);
+                const BsdfSample bs = bsdf.sample(wo_l, rng.uniform(), Vec2f(rng.uniform(), rng.uniform()));
+                if (!bs.valid()) { s.beta = Vec3f(0.f); return L; }
+                s.beta *= bs.weight;
+                next_segment(ray, s, pw, frame.to_world(bs.wi), bs.pdf, bs.is_delta());
+                return L;
+            }
+        }
+        L += s.beta * direct_light(
+                          pw, [&](const Vec3f& wi) { const float p = m_phase.eval(wo, wi); return BsdfEval{Vec3f(p), p}; },
+                          [&](const Vec3f&) { return pw; }, rng, counters, tc);
+        const PhaseSample ps = m_phase.sample(wo, Vec2f(rng.uniform(), rng.uniform()));
+        next_segment(ray, s, pw, ps.wi, ps.pdf, false);  // exact sampling: weight 1
+        return L;
+    }
+
+    Vec3f scatter_at_surface(Ray& ray, const SurfaceHit& hit, const SurfaceMaterial& material, const Vec3f& p, PathState& s,
+                             Rng& rng, SampleCounters& counters, TrackingCounters& tc) const {
+        ++counters.scatter_events;
+        const SurfaceObject& obj = m_surfaces.objects()[hit.object];
+        const Bsdf bsdf = obj.vertex_scalar ? make_surface_bsdf(material, material.color) : m_bsdfs[hit.object];
+        // A dielectric keeps the outward normal (its inside differs from its outside); the
+        // other models are two-sided and shade the side they are seen from.
+        Vec3f n = hit.normal;
+        if (material.model != SurfaceModel::dielectric && glm::dot(n, ray.dir) > 0.f) n = -n;
+        const Frame frame = Frame::from_normal(n);
+        const Vec3f wo = frame.to_local(-ray.dir);
+        Vec3f L(0.f);
+        if (!bsdf.is_delta())
+            L += s.beta * direct_light(
+                              p, [&](const Vec3f& wi) { return bsdf.eval(wo, frame.to_local(wi)); },
+                              [&](const Vec3f& wi) { return offset_from(p, hit.normal, wi); }, rng, counters, tc);
+        const BsdfSample bs = bsdf.sample(wo, rng.uniform(), Vec2f(rng.uniform(), rng.uniform()));
+        if (!bs.valid()) { s.beta = Vec3f(0.f); return L; }
+        s.beta *= bs.weight;
+        const Vec3f wi = frame.to_world(bs.wi);
+        next_segment(ray, s, offset_from(p, hit.normal, wi), wi, bs.pdf, bs.is_delta());
+        s.prev_p = p;
+        return L;
+    }
+
+    // The MIS weight of emission found by the BSDF/phase sample that led here; light_pdf is the
+    // light strategy's density of the same direction (selection pmf included).
+    float emission_weight(const PathState& s, float light_pdf) const {
+        if (s.specular) return 1.f;  // the camera, or a delta lobe: no light sample could have found it
+        switch (m_desc.strategy) {
+            case LightStrategy::bsdf: return 1.f;
+            case LightStrategy::light: return light_pdf > 0.f ? 0.f : 1.f;  // unreachable by light sampling: keep
+            case LightStrategy::mis: break;
+        }
+        return power_heuristic(s.prev_pdf, light_pdf);
+    }
+
+    static void next_segment(Ray& ray, PathState& s, const Vec3f& origin, const Vec3f& dir, float pdf, bool delta) {
+        s.prev_p = origin;
+        s.prev_pdf = pdf;
+        s.specular = delta;
+        ++s.depth;
+        ray = Ray{origin, glm::normalize(dir)};
+    }
+
+    // Russian roulette once the path has made rr_depth events (pbrt's rule: survive with the
+    // throughput's largest component when below 1, reweighted by the survival probability).
+    bool continue_path(PathState& s, Rng& rng) const {
+        const float m = max_component(s.beta);
+        if (!(m > 0.f)) return false;
+        if (s.depth < m_desc.rr_depth) return true;
+        if (m >= 1.f) return true;
+        if (rng.uniform() >= m) return false;
+        s.beta /= m;
+        return true;
+    }
+
+    // Radiance a ray leaving the scene brings: the infinite lights, MIS-weighted after a
+    // non-delta event. A camera ray sees the environment if the scene has one (ambient lights
+    // light the scene but stay unseen, as in the ray caster), else the background; a
+    // transparent film shows neither.
+    Vec3f escaped(const Ray& ray, const PathState& s, bool camera) const {
+        if (camera) {
+            if (m_transparent_film) return Vec3f(0.f);
+            if (!m_environment_visible) return m_background;
+        }
+        Vec3f L(0.f);
+        for (int i : m_infinite) {
+            const PathLight& light = m_lights[size_t(i)];
+            if (camera && !light.get<EnvironmentLight>()) continue;  // suns are not seen directly
+            const Vec3f le = light.emitted(ray.origin, ray.dir);
+            if (le == Vec3f(0.f)) continue;
+            L += le * emission_weight(s, m_light_sampler.pmf(i) * light.pdf(s.prev_p, ray.dir));
+        }
+        return s.beta * L;
+    }
+
+    const RenderScene& m_scene;
+    const SurfaceScene& m_surfaces;
+    const std::vector<ClipDesc>& m_clips;
+    PathDesc m_desc;
+    std::vector<SurfaceMaterial> m_materials;
+    std::vector<Bsdf> m_bsdfs;  // per surface object (from its material colour)
+    std::vector<ColorByDesc> m_color_by;
+    Vec3f m_background;
+    bool m_transparent_film;
+    bool m_environment_visible = false;
+    std::optional<VolumeMedium<T>> m_medium;
+    PhaseFunction m_phase;
+    float m_surface_scattering = 0.f, m_surface_alpha = 0.1f, m_surface_specular = 0.04f;
+    uint32_t m_volume_id = 0;
+    std::vector<PathLight> m_lights;
+    std::vector<int> m_infinite, m_area;  // indices into m_lights
+    LightSampler m_light_sampler;
+};
+
+}  // namespace
+
+std::unique_ptr<Integrator> make_path_integrator(const RenderScene& scene, const Camera& camera, const ScenePalette& palette) {
+    if (scene.volumes.empty()) return std::make_unique<PathIntegrator<uint8_t>>(scene, camera, palette);
+    return visit_voxel_type(scene.volumes.front().volume.type(), [&](auto tag) -> std::unique_ptr<Integrator> {
+        return std::make_unique<PathIntegrator<decltype(tag)>>(scene, camera, palette);
+    });
+}
+
+}  // namespace voxray
