@@ -15,6 +15,7 @@
 
 #include "voxray/camera/camera.h"
 #include "voxray/core/progress.h"
+#include "voxray/core/sobol.h"
 
 namespace voxray {
 
@@ -27,8 +28,10 @@ namespace {
 Ray camera_ray(const FilmDesc& film, const Camera& camera, int x, int y, int sample, Rng& rng, bool progressive) {
     float jx = 0.5f, jy = 0.5f;
     if (progressive) {
-        jx = rng.uniform();
-        jy = rng.uniform();
+        // Stratified over the pixel's samples (core/sobol.h: dimension pair 0 of the pixel).
+        const Vec2f j = sobol_2d(rng.pixel_key(), rng.sample_index(), 0);
+        jx = j.x;
+        jy = j.y;
     } else if (film.spp > 1) {
         // Stratified over a sqrt(spp) grid (the last strata wrap when spp is not square).
         const int n = std::max(1, int(std::sqrt(float(film.spp))));

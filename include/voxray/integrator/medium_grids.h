@@ -32,13 +32,19 @@ public:
         return (size_t(z) * size_t(m_cells.y) + size_t(y)) * size_t(m_cells.x) + size_t(x);
     }
     float operator[](size_t cell) const { return m_sigma_max[cell]; }
+    // Proximity (Cohen & Sheffer 1994): for an empty cell (bound 0), the Chebyshev distance in
+    // cells to the nearest cell with material, capped at 255; 0 for cells with material. Every
+    // cell within distance run - 1 of an empty cell is empty too, so a ray may jump through
+    // that cube of cells in one step.
+    uint8_t empty_run(size_t cell) const { return m_empty_run[cell]; }
     float max() const { return m_max; }  // over all cells
-    size_t size_bytes() const { return m_sigma_max.size() * sizeof(float); }
+    size_t size_bytes() const { return m_sigma_max.size() * sizeof(float) + m_empty_run.size(); }
 
 private:
     Vec3i m_cells{0};
     int m_cell_size = MacrocellGrid::kCellSize;
     std::vector<float> m_sigma_max;
+    std::vector<uint8_t> m_empty_run;
     float m_max = 0.f;
 };
 

@@ -14,6 +14,31 @@ namespace voxray {
 MajorantGrid::MajorantGrid(Vec3i cells, int cell_size, std::vector<float> sigma_max)
     : m_cells(cells), m_cell_size(cell_size), m_sigma_max(std::move(sigma_max)) {
     for (float s : m_sigma_max) m_max = std::max(m_max, s);
+    // The Chebyshev distance transform of the cells with material: a forward and a backward
+    // pass over the 26-neighbourhood, exact for the max-norm. Beyond the grid counts as empty.
+    m_empty_run.assign(m_sigma_max.size(), 255);
+    for (size_t c = 0; c < m_sigma_max.size(); ++c)
+        if (m_sigma_max[c] > 0.f) m_empty_run[c] = 0;
+    auto pass = [&](int sign) {
+        const int x0 = sign > 0 ? 0 : m_cells.x - 1, y0 = sign > 0 ? 0 : m_cells.y - 1, z0 = sign > 0 ? 0 : m_cells.z - 1;
+        for (int z = z0; z >= 0 && z < m_cells.z; z += sign)
+            for (int y = y0; y >= 0 && y < m_cells.y; y += sign)
+                for (int x = x0; x >= 0 && x < m_cells.x; x += sign) {
+                    uint8_t& d = m_empty_run[cell_index(x, y, z)];
+                    for (int dz = -1; dz <= 1; ++dz)
+                        for (int dy = -1; dy <= 1; ++dy)
+                            for (int dx = -1; dx <= 1; ++dx) {
+                                // Only neighbours already visited in this pass's order.
+                                const int order = (dz * 3 + dy) * 3 + dx;
+                                if (sign > 0 ? order >= 0 : order <= 0) continue;
+                                const int nx = x + dx, ny = y + dy, nz = z + dz;
+                                if (nx < 0 || ny < 0 || nz < 0 || nx >= m_cells.x || ny >= m_cells.y || nz >= m_cells.z) continue;
+                                d = std::min<uint8_t>(d, uint8_t(std::min(255, m_empty_run[cell_index(nx, ny, nz)] + 1)));
+                            }
+                }
+    };
+    pass(+1);
+    pass(-1);
 }
 
 size_t MediumGrids::size_bytes() const {

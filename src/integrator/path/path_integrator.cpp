@@ -19,7 +19,11 @@
 // by that factor.
 //
 // Random numbers: one counter-based stream per (pixel, sample) (core/rng.h), so an image is the
-// same for any thread count and sample N of a pixel is independent of how many came before.
+// same for any thread count and sample N of a pixel is independent of how many came before. The
+// numbers of the first kStratifiedEvents events -- light choice and sample, the next direction,
+// the lobe, the segment's first free flight, roulette -- are Owen-scrambled Sobol points
+// instead (core/sobol.h), each its own dimension, so a pixel's samples stratify them; what is
+// drawn a variable number of times (tracking steps, pass-throughs) stays independent.
 #include "path_integrator.h"
 
 #include <optional>
@@ -27,6 +31,7 @@
 #include "tracking.h"
 #include "volume_medium.h"
 #include "voxray/core/sampling.h"
+#include "voxray/core/sobol.h"
 #include "voxray/shading/bsdf/phase_function.h"
 #include "voxray/shading/bsdf/surface_bsdf.h"
 #include "voxray/shading/lights/light_sampler.h"
@@ -49,6 +54,12 @@ PhaseFunction make_phase(const MediumDesc& m) {
     return Isotropic();
 }
 
+// The stratified dimensions: per event, five 1-D and two 2-D ones (2-D pair 0 is the pixel
+// position, render.cpp).
+constexpr int kStratifiedEvents = 4;
+enum Dim1 { kLightPick, kLobe, kFlight, kRoulette, kScatterKind, kDims1 };
+enum Dim2 { kLightSample, kDirection, kDims2 };
+
 // What a path carries from one event to the next.
 struct PathState {
     Vec3f beta{1.f};          // throughput
@@ -58,7 +69,18 @@ struct PathState {
     float prev_pdf = 0.f;     // solid-angle density of the direction that led here (for MIS)
     Vec3f prev_p{0.f};        // where that direction was drawn
     float camera_t = 0.f;     // distance travelled along the camera ray (depth AOV)
+    bool fresh_segment = true;  // the segment's first free flight has not drawn its number yet
 };
+
+// Event `depth`'s number of dimension d: stratified for the first events, else independent.
+inline float sample_1d(Rng& rng, int depth, Dim1 d) {
+    if (depth >= kStratifiedEvents) return rng.uniform();
+    return sobol_1d(rng.pixel_key(), rng.sample_index(), uint32_t(depth * kDims1 + d));
+}
+inline Vec2f sample_2d(Rng& rng, int depth, Dim2 d) {
+    if (depth >= kStratifiedEvents) return Vec2f(rng.uniform(), rng.uniform());
+    return sobol_2d(rng.pixel_key(), rng.sample_index(), uint32_t(1 + depth * kDims2 + d));
+}
 
 template <class T>
 class PathIntegrator final : public Integrator {
@@ -119,7 +141,11 @@ public:
             // The medium before whatever bounds the segment.
             if (m_medium) {
                 const IndexRay ir = m_medium->index_ray(ray);
-                const float t = ir.iv.empty() ? kInfinity : collide(ray, ir, t_end, rng, tc);
+                // The segment's first free flight is stratified; after a pass-through (the same
+                // event count) it is not, or two flights would share their number.
+                const float first_u = s.fresh_segment ? sample_1d(rng, s.depth, kFlight) : -1.f;
+                s.fresh_segment = false;
+                const float t = ir.iv.empty() ? kInfinity : collide(ray, ir, t_end, first_u, rng, tc);
                 if (t < kInfinity) {
                     if (first) open_event(out, s.camera_t + t, volume_normal(ir.at(t)), m_volume_id, first);
                     if (s.depth >= m_desc.max_depth) break;
@@ -183,11 +209,11 @@ private:
     }
 
     // The first real collision in [0, tmax) within the medium's kept parts, or +inf.
-    float collide(const Ray& ray, const IndexRay& ir, float tmax, Rng& rng, TrackingCounters& tc) const {
-        if (m_clips.empty()) return sample_collision(*m_medium, ir, 0.f, tmax, rng, tc);
+    float collide(const Ray& ray, const IndexRay& ir, float tmax, float first_u, Rng& rng, TrackingCounters& tc) const {
+        if (m_clips.empty()) return sample_collision(*m_medium, ir, 0.f, tmax, rng, tc, first_u);
         const ClipIntervals kept = kept_intervals(m_clips, ray, std::max(0.f, ir.iv.t0), std::min(tmax, ir.iv.t1), false);
         for (int i = 0; i < kept.count; ++i) {
-            const float t = sample_collision(*m_medium, ir, kept.kept[i].t0, kept.kept[i].t1, rng, tc);
+            const float t = sample_collision(*m_medium, ir, kept.kept[i].t0, kept.kept[i].t1, rng, tc, i == 0 ? first_u : -1.f);
             if (t < kInfinity) return t;
         }
         return kInfinity;
@@ -217,10 +243,10 @@ private:
     // Next-event estimation from p: one light by the power PMF, MIS-weighted against the
     // scattering function `eval(wi) -> {f_cos, pdf}`. `origin(wi)` is where its shadow ray starts.
     template <class Eval, class Origin>
-    Vec3f direct_light(const Vec3f& p, Eval&& eval, Origin&& origin, Rng& rng, SampleCounters& counters,
+    Vec3f direct_light(const Vec3f& p, int depth, Eval&& eval, Origin&& origin, Rng& rng, SampleCounters& counters,
                        TrackingCounters& tc) const {
-        const LightSampler::Pick pick = m_light_sampler.pick(rng.uniform());
-        const Vec2f u(rng.uniform(), rng.uniform());
+        const LightSampler::Pick pick = m_light_sampler.pick(sample_1d(rng, depth, kLightPick));
+        const Vec2f u = sample_2d(rng, depth, kLightSample);
         if (pick.index < 0 || m_desc.strategy == LightStrategy::bsdf) return Vec3f(0.f);
         const PathLight& light = m_lights[size_t(pick.index)];
         const LightSample ls = light.sample(p, u);
@@ -247,7 +273,7 @@ private:
             const Vec3f g = m_medium->gradient_world(pi);
             const float len = glm::length(g);
             const float p_surface = 1.f - std::exp(-m_surface_scattering * m_medium->normalised(g));
-            if (len > m_medium->zero_gradient() && rng.uniform() < p_surface) {
+            if (len > m_medium->zero_gradient() && sample_1d(rng, s.depth, kScatterKind) < p_surface) {
                 Vec3f n = -g / len;
                 if (glm::dot(n, wo) < 0.f) n = -n;
                 const Frame frame = Frame::from_normal(n);
@@ -255,9 +281,9 @@ private:
                 const Bsdf bsdf = make_diffuse_specular(Vec3f(1.f - m_surface_specular), Vec3f(m_surface_specular), m_surface_alpha);
                 const Vec3f wo_l = frame.to_local(wo);
                 L += s.beta * direct_light(
-                                  pw, [&](const Vec3f& wi) { return bsdf.eval(wo_l, frame.to_local(wi)); },
+                                  pw, s.depth, [&](const Vec3f& wi) { return bsdf.eval(wo_l, frame.to_local(wi)); },
                                   [&](const Vec3f&) { return pw; }, rng, counters, tc);
-                const BsdfSample bs = bsdf.sample(wo_l, rng.uniform(), Vec2f(rng.uniform(), rng.uniform()));
+                const BsdfSample bs = bsdf.sample(wo_l, sample_1d(rng, s.depth, kLobe), sample_2d(rng, s.depth, kDirection));
                 if (!bs.valid()) { s.beta = Vec3f(0.f); return L; }
                 s.beta *= bs.weight;
                 next_segment(ray, s, pw, frame.to_world(bs.wi), bs.pdf, bs.is_delta());
@@ -265,9 +291,9 @@ private:
             }
         }
         L += s.beta * direct_light(
-                          pw, [&](const Vec3f& wi) { const float p = m_phase.eval(wo, wi); return BsdfEval{Vec3f(p), p}; },
+                          pw, s.depth, [&](const Vec3f& wi) { const float p = m_phase.eval(wo, wi); return BsdfEval{Vec3f(p), p}; },
                           [&](const Vec3f&) { return pw; }, rng, counters, tc);
-        const PhaseSample ps = m_phase.sample(wo, Vec2f(rng.uniform(), rng.uniform()));
+        const PhaseSample ps = m_phase.sample(wo, sample_2d(rng, s.depth, kDirection));
         next_segment(ray, s, pw, ps.wi, ps.pdf, false);  // exact sampling: weight 1
         return L;
     }
@@ -286,9 +312,9 @@ private:
         Vec3f L(0.f);
         if (!bsdf.is_delta())
             L += s.beta * direct_light(
-                              p, [&](const Vec3f& wi) { return bsdf.eval(wo, frame.to_local(wi)); },
+                              p, s.depth, [&](const Vec3f& wi) { return bsdf.eval(wo, frame.to_local(wi)); },
                               [&](const Vec3f& wi) { return offset_from(p, hit.normal, wi); }, rng, counters, tc);
-        const BsdfSample bs = bsdf.sample(wo, rng.uniform(), Vec2f(rng.uniform(), rng.uniform()));
+        const BsdfSample bs = bsdf.sample(wo, sample_1d(rng, s.depth, kLobe), sample_2d(rng, s.depth, kDirection));
         if (!bs.valid()) { s.beta = Vec3f(0.f); return L; }
         s.beta *= bs.weight;
         const Vec3f wi = frame.to_world(bs.wi);
@@ -313,6 +339,7 @@ private:
         s.prev_p = origin;
         s.prev_pdf = pdf;
         s.specular = delta;
+        s.fresh_segment = true;
         ++s.depth;
         ray = Ray{origin, glm::normalize(dir)};
     }
@@ -324,7 +351,8 @@ private:
         if (!(m > 0.f)) return false;
         if (s.depth < m_desc.rr_depth) return true;
         if (m >= 1.f) return true;
-        if (rng.uniform() >= m) return false;
+        // The roulette of the event just made (depth counts it already).
+        if (sample_1d(rng, s.depth - 1, kRoulette) >= m) return false;
         s.beta /= m;
         return true;
     }

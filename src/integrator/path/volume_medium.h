@@ -26,7 +26,7 @@ public:
           m_hi(Vec3f(v.dims() - 1)) {}
     static bool applies(const Volume& v) { return v.dims().x >= 2 && v.dims().y >= 2 && v.dims().z >= 2; }
 
-    float operator()(Vec3f p) const {
+    [[gnu::always_inline]] float operator()(Vec3f p) const {
         p = glm::clamp(p, Vec3f(0.f), m_hi);
         const int i = std::min(int(p.x), m_n.x - 2), j = std::min(int(p.y), m_n.y - 2), k = std::min(int(p.z), m_n.z - 2);
         const float fx = p.x - float(i), fy = p.y - float(j), fz = p.z - float(k);
@@ -78,7 +78,7 @@ public:
     IndexRay index_ray(const Ray& ray) const { return to_index_ray(m_obj, m_frame, ray); }
 
     // sigma_t (per mm) at index point p.
-    float sigma_t(const Vec3f& p) const {
+    [[gnu::always_inline]] float sigma_t(const Vec3f& p) const {
         if (m_sigma_trilinear) return (*m_sigma_trilinear)(p);
         if (m_sigma_sampler) return std::max(0.f, m_sigma_sampler->value(p));
         const float f = opacity_value(p);

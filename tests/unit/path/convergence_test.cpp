@@ -2,11 +2,14 @@
 // (tests/data/path/heterogeneous.toml), against its converged image reference/path-heterogeneous.exr
 // (65,536 samples per pixel; reference/README.md).
 //
-// Unbiased: the mean of K = 64 independent 4-sample renders differs from the reference by noise
-// alone. The standard error of that mean comes from the scatter of the K renders' image means
-// (sd / sqrt K), which carries the paths' heavy tail at its true frequency -- a per-pixel sample
-// variance over a few hundred samples misses the rare bright paths and is over-confident (16
-// seeds gave z-scores of spread 2.3 that way, mean 0.05). The image mean of the difference must
+// Unbiased: the mean of K = 64 4-sample renders (samples 4k .. 4k+3 of each pixel) differs from
+// the reference by noise alone. The standard error of that mean comes from the scatter of the K
+// renders' image means (sd / sqrt K), which carries the paths' heavy tail at its true frequency
+// -- a per-pixel sample variance over a few hundred samples misses the rare bright paths and is
+// over-confident (16 seeds gave z-scores of spread 2.3 that way, mean 0.05). The first
+// dimensions are stratified over a pixel's samples (core/sobol.h), which makes consecutive
+// blocks anti-correlated: the scatter of their means overstates the error, so the test errs on
+// the safe side. The image mean of the difference must
 // lie within k = 4 of it, and at most 2 % of the pixel channels beyond 4 of their own (coarse)
 // standard errors sqrt(s^2/256 + s^2/N_ref).
 // Rate: the RMSE against the reference of renders with 4, 16, 64 and 256 samples (the
