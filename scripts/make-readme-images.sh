@@ -7,6 +7,8 @@ voxray=${1:-build/voxray}
 out=docs/images
 mkdir -p "$out"
 "$voxray" render -q -o "$out/default.png"
+# The path tracer's still from a fresh clone (256 spp; a minute or two).
+"$voxray" render scenes/path-head.toml -q -o "$out/path-head.png"
 "$voxray" render scenes/sphere-ortho.toml --width 320 --height 320 -q -o "$out/sphere-ortho.png"
 "$voxray" render scenes/torus-lights.toml --width 320 --height 200 -q -o "$out/torus-lights.png"
 "$voxray" render scenes/marschner-lobb.toml --width 320 --height 320 -q -o "$out/marschner-lobb.png"
@@ -31,6 +33,8 @@ done
 oiiotool "$tmp/checker-rgb.png" "$tmp/checker-spectral.png" --mosaic 2x1 -o "$out/colour-checker-a-rgb-vs-spectral.png"
 rm -rf "$tmp"
 if [ -d ../shared/data ]; then
+  # The photoreal still of the first screen: the print beside its CT (256 spp).
+  "$voxray" render scenes/cranium-print.toml -q -o "$out/path-still.png"
   "$voxray" render scenes/ct-head.toml --width 480 --height 480 --spp 4 -q -o "$out/ct-head.png"
   "$voxray" render scenes/cranium-hybrid.toml --width 480 --height 480 --spp 4 -q -o "$out/cranium-hybrid.png"
   # A compare report on the real pair: its oblique deviation render and a screenshot of the page.

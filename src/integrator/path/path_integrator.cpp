@@ -103,8 +103,7 @@ public:
             m_medium->set_fields(scene);
             m_phase = make_phase(vd.medium);
             m_surface_scattering = vd.medium.surface_scattering;
-            m_surface_alpha = vd.medium.surface_roughness * vd.medium.surface_roughness;
-            m_surface_specular = vd.medium.surface_specular;
+            m_surface_lobe = surface_lobe(vd.medium);
             m_volume_id = obj.object_id;
         }
         m_lights = make_path_lights(palette.lights, camera.forward(), scene.environment_maps.get());
@@ -202,6 +201,15 @@ private:
         first = false;
     }
 
+    // The surface-like lobe; its colour is the medium's albedo (in beta at the event), so the
+    // base is white. Without a specular part it is a plain Lambertian: the diffuse+specular
+    // model's coupling (1 - (1 - cos)^5 on both sides) only pays for a specular lobe.
+    static Bsdf surface_lobe(const MediumDesc& m) {
+        if (m.surface_specular <= 0.f) return Lambertian(Vec3f(1.f));
+        const float alpha = m.surface_roughness * m.surface_roughness;
+        return make_diffuse_specular(Vec3f(1.f - m.surface_specular), Vec3f(m.surface_specular), alpha);
+    }
+
     Vec3f volume_normal(const Vec3f& p) const {
         const Vec3f g = m_medium->gradient_world(p);
         const float len = glm::length(g);
@@ -277,8 +285,7 @@ private:
                 Vec3f n = -g / len;
                 if (glm::dot(n, wo) < 0.f) n = -n;
                 const Frame frame = Frame::from_normal(n);
-                // The lobe's colour is the medium's albedo (already in beta): a white base.
-                const Bsdf bsdf = make_diffuse_specular(Vec3f(1.f - m_surface_specular), Vec3f(m_surface_specular), m_surface_alpha);
+                const Bsdf& bsdf = m_surface_lobe;
                 const Vec3f wo_l = frame.to_local(wo);
                 L += s.beta * direct_light(
                                   pw, s.depth, [&](const Vec3f& wi) { return bsdf.eval(wo_l, frame.to_local(wi)); },
@@ -389,7 +396,8 @@ private:
     bool m_environment_visible = false;
     std::optional<VolumeMedium<T>> m_medium;
     PhaseFunction m_phase;
-    float m_surface_scattering = 0.f, m_surface_alpha = 0.1f, m_surface_specular = 0.04f;
+    float m_surface_scattering = 0.f;
+    Bsdf m_surface_lobe;
     uint32_t m_volume_id = 0;
     std::vector<PathLight> m_lights;
     std::vector<int> m_infinite, m_area;  // indices into m_lights
