@@ -121,12 +121,15 @@ check "render mode = path --json has the path figures" bash -c "
 check "a path-traced EXR is float" bash -c "
   '$voxray' render path.toml --spp 2 -q -o path.exr && oiiotool --info -v path.exr | grep -q 'R (float), G (float), B (float), A (float)'"
 check "sweep the path tracer's spp against its own reference: RMSE falls" bash -c "
-  '$voxray' sweep path.toml --vary film.spp=1,16 --reference-spp 256 --repeats 1 -o sw-path -q &&
+  '$voxray' sweep path.toml --vary film.spp=1,16,256 --reference-spp 256 --repeats 1 -o sw-path -q &&
   python3 -c '
 import csv
 rows = list(csv.DictReader(open(\"sw-path/results.csv\")))
 e = {r[\"settings\"]: float(r[\"rmse\"]) for r in rows}
 assert e[\"film.spp=16\"] < 0.5 * e[\"film.spp=1\"], e
+# independent of the reference (its own seed): at its spp the error is sqrt(2) x its noise
+# (0.34 x the 16-spp error), not 0 as a render sharing its samples would be
+assert e[\"film.spp=256\"] > 0.2 * e[\"film.spp=16\"], e
 '"
 check "render mode = path with an unreadable environment map exits 1 naming file:line:col" bash -c "
   printf '[render]\nmode = \"path\"\n[[volume]]\nphantom = { kind = \"sphere\", dims = 8 }\n[[light]]\ntype = \"environment\"\nfile = \"sky.exr\"\n' > badsky.toml &&

@@ -3,6 +3,7 @@
 // repeats), and compared with a reference image; results go to CSV, JSON and a Pareto chart.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -69,9 +70,13 @@ struct SweepOptions {
     bool quiet = false;
 };
 
+// The self-made reference's film.seed, unlike any scene's default (1).
+inline constexpr uint64_t kSweepReferenceSeed = 1000003;
+
 // The overrides of the self-made reference: the smallest numeric value of each varied key whose
-// name ends in "step", divided by 4, and film.spp = reference_spp; other varied keys keep the
-// scene's own value.
+// name ends in "step", divided by 4, film.spp = reference_spp and film.seed =
+// kSweepReferenceSeed (independent of the renders' samples); other varied keys keep the scene's
+// own value.
 std::vector<std::string> sweep_reference_overrides(const SweepOptions& options);
 
 struct SweepRun {

@@ -62,6 +62,10 @@ std::vector<std::string> sweep_reference_overrides(const SweepOptions& options) 
         if (any) out.push_back(k + "=" + std::to_string(finest / 4.0));
     }
     out.push_back("film.spp=" + std::to_string(options.reference_spp));
+    // Its own seed: sample N of a pixel is the same in any render of one seed, so a reference
+    // drawn with the renders' seed would share their first samples and understate their error
+    // (a render at the reference's spp would match it exactly).
+    out.push_back("film.seed=" + std::to_string(kSweepReferenceSeed));
     return out;
 }
 

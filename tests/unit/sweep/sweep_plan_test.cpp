@@ -28,7 +28,8 @@ TEST(SweepPlan, ReferenceTakesTheSmallestStepOverFour) {
     SweepOptions o;
     o.axes = {parse_sweep_axis("volume.step=0.5,0.25,2"), parse_sweep_axis("render.refinement=none,secant")};
     o.reference_spp = 9;
-    EXPECT_EQ(sweep_reference_overrides(o), (std::vector<std::string>{"volume.step=0.062500", "film.spp=9"}));
+    EXPECT_EQ(sweep_reference_overrides(o),
+              (std::vector<std::string>{"volume.step=0.062500", "film.spp=9", "film.seed=1000003"}));
 }
 
 TEST(SweepPlan, ParetoFrontOnHandMadePoints) {
