@@ -13,8 +13,8 @@
 #   bench/path_vs_cycles.sh [BUILD_DIR] [OUT_DIR]
 #   needs: apt-get install blender python3-openvdb python3-openimageio python3-numpy, ../shared
 # Environment: REF_SPP (default 4096), CYCLES_REF_SPP (1024), SIZE (256), SPPS ("1 4 16 64 256 1024"),
-# CYCLES_SPPS ("16 64 256 1024"), KEEP_REFS=1 (reuse OUT's references from an earlier run of the
-# same scene: the timed renders are redone, the 9 minutes of references are not). About 13
+# CYCLES_SPPS ("16 64 256 1024"), KEEP_REFS=1 (reuse the references OUT holds from an earlier
+# run of the same scene, each one found: the timed renders are redone, those references not). About 13
 # minutes on 2 cores with the defaults, 4 with KEEP_REFS=1.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -55,12 +55,11 @@ print(json.dumps({"renderer": "voxray", "spp": j["spp"], "seconds": round(s["loa
 }
 
 echo "references: voxray $ref_spp spp, Cycles $cycles_ref_spp spp at step 0.25 ($size x $size, $threads threads)" >&2
-if [ "${KEEP_REFS:-0}" = 1 ] && [ -f voxray_ref.exr ] && [ -f cycles_ref_step0.25.exr ]; then
-  echo "(reusing voxray_ref.exr and cycles_ref_step0.25.exr)" >&2
-else
-  voxray "$ref_spp" 1000 voxray_ref.exr
-  cycles "$cycles_ref_spp" 2 0.25 cycles_ref_step0.25.exr
-fi
+# KEEP_REFS=1 keeps each reference OUT already holds (e.g. Cycles' after a change of voxray).
+if [ "${KEEP_REFS:-0}" = 1 ] && [ -f voxray_ref.exr ]; then echo "(reusing voxray_ref.exr)" >&2
+else voxray "$ref_spp" 1000 voxray_ref.exr; fi
+if [ "${KEEP_REFS:-0}" = 1 ] && [ -f cycles_ref_step0.25.exr ]; then echo "(reusing cycles_ref_step0.25.exr)" >&2
+else cycles "$cycles_ref_spp" 2 0.25 cycles_ref_step0.25.exr; fi
 for n in $spps; do voxray "$n" 1 "voxray_s$n.exr"; done
 for n in $cycles_spps; do cycles "$n" 0 1.0 "cycles_s$n.exr"; done
 

@@ -31,6 +31,10 @@ render path-head.toml 160 120 --spp 1024
 # The path tracer's unbiasedness test (tests/unit/path/convergence_test.cpp).
 "$voxray" render tests/data/path/heterogeneous.toml --spp 65536 -q -o reference/path-heterogeneous.exr
 echo "reference/path-heterogeneous.exr  <-  voxray render tests/data/path/heterogeneous.toml --spp 65536 -o reference/path-heterogeneous.exr"
+# The same pre-classified, by null collisions: the truth of the analytic tracker's test.
+"$voxray" render tests/data/path/heterogeneous.toml --spp 65536 --set 'volume.medium.classification="pre"' \
+  --set 'volume.medium.tracking="delta"' -q -o reference/path-heterogeneous-pre.exr
+echo "reference/path-heterogeneous-pre.exr  <-  the same with classification = \"pre\", tracking = \"delta\""
 if [ -d ../shared/data ]; then
   render ct-head.toml 160 160
   render cranium-hybrid.toml 160 160

@@ -161,7 +161,7 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
             if (path)
                 std::fprintf(stderr,
                              "paths    %llu (%.2f M/s), %.2f scattering events and %.2f shadow rays per path, "
-                             "%llu tentative collisions, %llu above their majorant\n"
+                             "%llu sigma_t lookups (tentative collisions or voxels integrated), %llu above their majorant\n"
                              "         majorant grid %.2f MiB, environment %.2f MiB\n",
                              (unsigned long long)rs.counters.rays, j["rays_per_second"].get<double>() * 1e-6,
                              rs.counters.rays ? double(rs.counters.scatter_events) / double(rs.counters.rays) : 0.0,

@@ -41,7 +41,7 @@ PiecewiseLinear<T> parse_curve(TableReader& r, const char* key, const char* y_ke
 MediumDesc parse_medium(const toml::table& table, const std::string& file) {
     TableReader r(table, file, "[volume.medium]",
                   {"density_scale", "phase", "g", "sigma_t", "albedo", "classification", "surface_scattering",
-                   "surface_roughness", "surface_specular", "majorant_cell"});
+                   "surface_roughness", "surface_specular", "majorant_cell", "tracking"});
     MediumDesc m;
     m.loc = r.loc();
     if (auto v = r.number("density_scale", 0.0, 1e9)) m.density_scale = float(*v);
@@ -74,6 +74,11 @@ MediumDesc parse_medium(const toml::table& table, const std::string& file) {
     if (auto v = r.number("surface_roughness", 0.0, 1.0)) m.surface_roughness = float(*v);
     if (auto v = r.number("surface_specular", 0.0, 1.0)) m.surface_specular = float(*v);
     if (auto v = r.integer("majorant_cell", 1, 64)) m.majorant_cell = int(*v);
+    if (auto v = r.choice("tracking", {"auto", "delta", "analytic"})) {
+        m.tracking = *v == "delta" ? MediumTracking::delta : *v == "analytic" ? MediumTracking::analytic : MediumTracking::automatic;
+        if (m.tracking == MediumTracking::analytic && m.classification != MediumClassification::pre)
+            r.fail("tracking", "\"analytic\" integrates a pre-classified sigma_t grid: add classification = \"pre\", or use \"delta\"");
+    }
     r.finish();
     return m;
 }

@@ -28,6 +28,12 @@ namespace voxray {
 enum class PhaseKind { isotropic, henyey_greenstein };
 enum class MediumClassification { post, pre };
 
+// How free flights and shadow rays cross the medium: null-collision delta and ratio tracking
+// over the majorant grid (any medium), or exact optical depth (a pre-classified sigma_t grid
+// reconstructed trilinearly: the optical depth across a voxel is a closed-form quartic).
+// automatic = analytic where it applies, delta elsewhere.
+enum class MediumTracking { automatic, delta, analytic };
+
 // An opacity of 1 would be an infinite extinction; alpha is capped here, so the thickest
 // classified material has sigma_t = -ln(1e-4) / l = 9.2 / l: opaque within a unit distance.
 constexpr float kMediumAlphaCap = 1.f - 1e-4f;
@@ -90,6 +96,7 @@ struct MediumDesc {
     // Voxels per edge of the majorant grid's cells: smaller cells bound sigma_t more tightly
     // (fewer null collisions) at the price of more DDA steps and memory.
     int majorant_cell = 4;
+    MediumTracking tracking = MediumTracking::automatic;
 };
 
 }  // namespace voxray

@@ -28,6 +28,7 @@
 
 #include <optional>
 
+#include "analytic_tracking.h"
 #include "tracking.h"
 #include "volume_medium.h"
 #include "voxray/core/sampling.h"
@@ -104,6 +105,10 @@ public:
             m_phase = make_phase(vd.medium);
             m_surface_scattering = vd.medium.surface_scattering;
             m_surface_lobe = surface_lobe(vd.medium);
+            if (vd.medium.tracking != MediumTracking::delta) m_analytic = m_medium->sigma_trilinear();
+            if (vd.medium.tracking == MediumTracking::analytic && !m_analytic)
+                throw Error(vd.medium.loc, "[volume.medium] tracking = \"analytic\" needs the volume reconstructed trilinearly "
+                                           "(reconstruction = \"trilinear\"); use tracking = \"delta\" for the other filters");
             m_volume_id = obj.object_id;
         }
         m_lights = make_path_lights(palette.lights, camera.forward(), scene.environment_maps.get());
@@ -218,10 +223,25 @@ private:
 
     // The first real collision in [0, tmax) within the medium's kept parts, or +inf.
     float collide(const Ray& ray, const IndexRay& ir, float tmax, float first_u, Rng& rng, TrackingCounters& tc) const {
+        if (m_analytic) return collide_analytic(ray, ir, tmax, first_u >= 0.f ? first_u : rng.uniform(), tc);
         if (m_clips.empty()) return sample_collision(*m_medium, ir, 0.f, tmax, rng, tc, first_u);
         const ClipIntervals kept = kept_intervals(m_clips, ray, std::max(0.f, ir.iv.t0), std::min(tmax, ir.iv.t1), false);
         for (int i = 0; i < kept.count; ++i) {
             const float t = sample_collision(*m_medium, ir, kept.kept[i].t0, kept.kept[i].t1, rng, tc, i == 0 ? first_u : -1.f);
+            if (t < kInfinity) return t;
+        }
+        return kInfinity;
+    }
+
+    // The same by exact optical depth: one number u for the whole flight, its optical depth
+    // spent across the clip planes' kept intervals in turn.
+    float collide_analytic(const Ray& ray, const IndexRay& ir, float tmax, float u, TrackingCounters& tc) const {
+        const MajorantGrid& maj = m_medium->majorants();
+        float left = -std::log(1.f - u);
+        if (m_clips.empty()) return analytic_collision(*m_analytic, maj, ir, 0.f, tmax, left, tc);
+        const ClipIntervals kept = kept_intervals(m_clips, ray, std::max(0.f, ir.iv.t0), std::min(tmax, ir.iv.t1), false);
+        for (int i = 0; i < kept.count; ++i) {
+            const float t = analytic_collision(*m_analytic, maj, ir, kept.kept[i].t0, kept.kept[i].t1, left, tc);
             if (t < kInfinity) return t;
         }
         return kInfinity;
@@ -241,10 +261,12 @@ private:
         if (!m_medium) return tr;
         const IndexRay ir = m_medium->index_ray(ray);
         if (ir.iv.empty()) return tr;
+        if (m_analytic && m_clips.empty()) return tr * analytic_transmittance(*m_analytic, m_medium->majorants(), ir, 0.f, reach, rng, tc);
         if (m_clips.empty()) return tr * ratio_transmittance(*m_medium, ir, 0.f, reach, rng, tc);
         const ClipIntervals kept = kept_intervals(m_clips, ray, std::max(0.f, ir.iv.t0), std::min(reach, ir.iv.t1), false);
         for (int i = 0; i < kept.count && tr > 0.f; ++i)
-            tr *= ratio_transmittance(*m_medium, ir, kept.kept[i].t0, kept.kept[i].t1, rng, tc);
+            tr *= m_analytic ? analytic_transmittance(*m_analytic, m_medium->majorants(), ir, kept.kept[i].t0, kept.kept[i].t1, rng, tc)
+                             : ratio_transmittance(*m_medium, ir, kept.kept[i].t0, kept.kept[i].t1, rng, tc);
         return tr;
     }
 
@@ -396,6 +418,7 @@ private:
     bool m_environment_visible = false;
     std::optional<VolumeMedium<T>> m_medium;
     PhaseFunction m_phase;
+    const TrilinearF32* m_analytic = nullptr;  // exact optical depth instead of null collisions
     float m_surface_scattering = 0.f;
     Bsdf m_surface_lobe;
     uint32_t m_volume_id = 0;

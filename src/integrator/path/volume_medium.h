@@ -26,6 +26,18 @@ public:
           m_hi(Vec3f(v.dims() - 1)) {}
     static bool applies(const Volume& v) { return v.dims().x >= 2 && v.dims().y >= 2 && v.dims().z >= 2; }
 
+    // The lattice cells [i, i+1] x [j, j+1] x [k, k+1] (one fewer than voxels per axis), and the
+    // eight values at the corners of cell c as v[z][y][x].
+    Vec3i cells() const { return m_n - 1; }
+    // Returns whether any of them is non-zero.
+    bool corners(const Vec3i& c, float v[2][2][2]) const {
+        const float* d = m_data + size_t(c.z) * m_sz + size_t(c.y) * m_sy + size_t(c.x);
+        v[0][0][0] = d[0], v[0][0][1] = d[1], v[0][1][0] = d[m_sy], v[0][1][1] = d[m_sy + 1];
+        v[1][0][0] = d[m_sz], v[1][0][1] = d[m_sz + 1], v[1][1][0] = d[m_sz + m_sy], v[1][1][1] = d[m_sz + m_sy + 1];
+        const float* f = &v[0][0][0];
+        return std::max({f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7]}) > 0.f;
+    }
+
     [[gnu::always_inline]] float operator()(Vec3f p) const {
         p = glm::clamp(p, Vec3f(0.f), m_hi);
         const int i = std::min(int(p.x), m_n.x - 2), j = std::min(int(p.y), m_n.y - 2), k = std::min(int(p.z), m_n.z - 2);
@@ -75,6 +87,9 @@ public:
 
     const VolumeObject& object() const { return m_obj; }
     const MajorantGrid& majorants() const { return m_grids.majorants; }
+    // The pre-classified sigma_t grid when it is reconstructed trilinearly (analytic tracking
+    // applies), else null.
+    const TrilinearF32* sigma_trilinear() const { return m_sigma_trilinear ? &*m_sigma_trilinear : nullptr; }
     IndexRay index_ray(const Ray& ray) const { return to_index_ray(m_obj, m_frame, ray); }
 
     // sigma_t (per mm) at index point p.

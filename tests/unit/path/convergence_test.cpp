@@ -15,6 +15,10 @@
 // Rate: the RMSE against the reference of renders with 4, 16, 64 and 256 samples (the
 // reference's own noise, mean s^2 / N_ref, subtracted from the MSE) falls as spp^-1/2: the
 // fitted log-log slope lies in [-0.55, -0.45].
+// Twice: post-classified (delta and ratio tracking), and pre-classified, where the path tracer
+// integrates the trilinear sigma_t exactly (analytic tracking) and its reference
+// (reference/path-heterogeneous-pre.exr) was rendered by delta and ratio tracking: the two
+// estimators check each other.
 #include <gtest/gtest.h>
 
 #include "../../render/image_compare.h"
@@ -32,10 +36,11 @@ std::string source(const std::string& rel) { return std::string(VOXRAY_SOURCE_DI
 
 }  // namespace
 
-TEST(PathConvergence, UnbiasedAndRmseFallsAsInverseSquareRootOfSpp) {
-    const test_images::LinearImage ref = test_images::read_exr(source("reference/path-heterogeneous.exr"));
+static void expect_unbiased_and_converging(const std::string& reference, std::vector<std::string> overrides) {
+    const test_images::LinearImage ref = test_images::read_exr(source(reference));
     // Another seed than the reference's, so the test's samples are independent of it.
-    const PathRig rig(load_scene_file(source("tests/data/path/heterogeneous.toml"), {"film.seed=7"}));
+    overrides.push_back("film.seed=7");
+    const PathRig rig(load_scene_file(source("tests/data/path/heterogeneous.toml"), overrides));
     ASSERT_EQ(ref.width, rig.scene.desc.film.width);
     ASSERT_EQ(ref.height, rig.scene.desc.film.height);
     const int spps[] = {4, 16, 64, 256};
@@ -105,3 +110,10 @@ TEST(PathConvergence, UnbiasedAndRmseFallsAsInverseSquareRootOfSpp) {
                 slope, mean_diff, mean_diff_se, sd, beyond, channels);
 }
 
+TEST(PathConvergence, UnbiasedAndRmseFallsAsInverseSquareRootOfSpp) {
+    expect_unbiased_and_converging("reference/path-heterogeneous.exr", {});
+}
+
+TEST(PathConvergence, AnalyticTrackingMatchesTheDeltaTrackedReference) {
+    expect_unbiased_and_converging("reference/path-heterogeneous-pre.exr", {"volume.medium.classification=\"pre\""});
+}

@@ -129,3 +129,27 @@ TEST(PathSceneFeatures, EveryExampleSceneRendersOrIsRefusedWithAReason) {
     EXPECT_GE(rendered, 12);
     std::printf("%d example scenes path traced, %d refused with a reason\n", rendered, refused);
 }
+
+TEST(PathSceneFeatures, AnalyticTrackingWhereItAppliesAndARefusalWhereItCannot) {
+    // Pre-classified and trilinear: "auto" inverts the exact optical depth, so the camera ray's
+    // stratified first number decides its flight. 64 samples of a base-2 (0, m, 1)-sequence
+    // put one number in each 1/64 of [0, 1): the fraction passing the slab is exp(-1) to
+    // within 1/64, where independent flights would scatter by sqrt(T (1 - T) / 64) = 0.06.
+    const std::string pre = "classification = \"pre\"\n";
+    const PathRig analytic(slab("", pre));
+    for (int y = 1; y < 8; y += 3)
+        for (int x = 1; x < 8; x += 3)
+            EXPECT_NEAR(analytic.pixel(x, y, 64, 1).mean, std::exp(-1.0), 1.0 / 64 + 1e-6) << "pixel " << x << ", " << y;
+    // "delta" keeps null collisions: the same mean, with noise.
+    const PathRig delta(slab("", pre + "tracking = \"delta\"\n"));
+    const Estimate d = delta.pixel(4, 4, 4000, 1);
+    EXPECT_NEAR(d.mean, std::exp(-1.0), kSigmas * d.stderr_);
+    EXPECT_GT(d.stderr_, 1e-3);
+    // Asked for with a cubic filter, it is refused by name.
+    try {
+        const PathRig cubic(slab("reconstruction = \"catmull-rom\"", pre + "tracking = \"analytic\"\n"));
+        ADD_FAILURE() << "analytic tracking with a Catmull-Rom filter was accepted";
+    } catch (const Error& err) {
+        EXPECT_NE(std::string(err.what()).find("needs the volume reconstructed trilinearly"), std::string::npos) << err.what();
+    }
+}
