@@ -1,6 +1,7 @@
 // The coupled diffuse + GGX specular BSDF (shading/bsdf/diffuse_specular.h).
 #include "voxray/shading/bsdf/diffuse_specular.h"
 
+#include "glossy_over_diffuse.h"
 #include "voxray/shading/bsdf/fresnel.h"
 
 namespace voxray {
@@ -38,32 +39,8 @@ BsdfSample DiffuseSpecular::sample(const Vec3f& wo, float u_lobe, Vec2f u, Trans
     const bool below = wo.z < 0.f;
     const Vec3f o = below ? flip_z(wo) : wo;
     const float p_s = specular_probability(o.z);
-    BsdfSample s;
-    if (u_lobe < p_s && m_distrib.effectively_smooth()) {
-        s.wi = reflect_z(o);
-        s.weight = fresnel_schlick(m_f0, o.z) / p_s;
-        s.pdf = p_s;
-        s.lobe = BsdfLobe::reflection | BsdfLobe::specular;
-    } else {
-        Vec3f i;
-        if (u_lobe < p_s) {
-            const Vec3f m = m_distrib.sample_visible(o, u);
-            if (!(glm::dot(o, m) > 0.f)) return {};
-            i = reflect(o, m);
-            s.lobe = BsdfLobe::reflection | BsdfLobe::glossy;
-        } else {
-            i = sample_cosine_hemisphere(u);
-            s.lobe = BsdfLobe::reflection | BsdfLobe::diffuse;
-        }
-        if (!(i.z > 0.f)) return {};
-        const BsdfEval e = eval(o, i, mode);  // one-sample mixture: whole f over whole pdf
-        if (!(e.pdf > 0.f) || std::isinf(e.pdf)) return {};
-        s.wi = i;
-        s.weight = e.f_cos / e.pdf;
-        s.pdf = e.pdf;
-    }
-    if (below) s.wi = flip_z(s.wi);
-    return s;
+    return sample_glossy_over_diffuse(o, below, u_lobe, u, p_s, fresnel_schlick(m_f0, o.z), m_distrib,
+                                      [&](const Vec3f& oo, const Vec3f& i) { return eval(oo, i, mode); });
 }
 
 }  // namespace voxray

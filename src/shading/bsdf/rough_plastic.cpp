@@ -1,6 +1,7 @@
 // The rough plastic (shading/bsdf/rough_plastic.h).
 #include "voxray/shading/bsdf/rough_plastic.h"
 
+#include "glossy_over_diffuse.h"
 #include "voxray/shading/bsdf/fresnel.h"
 
 namespace voxray {
@@ -43,33 +44,8 @@ BsdfSample RoughPlastic::sample(const Vec3f& wo, float u_lobe, Vec2f u, Transpor
     const Vec3f o = below ? flip_z(wo) : wo;
     const float f_o = fresnel_dielectric(o.z, m_eta);
     const float p_s = specular_probability(f_o);
-    BsdfSample s;
-    if (u_lobe < p_s && m_distrib.effectively_smooth()) {
-        s.wi = reflect_z(o);
-        s.weight = Vec3f(f_o / p_s);
-        s.pdf = p_s;
-        s.lobe = BsdfLobe::reflection | BsdfLobe::specular;
-    } else {
-        Vec3f i;
-        if (u_lobe < p_s) {
-            const Vec3f m = m_distrib.sample_visible(o, u);
-            if (!(glm::dot(o, m) > 0.f)) return {};
-            i = reflect(o, m);
-            s.lobe = BsdfLobe::reflection | BsdfLobe::glossy;
-        } else {
-            i = sample_cosine_hemisphere(u);
-            s.lobe = BsdfLobe::reflection | BsdfLobe::diffuse;
-        }
-        if (!(i.z > 0.f)) return {};
-        // One-sample mixture: the weight is the whole f over the whole mixture pdf.
-        const BsdfEval e = eval(o, i, mode);
-        if (!(e.pdf > 0.f) || std::isinf(e.pdf)) return {};
-        s.wi = i;
-        s.weight = e.f_cos / e.pdf;
-        s.pdf = e.pdf;
-    }
-    if (below) s.wi = flip_z(s.wi);
-    return s;
+    return sample_glossy_over_diffuse(o, below, u_lobe, u, p_s, Vec3f(f_o), m_distrib,
+                                      [&](const Vec3f& oo, const Vec3f& i) { return eval(oo, i, mode); });
 }
 
 }  // namespace voxray
