@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "voxray/analysis/compare/space_hints.h"
 #include "voxray/app/commands.h"
 #include "option_values.h"
 #include "voxray/core/error.h"
@@ -55,6 +56,9 @@ int info_mesh(const std::string& path, double weld_tolerance_mm, const GlobalOpt
     j["bytes"] = file.mesh.size_bytes();
     j["problems"] = d.problems;
     j["warnings"] = file.warnings;
+    std::vector<std::string> hints;
+    for (const SpaceHint& h : mesh_size_hints(b)) hints.push_back(h.message);
+    j["hints"] = hints;
     if (global.json) {
         std::cout << j.dump(2) << "\n";
         return 0;
@@ -80,6 +84,7 @@ int info_mesh(const std::string& path, double weld_tolerance_mm, const GlobalOpt
     std::printf("area:        %.9g mm^2\n", d.area_mm2);
     std::printf("memory:      %.2f MiB\n", double(file.mesh.size_bytes()) / (1024.0 * 1024.0));
     for (const std::string& w : file.warnings) std::printf("warning:     %s\n", w.c_str());
+    for (const std::string& h : hints) std::printf("hint:        %s\n", h.c_str());
     if (d.problems.empty())
         std::printf("problems:    none\n");
     else

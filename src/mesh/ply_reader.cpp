@@ -116,6 +116,10 @@ Header parse_header(std::string_view b, const std::string& name) {
                                          "' (ascii, binary_little_endian or binary_big_endian)" +
                                          (hint.empty() ? "" : "; " + hint));
             }
+            // The only PLY version there is; a reader that guessed at another would read nonsense.
+            if (w.size() < 3) throw Error(here(0), "'format " + std::string(w[1]) + "' needs the version, 1.0");
+            if (w[2] != "1.0" && w[2] != "1")
+                throw Error(here(2), "PLY version '" + std::string(w[2]) + "' is not read: 1.0 is the only PLY version");
             have_format = true;
         } else if (w[0] == "element") {
             if (w.size() != 3) throw Error(here(0), "expected 'element NAME COUNT'");

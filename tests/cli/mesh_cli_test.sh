@@ -24,6 +24,12 @@ j = json.load(sys.stdin)
 assert j[\"closed\"] and j[\"triangles\"] > 1000 and j[\"projected_vertices\"] > 0, j
 assert set(j[\"seconds\"]) >= {\"read\", \"extract\", \"project\", \"write\"}, j
 ' && head -c 200 sphere.ply | grep -q 'binary_little_endian'"
+check "info of a PLY of version 9.9 exits 1 with where" bash -c "
+  printf 'ply\\nformat ascii 9.9\\nelement vertex 0\\nend_header\\n' > v99.ply
+  '$voxray' info v99.ply 2> err.txt; test \$? -eq 1 && grep -q 'v99.ply:2:14: PLY version' err.txt"
+check "info of a mesh 0.15 mm across says it is probably in metres" bash -c "
+  printf 'solid t\\nfacet normal 0 0 1\\nouter loop\\nvertex 0 0 0\\nvertex 0.1 0 0\\nvertex 0 0.1 0.05\\nendloop\\nendfacet\\nendsolid t\\n' > tiny.stl
+  '$voxray' info tiny.stl | grep -q 'hint: .*probably in metres' && '$voxray' info tiny.stl --json | grep -q 'mesh-units m'"
 check "-q prints nothing" bash -c "'$voxray' mesh sphere.nrrd --iso 500 -o q.stl -q 2> err.txt && test ! -s err.txt && test -s q.stl"
 check "an iso outside the values exits 1 and writes nothing" bash -c "
   ! '$voxray' mesh sphere.nrrd --iso 99999 -o bad.stl 2> err.txt && grep -q 'outside the values' err.txt && test ! -e bad.stl"

@@ -131,13 +131,13 @@ std::vector<SpaceHint> space_hints(const Bounds3f& mesh_bounds, const Bounds3f& 
     const Mirror mirrors[] = {
         {{1, 1, 0}, "x and y negated: the mesh looks like RAS coordinates (3D Slicer, NIfTI/ITK-SNAP) against the "
                     "volume's LPS (DICOM); add --mesh-space ras", "--mesh-space ras"},
-        {{0, 1, 0}, "y negated, as InVesalius writes its meshes; no flag undoes that: negate the mesh's y first", ""},
+        {{0, 1, 0}, "y negated, as InVesalius writes its meshes; add --mesh-scale 1,-1,1", "--mesh-scale 1,-1,1"},
     };
     const Mirror* best = nullptr;
     double best_overlap = 0;
     for (const Mirror& m : mirrors) {
         const double o = iou(mirrored(mesh, m.axes), volume);
-        if (o > best_overlap) {  // strictly: on a tie the earlier, with a flag, wins
+        if (o > best_overlap) {  // strictly: on a tie the earlier wins
             best = &m;
             best_overlap = o;
         }
@@ -154,6 +154,23 @@ std::vector<SpaceHint> space_hints(const Bounds3f& mesh_bounds, const Bounds3f& 
                                 percent(before), offset.x, offset.y, offset.z),
                          ""});
     }
+    return hints;
+}
+
+std::vector<SpaceHint> mesh_size_hints(const Bounds3f& b) {
+    std::vector<SpaceHint> hints;
+    if (b.empty()) return hints;
+    const double diagonal = glm::length(Vec3d(b.extent()));
+    if (diagonal > 0 && diagonal < 2.0)
+        hints.push_back({format("the mesh is %.3g mm across: if the part is not that small, the file is probably in metres "
+                                "(%.3g mm across in mm); compare takes --mesh-units m",
+                                diagonal, 1000 * diagonal),
+                         "--mesh-units m"});
+    else if (diagonal > 20000.0)
+        hints.push_back({format("the mesh is %.3g m across: if the part is not that large, the file is in smaller units "
+                                "than mm (micrometres?); compare takes --mesh-scale 0.001",
+                                diagonal / 1000),
+                         "--mesh-scale 0.001"});
     return hints;
 }
 

@@ -92,8 +92,8 @@ TEST(SpaceHints, RasMeshInCentimetres) {
 TEST(SpaceHints, InVesaliusMirroredY) {
     const auto hints = hints_for(negated(kVolume, Vec3f(1.f, -1.f, 1.f)));
     ASSERT_EQ(hints.size(), 1u);
-    EXPECT_EQ(hints[0].flag, "");
-    EXPECT_TRUE(says(hints[0], "with the mesh's y negated, as InVesalius writes its meshes"));
+    EXPECT_EQ(hints[0].flag, "--mesh-scale 1,-1,1");  // issue 15: the note used to say no flag undoes it
+    EXPECT_TRUE(says(hints[0], "with the mesh's y negated, as InVesalius writes its meshes; add --mesh-scale 1,-1,1"));
 }
 
 TEST(SpaceHints, MirrorAboutTheVolumeCentreIsInvisible) {
@@ -111,6 +111,27 @@ TEST(SpaceHints, SameSizeElsewhere) {
     ASSERT_EQ(hints.size(), 1u);
     EXPECT_EQ(hints[0].flag, "");
     EXPECT_TRUE(says(hints[0], "the same size but overlap by 0% only: the mesh's centre is (-20.0, -60.0, 300.0) mm"));
+}
+
+}  // namespace
+}  // namespace voxray
+
+namespace voxray {
+namespace {
+
+// voxray info's hint from a mesh's size alone (issue 15: a part 0.15 "mm" across).
+TEST(MeshSizeHints, TinyMeshIsProbablyInMetres) {
+    const auto hints = mesh_size_hints(Bounds3f{Vec3f(0.f), Vec3f(0.1f, 0.08f, 0.07f)});
+    ASSERT_EQ(hints.size(), 1u);
+    EXPECT_EQ(hints[0].flag, "--mesh-units m");
+    EXPECT_NE(hints[0].message.find("probably in metres"), std::string::npos) << hints[0].message;
+}
+
+TEST(MeshSizeHints, NoneForAPlausiblePartNorAnEmptyBox) {
+    EXPECT_TRUE(mesh_size_hints(Bounds3f{Vec3f(0.f), Vec3f(24.f, 16.f, 10.f)}).empty());
+    EXPECT_TRUE(mesh_size_hints(Bounds3f{Vec3f(0.f), Vec3f(2.f, 0.f, 0.f)}).empty());  // a 2 mm pin is fine
+    EXPECT_TRUE(mesh_size_hints(Bounds3f{}).empty());
+    EXPECT_EQ(mesh_size_hints(Bounds3f{Vec3f(0.f), Vec3f(3e4f, 1e4f, 1e4f)}).size(), 1u);  // 33 m
 }
 
 }  // namespace

@@ -106,6 +106,10 @@ TEST(MeshMalformed, PlyHeaderErrors) {
     EXPECT_CONTAINS(error_reading("ply\nformat ascii 1.0\nelement vertex 1\nproperty flaot x\nend_header\n", "t.ply"),
                     "t.ply:4:10: unknown PLY type 'flaot' did you mean 'float'?");
     EXPECT_CONTAINS(error_reading("ply\nformat ascii 1.0\nelement vertex 1\n", "h.ply"), "no 'end_header'");
+    // Issue 15: a version other than 1.0 was read as if it were 1.0 (an empty mesh, exit 0).
+    EXPECT_CONTAINS(error_reading("ply\nformat ascii 9.9\nelement vertex 0\nend_header\n", "v.ply"),
+                    "v.ply:2:14: PLY version '9.9' is not read: 1.0 is the only PLY version");
+    EXPECT_CONTAINS(error_reading("ply\nformat ascii\nend_header\n", "nv.ply"), "nv.ply:2:1: 'format ascii' needs the version, 1.0");
     EXPECT_CONTAINS(error_reading("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n0\n", "xyz.ply"),
                     "needs properties x, y and z");
 }

@@ -31,4 +31,9 @@ struct SpaceHint {
 // No hint when the boxes already agree (IoU > 0.5 and size ratio within 20%), nor for an empty box.
 std::vector<SpaceHint> space_hints(const Bounds3f& mesh_bounds, const Bounds3f& volume_bounds);
 
+// From a mesh's bounding box alone (`voxray info`, no volume to compare with): a part under
+// 2 mm across is probably in metres (x1000 makes it 0.1 .. 2000 mm); over 20 m across, probably
+// in micrometres or the file's own units. Empty when the size is plausible in mm, or the box empty.
+std::vector<SpaceHint> mesh_size_hints(const Bounds3f& mesh_bounds);
+
 }  // namespace voxray
