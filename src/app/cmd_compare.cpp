@@ -14,6 +14,7 @@
 #include "option_values.h"
 #include "voxray/analysis/compare/compare.h"
 #include "voxray/analysis/compare/compare_report.h"
+#include "voxray/analysis/compare/transform_file.h"
 #include "voxray/app/commands.h"
 #include "voxray/core/error.h"
 #include "voxray/mesh/read_mesh.h"
@@ -30,6 +31,10 @@ struct CompareArgs {
     double tolerance = 0.1;
     std::string align = "none";
     bool icp_scale = false;
+    double icp_trim = 1.0;
+    std::string material = "auto";
+    std::string initial_transform, save_transform;
+    bool samples_csv = false;
     std::string mesh_units = "mm", mesh_space = "lps";
     std::string mesh_scale = "1";  // per-axis factors, e.g. 1,-1,1 for InVesalius's negated y
     std::string reconstruction = "trilinear";
@@ -61,7 +66,12 @@ int run_compare_command(const CompareArgs& a, const GlobalOptions& global) {
     if (!(a.tolerance > 0)) throw Error("--tolerance: must be > 0 mm");
     if (!(a.samples_per_mm2 >= 0 && a.samples_per_mm2 <= 1e4)) throw Error("--samples-per-mm2: must be in [0, 10000] (0: one per voxel face)");
     if (!(a.pass_fraction >= 0 && a.pass_fraction <= 1)) throw Error("--pass-fraction: must be in [0, 1]");
-    if (a.align != "none" && a.align != "icp") throw Error("--align: 'none' or 'icp', got '" + a.align + "'");
+    if (a.align != "none" && a.align != "icp" && a.align != "global")
+        throw Error("--align: 'none', 'icp' or 'global', got '" + a.align + "'");
+    if (a.material != "auto" && a.material != "above" && a.material != "below")
+        throw Error("--material: 'auto', 'above' or 'below', got '" + a.material + "'");
+    if (!(a.icp_trim > 0 && a.icp_trim <= 1)) throw Error("--icp-trim: must be in (0, 1]");
+    if (a.icp_scale && a.align == "none") throw Error("--icp-scale needs --align icp or --align global");
     if (a.mesh_space != "lps" && a.mesh_space != "ras") throw Error("--mesh-space: 'lps' or 'ras', got '" + a.mesh_space + "'");
     const double unit = mesh_units(a.mesh_units);
     o.tolerance_mm = a.tolerance;
@@ -69,8 +79,11 @@ int run_compare_command(const CompareArgs& a, const GlobalOptions& global) {
     o.samples_per_mm2 = a.samples_per_mm2;
     o.pass_fraction = a.pass_fraction;
     o.search_mm = a.search_mm;
-    o.align_icp = a.align == "icp";
+    o.align = a.align == "icp" ? Alignment::icp : a.align == "global" ? Alignment::global : Alignment::none;
     o.icp_scale = a.icp_scale;
+    o.icp_trim = a.icp_trim;
+    o.material = a.material == "above" ? MaterialSide::above : a.material == "below" ? MaterialSide::below : MaterialSide::detect;
+    if (!a.initial_transform.empty()) o.initial_transform = read_transform_file(a.initial_transform);
     o.overlap = !a.no_overlap;
     o.quiet = !talk;
 
@@ -107,6 +120,11 @@ int run_compare_command(const CompareArgs& a, const GlobalOptions& global) {
     in.quiet = !talk;
     report::parse_report_integrator(a.render, in.render.integrator);
     in.render.spp = a.spp;
+    in.samples_csv = a.samples_csv;
+    in.save_transform = a.save_transform;
+    if (!a.save_transform.empty())
+        write_transform_file(a.save_transform, r.alignment,
+                             "voxray compare " + a.volume + " " + a.mesh + (r.alignment_text.empty() ? "" : ": " + r.alignment_text));
     const CompareReportFiles files = write_compare_report(r, std::move(volume), in, a.output);
 
     if (global.json) {
@@ -121,9 +139,9 @@ int run_compare_command(const CompareArgs& a, const GlobalOptions& global) {
         for (const std::string& n : r.notes) std::fprintf(stderr, "voxray: note: %s\n", n.c_str());
         const auto& s = r.seconds;
         std::fprintf(stderr,
-                     "voxray: wrote %s/report.html (+ json, csv, ply, png); iso-surface %.2fs, samples %.2fs, mesh->iso %.2fs, "
+                     "voxray: wrote %s/report.html (+ json, ply, png%s); iso-surface %.2fs, samples %.2fs, mesh->iso %.2fs, "
                      "iso->mesh %.2fs, overlap %.2fs, renders %.2fs, files %.2fs\n",
-                     a.output.c_str(), s.iso, s.sampling, s.mesh_to_iso, s.iso_to_mesh, s.overlap, files.render_seconds,
+                     a.output.c_str(), a.samples_csv ? ", samples.csv.gz" : "", s.iso, s.sampling, s.mesh_to_iso, s.iso_to_mesh, s.overlap, files.render_seconds,
                      files.write_seconds);
     }
     return r.pass ? 0 : 3;
@@ -143,8 +161,22 @@ Command add_compare_command(CLI::App& root, GlobalOptions& global) {
     sub->add_option("--tolerance", a->tolerance, "Tolerance, mm")->capture_default_str();
     sub->add_option("--pass-fraction", a->pass_fraction, "Area fraction that must lie within tolerance, both directions")
         ->capture_default_str();
-    sub->add_option("--align", a->align, "none | icp (rigid point-to-plane best fit before measuring)")->capture_default_str();
-    sub->add_flag("--icp-scale", a->icp_scale, "With --align icp: also fit a uniform scale");
+    sub->add_option("--align", a->align,
+                    "none | icp (point-to-plane best fit from the given pose) | global (principal-axes pre-alignment for an "
+                    "unknown pose, then ICP)")
+        ->capture_default_str();
+    sub->add_flag("--icp-scale", a->icp_scale, "With --align: also fit a uniform scale (bounded; global estimates it first)");
+    sub->add_option("--icp-trim", a->icp_trim,
+                    "Trimmed ICP: fit only this fraction of the closest pairs (a mesh that is part of the object, a scan with holes)")
+        ->capture_default_str();
+    sub->add_option("--material", a->material,
+                    "auto | above | below: which side of the iso value the material lies on (below: a signed distance "
+                    "negative inside, an inverted scan, a mould)")
+        ->capture_default_str();
+    sub->add_option("--initial-transform", a->initial_transform,
+                    "Move the mesh by this first: a 4x4 matrix as text, or an ITK/Slicer .tfm/.txt affine");
+    sub->add_option("--save-transform", a->save_transform, "Write the mesh's total motion (initial + alignment): .tfm for ITK, else 4x4 text");
+    sub->add_flag("--samples-csv", a->samples_csv, "Also write samples.csv.gz (every sample, up to 1e6 per direction)");
     sub->add_option("--mesh-units", a->mesh_units, "mm | cm | m | in")->capture_default_str();
     sub->add_option("--mesh-space", a->mesh_space, "lps (the volume's world) | ras (x and y negated)")->capture_default_str();
     sub->add_option("--mesh-scale", a->mesh_scale, "Per-axis factors applied to the mesh, N or X,Y,Z (e.g. 1,-1,1)")

@@ -2,8 +2,11 @@
 # End-to-end checks of `voxray compare` on a generated pair: a sphere phantom, its own iso-surface
 # (voxray mesh) passes with every report file written and the page checked in headless Chromium;
 # the same mesh scaled by 1.05 fails with exit code 3; --iso auto says which peaks it took; an
-# inch-sized mesh gets the --mesh-units hint; bad input exits 1 with a message. The report's
-# screenshot is left in the working folder (compare-report-screenshot.png).
+# inch-sized mesh gets the --mesh-units hint; bad input exits 1 with a message. Issue 15: a
+# signed distance (material below the iso value) is detected; a lopsided block turned 90 degrees,
+# shifted and written in metres is found by --align global and its transform saved and reused;
+# scaled ICP alone says it found no fit; samples.csv.gz only on request. The report's screenshot
+# is left in the working folder (compare-report-screenshot.png).
 #   tests/cli/compare_cli_test.sh VOXRAY_BINARY SOURCE_DIR
 set -uo pipefail
 voxray=$1
@@ -32,8 +35,8 @@ PY
 check "own iso-surface passes, every file written" bash -c "
   '$voxray' compare sphere.nrrd sphere.stl --iso 500 --tolerance 0.05 -o same 2> err.txt &&
   grep -q PASS err.txt &&
-  for f in report.html report.json samples.csv deviation.ply deviation_front.png deviation_side.png deviation_top.png hybrid.png; do
-    test -s same/\$f || { echo missing \$f; exit 1; }; done"
+  for f in report.html report.json deviation.ply deviation_front.png deviation_side.png deviation_top.png hybrid.png; do
+    test -s same/\$f || { echo missing \$f; exit 1; }; done && test ! -e same/samples.csv.gz"
 check "report.json carries the figures" python3 -c "
 import json
 j = json.load(open('same/report.json'))
@@ -44,10 +47,11 @@ assert 0 < m['relative_to_bbox_diagonal']['hausdorff'] < 1e-2, m
 assert j['overlap']['dice'] > 0.99, j['overlap']
 assert j['iso']['value'] == 500
 "
-check "samples.csv has a row per sample" python3 -c "
-import csv, json
-j = json.load(open('same/report.json'))
-rows = list(csv.DictReader(open('same/samples.csv')))
+"$voxray" compare sphere.nrrd sphere.stl --iso 500 --tolerance 0.05 --samples-csv -q -o with-csv
+check "--samples-csv writes samples.csv.gz, a row per sample" python3 -c "
+import csv, gzip, io, json
+j = json.load(open('with-csv/report.json'))
+rows = list(csv.DictReader(io.TextIOWrapper(gzip.open('with-csv/samples.csv.gz'))))
 assert len(rows) == j['mesh_to_iso']['samples'] + j['iso_to_mesh']['samples'], len(rows)
 assert {r['direction'] for r in rows} == {'mesh_to_iso', 'iso_to_mesh'}
 "
@@ -78,5 +82,70 @@ check "a bad --iso exits 1" bash -c "
   '$voxray' compare sphere.nrrd sphere.stl --iso banana -o x 2> err.txt; test \$? -eq 1 && grep -q -- '--iso' err.txt"
 check "an iso outside the values says so" bash -c "
   '$voxray' compare sphere.nrrd sphere.stl --iso 5000 -o x 2> err.txt; test \$? -eq 1 && grep -q 'no iso-surface' err.txt"
+
+# Issue 15: polarity and an unknown pose. A 24 x 16 x 10 mm block with one corner pulled out (no
+# symmetry), its signed distance (negative inside), and the block turned 90 degrees about z,
+# shifted 10 mm and written in metres.
+python3 - <<'PY'
+import math, struct
+lo, hi = (100.0, -50.0, 30.0), (124.0, -34.0, 40.0)
+corner = lambda i: [hi[a] if i >> a & 1 else lo[a] for a in range(3)]
+pts = [corner(i) for i in range(8)]
+pts[7] = [pts[7][0] + 3, pts[7][1] + 2, pts[7][2] + 2]
+quads = [(0, 2, 6, 4), (1, 3, 7, 5), (0, 1, 5, 4), (2, 3, 7, 6), (0, 1, 3, 2), (4, 5, 7, 6)]
+centre = [0.5 * (lo[a] + hi[a]) for a in range(3)]
+tris = []
+for q in quads:
+    for t in ((q[0], q[1], q[2]), (q[0], q[2], q[3])):
+        a, b, c = (pts[i] for i in t)
+        n = [(b[1]-a[1])*(c[2]-a[2]) - (b[2]-a[2])*(c[1]-a[1]), (b[2]-a[2])*(c[0]-a[0]) - (b[0]-a[0])*(c[2]-a[2]),
+             (b[0]-a[0])*(c[1]-a[1]) - (b[1]-a[1])*(c[0]-a[0])]
+        m = [(a[k] + b[k] + c[k]) / 3 - centre[k] for k in range(3)]
+        tris.append((a, c, b) if sum(n[k] * m[k] for k in range(3)) < 0 else (a, b, c))
+def write(name, f):
+    out = bytearray(80) + struct.pack("<I", len(tris))
+    for t in tris:
+        out += struct.pack("<3f", 0, 0, 0)
+        for p in t: out += struct.pack("<3f", *f(p))
+        out += b"\0\0"
+    open(name, "wb").write(out)
+write("block.stl", lambda p: p)
+def turned(p):
+    x, y, z = p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]
+    return [(-y + centre[0] + 10) / 1000, (x + centre[1]) / 1000, (z + centre[2]) / 1000]
+write("block-turned-m.stl", turned)
+PY
+"$voxray" voxelize block.stl --spacing 0.5 --mode sdf --padding 6 -q -o block-sdf.nrrd
+
+check "a signed distance is detected as material below and passes" bash -c "
+  '$voxray' compare block-sdf.nrrd block.stl --iso 0 --json -q -o sdf > sdf.json && python3 -c '
+import json
+j = json.load(open(\"sdf.json\"))
+assert j[\"verdict\"] == \"pass\", j[\"verdict\"]
+assert j[\"material\"][\"side\"] == \"below\" and j[\"material\"][\"detected\"], j[\"material\"]
+assert j[\"overlap\"][\"dice\"] > 0.98, j[\"overlap\"]
+assert any(\"below the iso value\" in n for n in j[\"notes\"]), j[\"notes\"]
+'"
+check "--material above on a signed distance is measured as asked, with a note" bash -c "
+  '$voxray' compare block-sdf.nrrd block.stl --iso 0 --material above -o sdf-above 2> err.txt
+  grep -q 'says material below' err.txt"
+check "an unknown pose in metres: --align global finds it and saves the transform" bash -c "
+  '$voxray' compare block-sdf.nrrd block-turned-m.stl --iso 0 --mesh-units m --align global --icp-scale \
+    --save-transform found.tfm --json -q -o global > global.json && python3 -c '
+import json
+j = json.load(open(\"global.json\"))
+reg = j[\"alignment\"][\"registration\"]
+assert j[\"verdict\"] == \"pass\" and reg[\"ok\"], (j[\"verdict\"], reg)
+assert abs(reg[\"scale\"] - 1) < 1e-3 and reg[\"matched_fraction\"] > 0.99, reg
+' && head -1 found.tfm | grep -q 'Insight Transform File'"
+check "--initial-transform takes the saved alignment back" bash -c "
+  '$voxray' compare block-sdf.nrrd block-turned-m.stl --iso 0 --mesh-units m --initial-transform found.tfm -q -o reused"
+check "scaled ICP from 90 degrees does not collapse: it says it found no fit" bash -c "
+  '$voxray' compare block-sdf.nrrd block-turned-m.stl --iso 0 --mesh-units m --align icp --icp-scale -o icp-only 2> err.txt
+  test \$? -eq 3 && grep -q 'registration failed' err.txt && grep -q 'try --align global' err.txt"
+check "a malformed transform file exits 1 with file:line:col" bash -c "
+  printf '1 0 0 0\\n0 1 0 0\\n0 0 one 0\\n' > bad.txt
+  '$voxray' compare block-sdf.nrrd block.stl --initial-transform bad.txt -o x 2> err.txt; test \$? -eq 1 &&
+  grep -q 'bad.txt:3:5: expected a finite number' err.txt"
 
 finish_checks "compare_cli"

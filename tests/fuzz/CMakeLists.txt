@@ -85,6 +85,14 @@ target_include_directories(voxray_fuzz_gcode_lib PUBLIC ${PROJECT_SOURCE_DIR}/in
 target_link_libraries(voxray_fuzz_gcode_lib PUBLIC voxray_flags glm::glm TBB::tbb)
 voxray_add_fuzzer(fuzz_gcode fuzz_gcode.cpp LIBS voxray_fuzz_gcode_lib)
 
+# The alignment files of voxray compare (--initial-transform): src/core and the reader alone.
+set(_transform_sources ${_voxray_sources})
+list(FILTER _transform_sources INCLUDE REGEX "/src/(core/[^/]+|analysis/compare/transform_file)\\.cpp$")
+add_library(voxray_fuzz_transform_lib STATIC ${_transform_sources})
+target_include_directories(voxray_fuzz_transform_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(voxray_fuzz_transform_lib PUBLIC voxray_flags glm::glm TBB::tbb)
+voxray_add_fuzzer(fuzz_transform fuzz_transform.cpp LIBS voxray_fuzz_transform_lib)
+
 # Environment maps of the path tracer: src/core and the map reader with its distribution.
 set(_env_sources ${_voxray_sources})
 list(FILTER _env_sources INCLUDE REGEX "/src/(core/[^/]+|shading/lights/(environment_map|load_environment_map))\\.cpp$")

@@ -1,7 +1,10 @@
 // A volume's reconstructed scalar field in world coordinates (mm) with an iso value: the
 // surface value == iso that iso-surface extraction meshes and `voxray compare` measures a mesh
 // against. Material is where value > iso (CT: bone is bright), so the outward normal of the
-// surface is -gradient.
+// surface is -gradient. A field whose material lies below the iso value (a signed distance that
+// is negative inside, an inverted scan, a mould) is read negated with `material_below`: value()
+// and gradient() then return -f and -grad f, and iso() returns -iso, so "value > iso is material"
+// holds for every user of the field alike.
 //
 // The voxel type is dispatched once, at construction (a small virtual reconstructor over
 // Sampler<T>); every query then converts world -> index through the grid's geometry, so
@@ -25,12 +28,13 @@ public:
     // needs (prepare_sampling: B-spline coefficients for tricubic-bspline with prefilter). The
     // gradient is always the analytic derivative of the chosen reconstruction, whatever
     // sampling.gradient says, so Newton steps converge on the reconstructed surface itself.
-    IsoField(const Volume& volume, const SamplingDesc& sampling, float iso);
+    IsoField(const Volume& volume, const SamplingDesc& sampling, float iso, bool material_below = false);
     ~IsoField();
     IsoField(IsoField&&) noexcept;
     IsoField& operator=(IsoField&&) noexcept;
 
-    float iso() const { return m_iso; }
+    float iso() const { return m_iso; }  // in the field's own sign (negated with material_below)
+    bool material_below() const { return m_sign < 0; }
     const GridGeometry& geometry() const { return m_geometry; }
     // The |value - iso| that counts as on the surface: 1e-5 of the volume's value range.
     double tolerance() const { return m_tolerance; }
@@ -63,6 +67,7 @@ private:
     GridGeometry m_geometry;
     Mat3d m_index_from_world;  // inverse of the linear part of world_from_index
     float m_iso;
+    float m_sign = 1.f;  // -1: material below the iso value, the field read negated
     double m_tolerance;
 };
 

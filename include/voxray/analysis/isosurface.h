@@ -22,6 +22,7 @@ class Volume;
 struct IsosurfaceOptions {
     float iso = 0;
     SamplingDesc sampling{};              // the reconstruction the vertices are projected onto
+    bool material_below = false;          // material is value < iso (IsoField): outside is then value > iso
     bool project = true;                  // Newton onto the reconstructed field (off: edge interpolation only)
     int newton_steps = 6;
     bool close_at_grid_boundary = true;   // cap the surface where it leaves the grid

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "voxray/analysis/compare/global_alignment.h"
 #include "voxray/analysis/compare/icp.h"
 #include "voxray/analysis/compare/iso_threshold.h"
 #include "voxray/analysis/compare/space_hints.h"
@@ -36,12 +37,111 @@ double within_with_no_data(const DeviationStats& s) {
     return total > 0 ? s.within_tolerance * s.area_mm2 / total : 0.0;
 }
 
+void transform_points(TriangleMesh& mesh, const Mat4d& m) {
+    for (Vec3f& p : mesh.positions) p = Vec3f(Vec3d(m * glm::dvec4(Vec3d(p), 1.0)));
+}
+
+std::string vec_text(const Vec3d& v) {
+    std::ostringstream s;
+    s << "(" << v.x << ", " << v.y << ", " << v.z << ")";
+    return s.str();
+}
+
+// The registration: pre-alignment (Alignment::global), then trimmed, optionally scaled ICP, and
+// the check that the result is a fit at all. Moves r.mesh and composes r.alignment.
+void align_mesh(CompareResult& r, const IsoField& field, const MeshBvh& iso_bvh, double h, const CompareOptions& o) {
+    // Face points only (they stand for area), and only over the scan: beyond the grid the
+    // iso-surface is its boundary cap, which would pull the fit.
+    auto area_points = [&](const TriangleMesh& m, double per_mm2, uint64_t seed, std::vector<Vec3d>& pts, std::vector<double>& w) {
+        for (const SurfaceSample& p : sample_surface(m, per_mm2, seed))
+            if (p.weight_mm2 > 0 && field.inside_grid(p.point)) pts.push_back(p.point), w.push_back(p.weight_mm2);
+    };
+    CompareResult::Registration& reg = r.registration;
+    reg.applied = true;
+    reg.matched_mm = std::max(2.0 * h, 2.0 * o.tolerance_mm);
+    std::ostringstream a;
+    if (o.initial_transform) a << "initial transform given; ";
+    if (o.align == Alignment::global) {
+        // The whole mesh (not only the part over the grid: its pose is unknown), and the scan's
+        // surface without the caps.
+        std::vector<Vec3d> src, tgt;
+        std::vector<double> sw, tw;
+        // By count, not density: a mesh in other units (metres read as mm) is tiny or huge here.
+        double mesh_area = 0;
+        for (const Triangle& t : r.mesh.triangles)
+            mesh_area += 0.5 * glm::length(glm::cross(Vec3d(r.mesh.positions[t.y]) - Vec3d(r.mesh.positions[t.x]),
+                                                      Vec3d(r.mesh.positions[t.z]) - Vec3d(r.mesh.positions[t.x])));
+        for (const SurfaceSample& p : sample_surface(r.mesh, mesh_area > 0 ? 20000.0 / mesh_area : 0.0, 5))
+            if (p.weight_mm2 > 0) src.push_back(p.point), sw.push_back(p.weight_mm2);
+        area_points(r.iso_surface, 0.25 / (h * h), 6, tgt, tw);
+        GlobalAlignmentOptions go;
+        go.scale = o.icp_scale;
+        go.match_mm = reg.matched_mm;
+        go.search_mm = std::max(20.0 * h, 0.25 * r.bbox_diagonal_mm);
+        const GlobalAlignment g = align_global(src, sw, tgt, tw, iso_bvh, go);
+        transform_points(r.mesh, g.transform);
+        r.alignment = g.transform * r.alignment;
+        reg.scale = std::cbrt(std::abs(glm::determinant(Mat3d(g.transform))));
+        a << g.message << "; then ";
+    }
+    std::vector<Vec3d> source;
+    std::vector<double> weights;
+    area_points(r.mesh, 0.5 / (h * h), 3, source, weights);
+    IcpOptions icp;
+    icp.scale = o.icp_scale;
+    icp.search_mm = std::max(20.0, 0.1 * r.bbox_diagonal_mm);
+    icp.trim_fraction = o.icp_trim;
+    icp.matched_mm = reg.matched_mm;
+    const IcpResult fit = align_icp(source, weights, iso_bvh, icp);
+    transform_points(r.mesh, fit.transform);
+    r.alignment = fit.transform * r.alignment;
+    reg.scale *= fit.scale;
+    reg.scale_sigma = reg.scale / fit.scale * fit.scale_sigma;
+    reg.rms_mm = fit.rms_after_mm;
+    reg.matched_fraction = fit.matched_fraction;  // of the mesh's part over the scan
+    double over_grid = 0, total = 0;
+    for (const SurfaceSample& p : sample_surface(r.mesh, 0.1 / (h * h), 7))
+        total += p.weight_mm2, over_grid += field.inside_grid(p.point) ? p.weight_mm2 : 0.0;
+    a << "point-to-plane ICP" << (o.icp_scale ? " with uniform scale" : "")
+      << (o.icp_trim < 1.0 ? " trimmed to the closest " + std::to_string(int(std::lround(100 * o.icp_trim))) + "% of pairs" : "")
+      << ": translation " << vec_text(fit.translation) << " mm, rotation " << vec_text(fit.rotation_deg) << " deg";
+    if (o.icp_scale) a << ", scale " << reg.scale << " ± " << reg.scale_sigma;
+    a << "; residual RMS " << fit.rms_before_mm << " -> " << fit.rms_after_mm << " mm over " << fit.pairs << " pairs, "
+      << fit.iterations << " iterations" << (fit.converged ? "" : " (not converged: " + fit.message + ")") << "; "
+      << std::lround(100 * reg.matched_fraction) << "% of the mesh within " << reg.matched_mm << " mm of the scan's surface";
+    if (total > 0 && over_grid < 0.999 * total) a << " (of the " << std::lround(100 * over_grid / total) << "% of it over the scan)";
+    r.alignment_text = a.str();
+    // No fit: a collapsed or swollen scale, or too little of the mesh on the scan.
+    // A true fit lays nearly all of the mesh near the scan's surface (its deviations are mostly
+    // within tolerance, and matched_mm is twice that or two voxels); a wrong local minimum of
+    // a box turned 90 degrees still matches ~55 %.
+    const double need = 0.8 * o.icp_trim;
+    if (fit.scale_at_bound) {
+        reg.failure = fit.message;
+    } else if (reg.matched_fraction < need) {
+        std::ostringstream f;
+        f << "only " << std::lround(100 * reg.matched_fraction) << "% of the mesh lies within " << reg.matched_mm
+          << " mm of the scan's surface after the fit (at least " << std::lround(100 * need) << "% is needed)"
+          << (o.align == Alignment::global ? ": the mesh is not of this object, or the scan holds more than it (give "
+                                             "--initial-transform, or --icp-trim for a part)"
+                                           : ": the start may lie beyond ICP's reach (try --align global)");
+        reg.failure = f.str();
+    }
+    reg.ok = reg.failure.empty();
+    if (!reg.ok) r.notes.push_back("registration failed: " + reg.failure + "; the verdict is FAIL");
+}
+
 }  // namespace
 
 CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, const CompareOptions& o) {
     if (mesh_in.triangles.empty()) throw Error("compare: the mesh has no triangles");
+    if (!(o.icp_trim > 0.0 && o.icp_trim <= 1.0)) throw Error("compare: the ICP trim fraction must be in (0, 1]");
     CompareResult r;
     r.mesh = mesh_in;
+    if (o.initial_transform) {
+        r.alignment = *o.initial_transform;
+        transform_points(r.mesh, r.alignment);
+    }
     const double h = volume.geometry().min_spacing();  // "a voxel"
     // The BVHs below are local to this function and borrow r's meshes rather than copy them.
     const auto borrowed = [](const TriangleMesh& m) { return std::shared_ptr<const TriangleMesh>(std::shared_ptr<void>(), &m); };
@@ -50,14 +150,21 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
         r.iso = *o.iso;
         r.iso_how = "given (--iso)";
     } else {
-        const IsoThreshold t = auto_iso_threshold(volume, values_at(volume, r.mesh));
+        // In an unknown pose the mesh's vertices say nothing about which peaks it lies between.
+        const IsoThreshold t = auto_iso_threshold(volume, o.align == Alignment::global ? std::vector<float>{}
+                                                                                       : values_at(volume, r.mesh));
         r.iso = t.iso;
         r.iso_how = t.how;
     }
-    const IsoField field(volume, o.sampling, float(r.iso));
+    // The material's side; in an unknown pose the mesh cannot tell yet (the grid's border does),
+    // so a detected side is checked again once the mesh is aligned.
+    r.polarity = material_polarity(volume, r.mesh, r.iso, o.material);
+    std::optional<IsoField> field_holder;
+    field_holder.emplace(volume, o.sampling, float(r.iso), r.polarity.material_below);
     IsosurfaceOptions io;
     io.iso = float(r.iso);
     io.sampling = o.sampling;
+    io.material_below = r.polarity.material_below;
     io.quiet = o.quiet;
     // Closed at the grid boundary so the overlap and signs are well defined; the caps are not
     // the scan's surface, so iso samples on them are left out below.
@@ -68,38 +175,35 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
                     std::to_string(volume.min_value()) + " .. " + std::to_string(volume.max_value()) + ")");
     const Bounds3f ib = r.iso_surface.bounds();
     r.bbox_diagonal_mm = glm::length(Vec3d(ib.extent()));
-    for (const SpaceHint& h : space_hints(r.mesh.bounds(), ib))
-        r.notes.push_back(h.message);  // the message names the flag that fixes it
+    if (o.align != Alignment::global)  // a pose that is unknown anyway needs no hint about it
+        for (const SpaceHint& hint : space_hints(r.mesh.bounds(), ib))
+            r.notes.push_back(hint.message);  // the message names the flag that fixes it
 
     t0 = std::chrono::steady_clock::now();
     const MeshBvh iso_bvh(borrowed(r.iso_surface), BvhQuality::medium);
     r.seconds.bvh = since(t0);
-    if (o.align_icp) {
-        // Rigid (optionally scaled) best fit of the mesh onto the iso-surface before measuring.
+    if (o.align != Alignment::none) {
         t0 = std::chrono::steady_clock::now();
-        const std::vector<SurfaceSample> pts = sample_surface(r.mesh, 0.5 / (h * h), 3);
-        std::vector<Vec3d> source;
-        std::vector<double> weights;
-        // Only points over the scan: beyond the grid the iso-surface is its boundary cap, which
-        // would pull the fit.
-        for (const SurfaceSample& p : pts)
-            if (field.inside_grid(p.point)) source.push_back(p.point), weights.push_back(p.weight_mm2);
-        IcpOptions icp;
-        icp.scale = o.icp_scale;
-        icp.search_mm = std::max(20.0, 0.1 * r.bbox_diagonal_mm);
-        const IcpResult fit = align_icp(source, weights, iso_bvh, icp);
-        r.alignment = fit.transform;
-        for (Vec3f& p : r.mesh.positions) p = Vec3f(Vec3d(fit.transform * glm::dvec4(Vec3d(p), 1.0)));
-        std::ostringstream a;
-        a << "point-to-plane ICP" << (o.icp_scale ? " with uniform scale" : "") << ": translation (" << fit.translation.x
-          << ", " << fit.translation.y << ", " << fit.translation.z << ") mm, rotation (" << fit.rotation_deg.x << ", "
-          << fit.rotation_deg.y << ", " << fit.rotation_deg.z << ") deg";
-        if (o.icp_scale) a << ", scale " << fit.scale;
-        a << "; residual RMS " << fit.rms_before_mm << " -> " << fit.rms_after_mm << " mm over " << fit.pairs
-          << " pairs, " << fit.iterations << " iterations" << (fit.converged ? "" : " (not converged: " + fit.message + ")");
-        r.alignment_text = a.str();
+        align_mesh(r, *field_holder, iso_bvh, h, o);
         r.seconds.align = since(t0);
+        if (r.polarity.detected) {
+            const Polarity again = material_polarity(volume, r.mesh, r.iso, MaterialSide::detect);
+            if (again.material_below != r.polarity.material_below) {
+                // The aligned mesh tells the other side: the iso-surface turns round, the field's sign too.
+                r.polarity = again;
+                field_holder.emplace(volume, o.sampling, float(r.iso), r.polarity.material_below);
+                for (Triangle& t : r.iso_surface.triangles) std::swap(t.y, t.z);
+            } else if (again.votes_above + again.votes_below > r.polarity.votes_above + r.polarity.votes_below) {
+                r.polarity = again;  // the same side, on better evidence
+            }
+        }
     }
+    const IsoField& field = *field_holder;
+    if (r.polarity.material_below)
+        r.notes.push_back(std::string("the material lies below the iso value (") + r.polarity.how +
+                          "): the field is read negated, so excess and missing keep their meaning");
+    else if (!r.polarity.detected && r.polarity.how.find("; but") != std::string::npos)
+        r.notes.push_back("material " + r.polarity.how);
 
     t0 = std::chrono::steady_clock::now();
     r.samples_per_mm2 = o.samples_per_mm2 > 0 ? o.samples_per_mm2 : 1.0 / (h * h);
@@ -141,12 +245,12 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
     r.seconds.regions = since(t0);
     if (o.overlap) {
         t0 = std::chrono::steady_clock::now();
-        r.overlap = volume_overlap(volume, r.iso, mesh_bvh);
+        r.overlap = volume_overlap(volume, r.iso, mesh_bvh, r.polarity.material_below);
         r.seconds.overlap = since(t0);
     }
 
     const double w1 = within_with_no_data(r.mesh_stats), w2 = within_with_no_data(r.iso_stats_dev);
-    r.pass = w1 >= o.pass_fraction && w2 >= o.pass_fraction;
+    r.pass = w1 >= o.pass_fraction && w2 >= o.pass_fraction && r.registration.ok;
     auto no_data_note = [&](const char* dir, const DeviationStats& s) {
         if (s.outside_volume + s.no_surface == 0) return;
         std::ostringstream n;

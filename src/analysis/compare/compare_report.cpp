@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include <nlohmann/json.hpp>
+#include <zlib.h>
 
 #include "voxray/core/atomic_file.h"
 #include "voxray/core/error.h"
@@ -78,6 +79,7 @@ nlohmann::json stats_json(const DeviationStats& s, double diagonal) {
             {"min_mm", num(s.min)},
             {"max_mm", num(s.max)},
             {"mean_mm", num(s.mean)},
+            {"mean_standard_error_mm", num(s.mean_standard_error)},
             {"mean_abs_mm", num(s.mean_abs)},
             {"rms_mm", num(s.rms)},
             {"stddev_mm", num(s.stddev)},
@@ -95,6 +97,7 @@ std::vector<std::vector<std::string>> stats_rows(const DeviationStats& a, const 
     return {row("min", a.min, b.min),
             row("max", a.max, b.max),
             row("mean", a.mean, b.mean),
+            row("standard error of the mean", a.mean_standard_error, b.mean_standard_error),
             row("mean |d|", a.mean_abs, b.mean_abs),
             row("RMS", a.rms, b.rms),
             row("standard deviation", a.stddev, b.stddev),
@@ -105,7 +108,7 @@ std::vector<std::vector<std::string>> stats_rows(const DeviationStats& a, const 
             row("99th percentile", a.p99, b.p99),
             row("Hausdorff (one-sided)", a.hausdorff, b.hausdorff),
             {"within ± tolerance (area)", percent(a.within_tolerance), percent(b.within_tolerance)},
-            {"samples", std::to_string(a.samples), std::to_string(b.samples)},
+            {"samples (face points + vertices)", std::to_string(a.samples), std::to_string(b.samples)},
             {"no data: outside the volume", std::to_string(a.outside_volume), std::to_string(b.outside_volume)},
             {"no data: no surface in range", std::to_string(a.no_surface), std::to_string(b.no_surface)},
             row("area measured (mm²)", a.area_mm2, b.area_mm2, false)};
@@ -190,13 +193,23 @@ void put(std::string& line, T v) {
     line.append(buf, res.ptr);
 }
 
-void write_samples_csv(const CompareResult& r, const std::string& path) {
+// The rows of one direction that go into samples.csv.gz: all up to max_rows, else an even
+// subsample (every k-th), so the file stays bounded on a CT with millions of samples.
+size_t samples_stride(size_t n, size_t max_rows) { return max_rows == 0 || n <= max_rows ? 1 : (n + max_rows - 1) / max_rows; }
+
+void write_samples_csv(const CompareResult& r, const std::string& path, size_t max_rows) {
     write_atomically(path, [&](const std::string& temp) {
-        std::ofstream f(temp, std::ios::binary);
-        f << "direction,x_mm,y_mm,z_mm,signed_distance_mm,triangle,closest_triangle,area_mm2,no_data\n";
+        gzFile f = gzopen(temp.c_str(), "wb6");
+        if (!f) throw Error("cannot write " + temp);
+        bool ok = true;
+        auto put_text = [&](const std::string& text) {
+            if (!text.empty() && gzwrite(f, text.data(), unsigned(text.size())) != int(text.size())) ok = false;
+        };
+        put_text("direction,x_mm,y_mm,z_mm,signed_distance_mm,triangle,closest_triangle,area_mm2,no_data\n");
         std::string chunk;
         auto rows = [&](const char* dir, const std::vector<SurfaceSample>& s, const std::vector<SampleDeviation>& d) {
-            for (size_t i = 0; i < s.size(); ++i) {
+            const size_t stride = samples_stride(s.size(), max_rows);
+            for (size_t i = 0; i < s.size(); i += stride) {
                 const SampleDeviation& x = d[i];
                 chunk += dir;
                 for (int a = 0; a < 3; ++a) chunk += ',', put(chunk, float(s[i].point[a]));
@@ -208,14 +221,13 @@ void write_samples_csv(const CompareResult& r, const std::string& path) {
                 chunk += ',';
                 if (x.no_data != NoData::none) chunk += no_data_name(x.no_data);
                 chunk += '\n';
-                if (chunk.size() > (1 << 20)) f << chunk, chunk.clear();
+                if (chunk.size() > (1 << 20)) put_text(chunk), chunk.clear();
             }
         };
         rows("mesh_to_iso", r.mesh_samples, r.mesh_to_iso);
         rows("iso_to_mesh", r.iso_samples, r.iso_to_mesh);
-        f << chunk;
-        f.close();
-        if (!f) throw Error("cannot write " + temp);
+        put_text(chunk);
+        if (gzclose(f) != Z_OK || !ok) throw Error("cannot write " + temp);
     });
 }
 
@@ -256,7 +268,17 @@ std::string compare_json(const CompareResult& r, const CompareReportInputs& in) 
                            {"extreme_at_mm", {g.extreme_at.x, g.extreme_at.y, g.extreme_at.z}},
                            {"triangles", g.triangles}});
     j["worst_regions"] = regions;
+    j["material"] = {{"side", material_side_name(r.polarity.material_below)}, {"detected", r.polarity.detected},
+                     {"how", r.polarity.how}, {"votes_above", r.polarity.votes_above}, {"votes_below", r.polarity.votes_below}};
     j["alignment"] = {{"applied", !r.alignment_text.empty()}, {"text", r.alignment_text}};
+    if (r.registration.applied)
+        j["alignment"]["registration"] = {{"ok", r.registration.ok},
+                                          {"failure", r.registration.failure},
+                                          {"scale", r.registration.scale},
+                                          {"scale_sigma", r.registration.scale_sigma},
+                                          {"matched_fraction", r.registration.matched_fraction},
+                                          {"matched_within_mm", r.registration.matched_mm},
+                                          {"residual_rms_mm", r.registration.rms_mm}};
     nlohmann::json m = nlohmann::json::array();
     for (int row = 0; row < 4; ++row) m.push_back({r.alignment[0][row], r.alignment[1][row], r.alignment[2][row], r.alignment[3][row]});
     j["alignment"]["matrix"] = m;
@@ -307,11 +329,16 @@ CompareReportFiles write_compare_report(const CompareResult& r, Volume&& volume,
         const double w = 0.15 * (hi - lo);
         std::ostringstream s;
         s << render_scene_text(in.render_width * 4 / 3, in.render_height * 4 / 3, {-0.6, 0.8, -0.45}, {0, 0, 1}, in.render)
-          << "[[volume]]\nname = \"scan\"\nfile = \"<memory>\"\nstep = 0.5\n"
-          << "[volume.opacity]\npoints = [{ value = " << lo << ", alpha = 0 }, { value = " << std::max(lo, iso - w)
-          << ", alpha = 0 }, { value = " << iso << ", alpha = 0.06 }, { value = " << std::max(iso + 1e-6 * (hi - lo), hi)
-          << ", alpha = 0.12 }]\n"
-          << "[volume.material]\npoints = [{ value = " << lo << ", color = [0.9, 0.85, 0.75] }, { value = " << hi
+          << "[[volume]]\nname = \"scan\"\nfile = \"<memory>\"\nstep = 0.5\n";
+        if (r.polarity.material_below)  // the material is the low side: the ramp runs down
+            s << "[volume.opacity]\npoints = [{ value = " << std::min(lo, iso - 1e-6 * (hi - lo)) << ", alpha = 0.12 }, { value = "
+              << iso << ", alpha = 0.06 }, { value = " << std::min(hi, iso + w) << ", alpha = 0 }, { value = "
+              << std::max(hi, std::min(hi, iso + w) + 1e-6 * (hi - lo)) << ", alpha = 0 }]\n";
+        else
+            s << "[volume.opacity]\npoints = [{ value = " << lo << ", alpha = 0 }, { value = " << std::max(lo, iso - w)
+              << ", alpha = 0 }, { value = " << iso << ", alpha = 0.06 }, { value = " << std::max(iso + 1e-6 * (hi - lo), hi)
+              << ", alpha = 0.12 }]\n";
+        s << "[volume.material]\npoints = [{ value = " << lo << ", color = [0.9, 0.85, 0.75] }, { value = " << hi
           << ", color = [0.9, 0.85, 0.75] }]\n";
         SceneDesc desc = parse_scene(s.str(), "<compare report>");
         desc.meshes.push_back(mesh);
@@ -331,8 +358,10 @@ CompareReportFiles write_compare_report(const CompareResult& r, Volume&& volume,
     write_text_atomically(path("report.json"), json + "\n");
     files.written.push_back(path("report.json"));
     progress.advance();
-    write_samples_csv(r, path("samples.csv"));
-    files.written.push_back(path("samples.csv"));
+    if (in.samples_csv) {
+        write_samples_csv(r, path("samples.csv.gz"), in.samples_csv_max_rows);
+        files.written.push_back(path("samples.csv.gz"));
+    }
     progress.advance();
     write_mesh(r.mesh, path("deviation.ply"), {VertexScalar{"deviation", r.vertex_deviation}});
     files.written.push_back(path("deviation.ply"));
@@ -353,12 +382,18 @@ CompareReportFiles write_compare_report(const CompareResult& r, Volume&& volume,
                 {"mesh", in.mesh_path + " (" + std::to_string(r.mesh.triangles.size()) + " triangles, units " + in.mesh_units +
                              ", space " + in.mesh_space + ")"},
                 {"iso value", fmt(r.iso, 6) + " — " + r.iso_how},
+                {"material", std::string(r.polarity.material_below ? "below" : "above") + " the iso value — " + r.polarity.how},
                 {"reference surface", std::string("iso-surface of the ") + name_of(in.options.sampling.reconstruction) +
                                           " reconstruction, " + std::to_string(r.iso_stats.triangles) +
                                           " triangles, vertices projected onto the field (|value − iso| ≤ " +
                                           fmt(r.iso_stats.max_residual, 2) + " after projection)"},
-                {"sampling", "every vertex plus " + fmt(r.samples_per_mm2) + " points per mm² on both surfaces"},
+                {"sampling", fmt(r.samples_per_mm2) + " points per mm² (at least one per triangle), uniform in area, on both "
+                             "surfaces: the statistics; plus every vertex: the extremes and the deviation map"},
                 {"alignment", r.alignment_text.empty() ? "none" : r.alignment_text},
+                {"registration", !r.registration.applied ? "none"
+                                 : r.registration.ok    ? "a fit: " + percent(r.registration.matched_fraction) +
+                                                              " of the mesh matched within " + mm(r.registration.matched_mm)
+                                                        : "FAILED: " + r.registration.failure},
                 {"command", in.command_line}});
     page.heading("Statistics");
     page.table({"", "mesh → iso-surface", "iso-surface → mesh"}, stats_rows(r.mesh_stats, r.iso_stats_dev),
@@ -397,8 +432,12 @@ CompareReportFiles write_compare_report(const CompareResult& r, Volume&& volume,
         page.heading("Notes");
         for (const std::string& n : r.notes) page.paragraph(n);
     }
-    page.paragraph("Files: report.json (every figure), samples.csv (every sample), deviation.ply (per-vertex signed "
-                   "deviation, for MeshLab, CloudCompare or ParaView), and the renders as PNG.");
+    page.paragraph(std::string("Files: report.json (every figure), ") +
+                   (in.samples_csv ? "samples.csv.gz (the samples, gzip-compressed, at most " +
+                                         std::to_string(in.samples_csv_max_rows) + " per direction), "
+                                   : "") +
+                   "deviation.ply (per-vertex signed deviation, for MeshLab, CloudCompare or ParaView), " +
+                   (in.save_transform.empty() ? "" : "the alignment in " + in.save_transform + ", ") + "and the renders as PNG.");
     page.write(path("report.html"));
     files.written.push_back(path("report.html"));
     progress.advance();

@@ -52,15 +52,16 @@ DeviationStats deviation_stats(const std::vector<SurfaceSample>& samples, const 
         }
         const double x = d.distance;
         ++s.with_data;
+        s.min = std::min(s.min, x), s.max = std::max(s.max, x);
+        s.hausdorff = std::max(s.hausdorff, std::abs(x));
+        if (!(w > 0)) continue;  // a vertex: extremes only
         s.area_mm2 += w;
         sum += w * x, sum_abs += w * std::abs(x), sum2 += w * x * x;
         within += std::abs(x) <= tolerance_mm ? w : 0.0;
-        s.min = std::min(s.min, x), s.max = std::max(s.max, x);
-        s.hausdorff = std::max(s.hausdorff, std::abs(x));
         vw.emplace_back(x, w);
     }
     if (s.with_data == 0 || !(s.area_mm2 > 0)) {
-        s.min = s.max = s.mean = s.mean_abs = s.rms = s.stddev = std::nan("");
+        s.min = s.max = s.mean = s.mean_abs = s.rms = s.stddev = s.mean_standard_error = std::nan("");
         s.p1 = s.p5 = s.p50 = s.p95 = s.p99 = std::nan("");
         return s;
     }
@@ -69,6 +70,9 @@ DeviationStats deviation_stats(const std::vector<SurfaceSample>& samples, const 
     s.rms = std::sqrt(sum2 / s.area_mm2);
     s.stddev = std::sqrt(std::max(0.0, sum2 / s.area_mm2 - s.mean * s.mean));
     s.within_tolerance = within / s.area_mm2;
+    double spread = 0;
+    for (const auto& [x, w] : vw) spread += w * w * (x - s.mean) * (x - s.mean);
+    s.mean_standard_error = std::sqrt(spread) / s.area_mm2;
     tbb::parallel_sort(vw.begin(), vw.end());  // once, for all the percentiles
     s.p1 = quantile_of_sorted(vw, 0.01);
     s.p5 = quantile_of_sorted(vw, 0.05);

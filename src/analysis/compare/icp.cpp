@@ -60,7 +60,7 @@ struct Pose {
 struct NormalEquations {
     double a[kMaxUnknowns][kMaxUnknowns] = {};
     double b[kMaxUnknowns] = {};
-    double weight = 0, weighted_r2 = 0;
+    double weight = 0, weight2 = 0, weighted_r2 = 0;
     size_t pairs = 0;
 
     void add(const double* row, int n, double w, double r) {
@@ -69,6 +69,7 @@ struct NormalEquations {
             b[i] -= w * row[i] * r;
         }
         weight += w;
+        weight2 += w * w;
         weighted_r2 += w * r * r;
         ++pairs;
     }
@@ -78,6 +79,7 @@ struct NormalEquations {
             b[i] += o.b[i];
         }
         weight += o.weight;
+        weight2 += o.weight2;
         weighted_r2 += o.weighted_r2;
         pairs += o.pairs;
     }
@@ -160,6 +162,26 @@ double rejection_mm(const std::vector<Pair>& pairs, const IcpOptions& options) {
     return std::max(options.reject_factor * double(*mid), kRejectFloorFactor * options.converged_mm);
 }
 
+// The distance below which the closest `fraction` of the paired weight lies (trimmed ICP).
+double trimming_mm(const std::vector<Pair>& pairs, const std::vector<double>& weights, double fraction) {
+    if (!(fraction < 1.0)) return kInfinity;
+    std::vector<std::pair<float, double>> dw;
+    dw.reserve(pairs.size());
+    double total = 0;
+    for (size_t i = 0; i < pairs.size(); ++i)
+        if (pairs[i].paired()) {
+            const double w = weights.empty() ? 1.0 : weights[i];
+            dw.emplace_back(pairs[i].distance, w);
+            total += w;
+        }
+    if (dw.empty()) return kInfinity;
+    std::sort(dw.begin(), dw.end());
+    double acc = 0;
+    for (const auto& [d, w] : dw)
+        if ((acc += w) >= fraction * total) return double(d);
+    return double(dw.back().first);
+}
+
 template <class... Args> std::string format(const char* fmt, Args... args) {
     char buffer[256];
     std::snprintf(buffer, sizeof buffer, fmt, args...);
@@ -188,6 +210,9 @@ IcpResult align_icp(const std::vector<Vec3d>& source, const std::vector<double>&
                     "), got " + std::to_string(weights.size()));
     if (options.max_iterations < 0 || !(options.search_mm > 0.0) || !(options.converged_mm > 0.0))
         throw Error("align_icp: max_iterations must be >= 0, search_mm and converged_mm > 0");
+    if (!(options.trim_fraction > 0.0 && options.trim_fraction <= 1.0)) throw Error("align_icp: trim_fraction must be in (0, 1]");
+    if (options.scale && !(options.scale_min > 0.0 && options.scale_min <= 1.0 && options.scale_max >= 1.0))
+        throw Error("align_icp: the scale bounds must hold 1 (0 < scale_min <= 1 <= scale_max)");
     auto weight = [&](size_t i) { return weights.empty() ? 1.0 : weights[i]; };
 
     IcpResult result;
@@ -214,11 +239,14 @@ IcpResult align_icp(const std::vector<Vec3d>& source, const std::vector<double>&
     std::vector<Pair> pairs(source.size());
     double motion = kInfinity;
     double damping = kRegulariser, previous_rms = kInfinity;
+    NormalEquations last;
+    double last_kept_mm = kInfinity;
     for (int iteration = 0;; ++iteration) {
         tbb::parallel_for(tbb::blocked_range<size_t>(0, source.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
             for (size_t i = r.begin(); i != r.end(); ++i) pairs[i] = pair_with(target, moved[i], float(options.search_mm));
         });
-        const double reject_mm = rejection_mm(pairs, options);
+        const double reject_mm = std::min(rejection_mm(pairs, options), trimming_mm(pairs, weights, options.trim_fraction));
+        last_kept_mm = reject_mm;
         // Linearised about the moved centroid (centroid + translation, where the pose takes c):
         // y' = y + omega x (y - c') + dt + ds (y - c'), each row in mm per mm of unknown.
         const Vec3d center = pose.centroid + pose.translation;
@@ -241,6 +269,7 @@ IcpResult align_icp(const std::vector<Vec3d>& source, const std::vector<double>&
                 return a;
             });
 
+        last = eq;
         const double rms = eq.weight > 0.0 ? std::sqrt(eq.weighted_r2 / eq.weight) : 0.0;
         if (iteration == 0) result.rms_before_mm = rms;
         const bool improved = rms < kStallRatio * previous_rms;
@@ -271,7 +300,10 @@ IcpResult align_icp(const std::vector<Vec3d>& source, const std::vector<double>&
         }
         pose.rotation = orthonormalised(rotation_of(Vec3d(step[0], step[1], step[2]) / radius) * pose.rotation);
         pose.translation += Vec3d(step[3], step[4], step[5]);
-        if (options.scale) pose.scale *= std::exp(step[6] / radius);
+        if (options.scale) {
+            pose.scale = std::clamp(pose.scale * std::exp(step[6] / radius), options.scale_min, options.scale_max);
+            result.scale_at_bound = pose.scale <= options.scale_min || pose.scale >= options.scale_max;
+        }
 
         motion = tbb::parallel_reduce(
             tbb::blocked_range<size_t>(0, source.size(), 256), 0.0,
@@ -287,6 +319,29 @@ IcpResult align_icp(const std::vector<Vec3d>& source, const std::vector<double>&
         result.converged = motion < options.converged_mm;
     }
 
+    if (result.scale_at_bound)
+        result.message = format("the scale ran onto its bound %.4g (allowed %.4g .. %.4g): the fit shrinks or swells the "
+                                "mesh rather than placing it, so there is no fit", pose.scale, options.scale_min, options.scale_max);
+    // The scale's standard error: Cov = sigma^2 (sum w^2 / sum w) A^-1 for residuals of variance
+    // sigma^2 (neighbouring residuals are correlated, so this is a lower bound).
+    if (options.scale && last.pairs > size_t(unknowns) && last.weight > 0.0) {
+        NormalEquations unit = last;
+        for (int i = 0; i < kMaxUnknowns; ++i) unit.b[i] = i == 6 ? 1.0 : 0.0;
+        double column[kMaxUnknowns] = {};
+        if (solve_cholesky(unit, unknowns, kRegulariser * last.weight, column)) {
+            const double sigma2 = last.weighted_r2 / last.weight;
+            const double var_log = sigma2 * (last.weight2 / last.weight) * column[6] / (radius * radius);
+            result.scale_sigma = pose.scale * std::sqrt(std::max(0.0, var_log));
+        }
+    }
+    // How much of the source the fit lays on the target.
+    {
+        double matched = 0;
+        const double within = options.matched_mm > 0.0 ? options.matched_mm : last_kept_mm;
+        for (size_t i = 0; i < source.size(); ++i)
+            if (pairs[i].paired() && pairs[i].distance <= within) matched += weight(i);
+        result.matched_fraction = matched / total;
+    }
     result.scale = pose.scale;
     result.translation = pose.translation;
     result.rotation_deg = euler_angles_deg(pose.rotation);

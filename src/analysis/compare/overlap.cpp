@@ -24,7 +24,7 @@ void index_box(const GridGeometry& g, const Bounds3f& b, int margin, Vec3i& lo, 
 
 }  // namespace
 
-VolumeOverlap volume_overlap(const Volume& volume, double iso, const MeshBvh& mesh) {
+VolumeOverlap volume_overlap(const Volume& volume, double iso, const MeshBvh& mesh, bool material_below) {
     const GridGeometry& g = volume.geometry();
     VolumeOverlap o;
     o.voxel_mm3 = std::abs(glm::determinant(g.world_from_index_linear()));
@@ -48,7 +48,7 @@ VolumeOverlap volume_overlap(const Volume& volume, double iso, const MeshBvh& me
         for (int k = 0; k < g.dims.z; ++k)
             for (int j = 0; j < g.dims.y; ++j)
                 for (int i = 0; i < g.dims.x; ++i, ++idx) {
-                    const bool material = double(d[idx]) > iso;
+                    const bool material = material_below ? double(d[idx]) < iso : double(d[idx]) > iso;
                     const bool in_box = any && i >= lo.x && i <= hi.x && j >= lo.y && j <= hi.y && k >= lo.z && k <= hi.z;
                     const bool in_mesh = in_box && inside.data<uint8_t>()[inside.index(i - lo.x, j - lo.y, k - lo.z)] != 0;
                     both += material && in_mesh;

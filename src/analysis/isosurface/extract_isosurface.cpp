@@ -70,7 +70,8 @@ double crossing_fraction(float w0, float w1, uint8_t& kind) {
 template <class T>
 class SlabWalker {
 public:
-    SlabWalker(const Volume& v, const Lattice& lat, float iso) : m_data(v.data<T>()), m_dims(v.dims()), m_lat(lat), m_iso(iso) {}
+    SlabWalker(const Volume& v, const Lattice& lat, float iso, bool material_below)
+        : m_data(v.data<T>()), m_dims(v.dims()), m_lat(lat), m_iso(iso), m_sign(material_below ? -1.f : 1.f) {}
 
     void run(int z0, int z1, ChunkMesh& out, Progress& progress) const {
         const int mx = m_lat.m.x, my = m_lat.m.y;
@@ -104,7 +105,7 @@ private:
                 const int i = m_lat.lo.x + a, j = m_lat.lo.y + b;
                 float value = kPad;
                 if (i >= 0 && j >= 0 && k >= 0 && i < m_dims.x && j < m_dims.y && k < m_dims.z) {
-                    value = float(m_data[(size_t(k) * size_t(m_dims.y) + size_t(j)) * size_t(m_dims.x) + size_t(i)]) - m_iso;
+                    value = m_sign * (float(m_data[(size_t(k) * size_t(m_dims.y) + size_t(j)) * size_t(m_dims.x) + size_t(i)]) - m_iso);
                     if (std::isnan(value)) value = kPad;
                 }
                 w[at(a, b)] = value;
@@ -225,6 +226,7 @@ private:
     Vec3i m_dims;
     Lattice m_lat;
     float m_iso;
+    float m_sign;  // -1 with material below the iso value: the grid is read as -(value - iso)
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -256,7 +258,7 @@ TriangleMesh extract_isosurface(const Volume& volume, const IsosurfaceOptions& o
     {
         Progress progress("isosurface", uint64_t(slabs), "slabs", options.quiet);
         visit_voxel_type(volume.type(), [&](auto tag) {
-            const SlabWalker<decltype(tag)> walker(volume, lat, options.iso);
+            const SlabWalker<decltype(tag)> walker(volume, lat, options.iso, options.material_below);
             tbb::parallel_for(0, chunks, [&](int c) {
                 walker.run(c * per_chunk, std::min(slabs, (c + 1) * per_chunk), parts[size_t(c)], progress);
             });
@@ -311,7 +313,7 @@ TriangleMesh extract_isosurface(const Volume& volume, const IsosurfaceOptions& o
     std::atomic<size_t> projected{0}, caps{0};
     std::atomic<double> max_residual{0.0};
     std::optional<IsoField> field;
-    if (options.project && vertex_count) field.emplace(volume, options.sampling, options.iso);
+    if (options.project && vertex_count) field.emplace(volume, options.sampling, options.iso, options.material_below);
     const double max_move = g.min_spacing();
     tbb::parallel_for(tbb::blocked_range<size_t>(0, vertex_count, 4096), [&](const tbb::blocked_range<size_t>& r) {
         size_t n_projected = 0, n_caps = 0;
@@ -324,7 +326,7 @@ TriangleMesh extract_isosurface(const Volume& volume, const IsosurfaceOptions& o
                 if (auto q = field->project(world, max_move, options.newton_steps)) {
                     world = *q;
                     ++n_projected;
-                    residual = std::max(residual, std::fabs(double(field->value(world)) - double(options.iso)));
+                    residual = std::max(residual, std::fabs(double(field->value(world)) - double(field->iso())));
                 }
             }
             mesh.positions[v] = Vec3f(world);

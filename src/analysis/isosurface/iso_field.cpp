@@ -50,8 +50,8 @@ double value_range(const Volume& v) {
 
 }  // namespace
 
-IsoField::IsoField(const Volume& volume, const SamplingDesc& sampling, float iso)
-    : m_geometry(volume.geometry()), m_iso(iso) {
+IsoField::IsoField(const Volume& volume, const SamplingDesc& sampling, float iso, bool material_below)
+    : m_geometry(volume.geometry()), m_iso(material_below ? -iso : iso), m_sign(material_below ? -1.f : 1.f) {
     SamplingDesc desc = sampling;
     desc.gradient = GradientEstimator::filter_derivative;
     desc.gradient_cache = false;
@@ -79,13 +79,13 @@ bool IsoField::inside_grid(const Vec3d& world) const {
 }
 
 float IsoField::value(const Vec3d& world) const {
-    return m_reconstructor->value(Vec3f(m_index_from_world * (world - m_geometry.origin)));
+    return m_sign * m_reconstructor->value(Vec3f(m_index_from_world * (world - m_geometry.origin)));
 }
 
 Vec3d IsoField::gradient(const Vec3d& world) const {
     const Vec3d g_index(m_reconstructor->gradient(Vec3f(m_index_from_world * (world - m_geometry.origin))));
     // value(world) = f(A^-1 (world - origin)), so d value / d world = A^-T grad_index f.
-    return glm::transpose(m_index_from_world) * g_index;
+    return double(m_sign) * (glm::transpose(m_index_from_world) * g_index);
 }
 
 std::optional<Vec3d> IsoField::project(const Vec3d& world, double max_move_mm, int max_steps) const {
@@ -134,7 +134,7 @@ std::optional<double> IsoField::crossing_along(const Vec3d& p, const Vec3d& dir,
     }
     if (lo > hi) return std::nullopt;
 
-    auto g_at = [&](double s) { return double(m_reconstructor->value(Vec3f(p_index + s * d_index)) - m_iso); };
+    auto g_at = [&](double s) { return double(m_sign * m_reconstructor->value(Vec3f(p_index + s * d_index)) - m_iso); };
     // Refines a bracket [a, b] with g(a), g(b) of opposite signs (Illinois false position, which
     // keeps the bracket, so it cannot wander off like plain secant steps).
     auto refine = [&](double a, double ga, double b, double gb) {

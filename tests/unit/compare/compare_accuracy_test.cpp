@@ -9,9 +9,11 @@
 // iso-surface is the sphere to within the interpolation error of |x| (~h^2 / (4 r)).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "../surface/test_meshes.h"
+#include "sphere_field.h"
 #include "voxray/analysis/compare/compare.h"
 
 namespace voxray {
@@ -21,20 +23,7 @@ constexpr double kH = 0.5;                    // voxel, mm
 const Vec3d kCentre(0.13, -0.21, 0.07);       // off the lattice
 constexpr double kR = 10.0;                   // the volume's sphere
 
-Volume sphere_distance_volume() {
-    GridGeometry g;
-    g.dims = Vec3i(56);
-    g.spacing = Vec3d(kH);
-    g.origin = Vec3d(-13.75);
-    Volume v(g, VoxelType::f32);
-    float* d = v.data<float>();
-    for (int k = 0; k < 56; ++k)
-        for (int j = 0; j < 56; ++j)
-            for (int i = 0; i < 56; ++i)
-                d[v.index(i, j, k)] = float(kR - glm::length(g.world_from_index(Vec3d(i, j, k)) - kCentre));
-    v.update_range();
-    return v;
-}
+Volume sphere_distance_volume() { return test::sphere_signed_distance(kCentre, kR, -1.f); }
 
 // Icosahedron subdivided `levels` times, vertices on the sphere of radius R about kCentre
 // (tests/unit/surface/test_meshes.h).
@@ -184,6 +173,69 @@ TEST(CompareAccuracy, TricubicReconstructionIsCloserStill) {
     EXPECT_LT(max_err[1], 0.002 * kH);  // measured 0.00045 voxel
 }
 
+// Issue 15: the distribution figures must be area-uniform. An icosphere (R = 10 mm, 5120 faces,
+// vertices on the sphere) against the sphere's own 0.5 mm distance field, tricubic: every point
+// of the mesh lies inside the sphere by |p - c| - R, whose area integrals over the polyhedron are
+// computed here by quadrature of the triangles themselves (no compare code involved). Before the
+// fix the vertices, which lie exactly on the sphere, held half the weight at the default density
+// and the mean came out at half the closed form (-0.0036 against -0.0072 mm).
+TEST(CompareAccuracy, DistributionStatisticsAreUniformInAreaAtAnyDensity) {
+    const Volume volume = sphere_distance_volume();
+    const TriangleMesh ico = icosphere(4, kR);
+    ASSERT_EQ(ico.triangles.size(), 5120u);
+    // Closed form by quadrature: each triangle cut into m^2 sub-triangles, centroid rule on each.
+    const int m = 16;
+    const double tol = 0.007;
+    std::vector<std::pair<double, double>> truth_points;  // (deviation, area)
+    double area = 0, sum = 0, sum2 = 0, within = 0;
+    for (const auto& t : ico.triangles) {
+        const Vec3d a(ico.positions[t.x]), b(ico.positions[t.y]), c(ico.positions[t.z]);
+        const Vec3d e1 = (b - a) / double(m), e2 = (c - a) / double(m);
+        const double sub_area = 0.5 * glm::length(glm::cross(e1, e2));
+        for (int i = 0; i < m; ++i)
+            for (int j = 0; i + j < m; ++j) {
+                // The upward sub-triangle at (i, j) and, where it exists, the downward one.
+                for (int down = 0; down < (i + j + 1 < m ? 2 : 1); ++down) {
+                    const Vec3d centroid = down ? a + (i + 2.0 / 3.0) * e1 + (j + 2.0 / 3.0) * e2
+                                                : a + (i + 1.0 / 3.0) * e1 + (j + 1.0 / 3.0) * e2;
+                    const double d = glm::length(centroid - kCentre) - kR;
+                    area += sub_area, sum += sub_area * d, sum2 += sub_area * d * d;
+                    within += std::abs(d) <= tol ? sub_area : 0.0;
+                    truth_points.emplace_back(d, sub_area);
+                }
+            }
+    }
+    const double mean = sum / area, rms = std::sqrt(sum2 / area), frac = within / area;
+    std::sort(truth_points.begin(), truth_points.end());
+    double median = 0, acc = 0;
+    for (const auto& [d, w] : truth_points)
+        if ((acc += w) >= 0.5 * area) { median = d; break; }
+
+    for (double density : {0.0, 20.0, 200.0}) {
+        CompareOptions o = options();
+        o.samples_per_mm2 = density;  // 0: the default, one per voxel face (4 / mm^2 here)
+        o.tolerance_mm = tol;
+        o.overlap = false;
+        o.sampling.reconstruction = Reconstruction::tricubic_bspline, o.sampling.prefilter = true;
+        const CompareResult r = run_compare(volume, ico, o);
+        const DeviationStats& s = r.mesh_stats;
+        std::printf("density %g/mm^2 (%zu samples): mean %.5f +- %.5f (closed form %.5f), RMS %.5f (%.5f), median %.5f (%.5f), "
+                    "within %.4f mm %.4f (%.4f), max %.5f min %.5f\n",
+                    r.samples_per_mm2, r.mesh_samples.size(), s.mean, s.mean_standard_error, mean, s.rms, rms, s.p50, median, tol,
+                    s.within_tolerance, frac, s.max, s.min);
+        // k = 4 standard errors of the sample mean, plus 0.0003 mm for the reconstruction (the
+        // tricubic field is within 0.00045 voxel of the sphere, TricubicReconstructionIsCloserStill).
+        EXPECT_NEAR(s.mean, mean, 4 * s.mean_standard_error + 3e-4);
+        EXPECT_NEAR(s.rms, rms, 0.03 * rms);
+        EXPECT_NEAR(s.p50, median, 5e-4);
+        EXPECT_NEAR(s.within_tolerance, frac, 0.02);
+        EXPECT_NEAR(s.area_mm2, area, 1e-6 * area);
+        // The extremes: the vertices lie on the sphere (max ~0), the deepest points are the faces' centres.
+        EXPECT_NEAR(s.max, 0.0, 3e-4);
+        EXPECT_NEAR(s.min, truth_points.front().first, 2e-3);
+    }
+}
+
 // --align icp takes out a registration error before measuring: the volume's own iso-surface
 // moved by (0.4, -0.3, 0.2) mm measures ~0 again, and the fit reports the motion it undid. (A
 // sphere does not pin down rotation; the fit must not invent one.)
@@ -195,7 +247,7 @@ TEST(CompareAccuracy, IcpUndoesARegistrationOffset) {
     for (Vec3f& p : moved.positions) p += Vec3f(0.4f, -0.3f, 0.2f);
     CompareOptions o = options();
     o.tolerance_mm = 0.05 * kH;
-    o.align_icp = true;
+    o.align = Alignment::icp;
     const CompareResult r = run_compare(volume, moved, o);
     std::printf("ICP: %s; Hausdorff after %.5f mm (%.4f voxel)\n", r.alignment_text.c_str(), r.hausdorff_mm, r.hausdorff_mm / kH);
     EXPECT_LT(r.hausdorff_mm, 0.02 * kH);

@@ -19,10 +19,12 @@ struct Points {
     std::vector<double> weights;  // area, mm^2
 };
 
-// The mesh's vertices and `per_mm2` face points per mm^2, weighted by area (surface_samples.h).
+// `per_mm2` face points per mm^2, weighted by area (surface_samples.h); the vertices, which
+// stand for no area, are left out.
 Points sample(const TriangleMesh& mesh, double per_mm2) {
     Points out;
     for (const SurfaceSample& s : sample_surface(mesh, per_mm2)) {
+        if (!(s.weight_mm2 > 0)) continue;
         out.points.push_back(s.point);
         out.weights.push_back(s.weight_mm2);
     }

@@ -3,7 +3,8 @@
 //                  tolerance band, the mesh coloured by signed deviation from three views, the
 //                  mesh over the semi-transparent volume, the worst regions;
 //   report.json    every figure (distances also as a fraction of the bounding-box diagonal);
-//   samples.csv    every sample: direction, position, signed distance, triangle, area, no data;
+//   samples.csv.gz with --samples-csv: the samples (direction, position, signed distance,
+//                  triangle, area, no data), gzip-compressed, bounded;
 //   deviation.ply  the mesh with its per-vertex signed deviation as a float property;
 //   *.png          the renders.
 // Each file is written to a temporary and renamed, so a failed run leaves no half file.
@@ -24,6 +25,12 @@ struct CompareReportInputs {
     std::string mesh_units = "mm", mesh_space = "lps";
     int render_width = 480, render_height = 360;
     report::ReportRender render;  // ray caster (default) or path tracer for the views
+    // samples.csv.gz on request only (--samples-csv): a CT compare has millions of samples, and
+    // the report folder should stay small by default. At most this many rows per direction
+    // (an even subsample beyond).
+    bool samples_csv = false;
+    size_t samples_csv_max_rows = 1000000;
+    std::string save_transform;   // where --save-transform wrote the alignment (for the page), or empty
     bool quiet = true;
 };
 

@@ -16,6 +16,16 @@ struct IcpOptions {
     double converged_mm = 1e-5;   // stop when the largest point motion of an iteration is below this
     double search_mm = 20.0;      // closest points farther than this are not paired
     double reject_factor = 3.0;   // pairs farther than reject_factor x the median pair distance are dropped (outliers); <= 0: none
+    // Trimmed ICP (Chetverikov et al. 2002) for partial overlap: each iteration fits only the
+    // closest `trim_fraction` of the paired points (by weight), so a mesh that is part of the
+    // scanned object, or a scan with holes, is not pulled towards surfaces it does not share.
+    double trim_fraction = 1.0;
+    // The scale's bounds (with `scale`): point-to-plane residuals fall to zero as the source
+    // shrinks onto a patch of the target, so an unbounded fitted scale can collapse. A fit that
+    // ends on a bound has failed (scale_at_bound).
+    double scale_min = 0.8, scale_max = 1.25;
+    // The pair weight fraction within this distance after the fit is `matched_fraction`.
+    double matched_mm = 0.0;      // 0: every pair the last iteration kept counts as matched
 };
 
 // The fit as world_from_source(p) = scale * R * (p - c) + c + translation, with c the weighted
@@ -30,6 +40,9 @@ struct IcpResult {
     int iterations = 0;           // solves done
     bool converged = false;
     size_t pairs = 0;             // used in the last iteration
+    double scale_sigma = 0;       // the scale's standard error from the last normal equations (0 without scale)
+    bool scale_at_bound = false;  // the fitted scale ended on scale_min or scale_max: no fit
+    double matched_fraction = 0;  // source weight whose closest target point is within matched_mm (or kept), after the fit
     double rms_before_mm = 0, rms_after_mm = 0;  // point-to-plane residual RMS over the paired points
     std::string message;          // e.g. why it stopped
 };

@@ -18,6 +18,7 @@ struct VolumeOverlap {
     double voxel_mm3 = 0;
 };
 
-VolumeOverlap volume_overlap(const Volume& volume, double iso, const MeshBvh& mesh);
+// `material_below`: material is value < iso (a signed distance negative inside, a mould).
+VolumeOverlap volume_overlap(const Volume& volume, double iso, const MeshBvh& mesh, bool material_below = false);
 
 }  // namespace voxray
