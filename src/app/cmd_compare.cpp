@@ -104,6 +104,10 @@ int run_compare_command(const CompareArgs& a, const GlobalOptions& global) {
     if (axes.x == 0 || axes.y == 0 || axes.z == 0 || !std::isfinite(axes.x + axes.y + axes.z))
         throw Error("--mesh-scale: every factor must be a non-zero number, got '" + a.mesh_scale + "'");
     for (Vec3f& p : mf.mesh.positions) p = float(unit) * axes * p;
+    // A mirror (an odd number of negative factors, e.g. InVesalius's 1,-1,1) turns the winding
+    // inside out; turn it back so the normals still point out of the part (polarity reads them).
+    if (axes.x * axes.y * axes.z < 0)
+        for (Triangle& t : mf.mesh.triangles) std::swap(t.y, t.z);
     const double read_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (talk)
         std::fprintf(stderr, "voxray: read %s (%dx%dx%d) and %s (%zu triangles) in %.2fs\n", a.volume.c_str(), volume.dims().x,
@@ -136,6 +140,7 @@ int run_compare_command(const CompareArgs& a, const GlobalOptions& global) {
                      "symmetric Hausdorff %.4g mm) at iso %.6g\n",
                      r.pass ? "PASS" : "FAIL", 100 * m.within_tolerance, a.tolerance, m.mean, m.rms, m.hausdorff, r.hausdorff_mm,
                      r.iso * volume.value_slope + volume.value_intercept);
+        if (!r.alignment_text.empty()) std::fprintf(stderr, "voxray: alignment: %s\n", r.alignment_text.c_str());
         for (const std::string& n : r.notes) std::fprintf(stderr, "voxray: note: %s\n", n.c_str());
         const auto& s = r.seconds;
         std::fprintf(stderr,

@@ -141,6 +141,8 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
     if (o.initial_transform) {
         r.alignment = *o.initial_transform;
         transform_points(r.mesh, r.alignment);
+        if (glm::determinant(Mat3d(r.alignment)) < 0)  // a mirror: keep the normals pointing out
+            for (Triangle& t : r.mesh.triangles) std::swap(t.y, t.z);
     }
     const double h = volume.geometry().min_spacing();  // "a voxel"
     // The BVHs below are local to this function and borrow r's meshes rather than copy them.

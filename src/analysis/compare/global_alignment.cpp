@@ -105,41 +105,60 @@ GlobalAlignment align_global(const std::vector<Vec3d>& source, const std::vector
     const double vs = fs.variances.x + fs.variances.y + fs.variances.z, vt = ft.variances.x + ft.variances.y + ft.variances.z;
     g.scale = o.scale && vs > 0 && vt > 0 ? std::sqrt(vt / vs) : 1.0;
 
-    // An even subsample for the candidates' short fits.
-    std::vector<Vec3d> sub;
-    std::vector<double> sub_w;
-    const size_t stride = std::max<size_t>(1, source.size() / o.max_points);
-    for (size_t i = 0; i < source.size(); i += stride) {
-        sub.push_back(source[i]);
-        sub_w.push_back(source_weights.empty() ? 1.0 : source_weights[i]);
-    }
+    // Even subsamples: a small one to screen every candidate, a larger one to refine the best few.
+    auto subsample = [&](size_t n, std::vector<Vec3d>& pts, std::vector<double>& w) {
+        const size_t stride = std::max<size_t>(1, source.size() / n);
+        for (size_t i = 0; i < source.size(); i += stride) {
+            pts.push_back(source[i]);
+            w.push_back(source_weights.empty() ? 1.0 : source_weights[i]);
+        }
+    };
+    std::vector<Vec3d> screen_pts, refine_pts;
+    std::vector<double> screen_w, refine_w;
+    subsample(std::max<size_t>(200, o.max_points / 3), screen_pts, screen_w);
+    subsample(o.max_points, refine_pts, refine_w);
     IcpOptions icp;
-    icp.max_iterations = o.refine_iterations;
     icp.search_mm = o.search_mm;
     icp.matched_mm = o.match_mm;
     icp.converged_mm = 1e-3 * o.match_mm;
     icp.scale = o.scale;
     icp.trim_fraction = 0.9;  // a candidate half off the scan should still move
-    std::vector<Vec3d> moved(sub.size());
-    double best_score = -1;
-    for (const Mat3d& flip : cube_rotations()) {
-        const Mat3d rotation = ft.axes * flip * glm::transpose(fs.axes);
-        Mat4d start(g.scale * rotation);
-        start[3] = glm::dvec4(ft.centroid - g.scale * rotation * fs.centroid, 1.0);
-        for (size_t i = 0; i < sub.size(); ++i) moved[i] = apply(start, sub[i]);
-        const IcpResult fit = align_icp(moved, sub_w, target, icp);
+    // One candidate's fit from `start` on the points given; more of the mesh on the scan first,
+    // among near-equals (within 1 %) the smaller residual.
+    auto fit_from = [&](const Mat4d& start, const std::vector<Vec3d>& pts, const std::vector<double>& w, int iterations) {
+        std::vector<Vec3d> moved(pts.size());
+        for (size_t i = 0; i < pts.size(); ++i) moved[i] = apply(start, pts[i]);
+        icp.max_iterations = iterations;
+        const IcpResult fit = align_icp(moved, w, target, icp);
         AlignmentCandidate c;
         c.transform = fit.transform * start;
         c.matched_fraction = fit.scale_at_bound ? 0.0 : fit.matched_fraction;
         c.rms_mm = fit.rms_after_mm;
-        // More of the mesh on the scan first; among near-equals (within 1 %), the smaller residual.
-        const double score = c.matched_fraction - 1e-2 * std::min(1.0, c.rms_mm / std::max(o.match_mm, 1e-9));
-        if (score > best_score) best_score = score, g.best = g.candidates.size();
-        g.candidates.push_back(c);
+        return c;
+    };
+    auto score = [&](const AlignmentCandidate& c) {
+        return c.matched_fraction - 1e-2 * std::min(1.0, c.rms_mm / std::max(o.match_mm, 1e-9));
+    };
+    // Screening: every rotation, a few iterations on the small subsample.
+    for (const Mat3d& flip : cube_rotations()) {
+        const Mat3d rotation = ft.axes * flip * glm::transpose(fs.axes);
+        Mat4d start(g.scale * rotation);
+        start[3] = glm::dvec4(ft.centroid - g.scale * rotation * fs.centroid, 1.0);
+        g.candidates.push_back(fit_from(start, screen_pts, screen_w, std::min(6, o.refine_iterations)));
+    }
+    // Refining: the best three, from where screening left them.
+    std::vector<size_t> order(g.candidates.size());
+    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return score(g.candidates[x]) > score(g.candidates[y]); });
+    double best_score = -1;
+    for (size_t k = 0; k < std::min<size_t>(3, order.size()); ++k) {
+        AlignmentCandidate& c = g.candidates[order[k]];
+        c = fit_from(c.transform, refine_pts, refine_w, o.refine_iterations);
+        if (score(c) > best_score) best_score = score(c), g.best = order[k];
     }
     g.transform = g.candidates[g.best].transform;
     std::ostringstream m;
-    m << "pre-aligned by principal axes: best of " << g.candidates.size() << " candidate poses lays "
+    m << "pre-aligned by principal axes: the best of " << g.candidates.size() << " candidate poses (3 refined) lays "
       << std::lround(100 * g.candidates[g.best].matched_fraction) << "% of the mesh within " << o.match_mm
       << " mm of the scan's surface";
     if (o.scale) m << ", scale from the principal extents " << g.scale;

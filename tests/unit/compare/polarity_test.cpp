@@ -69,6 +69,26 @@ TEST(Polarity, AnOpenMeshUsesItsWinding) {
     EXPECT_FALSE(material_polarity(sphere_field(-1.f), cap, 0.0, MaterialSide::detect).material_below);
 }
 
+// A mirroring initial transform (as --mesh-scale 1,-1,1 for InVesalius's meshes) turns an open
+// mesh's winding inside out; compare turns it back, so the CT still reads as material above.
+// (Found on the InVesalius cranium pair, whose bone mesh has 26 holes.)
+TEST(Polarity, AMirroredOpenMeshKeepsItsOutside) {
+    TriangleMesh cap = *test::icosphere_mesh(kCentre, kR, 4);
+    std::vector<Triangle> kept;
+    for (const Triangle& t : cap.triangles)
+        if (cap.positions[t.x].z > kCentre.z) kept.push_back(t);
+    cap.triangles = kept;
+    Mat4d mirror(1.0);
+    mirror[1][1] = -1.0;
+    mirror[3][1] = 2.0 * kCentre.y;  // y -> 2 c_y - y: the cap onto itself
+    CompareOptions o = options();
+    o.initial_transform = mirror;
+    const CompareResult r = run_compare(sphere_field(-1.f), cap, o);
+    EXPECT_FALSE(r.polarity.material_below) << r.polarity.how;
+    EXPECT_TRUE(r.polarity.detected);
+    EXPECT_GT(r.mesh_stats.within_tolerance, 0.95);  // the cap lies on the sphere (the other half has no mesh: FAIL)
+}
+
 TEST(Polarity, FarFromTheSurfaceTheGridBorderDecides) {
     TriangleMesh far = *test::icosphere_mesh(kCentre + Vec3f(200.f, 0.f, 0.f), kR, 3);  // outside the grid
     const Polarity sdf = material_polarity(sphere_field(+1.f), far, 0.0, MaterialSide::detect);

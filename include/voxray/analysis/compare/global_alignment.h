@@ -3,9 +3,10 @@
 // principal axes give the candidate poses -- every proper rotation that maps the mesh's axes onto
 // the scan's (the 24 signed permutations with determinant +1, so a shape whose principal extents
 // are close, a cube or a cylinder, is covered too) -- with the scale from the principal extents
-// when it is unknown. Each candidate is refined by a short ICP on a subsample and scored by the
-// fraction of the mesh it lays within `match_mm` of the scan's surface (then by its residual);
-// the best is the starting pose of the full ICP.
+// when it is unknown. Each candidate is screened by a few ICP iterations on a small subsample and
+// scored by the fraction of the mesh it lays within `match_mm` of the scan's surface (then by its
+// residual); the best three are refined on a larger one, and the best of those is the starting
+// pose of the full ICP.
 //
 // It needs the two surfaces to be of the same object, with the scan's surface not dominated by
 // other things (a support table, a second part): then give --initial-transform instead.
@@ -35,8 +36,8 @@ struct GlobalAlignmentOptions {
     bool scale = false;         // estimate one uniform scale from the principal extents
     double match_mm = 1.0;      // a source point this close to the target counts as matched
     double search_mm = 50.0;    // the refining ICP's pairing range
-    int refine_iterations = 20; // of each candidate's short ICP
-    size_t max_points = 3000;   // source points each candidate is refined with (evenly subsampled)
+    int refine_iterations = 20; // of the best candidates' ICP (screening takes 6)
+    size_t max_points = 3000;   // source points the best are refined with (a third screen every candidate)
 };
 
 struct AlignmentCandidate {
@@ -47,7 +48,7 @@ struct AlignmentCandidate {
 struct GlobalAlignment {
     Mat4d transform{1.0};       // the best candidate, refined: world_from_source
     double scale = 1.0;         // the principal-extents estimate (1 without options.scale)
-    std::vector<AlignmentCandidate> candidates;  // every one tried, in order
+    std::vector<AlignmentCandidate> candidates;  // every one tried, in order (as screened, or refined)
     size_t best = 0;
     std::string message;
 };
