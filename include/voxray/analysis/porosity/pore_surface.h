@@ -1,0 +1,40 @@
+// What a component's surface tells: its area (for the sphericity), and how far a point lies
+// from the part's outer surface.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "voxray/analysis/porosity/phase_labels.h"
+#include "voxray/volume/sampling.h"
+
+namespace voxray {
+
+class Volume;
+
+// The area (mm^2) of the component's own iso-surface: marching cubes on a crop of its bounding
+// box plus 3 voxels, other components of the phase in the crop filled with a value well out of
+// the phase, vertices projected onto `sampling`'s reconstruction (extract_isosurface). The
+// polyhedron is inscribed in the surface, so the area is a little low for small pores (about
+// 1 % at r = 3 voxels).
+double component_surface_area(const Volume& volume, const PhaseLabels& labels, uint32_t component, const SamplingDesc& sampling);
+
+// Points on the part's outer surface: the crossings, interpolated linearly along each lattice
+// edge, between voxels of the void components open to the outside and voxels out of the void
+// phase (material). Queried for the nearest one through a uniform grid of buckets.
+class OuterSurface {
+public:
+    OuterSurface(const Volume& volume, const PhaseLabels& voids);
+    size_t points() const { return m_points.size(); }
+    // Distance (mm) from `world` to the nearest surface point; +infinity when there is none.
+    double distance(const Vec3d& world) const;
+
+private:
+    std::vector<Vec3f> m_points;        // world, sorted by bucket
+    std::vector<uint32_t> m_bucket_begin;
+    Vec3d m_lo{0.0};
+    double m_cell = 1;
+    Vec3i m_buckets{0};
+};
+
+}  // namespace voxray
