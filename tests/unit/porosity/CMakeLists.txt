@@ -1,0 +1,1 @@
+target_sources(voxray_tests PRIVATE phase_labels_test.cpp porosity_accuracy_test.cpp)
