@@ -122,7 +122,11 @@ TEST(PorosityAccuracy, NoiseMakesNoPoreAtTheDefaultMinimumSize) {
     EXPECT_LT(r.porosity, 1e-12);
     PorosityOptions none = options();
     none.min_voxels = 0;
-    EXPECT_GT(run_porosity(v, none).pores.size(), 100u);
+    const PorosityResult all = run_porosity(v, none);
+    EXPECT_GT(all.pores.size(), 100u);
+    std::printf("    with no minimum: %zu noise pores, the largest %.3f voxels\n", all.pores.size(),
+                all.pores.front().volume_mm3 / all.voxel_volume_mm3);
+    EXPECT_LT(all.pores.front().volume_mm3 / all.voxel_volume_mm3, 4.0);  // half the default minimum
     // The pores of the first test are still found through the same noise.
     part.pores = test::five_pores();
     const PorosityResult withpores = run_porosity(make_porous_part(part), options());
