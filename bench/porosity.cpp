@@ -6,7 +6,7 @@
 // noise of 4 % of the contrast. Prints the configuration, then per size the seconds of each
 // step (labels, sub-voxel volumes, surfaces and distances, the report with its render) and the
 // peak resident MiB of the process after it (VmHWM: it includes the volume itself).
-//   usage: porosity [--sizes 256,512] [--reconstruction catmull-rom|trilinear] [--no-report]
+//   usage: porosity [--sizes 256,512] [--reconstruction catmull-rom|trilinear] [--subsamples S] [--no-report]
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -93,6 +93,7 @@ int main(int argc, char** argv) {
     std::vector<int> sizes = {256, 512};
     std::string recon = "catmull-rom";
     bool report = true;
+    int subsamples = 8;
     for (int i = 1; i < argc; ++i) {
         const std::string s = argv[i];
         if (s == "--sizes" && i + 1 < argc) {
@@ -101,16 +102,18 @@ int main(int argc, char** argv) {
             for (std::string t; std::getline(in, t, ',');) sizes.push_back(std::stoi(t));
         } else if (s == "--reconstruction" && i + 1 < argc) {
             recon = argv[++i];
+        } else if (s == "--subsamples" && i + 1 < argc) {
+            subsamples = std::stoi(argv[++i]);
         } else if (s == "--no-report") {
             report = false;
         } else {
-            std::fprintf(stderr, "usage: porosity [--sizes 256,512] [--reconstruction catmull-rom|trilinear] [--no-report]\n");
+            std::fprintf(stderr, "usage: porosity [--sizes 256,512] [--reconstruction catmull-rom|trilinear] [--subsamples S] [--no-report]\n");
             return 2;
         }
     }
     std::printf("porosity bench: u16 block (80 %% of each axis) in air, N/2 pores r 1.5-8 voxels, N/16 inclusions r 2-5, "
                 "2-voxel ramps, noise 4 %% of the contrast; iso 15500, inclusion threshold 40000, reconstruction %s, "
-                "8^3 points per boundary cell, min 8 voxels\n", recon.c_str());
+                "%d^3 points per boundary cell, min 8 voxels\n", recon.c_str(), subsamples);
     std::printf("(each size runs in its own process, so peak_MiB is that size's own high-water mark; vol_MiB is the volume itself)\n");
     std::fflush(stdout);
     std::printf("%6s %9s %9s %7s %9s %9s %9s %9s %9s %9s %9s %8s\n", "N", "make_s", "labels_s", "vol_s", "surf_s", "total_s",
@@ -132,6 +135,7 @@ int main(int argc, char** argv) {
         PorosityOptions o;
         o.iso = 15500;
         o.inclusion_threshold = 40000;
+        o.subsamples = subsamples;
         o.reconstruction = recon == "trilinear" ? Reconstruction::trilinear : Reconstruction::catmull_rom;
         const PorosityResult r = run_porosity(v, o);
         double report_s = 0;

@@ -255,8 +255,8 @@ PorosityReportFiles write_porosity_report(const PorosityResult& r, const Volume&
         progress.advance();
         std::ostringstream s;
         s << "[film]\nwidth = " << in.render_width << "\nheight = " << in.render_height
-          << "\nspp = " << report::report_spp(in.render, 4) << "\nbackground = 0.08\n"
-          << "[camera]\nfov = 30\nview_dir = [-0.6, 0.8, -0.45]\nup = [0, 0, 1]\n"
+          << "\nspp = " << report::report_spp(in.render, 4) << "\nbackground = 0.03\n"
+          << "[camera]\nfov = 26\nview_dir = [-0.6, 0.8, -0.45]\nup = [0, 0, 1]\n"
           << report::report_render_and_lights(in.render, false, 0.7f, 0.3f, 0.5f)
           << "[[volume]]\nname = \"part\"\nfile = \"<memory>\"\nstep = 0.5\n"
           << "[volume.opacity]\nmethod = \"tf1d\"\npoints = [{ value = 0, alpha = 0 }, { value = 0.5, alpha = 0 }, { value = 1, "
