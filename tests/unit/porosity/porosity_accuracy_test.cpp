@@ -12,6 +12,8 @@
 
 #include <cmath>
 
+#include <tbb/global_control.h>
+
 #include "porosity_phantoms.h"
 #include "voxray/analysis/porosity/porosity.h"
 #include "voxray/core/error.h"
@@ -155,6 +157,80 @@ TEST(PorosityAccuracy, MinimumVolumeInMillimetres) {
     const PorosityResult r = run_porosity(make_porous_part(part), o);
     EXPECT_EQ(r.pores.size(), 3u);
     EXPECT_EQ(r.small_voids, 2u);
+}
+
+// A prolate spheroid pore (semi-axes 8, 4, 4 voxels, tilted off the grid axes): the volume and
+// the sphericity against the closed forms V = 4/3 pi a b^2, A = 2 pi b^2 (1 + a / (b e) asin e).
+TEST(PorosityAccuracy, SpheroidSphericityBelowOne) {
+    PorousPart part;
+    const double a = 8, b = 4;
+    const Vec3d c(31.37, 32.21, 30.73);
+    const Vec3d u = glm::normalize(Vec3d(1, 0.5, 0.3));  // the long axis
+    Volume v = make_porous_part(part);
+    float* d = v.data<float>();
+    for (int k = 0; k < 64; ++k)
+        for (int j = 0; j < 64; ++j)
+            for (int i = 0; i < 64; ++i) {
+                const Vec3d x = Vec3d(i, j, k) - c;
+                const double along = glm::dot(x, u), across = glm::length(x - along * u);
+                // Smooth, zero exactly on the spheroid, about a voxel per voxel near it.
+                const double f = (std::sqrt(along * along / (a * a) + across * across / (b * b)) - 1.0) * b;
+                d[v.index(i, j, k)] = std::min(d[v.index(i, j, k)], float(1000 * std::clamp(0.5 + f / 4, 0.0, 1.0)));
+            }
+    v.update_range();
+    const PorosityResult r = run_porosity(v, options());
+    ASSERT_EQ(r.pores.size(), 1u);
+    const PoreMeasure& p = r.pores[0];
+    const double h = part.spacing.x, e = std::sqrt(1 - b * b / (a * a));
+    const double V = 4.0 / 3.0 * M_PI * a * b * b, A = 2 * M_PI * b * b * (1 + a / (b * e) * std::asin(e));
+    const double sphericity = std::cbrt(M_PI) * std::pow(6 * V, 2.0 / 3.0) / A;
+    std::printf("    spheroid 8x4x4: volume %+.3f %%, area %+.3f %%, sphericity %.4f (true %.4f), centroid off by %.4f voxel\n",
+                100 * (p.volume_mm3 / (V * h * h * h) - 1), 100 * (p.surface_area_mm2 / (A * h * h) - 1), p.sphericity, sphericity,
+                glm::length(p.centroid_index - c));
+    EXPECT_NEAR(p.volume_mm3 / (V * h * h * h), 1.0, 0.02);
+    EXPECT_NEAR(p.sphericity, sphericity, 0.03);
+    EXPECT_LT(p.sphericity, 0.95);
+    EXPECT_LT(glm::length(p.centroid_index - c), 0.1);
+}
+
+// A part that fills the grid: no outside, so no outer surface; the pores still count, over the
+// whole box.
+TEST(PorosityAccuracy, APartFillingTheGridHasNoOutside) {
+    PorousPart part;
+    part.box_lo = Vec3d(-10.0), part.box_hi = Vec3d(80.0);
+    part.pores = test::five_pores();
+    const PorosityResult r = run_porosity(make_porous_part(part), options());
+    ASSERT_EQ(r.pores.size(), 5u);
+    EXPECT_EQ(r.open_voids, 0u);
+    EXPECT_FALSE(std::isfinite(r.pores[0].distance_to_surface_mm));
+    ASSERT_FALSE(r.notes.empty());
+    EXPECT_NE(r.notes[0].find("no outside"), std::string::npos) << r.notes[0];
+    EXPECT_NEAR(r.part_volume_mm3, r.grid_volume_mm3, 1e-9);
+}
+
+// The same figures with one thread as with all of them (fixed chunks, sums in order).
+TEST(PorosityAccuracy, TheThreadCountChangesNothing) {
+    PorousPart part;
+    part.pores = test::five_pores();
+    part.noise_sigma = 50;
+    const Volume v = make_porous_part(part);
+    PorosityOptions o = options();
+    o.inclusion_threshold = 900.0;  // the noise's peaks: many small regions
+    const PorosityResult many = run_porosity(v, o);
+    PorosityResult one;
+    {
+        tbb::global_control serial(tbb::global_control::max_allowed_parallelism, 1);
+        one = run_porosity(v, o);
+    }
+    ASSERT_EQ(one.pores.size(), many.pores.size());
+    for (size_t n = 0; n < one.pores.size(); ++n) {
+        EXPECT_EQ(one.pores[n].volume_mm3, many.pores[n].volume_mm3);
+        EXPECT_EQ(one.pores[n].centroid, many.pores[n].centroid);
+        EXPECT_EQ(one.pores[n].surface_area_mm2, many.pores[n].surface_area_mm2);
+    }
+    EXPECT_EQ(one.porosity, many.porosity);
+    EXPECT_EQ(one.small_inclusions, many.small_inclusions);
+    EXPECT_EQ(one.inclusion_volume_mm3, many.inclusion_volume_mm3);
 }
 
 TEST(PorosityErrors, BadInputSaysWhat) {
