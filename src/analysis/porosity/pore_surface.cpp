@@ -96,55 +96,54 @@ OuterSurface::OuterSurface(const Volume& volume, const PhaseLabels& voids) {
                 }
             }
     });
-    if (points.empty()) return;
+    m_points = std::move(points);
+    if (m_points.empty()) return;
+    size_t leaves = 1;
+    while (leaves * kLeaf < m_points.size()) leaves *= 2;
+    m_axis.assign(2 * leaves, 0);
+    build(1, 0, m_points.size());
+}
+
+// A k-d tree in place: the points of node n (heap order) are a range of m_points, split at its
+// middle by the longest axis of the range's box; the median point starts the right half.
+void OuterSurface::build(size_t node, size_t begin, size_t end) {
+    if (end - begin <= kLeaf) return;
     Bounds3f b;
-    for (const Vec3f& p : points) b.expand(p);
-    m_lo = Vec3d(b.lo);
-    // Buckets of about 4 voxels, at most ~2^21 of them.
-    m_cell = 4.0 * g.min_spacing();
-    const Vec3d ext = Vec3d(b.hi) - m_lo;
-    while ((std::floor(ext.x / m_cell) + 1) * (std::floor(ext.y / m_cell) + 1) * (std::floor(ext.z / m_cell) + 1) > double(1 << 21))
-        m_cell *= 2;
-    m_buckets = Vec3i(glm::floor(ext / m_cell)) + 1;
-    auto bucket = [&](const Vec3f& p) {
-        const Vec3i q = glm::clamp(Vec3i(glm::floor((Vec3d(p) - m_lo) / m_cell)), Vec3i(0), m_buckets - 1);
-        return uint32_t((size_t(q.z) * size_t(m_buckets.y) + size_t(q.y)) * size_t(m_buckets.x) + size_t(q.x));
-    };
-    const size_t n = size_t(m_buckets.x) * size_t(m_buckets.y) * size_t(m_buckets.z);
-    m_bucket_begin.assign(n + 1, 0);
-    for (const Vec3f& p : points) ++m_bucket_begin[bucket(p) + 1];
-    for (size_t i = 0; i < n; ++i) m_bucket_begin[i + 1] += m_bucket_begin[i];
-    m_points.resize(points.size());
-    std::vector<uint32_t> next(m_bucket_begin.begin(), m_bucket_begin.end() - 1);
-    for (const Vec3f& p : points) m_points[next[bucket(p)]++] = p;
+    for (size_t i = begin; i < end; ++i) b.expand(m_points[i]);
+    const Vec3f e = b.extent();
+    const int axis = e.x >= e.y && e.x >= e.z ? 0 : (e.y >= e.z ? 1 : 2);
+    m_axis[node] = uint8_t(axis);
+    const size_t mid = (begin + end) / 2;
+    std::nth_element(m_points.begin() + ptrdiff_t(begin), m_points.begin() + ptrdiff_t(mid), m_points.begin() + ptrdiff_t(end),
+                     [axis](const Vec3f& a, const Vec3f& c) { return a[axis] < c[axis]; });
+    build(2 * node, begin, mid);
+    build(2 * node + 1, mid, end);
+}
+
+void OuterSurface::nearest(size_t node, size_t begin, size_t end, const Vec3d& q, double& best2) const {
+    if (end - begin <= kLeaf) {
+        for (size_t i = begin; i < end; ++i) {
+            const Vec3d d = Vec3d(m_points[i]) - q;
+            best2 = std::min(best2, glm::dot(d, d));
+        }
+        return;
+    }
+    const int axis = m_axis[node];
+    const size_t mid = (begin + end) / 2;
+    const double diff = q[axis] - double(m_points[mid][axis]);
+    if (diff < 0) {
+        nearest(2 * node, begin, mid, q, best2);
+        if (diff * diff < best2) nearest(2 * node + 1, mid, end, q, best2);
+    } else {
+        nearest(2 * node + 1, mid, end, q, best2);
+        if (diff * diff < best2) nearest(2 * node, begin, mid, q, best2);
+    }
 }
 
 double OuterSurface::distance(const Vec3d& world) const {
     if (m_points.empty()) return std::numeric_limits<double>::infinity();
-    const Vec3i q = Vec3i(glm::floor((world - m_lo) / m_cell));
     double best2 = std::numeric_limits<double>::infinity();
-    const int max_ring = std::max({m_buckets.x, m_buckets.y, m_buckets.z}) + std::max({std::abs(q.x), std::abs(q.y), std::abs(q.z)});
-    for (int r = 0; r <= max_ring; ++r) {
-        // Every point of a ring r bucket is farther than (r - 1) cells; the query's own offset
-        // inside its bucket makes that r - 1, not r.
-        const double reach = (r - 1) * m_cell;
-        if (reach > 0 && reach * reach > best2) break;
-        for (int z = q.z - r; z <= q.z + r; ++z) {
-            if (z < 0 || z >= m_buckets.z) continue;
-            for (int y = q.y - r; y <= q.y + r; ++y) {
-                if (y < 0 || y >= m_buckets.y) continue;
-                const bool face = std::abs(z - q.z) == r || std::abs(y - q.y) == r;
-                for (int x = q.x - r; x <= q.x + r; x += (face || r == 0) ? 1 : 2 * r) {
-                    if (x < 0 || x >= m_buckets.x) continue;
-                    const size_t b = (size_t(z) * size_t(m_buckets.y) + size_t(y)) * size_t(m_buckets.x) + size_t(x);
-                    for (uint32_t i = m_bucket_begin[b]; i < m_bucket_begin[b + 1]; ++i) {
-                        const Vec3d dv = Vec3d(m_points[i]) - world;
-                        best2 = std::min(best2, glm::dot(dv, dv));
-                    }
-                }
-            }
-        }
-    }
+    nearest(1, 0, m_points.size(), world, best2);
     return std::sqrt(best2);
 }
 

@@ -21,7 +21,8 @@ double component_surface_area(const Volume& volume, const PhaseLabels& labels, u
 
 // Points on the part's outer surface: the crossings, interpolated linearly along each lattice
 // edge, between voxels of the void components open to the outside and voxels out of the void
-// phase (material). Queried for the nearest one through a uniform grid of buckets.
+// phase (material). The nearest one to a query is found through a k-d tree (O(log n) a query,
+// however deep in the part the point lies).
 class OuterSurface {
 public:
     OuterSurface(const Volume& volume, const PhaseLabels& voids);
@@ -30,11 +31,12 @@ public:
     double distance(const Vec3d& world) const;
 
 private:
-    std::vector<Vec3f> m_points;        // world, sorted by bucket
-    std::vector<uint32_t> m_bucket_begin;
-    Vec3d m_lo{0.0};
-    double m_cell = 1;
-    Vec3i m_buckets{0};
+    static constexpr size_t kLeaf = 8;
+    void build(size_t node, size_t begin, size_t end);
+    void nearest(size_t node, size_t begin, size_t end, const Vec3d& q, double& best2) const;
+
+    std::vector<Vec3f> m_points;  // world, in k-d tree order
+    std::vector<uint8_t> m_axis;  // split axis per node, heap order (root 1)
 };
 
 }  // namespace voxray
