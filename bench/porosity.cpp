@@ -6,7 +6,9 @@
 // noise of 4 % of the contrast. Prints the configuration, then per size the seconds of each
 // step (labels, sub-voxel volumes, surfaces and distances, the report with its render) and the
 // peak resident MiB of the process after it (VmHWM: it includes the volume itself).
-//   usage: porosity [--sizes 256,512] [--reconstruction catmull-rom|trilinear] [--subsamples S] [--no-report]
+//   usage: porosity [--sizes 256,512] [--reconstruction catmull-rom|trilinear] [--subsamples S] [--repeat N] [--no-report]
+// The analysis runs --repeat times (default 3) and the fastest run's seconds are printed, so a
+// busy machine disturbs the figures less.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -94,6 +96,7 @@ int main(int argc, char** argv) {
     std::string recon = "catmull-rom";
     bool report = true;
     int subsamples = 8;
+    int repeat = 3;  // the fastest of these runs is printed: the machine is shared
     for (int i = 1; i < argc; ++i) {
         const std::string s = argv[i];
         if (s == "--sizes" && i + 1 < argc) {
@@ -104,16 +107,18 @@ int main(int argc, char** argv) {
             recon = argv[++i];
         } else if (s == "--subsamples" && i + 1 < argc) {
             subsamples = std::stoi(argv[++i]);
+        } else if (s == "--repeat" && i + 1 < argc) {
+            repeat = std::max(1, std::stoi(argv[++i]));
         } else if (s == "--no-report") {
             report = false;
         } else {
-            std::fprintf(stderr, "usage: porosity [--sizes 256,512] [--reconstruction catmull-rom|trilinear] [--subsamples S] [--no-report]\n");
+            std::fprintf(stderr, "usage: porosity [--sizes 256,512] [--reconstruction catmull-rom|trilinear] [--subsamples S] [--repeat N] [--no-report]\n");
             return 2;
         }
     }
     std::printf("porosity bench: u16 block (80 %% of each axis) in air, N/2 pores r 1.5-8 voxels, N/16 inclusions r 2-5, "
                 "2-voxel ramps, noise 4 %% of the contrast; iso 15500, inclusion threshold 40000, reconstruction %s, "
-                "%d^3 points per boundary cell, min 8 voxels\n", recon.c_str(), subsamples);
+                "%d^3 points per boundary cell, min 8 voxels; fastest of %d runs\n", recon.c_str(), subsamples, repeat);
     std::printf("(each size runs in its own process, so peak_MiB is that size's own high-water mark; vol_MiB is the volume itself)\n");
     std::fflush(stdout);
     std::printf("%6s %9s %9s %7s %9s %9s %9s %9s %9s %9s %9s %8s\n", "N", "make_s", "labels_s", "vol_s", "surf_s", "total_s",
@@ -137,7 +142,14 @@ int main(int argc, char** argv) {
         o.inclusion_threshold = 40000;
         o.subsamples = subsamples;
         o.reconstruction = recon == "trilinear" ? Reconstruction::trilinear : Reconstruction::catmull_rom;
-        const PorosityResult r = run_porosity(v, o);
+        // One result alive at a time, so the peak is one run's.
+        PorosityResult r = run_porosity(v, o);
+        for (int k = 1; k < repeat; ++k) {
+            const PorosityResult::Seconds first = r.seconds;
+            r = PorosityResult{};
+            r = run_porosity(v, o);
+            if (first.total < r.seconds.total) r.seconds = first;
+        }
         double report_s = 0;
         if (report) {
             t0 = std::chrono::steady_clock::now();

@@ -66,6 +66,7 @@ public:
         std::vector<uint32_t> rows[4];  // (j, k), (j+1, k), (j, k+1), (j+1, k+1)
         for (auto& r : rows) r.resize(size_t(nx));
         bool filled = false;
+        std::vector<std::pair<int, int>> spans;  // cell ranges [b, e) of this row of cells
         ComponentMoments* last = nullptr;
         uint32_t last_id = kNoComponent;
         auto acc = [&](uint32_t id) -> ComponentMoments& {
@@ -88,16 +89,25 @@ public:
             m_l.fill_row(j + 1, k, rows[1].data());
             m_l.fill_row(j + 1, k + 1, rows[3].data());
             filled = true;
-            for (int i = 0; i + 1 < nx; ++i) {
+            // Only the cells with a corner in the phase: those next to a run of the four rows.
+            spans.clear();
+            for (int r = 0; r < 4; ++r) {
+                const size_t row = size_t(j + (r & 1)) + size_t(m_d.y) * size_t(k + (r >> 1));
+                for (uint64_t n = m_l.row_begin[row]; n < m_l.row_begin[row + 1]; ++n)
+                    spans.emplace_back(std::max(0, m_l.runs[n].x0 - 1), std::min(nx - 1, m_l.runs[n].x1));
+            }
+            std::sort(spans.begin(), spans.end());
+            // One cell: whole, supersampled, or nothing.
+            auto cell = [&](int i) {
                 uint32_t c[8];
                 int in = 0;
-                bool one = true;
                 for (int n = 0; n < 8; ++n) {
                     c[n] = rows[((n >> 1) & 1) + 2 * (n >> 2)][size_t(i + (n & 1))];
                     in += c[n] != kNoComponent;
                 }
-                if (in == 0) continue;
+                if (in == 0) return;
                 uint32_t first = kNoComponent;
+                bool one = true;
                 for (int n = 0; n < 8; ++n)
                     if (c[n] != kNoComponent) {
                         if (first == kNoComponent) first = c[n];
@@ -107,17 +117,27 @@ public:
                     ComponentMoments& m = acc(first);
                     m.volume += 1.0;
                     m.moment += Vec3d(i + 0.5, j + 0.5, k + 0.5);
-                    continue;
+                    return;
                 }
-                mixed_cell(i, j, k, c, one ? first : kNoComponent, out, acc);
+                const uint32_t only = one ? first : kNoComponent;
+                // The common lattice sizes as constants, so the compiler unrolls and vectorizes.
+                if (m_S == 8) mixed_cell<8>(i, j, k, c, only, acc);
+                else if (m_S == 4) mixed_cell<4>(i, j, k, c, only, acc);
+                else mixed_cell<0>(i, j, k, c, only, acc);
+            };
+            int next = 0;  // the cells below this one are done
+            for (const auto& [b, e] : spans) {
+                for (int i = std::max(b, next); i < e; ++i) cell(i);
+                next = std::max(next, e);
             }
         }
     }
 
 private:
-    template <class Acc>
-    void mixed_cell(int i, int j, int k, const uint32_t c[8], uint32_t only, Moments&, Acc&& acc) const {
-        const int S = m_S;
+    // FixedS: the lattice size when known at compile time, 0 for m_S.
+    template <int FixedS, class Acc>
+    void mixed_cell(int i, int j, int k, const uint32_t c[8], uint32_t only, Acc&& acc) const {
+        const int S = FixedS ? FixedS : m_S;
         float v[4][4][4];  // [z][y][x] samples i-1 .. i+2, clamped to the grid
         int xs[4], ys[4], zs[4];
         for (int a = 0; a < 4; ++a) {
@@ -154,19 +174,33 @@ private:
         const double cell = 1.0 / (double(S) * S * S);
         // Sums per corner, then per component: at most 8 accumulators.
         double count[8] = {0}, mx[8] = {0}, my[8] = {0}, mz[8] = {0};
-        for (int u = 0; u < S; ++u) {
-            const float* w = wz.w[u];
-            const double pz = wz.t[u];
-            for (int t = 0; t < S; ++t) {
-                const double py = wy.t[t];
-                for (int s = 0; s < S; ++s) {
-                    const float value = w[0] * vy[0][t][s] + w[1] * vy[1][t][s] + w[2] * vy[2][t][s] + w[3] * vy[3][t][s];
-                    if (!in_phase(value, th, ph)) continue;
-                    const double px = wx.t[s];
-                    int best = -1;
-                    if (only != kNoComponent) {
-                        best = 0;
-                    } else {
+        const bool below = ph == Phase::below;  // in the phase: (value > th) != below, NaN as in_phase
+        if (only != kNoComponent) {
+            // One component: every point in the phase is its own; branch-free rows.
+            for (int u = 0; u < S; ++u) {
+                const float* w = wz.w[u];
+                for (int t = 0; t < S; ++t) {
+                    float n = 0, sx = 0;
+                    for (int s = 0; s < S; ++s) {
+                        const float value = w[0] * vy[0][t][s] + w[1] * vy[1][t][s] + w[2] * vy[2][t][s] + w[3] * vy[3][t][s];
+                        const float in = (value > th) != below ? 1.f : 0.f;
+                        n += in;
+                        sx += in * float(wx.t[s]);
+                    }
+                    count[0] += n, mx[0] += sx, my[0] += n * wy.t[t], mz[0] += n * wz.t[u];
+                }
+            }
+        } else {
+            for (int u = 0; u < S; ++u) {
+                const float* w = wz.w[u];
+                const double pz = wz.t[u];
+                for (int t = 0; t < S; ++t) {
+                    const double py = wy.t[t];
+                    for (int s = 0; s < S; ++s) {
+                        const float value = w[0] * vy[0][t][s] + w[1] * vy[1][t][s] + w[2] * vy[2][t][s] + w[3] * vy[3][t][s];
+                        if ((value > th) == below) continue;
+                        const double px = wx.t[s];
+                        int best = 0;
                         double bd = 1e9;
                         for (int n = 0; n < 8; ++n) {
                             if (c[n] == kNoComponent) continue;
@@ -174,8 +208,8 @@ private:
                             const double dd = dx * dx + dy * dy + dz * dz;
                             if (dd < bd) bd = dd, best = n;
                         }
+                        count[best] += 1, mx[best] += px, my[best] += py, mz[best] += pz;
                     }
-                    count[best] += 1, mx[best] += px, my[best] += py, mz[best] += pz;
                 }
             }
         }

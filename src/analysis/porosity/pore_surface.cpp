@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include <tbb/parallel_for.h>
+
 #include "voxray/analysis/isosurface.h"
 #include "voxray/volume/volume.h"
 
@@ -60,42 +62,57 @@ double component_surface_area(const Volume& volume, const PhaseLabels& labels, u
 OuterSurface::OuterSurface(const Volume& volume, const PhaseLabels& voids) {
     const Vec3i d = volume.dims();
     const GridGeometry& g = volume.geometry();
-    std::vector<Vec3f> points;
-    std::vector<uint32_t> r0(size_t(d.x)), ry(size_t(d.x)), rz(size_t(d.x));
     auto open = [&](uint32_t c) { return c != kNoComponent && voids.touches_boundary[c]; };
+    // Slabs of z in fixed chunks, in parallel, concatenated in order: the same points in the
+    // same order for any thread count.
+    const int per_chunk = std::max(1, (d.z + 127) / 128);
+    const int chunks = (d.z + per_chunk - 1) / per_chunk;
+    std::vector<std::vector<Vec3f>> parts(static_cast<size_t>(chunks));
     visit_voxel_type(volume.type(), [&](auto tag) {
         using T = decltype(tag);
         const T* data = volume.data<T>();
         const float th = voids.threshold;
-        // The crossing on the edge from a (open void) to b (material), linear in the values.
-        auto add = [&](size_t a, size_t b, const Vec3d& pa, const Vec3d& step) {
-            const double wa = double(data[a]) - th, wb = double(data[b]) - th;
-            double t = std::isfinite(wa) && wb != wa ? wa / (wa - wb) : 0.5;
-            t = std::clamp(t, 0.0, 1.0);
-            points.push_back(Vec3f(g.world_from_index(pa + t * step)));
-        };
-        for (int k = 0; k < d.z; ++k)
-            for (int j = 0; j < d.y; ++j) {
-                const bool has_y = j + 1 < d.y, has_z = k + 1 < d.z;
-                if (voids.row_empty(j, k) && (!has_y || voids.row_empty(j + 1, k)) && (!has_z || voids.row_empty(j, k + 1)))
-                    continue;  // all material: no crossing
-                voids.fill_row(j, k, r0.data());
-                if (has_y) voids.fill_row(j + 1, k, ry.data());
-                if (has_z) voids.fill_row(j, k + 1, rz.data());
-                for (int i = 0; i < d.x; ++i) {
-                    const uint32_t c = r0[size_t(i)];
-                    const size_t at = volume.index(i, j, k);
-                    const Vec3d p(i, j, k);
-                    auto pair = [&](uint32_t cn, size_t an, const Vec3d& step) {
-                        if (open(c) && cn == kNoComponent) add(at, an, p, step);
-                        else if (c == kNoComponent && open(cn)) add(an, at, p + step, -step);
-                    };
-                    if (i + 1 < d.x) pair(r0[size_t(i + 1)], at + 1, Vec3d(1, 0, 0));
-                    if (has_y) pair(ry[size_t(i)], at + size_t(d.x), Vec3d(0, 1, 0));
-                    if (has_z) pair(rz[size_t(i)], at + size_t(d.x) * size_t(d.y), Vec3d(0, 0, 1));
+        tbb::parallel_for(0, chunks, [&](int chunk) {
+            std::vector<Vec3f>& points = parts[size_t(chunk)];
+            std::vector<uint32_t> r0(size_t(d.x)), ry(size_t(d.x)), rz(size_t(d.x));
+            // The crossing on the edge from a (open void) to b (material), linear in the values.
+            auto add = [&](size_t a, size_t b, const Vec3d& pa, const Vec3d& step) {
+                const double wa = double(data[a]) - th, wb = double(data[b]) - th;
+                double t = std::isfinite(wa) && wb != wa ? wa / (wa - wb) : 0.5;
+                t = std::clamp(t, 0.0, 1.0);
+                points.push_back(Vec3f(g.world_from_index(pa + t * step)));
+            };
+            for (int k = chunk * per_chunk; k < std::min(d.z, (chunk + 1) * per_chunk); ++k)
+                for (int j = 0; j < d.y; ++j) {
+                    const bool has_y = j + 1 < d.y, has_z = k + 1 < d.z;
+                    if (voids.row_empty(j, k) && (!has_y || voids.row_empty(j + 1, k)) && (!has_z || voids.row_empty(j, k + 1)))
+                        continue;  // all material: no crossing
+                    voids.fill_row(j, k, r0.data());
+                    if (has_y) voids.fill_row(j + 1, k, ry.data());
+                    if (has_z) voids.fill_row(j, k + 1, rz.data());
+                    for (int i = 0; i < d.x; ++i) {
+                        const uint32_t c = r0[size_t(i)];
+                        const size_t at = volume.index(i, j, k);
+                        const Vec3d p(i, j, k);
+                        auto pair = [&](uint32_t cn, size_t an, const Vec3d& step) {
+                            if (open(c) && cn == kNoComponent) add(at, an, p, step);
+                            else if (c == kNoComponent && open(cn)) add(an, at, p + step, -step);
+                        };
+                        if (i + 1 < d.x) pair(r0[size_t(i + 1)], at + 1, Vec3d(1, 0, 0));
+                        if (has_y) pair(ry[size_t(i)], at + size_t(d.x), Vec3d(0, 1, 0));
+                        if (has_z) pair(rz[size_t(i)], at + size_t(d.x) * size_t(d.y), Vec3d(0, 0, 1));
+                    }
                 }
-            }
+        });
     });
+    std::vector<Vec3f> points;
+    size_t total = 0;
+    for (const auto& part : parts) total += part.size();
+    points.reserve(total);
+    for (auto& part : parts) {
+        points.insert(points.end(), part.begin(), part.end());
+        std::vector<Vec3f>().swap(part);
+    }
     m_points = std::move(points);
     if (m_points.empty()) return;
     size_t leaves = 1;
