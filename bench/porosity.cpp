@@ -8,7 +8,7 @@
 // peak resident MiB of the process after it (VmHWM: it includes the volume itself).
 //   usage: porosity [--sizes 256,512] [--reconstruction catmull-rom|trilinear] [--subsamples S] [--repeat N] [--no-report]
 // The analysis runs --repeat times (default 3) and the fastest run's seconds are printed, so a
-// busy machine disturbs the figures less.
+// busy machine disturbs the figures less; cpu_s is the CPU time (all threads) of the first run.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -85,6 +86,14 @@ Volume make_part(int n, std::vector<Ball>& pores, std::vector<Ball>& inclusions)
     return v;
 }
 
+// CPU seconds of this process so far (user + system): what the work costs, whatever else the
+// machine is running.
+double cpu_seconds() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 double since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -121,8 +130,8 @@ int main(int argc, char** argv) {
                 "%d^3 points per boundary cell, min 8 voxels; fastest of %d runs\n", recon.c_str(), subsamples, repeat);
     std::printf("(each size runs in its own process, so peak_MiB is that size's own high-water mark; vol_MiB is the volume itself)\n");
     std::fflush(stdout);
-    std::printf("%6s %9s %9s %7s %9s %9s %9s %9s %9s %9s %9s %8s\n", "N", "make_s", "labels_s", "vol_s", "surf_s", "total_s",
-                "report_s", "pores", "incl", "porosity", "peak_MiB", "vol_MiB");
+    std::printf("%6s %9s %9s %7s %9s %9s %9s %9s %9s %9s %9s %8s %7s\n", "N", "make_s", "labels_s", "vol_s", "surf_s", "total_s",
+                "report_s", "pores", "incl", "porosity", "peak_MiB", "vol_MiB", "cpu_s");
     std::fflush(stdout);  // before fork: the children must not inherit the buffered header
     for (int n : sizes) {
         const pid_t child = fork();
@@ -143,7 +152,9 @@ int main(int argc, char** argv) {
         o.subsamples = subsamples;
         o.reconstruction = recon == "trilinear" ? Reconstruction::trilinear : Reconstruction::catmull_rom;
         // One result alive at a time, so the peak is one run's.
+        const double cpu0 = cpu_seconds();
         PorosityResult r = run_porosity(v, o);
+        const double cpu_s = cpu_seconds() - cpu0;
         for (int k = 1; k < repeat; ++k) {
             const PorosityResult::Seconds first = r.seconds;
             r = PorosityResult{};
@@ -161,9 +172,9 @@ int main(int argc, char** argv) {
             std::filesystem::remove_all(dir);
             report_s = since(t0);
         }
-        std::printf("%6d %9.2f %9.2f %7.2f %9.2f %9.2f %9.2f %5zu/%-3zu %5zu/%-3zu %9.5f %9.0f %8.0f\n", n, make_s, r.seconds.labels,
+        std::printf("%6d %9.2f %9.2f %7.2f %9.2f %9.2f %9.2f %5zu/%-3zu %5zu/%-3zu %9.5f %9.0f %8.0f %7.2f\n", n, make_s, r.seconds.labels,
                     r.seconds.measures, r.seconds.surfaces, r.seconds.total, report_s, r.pores.size(), pores.size(),
-                    r.inclusions.size(), inclusions.size(), r.porosity, peak_memory_mib(), double(v.size_bytes()) / (1 << 20));
+                    r.inclusions.size(), inclusions.size(), r.porosity, peak_memory_mib(), double(v.size_bytes()) / (1 << 20), cpu_s);
         std::fflush(stdout);
         _exit(0);
     }
