@@ -38,6 +38,12 @@ std::string fmt(double v, int digits = 4) {
     std::snprintf(s, sizeof s, "%.*g", digits, v);
     return s;
 }
+// "(x, y, z)" (built in a stream: GCC 12's -Wrestrict misfires on a chain of string +).
+std::string point(const Vec3d& p) {
+    std::ostringstream s;
+    s << "(" << fmt(p.x, 5) << ", " << fmt(p.y, 5) << ", " << fmt(p.z, 5) << ")";
+    return s.str();
+}
 std::string percent(double f) { return std::isfinite(f) ? fmt(100.0 * f, 4) + " %" : "n/a"; }
 nlohmann::json finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
@@ -260,7 +266,7 @@ PorosityReportFiles write_porosity_report(const PorosityResult& r, const Volume&
           << report::report_render_and_lights(in.render, false, 0.7f, 0.3f, 0.5f)
           << "[[volume]]\nname = \"part\"\nfile = \"<memory>\"\nstep = 0.5\n"
           << "[volume.opacity]\nmethod = \"tf1d\"\npoints = [{ value = 0, alpha = 0 }, { value = 0.5, alpha = 0 }, { value = 1, "
-             "alpha = 0.02 }, { value = 1.3, alpha = 0.02 }, { value = 2, alpha = 0.7 }, { value = 3, alpha = 0.95 }]\n"
+             "alpha = 0.012 }, { value = 1.3, alpha = 0.012 }, { value = 2, alpha = 0.7 }, { value = 3, alpha = 0.95 }]\n"
           << "[volume.material]\nfield = \"size\"\npoints = [{ value = -1, color = " << vec(kInclusion)
           << " }, { value = -0.5, color = " << vec(kInclusion) << " }, { value = 0, color = [0.75, 0.75, 0.72] }, { value = "
           << 0.999 * dmin << ", color = " << vec(kSmall) << " }, { value = " << 0.5 * (dmin + dmax) << ", color = " << vec(kMid)
@@ -345,7 +351,7 @@ PorosityReportFiles write_porosity_report(const PorosityResult& r, const Volume&
         for (size_t n = 0; n < ps.size() && n < 25; ++n) {
             const PoreMeasure& p = ps[n];
             t.push_back({std::to_string(p.id), fmt(p.volume_mm3, 5), fmt(p.equivalent_diameter_mm, 4), fmt(p.sphericity, 3),
-                         "(" + fmt(p.centroid.x, 5) + ", " + fmt(p.centroid.y, 5) + ", " + fmt(p.centroid.z, 5) + ")",
+                         point(p.centroid),
                          fmt(p.distance_to_surface_mm, 4), std::to_string(p.voxels)});
         }
         page.table({"#", "volume (mm³)", "diameter (mm)", "sphericity", "centroid (mm)", "to surface (mm)", "voxels"}, t,
