@@ -129,10 +129,39 @@ TEST(PorosityAccuracy, NoiseMakesNoPoreAtTheDefaultMinimumSize) {
     std::printf("    with no minimum: %zu noise pores, the largest %.3f voxels\n", all.pores.size(),
                 all.pores.front().volume_mm3 / all.voxel_volume_mm3);
     EXPECT_LT(all.pores.front().volume_mm3 / all.voxel_volume_mm3, 4.0);  // half the default minimum
-    // The pores of the first test are still found through the same noise.
+    // The pores of the first test are still found through the same noise, at the right places.
     part.pores = test::five_pores();
     const PorosityResult withpores = run_porosity(make_porous_part(part), options());
-    EXPECT_EQ(withpores.pores.size(), 5u);
+    ASSERT_EQ(withpores.pores.size(), 5u);
+    for (const Sphere& s : part.pores) {
+        const PoreMeasure* p = match(withpores.pores, s);
+        std::printf("    through the noise, r = %g: volume %+.2f %%, centroid off by %.3f voxel\n", s.radius,
+                    100 * (p->volume_mm3 / (sphere_volume(s.radius) * std::pow(part.spacing.x, 3)) - 1.0),
+                    glm::length(p->centroid_index - s.centre));
+        EXPECT_LT(glm::length(p->centroid_index - s.centre), 0.25);
+    }
+}
+
+// Noise moves the iso-surface by about delta = sigma / |grad f| (voxels) at random; on a curved
+// surface that adds volume on average, about 3 <delta^2> / r^2 of a pore of radius r -- an
+// upward bias of every iso-based measure, not of this one only. At 5 % of the contrast across a
+// 4-voxel ramp (delta ~ 0.2 voxel) the volumes stay within 3 % from r = 3 (measured: +2.3 % at
+// r = 3, under 0.3 % from r = 6); at 20 % (the test above) the small pores grow by 5-15 %. The
+// figures are printed for docs/porosity.md.
+TEST(PorosityAccuracy, VolumesThroughModerateNoise) {
+    PorousPart part;
+    part.pores = test::five_pores();
+    part.noise_sigma = 0.05 * (part.material - part.air);
+    const PorosityResult r = run_porosity(make_porous_part(part), options());
+    ASSERT_EQ(r.pores.size(), 5u);
+    for (const Sphere& s : part.pores) {
+        const PoreMeasure* p = match(r.pores, s);
+        const double rel = p->volume_mm3 / (sphere_volume(s.radius) * std::pow(part.spacing.x, 3)) - 1.0;
+        const double off = glm::length(p->centroid_index - s.centre);
+        std::printf("    noise 5 %%, r = %g: volume %+.2f %%, centroid off by %.3f voxel\n", s.radius, 100 * rel, off);
+        EXPECT_LT(std::abs(rel), s.radius >= 6 ? 0.01 : 0.03) << "r = " << s.radius;
+        EXPECT_LT(off, 0.1) << "r = " << s.radius;
+    }
 }
 
 TEST(PorosityAccuracy, InclusionsAboveASecondThreshold) {
