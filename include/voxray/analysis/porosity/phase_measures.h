@@ -7,7 +7,9 @@
 // with corners in and out of the phase is supersampled on an S^3 lattice (S = 8: 512 points,
 // evaluated separably from the cell's 4^3 samples), each point in the phase going to the nearest
 // corner in the phase -- so two regions meeting in one cell split it along the corners' Voronoi
-// faces. Cells with no corner in the phase count nothing. The measured region therefore lies in
+// faces. Each cell's lattice is shifted by its own hashed offset (Cranley-Patterson rotation), so
+// the count is unbiased even for faces parallel to the grid. Cells with no corner in the phase
+// count nothing. The measured region therefore lies in
 // the cell box [0, dims - 1], the samples' own box.
 //
 // Trilinear reconstruction is available, but its iso-surface of a curved boundary is biased

@@ -15,8 +15,8 @@ class Volume;
 // The area (mm^2) of the component's own iso-surface: marching cubes on a crop of its bounding
 // box plus 3 voxels, other components of the phase in the crop filled with a value well out of
 // the phase, vertices projected onto `sampling`'s reconstruction (extract_isosurface). The
-// polyhedron is inscribed in the surface, so the area is a little low for small pores (about
-// 1 % at r = 3 voxels).
+// polyhedron is inscribed in the surface, so the area is a little low for small pores (2.6 % at
+// r = 3 voxels, 0.3 % at r = 8: the sphericity of a sphere reads 1.027 and 1.003).
 double component_surface_area(const Volume& volume, const PhaseLabels& labels, uint32_t component, const SamplingDesc& sampling);
 
 // Points on the part's outer surface: the crossings, interpolated linearly along each lattice
