@@ -9,6 +9,11 @@
 //      against VTK's flying edges on the same CT (measured here when python3-vtk9 is installed)
 //      plus CloudCompare's cloud-to-mesh distance for the mesh's vertices (1.1 s on this machine,
 //      the issue's figure; CloudCompare is not in Debian 12).
+//   3. registration (issue 15): each mesh above moved by a known rigid motion (a turn of
+//      (20, -35, 110) degrees and a shift of (7, -4, 12) mm), then --align global: the seconds the
+//      alignment takes and the pose error (RMS over the mesh of how far the found alignment puts
+//      each vertex from where it was). The synthetic part is a sphere: only its bump pins the
+//      turn, so its pose error says how well a nearly symmetric part is found.
 // usage: compare [--shared DIR] [--skip-synthetic] [--json]
 #include <chrono>
 #include <cmath>
@@ -21,6 +26,7 @@
 
 #include "voxray/analysis/compare/compare.h"
 #include "voxray/analysis/compare/compare_report.h"
+#include "voxray/analysis/compare/icp.h"
 #include "voxray/core/progress.h"
 #include "voxray/mesh/read_mesh.h"
 #include "voxray/surface/mesh_bvh.h"
@@ -52,6 +58,37 @@ void print_phases(const char* name, double load, const CompareResult& r, double 
         sum += sec;
     }
     std::printf("    %-12s %6.2f s  %5.1f %%\n", "other", total - sum, 100.0 * (total - sum) / total);
+}
+
+// The bench's known motion: about the mesh's centre, so the shift is what the numbers say.
+Mat4d known_motion(const TriangleMesh& mesh) {
+    const Vec3d c(mesh.bounds().center());
+    const Mat3d r = euler_rotation(Vec3d(20, -35, 110));
+    Mat4d m(r);
+    m[3] = glm::dvec4(c + Vec3d(7, -4, 12) - r * c, 1.0);
+    return m;
+}
+
+// Moves `mesh` by the known motion, registers it with --align global and prints the figures.
+void bench_registration(const char* name, const Volume& volume, const TriangleMesh& mesh, CompareOptions o) {
+    const Mat4d motion = known_motion(mesh);
+    TriangleMesh moved = mesh;
+    for (Vec3f& p : moved.positions) p = Vec3f(Vec3d(motion * glm::dvec4(Vec3d(p), 1.0)));
+    o.align = Alignment::global;
+    o.overlap = false;
+    const auto t0 = std::chrono::steady_clock::now();
+    const CompareResult r = run_compare(volume, moved, o);
+    const double total = since(t0);
+    double sum = 0;
+    for (const Vec3f& p : mesh.positions) {
+        const Vec3d back = Vec3d(r.alignment * (motion * glm::dvec4(Vec3d(p), 1.0)));
+        sum += glm::dot(back - Vec3d(p), back - Vec3d(p));
+    }
+    const double rms = std::sqrt(sum / double(mesh.positions.size())), h = volume.geometry().min_spacing();
+    std::printf("registration, %s (%zu triangles): alignment %.2f s of %.2f s, pose error RMS %.4f mm (%.4f voxel), %s, "
+                "matched %.1f %%, peak %.0f MiB\n",
+                name, mesh.triangles.size(), r.seconds.align, total, rms, rms / h, r.registration.ok ? "a fit" : "FAILED",
+                100 * r.registration.matched_fraction, peak_memory_mib());
 }
 
 PhantomSpec sphere(int n, double spacing) {
@@ -113,6 +150,7 @@ int main(int argc, char** argv) {
         print_phases("512^3 u16 vs 1M-triangle mesh", load, r, report, since(t_all));
         std::printf("    verdict %s, Hausdorff %.3f mm, worst region %+.3f mm (the bump is +0.300)\n", r.pass ? "pass" : "fail",
                     r.hausdorff_mm, r.regions.empty() ? 0.0 : r.regions[0].extreme_mm);
+        bench_registration("512^3 sphere with a bump vs 1M triangles", read_volume(path), mesh, o);
     }
 
     const std::string ct = shared + "/data/volumes/invesalius_cranium_ct_256x256x108_int16le.nhdr";
@@ -167,6 +205,8 @@ int main(int argc, char** argv) {
         const double ours = measure;
         std::printf("    voxray iso-surface + both directions: %.2f s -> %.2fx the peers' time (%.2fx faster); with loading %.2f s\n",
                     ours, ours / peers, peers / ours, ours + load);
+        for (Triangle& t : mf.mesh.triangles) std::swap(t.y, t.z);  // the y mirror above turned the winding round
+        bench_registration("InVesalius cranium, bone STL vs CT", volume, mf.mesh, o);
     } else {
         std::printf("real pair: skipped (%s not found)\n", ct.c_str());
     }
