@@ -92,6 +92,10 @@ void align_mesh(CompareResult& r, const IsoField& field, const MeshBvh& iso_bvh,
     icp.search_mm = std::max(20.0, 0.1 * r.bbox_diagonal_mm);
     icp.trim_fraction = o.icp_trim;
     icp.matched_mm = reg.matched_mm;
+    // One independent residual per (3 voxels)^2 of surface: the spread of the fitted scale over
+    // noisy scans (Registration.ScaleUncertaintyMatchesTheSpreadOverNoisyScans) is 1.7x what
+    // (2 voxels)^2 gives.
+    icp.correlation_weight = 9.0 * h * h;
     const IcpResult fit = align_icp(source, weights, iso_bvh, icp);
     transform_points(r.mesh, fit.transform);
     r.alignment = fit.transform * r.alignment;

@@ -322,15 +322,17 @@ IcpResult align_icp(const std::vector<Vec3d>& source, const std::vector<double>&
     if (result.scale_at_bound)
         result.message = format("the scale ran onto its bound %.4g (allowed %.4g .. %.4g): the fit shrinks or swells the "
                                 "mesh rather than placing it, so there is no fit", pose.scale, options.scale_min, options.scale_max);
-    // The scale's standard error: Cov = sigma^2 (sum w^2 / sum w) A^-1 for residuals of variance
-    // sigma^2 (neighbouring residuals are correlated, so this is a lower bound).
+    // The scale's standard error: Cov = sigma^2 (sum w^2 / sum w) A^-1 for independent residuals
+    // of variance sigma^2; neighbouring residuals are correlated, so the weight per independent
+    // one is at least options.correlation_weight.
     if (options.scale && last.pairs > size_t(unknowns) && last.weight > 0.0) {
         NormalEquations unit = last;
         for (int i = 0; i < kMaxUnknowns; ++i) unit.b[i] = i == 6 ? 1.0 : 0.0;
         double column[kMaxUnknowns] = {};
         if (solve_cholesky(unit, unknowns, kRegulariser * last.weight, column)) {
             const double sigma2 = last.weighted_r2 / last.weight;
-            const double var_log = sigma2 * (last.weight2 / last.weight) * column[6] / (radius * radius);
+            const double per_residual = std::max(last.weight2 / last.weight, options.correlation_weight);
+            const double var_log = sigma2 * per_residual * column[6] / (radius * radius);
             result.scale_sigma = pose.scale * std::sqrt(std::max(0.0, var_log));
         }
     }

@@ -175,5 +175,43 @@ TEST(Registration, TrimmedIcpFitsAPartOfTheObject) {
     EXPECT_GT(r.registration.matched_fraction, 0.95);
 }
 
+// The scale's standard error means what it says: on twelve scans of the block, each with its own
+// Gaussian noise (sd 0.1 mm in the distance field, about 0.2 voxel), the fitted scales spread by
+// about the reported sigma. Asserted within a factor of 3 either way (the sd of 12 draws is
+// itself uncertain by ~20 %; the bound is on the model of correlated residuals, not on luck).
+TEST(Registration, ScaleUncertaintyMatchesTheSpreadOverNoisyScans) {
+    const auto truth = lopsided_block();
+    const Volume clean = signed_distance_of(truth);
+    CompareOptions o = global_options();
+    o.align = Alignment::icp;
+    std::vector<double> scales, sigmas;
+    for (int seed = 0; seed < 12; ++seed) {
+        Volume noisy = clean;
+        float* d = noisy.data<float>();
+        Rng rng(151, uint64_t(seed), 0);
+        for (uint64_t i = 0; i < noisy.voxel_count(); ++i) {
+            // Box-Muller: one standard normal per voxel.
+            const double u1 = std::max(1e-12, double(rng.uniform())), u2 = rng.uniform();
+            d[i] += float(0.1 * std::sqrt(-2 * std::log(u1)) * std::cos(2 * kPi * u2));
+        }
+        noisy.update_range();
+        const CompareResult r = run_compare(noisy, *truth, o);
+        scales.push_back(r.registration.scale);
+        sigmas.push_back(r.registration.scale_sigma);
+    }
+    double mean = 0, mean_sigma = 0;
+    for (size_t i = 0; i < scales.size(); ++i) mean += scales[i] / 12, mean_sigma += sigmas[i] / 12;
+    double var = 0;
+    for (double x : scales) var += (x - mean) * (x - mean) / 11;
+    const double sd = std::sqrt(var);
+    std::printf("scale over 12 noisy scans: mean %.6f, sd %.3g; reported sigma %.3g (ratio %.2f)\n", mean, sd, mean_sigma,
+                sd / mean_sigma);
+    EXPECT_GT(sd / mean_sigma, 1.0 / 3.0);
+    EXPECT_LT(sd / mean_sigma, 3.0);
+    // Noise moves the iso-surface of a sharp-edged part inward a little at its edges: a bias of a
+    // few 1e-4 (measured -3.6e-4), bounded here at 0.1 %.
+    EXPECT_NEAR(mean, 1.0, 1e-3);
+}
+
 }  // namespace
 }  // namespace voxray

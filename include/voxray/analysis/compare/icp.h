@@ -24,6 +24,10 @@ struct IcpOptions {
     // shrinks onto a patch of the target, so an unbounded fitted scale can collapse. A fit that
     // ends on a bound has failed (scale_at_bound).
     double scale_min = 0.8, scale_max = 1.25;
+    // Residuals closer than about this area are not independent (a scan's noise and its
+    // reconstruction's error vary over a voxel or two), so the scale's standard error counts one
+    // independent residual per this much weight at most; 0: every point independent.
+    double correlation_weight = 0.0;
     // The pair weight fraction within this distance after the fit is `matched_fraction`.
     double matched_mm = 0.0;      // 0: every pair the last iteration kept counts as matched
 };
@@ -40,7 +44,8 @@ struct IcpResult {
     int iterations = 0;           // solves done
     bool converged = false;
     size_t pairs = 0;             // used in the last iteration
-    double scale_sigma = 0;       // the scale's standard error from the last normal equations (0 without scale)
+    double scale_sigma = 0;       // the scale's standard error from the last normal equations (0 without scale);
+                                  // residuals taken as independent per correlation_weight
     bool scale_at_bound = false;  // the fitted scale ended on scale_min or scale_max: no fit
     double matched_fraction = 0;  // source weight whose closest target point is within matched_mm (or kept), after the fit
     double rms_before_mm = 0, rms_after_mm = 0;  // point-to-plane residual RMS over the paired points
