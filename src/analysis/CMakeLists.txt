@@ -1,6 +1,6 @@
 # Analyses of volumes and meshes: speed-vs-accuracy sweeps, iso-surface extraction, mesh-to-CT
-# comparison.
-foreach(module sweep isosurface compare colour_checker)
+# comparison, wall thickness.
+foreach(module sweep isosurface compare colour_checker thickness)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

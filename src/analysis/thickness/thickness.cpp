@@ -1,0 +1,283 @@
+// run_thickness: the steps of docs/thickness.md in order, timed -- on a mesh, or on the sub-voxel
+// iso-surface of a volume.
+#include "voxray/analysis/thickness/thickness.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "voxray/analysis/compare/deviation_stats.h"
+#include "voxray/analysis/compare/iso_threshold.h"
+#include "voxray/analysis/iso_field.h"
+#include "voxray/analysis/thickness/wall_probe.h"
+#include "voxray/core/error.h"
+#include "voxray/core/progress.h"
+#include "voxray/mesh/mesh_diagnostics.h"
+#include "voxray/surface/mesh_bvh.h"
+
+namespace voxray {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Thickness is only defined for a solid: a closed, consistently wound surface.
+void require_solid(TriangleMesh& mesh, std::vector<std::string>& notes) {
+    if (mesh.triangles.empty()) throw Error("thickness: the mesh has no triangles");
+    const MeshDiagnostics d = diagnose_mesh(mesh);
+    const std::string name = mesh.name.empty() ? "the mesh" : mesh.name;
+    if (!d.closed) {
+        std::ostringstream m;
+        m << "thickness: " << name << " is not a closed surface (" << d.boundary_edges << " boundary edges in " << d.holes
+          << " holes, " << d.non_manifold_edges << " non-manifold edges): wall thickness needs a closed, outward-oriented "
+          << "solid (close the holes first, e.g. MeshLab's 'Close Holes'; `voxray info` lists what is wrong)";
+        throw Error(m.str());
+    }
+    if (d.misoriented_edges > 0)
+        throw Error("thickness: " + name + " has " + std::to_string(d.misoriented_edges) +
+                    " misoriented edges: its triangles are not wound consistently, so inside and outside are not "
+                    "defined (re-orient the faces coherently, e.g. MeshLab's 'Re-Orient all faces coherently')");
+    if (d.signed_volume_mm3 < 0) {
+        for (Triangle& t : mesh.triangles) std::swap(t.y, t.z);
+        notes.push_back(name + " was inside out (its triangles face inward: signed volume " +
+                        std::to_string(d.signed_volume_mm3) + " mm³); measured with the triangles turned outward");
+    }
+}
+
+std::shared_ptr<const TriangleMesh> borrowed(const TriangleMesh& m) {
+    return std::shared_ptr<const TriangleMesh>(std::shared_ptr<void>(), &m);
+}
+
+// Both methods at every point, in parallel.
+void measure(ThicknessResult& r, const WallProbe& probe, bool quiet) {
+    const size_t n = r.points.size();
+    r.ray.assign(n, kNaN);
+    r.sphere.assign(n, kNaN);
+    r.ray_exit.assign(n, Vec3f(0.f));
+    std::vector<uint8_t> edge(n, 0);
+    Progress progress("thickness", n, "points", quiet);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 256), [&](const tbb::blocked_range<size_t>& range) {
+        for (size_t i = range.begin(); i != range.end(); ++i) {
+            const ThicknessPoint& p = r.points[i];
+            const RayThickness ray = ray_thickness(probe, p.point, p.normal);
+            if (!std::isfinite(ray.thickness)) continue;
+            r.ray[i] = ray.thickness;
+            r.ray_exit[i] = Vec3f(ray.exit);
+            const SphereThickness s = sphere_thickness(probe, p.point, p.normal, 0.5 * ray.thickness, ray.exit);
+            r.sphere[i] = s.thickness;
+            edge[i] = s.edge_stop;
+        }
+        progress.advance(range.size());
+    });
+    progress.finish();
+    r.edge_stops = size_t(std::count(edge.begin(), edge.end(), uint8_t(1)));
+}
+
+// Statistics, per-vertex values, the minimum, the regions and the verdict.
+void summarise(ThicknessResult& r, const ThicknessOptions& o) {
+    auto t0 = std::chrono::steady_clock::now();
+    r.ray_stats = thickness_stats(r.points, r.ray, o.min_wall_mm);
+    r.sphere_stats = thickness_stats(r.points, r.sphere, o.min_wall_mm);
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    r.vertex_ray.assign(r.surface.positions.size(), nan);
+    r.vertex_sphere.assign(r.surface.positions.size(), nan);
+    for (size_t i = 0; i < r.points.size(); ++i)
+        if (r.points[i].vertex >= 0) {
+            r.vertex_ray[size_t(r.points[i].vertex)] = float(r.ray[i]);
+            r.vertex_sphere[size_t(r.points[i].vertex)] = float(r.sphere[i]);
+        }
+    const std::vector<double>& v = r.chosen(o.method);
+    r.min_mm = kNaN;
+    for (size_t i = 0; i < v.size(); ++i)
+        if (std::isfinite(v[i]) && !(v[i] >= r.min_mm)) r.min_mm = v[i], r.min_at = r.points[i].point;
+    r.seconds.statistics = since(t0);
+    const ThicknessStats& s = r.chosen_stats(o.method);
+    if (s.points > s.with_data) {
+        std::ostringstream m;
+        m << (s.points - s.with_data) << " of " << s.points << " face points (" << s.no_data_area_mm2
+          << " mm²) have no far side: the ray left the grid or found no surface; left out of the statistics";
+        r.notes.push_back(m.str());
+    }
+    if (r.edge_stops > 0) {
+        std::ostringstream m;
+        m << "sphere method: " << r.edge_stops << " of " << r.points.size() << " balls stopped shrinking at a wall meeting "
+          << "the point's at more than " << o.max_opening_deg << "° or at the point's own surface (a convex edge or "
+          << "corner, or a crease between facets), not at the far side of a wall: there the thickness is the last ball's";
+        r.notes.push_back(m.str());
+    }
+    if (o.min_wall_mm) {
+        t0 = std::chrono::steady_clock::now();
+        r.regions = thin_regions(r.surface, r.points, v, *o.min_wall_mm, o.max_regions, &r.total_regions);
+        r.seconds.regions = since(t0);
+        if (s.with_data == 0) throw Error("thickness: no point of the surface could be measured");
+        r.pass = !(r.min_mm < *o.min_wall_mm);
+    }
+}
+
+}  // namespace
+
+const char* thickness_method_name(ThicknessMethod m) { return m == ThicknessMethod::ray ? "ray" : "sphere"; }
+
+bool parse_thickness_method(const std::string& name, ThicknessMethod& out) {
+    if (name == "ray") out = ThicknessMethod::ray;
+    else if (name == "sphere") out = ThicknessMethod::sphere;
+    else return false;
+    return true;
+}
+
+ThicknessStats thickness_stats(const std::vector<ThicknessPoint>& points, const std::vector<double>& thickness,
+                               std::optional<double> min_wall_mm) {
+    if (points.size() != thickness.size()) throw Error("thickness_stats: one thickness per point is needed");
+    ThicknessStats s;
+    std::vector<std::pair<double, double>> vw;
+    double sum = 0, sum2 = 0, thin = 0;
+    s.min = INFINITY, s.max = -INFINITY;
+    for (size_t i = 0; i < points.size(); ++i) {
+        if (points[i].vertex >= 0) continue;  // vertices are not area-uniform
+        ++s.points;
+        const double w = points[i].weight_mm2, x = thickness[i];
+        if (!std::isfinite(x)) {
+            s.no_data_area_mm2 += w;
+            continue;
+        }
+        ++s.with_data;
+        s.area_mm2 += w;
+        sum += w * x, sum2 += w * x * x;
+        if (min_wall_mm && x < *min_wall_mm) thin += w;
+        s.min = std::min(s.min, x), s.max = std::max(s.max, x);
+        vw.emplace_back(x, w);
+    }
+    if (s.with_data == 0 || !(s.area_mm2 > 0)) {
+        s.min = s.max = s.mean = s.stddev = s.p1 = s.p5 = s.p50 = s.p95 = s.p99 = kNaN;
+        return s;
+    }
+    s.mean = sum / s.area_mm2;
+    s.stddev = std::sqrt(std::max(0.0, sum2 / s.area_mm2 - s.mean * s.mean));
+    s.thin_fraction = thin / s.area_mm2;
+    std::sort(vw.begin(), vw.end());
+    double total = 0;
+    for (const auto& [x, w] : vw) total += w;
+    const std::pair<double*, double> qs[] = {{&s.p1, 0.01}, {&s.p5, 0.05}, {&s.p50, 0.5}, {&s.p95, 0.95}, {&s.p99, 0.99}};
+    for (const auto& [out, q] : qs) {
+        double acc = 0;
+        *out = vw.back().first;
+        for (const auto& [x, w] : vw)
+            if ((acc += w) >= q * total) {
+                *out = x;
+                break;
+            }
+    }
+    return s;
+}
+
+ThicknessResult run_thickness(const TriangleMesh& mesh, const ThicknessOptions& o) {
+    ThicknessResult r;
+    r.source_kind = "mesh";
+    r.surface = mesh;
+    require_solid(r.surface, r.notes);
+    r.area_mm2 = surface_area(r.surface);
+    if (!(r.area_mm2 > 0)) throw Error("thickness: the mesh has no area");
+    auto t0 = std::chrono::steady_clock::now();
+    const MeshBvh bvh(borrowed(r.surface), BvhQuality::medium);
+    r.seconds.bvh = since(t0);
+    t0 = std::chrono::steady_clock::now();
+    r.samples_per_mm2 = o.samples_per_mm2 > 0 ? o.samples_per_mm2 : 200000.0 / r.area_mm2;
+    r.points = thickness_points(r.surface, r.samples_per_mm2, o.seed);
+    r.seconds.points = since(t0);
+    const double diagonal = glm::length(Vec3d(r.surface.bounds().extent()));
+    WallProbe probe;
+    probe.surface = &bvh;
+    probe.search_mm = 2.0 * diagonal;
+    probe.epsilon_mm = 1e-6 * diagonal;
+    probe.max_opening_deg = o.max_opening_deg;
+    t0 = std::chrono::steady_clock::now();
+    measure(r, probe, o.quiet);
+    r.seconds.measure = since(t0);
+    summarise(r, o);
+    return r;
+}
+
+ThicknessResult run_thickness(const Volume& volume_in, const ThicknessOptions& o) {
+    if (volume_in.voxel_count() == 0) throw Error("thickness: the volume is empty (no voxels)");
+    const Vec3i dims = volume_in.dims();
+    if (dims.x < 2 || dims.y < 2 || dims.z < 2)
+        throw Error("thickness: the volume must have at least 2 samples on every axis, got " + std::to_string(dims.x) +
+                    "x" + std::to_string(dims.y) + "x" + std::to_string(dims.z));
+    ThicknessResult r;
+    r.source_kind = "volume";
+    r.voxel_mm = volume_in.geometry().min_spacing();
+    auto t0 = std::chrono::steady_clock::now();
+    if (o.iso) {
+        r.iso = *o.iso;
+        r.iso_how = "given (--iso)";
+    } else {
+        const IsoThreshold t = auto_iso_threshold(volume_in);
+        r.iso = t.iso;
+        r.iso_how = t.how;
+    }
+    // Material below the iso value (a cavity, a dark material): the negated field, whose
+    // material is above -iso, so the field, the extraction and the normals keep one convention.
+    Volume negated;
+    const Volume* volume = &volume_in;
+    float iso = float(r.iso);
+    if (!o.material_above) {
+        negated = Volume(volume_in.geometry(), VoxelType::f32);
+        float* d = negated.data<float>();
+        const Vec3i n = volume_in.dims();
+        tbb::parallel_for(0, n.z, [&](int k) {
+            for (int j = 0; j < n.y; ++j)
+                for (int i = 0; i < n.x; ++i) d[negated.index(i, j, k)] = float(-volume_in.value(i, j, k));
+        });
+        negated.update_range();
+        volume = &negated;
+        iso = -iso;
+    }
+    const IsoField field(*volume, o.sampling, iso);
+    IsosurfaceOptions io;
+    io.iso = iso;
+    io.sampling = o.sampling;
+    io.quiet = o.quiet;
+    r.surface = extract_isosurface(*volume, io, &r.iso_stats);
+    r.seconds.iso = since(t0);
+    if (r.surface.triangles.empty() || r.iso_stats.cap_vertices >= r.iso_stats.vertices)
+        throw Error("thickness: the volume has no iso-surface at " + std::to_string(r.iso) + " (value range " +
+                    std::to_string(volume_in.min_value()) + " .. " + std::to_string(volume_in.max_value()) + ")");
+    t0 = std::chrono::steady_clock::now();
+    const MeshBvh bvh(borrowed(r.surface), BvhQuality::medium);
+    r.seconds.bvh = since(t0);
+    t0 = std::chrono::steady_clock::now();
+    r.samples_per_mm2 = o.samples_per_mm2 > 0 ? o.samples_per_mm2 : 1.0 / (r.voxel_mm * r.voxel_mm);
+    r.points = thickness_points(r.surface, r.samples_per_mm2, o.seed, &field);
+    // The area measured: the triangles inside the grid (the caps closing the surface at the
+    // grid's boundary are not the scan's surface).
+    for (const Triangle& t : r.surface.triangles) {
+        const Vec3d a(r.surface.positions[t.x]), b(r.surface.positions[t.y]), c(r.surface.positions[t.z]);
+        if (field.inside_grid((a + b + c) / 3.0)) r.area_mm2 += 0.5 * glm::length(glm::cross(b - a, c - a));
+    }
+    r.seconds.points = since(t0);
+    if (r.iso_stats.cap_vertices > 0)
+        r.notes.push_back("the iso-surface leaves the grid; it is closed there by caps half a voxel beyond the outermost "
+                          "samples, which are not measured, and walls cut by the grid's boundary have no far side there");
+    WallProbe probe;
+    probe.surface = &bvh;
+    probe.field = &field;
+    probe.search_mm = 2.0 * glm::length(Vec3d(r.surface.bounds().extent()));
+    probe.epsilon_mm = 1e-3 * r.voxel_mm;
+    probe.max_opening_deg = o.max_opening_deg;
+    t0 = std::chrono::steady_clock::now();
+    measure(r, probe, o.quiet);
+    r.seconds.measure = since(t0);
+    summarise(r, o);
+    return r;
+}
+
+}  // namespace voxray
