@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
         add_compare_command(app, global),
         add_post_command(app, global),
         add_mill_command(app, global),
+        add_thickness_command(app, global),
     };
     try {
         app.parse(argc, argv);

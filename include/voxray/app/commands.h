@@ -30,5 +30,6 @@ Command add_mesh_command(CLI::App& root, GlobalOptions& global);
 Command add_compare_command(CLI::App& root, GlobalOptions& global);
 Command add_post_command(CLI::App& root, GlobalOptions& global);
 Command add_mill_command(CLI::App& root, GlobalOptions& global);
+Command add_thickness_command(CLI::App& root, GlobalOptions& global);
 
 }  // namespace voxray::app
