@@ -37,6 +37,7 @@ struct ThicknessArgs {
     std::string mesh_units = "mm";
     double samples_per_mm2 = 0.0;
     double max_opening = 60.0;
+    bool one_method = false;
     uint64_t seed = 1;
     size_t max_regions = 20;
     size_t csv_rows = 10000;
@@ -70,6 +71,7 @@ int run_thickness_command(const ThicknessArgs& a, const GlobalOptions& global) {
         throw Error("--input-kind: 'auto', 'mesh' or 'volume', got '" + a.kind + "'");
     o.samples_per_mm2 = a.samples_per_mm2;
     o.max_opening_deg = a.max_opening;
+    o.both_methods = !a.one_method;
     o.seed = a.seed;
     o.max_regions = a.max_regions;
     o.material_above = a.material == "above";
@@ -130,8 +132,8 @@ int run_thickness_command(const ThicknessArgs& a, const GlobalOptions& global) {
         std::fprintf(stderr, "voxray: %s: %s method: min %.4g mm at (%.4g, %.4g, %.4g), mean %.4g, median %.4g, p5 %.4g mm",
                      verdict, thickness_method_name(o.method), r.min_mm, r.min_at.x, r.min_at.y, r.min_at.z, s.mean, s.p50, s.p5);
         if (o.min_wall_mm)
-            std::fprintf(stderr, "; %.3g%% of the area thinner than %g mm in %zu regions", 100 * s.thin_fraction, *o.min_wall_mm,
-                         r.total_regions);
+            std::fprintf(stderr, "; %.3g%% of the area thinner than %g mm in %zu region%s", 100 * s.thin_fraction, *o.min_wall_mm,
+                         r.total_regions, r.total_regions == 1 ? "" : "s");
         std::fprintf(stderr, "\n");
         for (const std::string& n : r.notes) std::fprintf(stderr, "voxray: note: %s\n", n.c_str());
         const auto& sec = r.seconds;
@@ -167,6 +169,8 @@ Command add_thickness_command(CLI::App& root, GlobalOptions& global) {
     sub->add_option("--max-opening", a->max_opening,
                     "Sphere method: a ball limited by a wall meeting the point's at more than this angle (deg) is at an edge and stops")
         ->capture_default_str();
+    sub->add_flag("--one-method", a->one_method,
+                  "Measure only --method (the sphere method costs about 20x the ray; without this flag both are measured)");
     sub->add_option("--seed", a->seed, "Seed of the area-uniform points")->capture_default_str();
     sub->add_option("--max-regions", a->max_regions, "Thin regions listed")->capture_default_str();
     sub->add_option("--csv-rows", a->csv_rows, "At most this many points in thickness.csv")->capture_default_str();

@@ -110,6 +110,13 @@ j = json.load(sys.stdin)
 assert \"ISO-50\" in j[\"iso\"][\"how\"], j[\"iso\"]
 assert abs(j[\"ray\"][\"percentiles_mm\"][\"p50\"] - 36) < 0.3, j[\"ray\"]
 '"
+check "--one-method measures only the chosen method" bash -c "
+  '$voxray' thickness plate.stl --method sphere --one-method --min-wall 1.5 --json -q -o one | python3 -c '
+import json, sys
+j = json.load(sys.stdin)
+assert j[\"both_methods\"] is False and j[\"verdict\"] == \"pass\", j[\"verdict\"]
+assert j[\"ray\"][\"minimum_mm\"] is None and abs(j[\"sphere\"][\"minimum_mm\"] - 2) < 1e-3, (j[\"ray\"], j[\"sphere\"])
+'"
 check "an open mesh exits 1 and says it is not closed" bash -c "
   '$voxray' thickness open.stl -o x 2> err.txt; test \$? -eq 1 && grep -q 'not a closed surface' err.txt"
 check "a missing file exits 1 with its name" bash -c "

@@ -45,7 +45,7 @@ SphereThickness sphere_thickness(const WallProbe& probe, const Vec3d& p, const V
         }
         const double r_new = len2 / (2.0 * along);
         if (!(r_new < r) || !(r_new > 0)) break;
-        const bool converged = r - r_new <= 1e-9 * r;
+        const bool converged = r - r_new <= 1e-7 * r;
         r = r_new;
         touch = q;
         ++out.shrinks;

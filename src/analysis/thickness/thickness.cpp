@@ -58,28 +58,36 @@ std::shared_ptr<const TriangleMesh> borrowed(const TriangleMesh& m) {
 }
 
 // Both methods at every point, in parallel.
-void measure(ThicknessResult& r, const WallProbe& probe, bool quiet) {
+void measure(ThicknessResult& r, const WallProbe& probe, const ThicknessOptions& o) {
+    const bool ray_wanted = o.both_methods || o.method == ThicknessMethod::ray;
+    const bool sphere_wanted = o.both_methods || o.method == ThicknessMethod::sphere;
     const size_t n = r.points.size();
     r.ray.assign(n, kNaN);
     r.sphere.assign(n, kNaN);
     r.ray_exit.assign(n, Vec3f(0.f));
     std::vector<uint8_t> edge(n, 0);
-    Progress progress("thickness", n, "points", quiet);
+    std::vector<uint16_t> shrinks(n, 0);
+    Progress progress("thickness", n, "points", o.quiet);
     tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 256), [&](const tbb::blocked_range<size_t>& range) {
         for (size_t i = range.begin(); i != range.end(); ++i) {
             const ThicknessPoint& p = r.points[i];
             const RayThickness ray = ray_thickness(probe, p.point, p.normal);
             if (!std::isfinite(ray.thickness)) continue;
-            r.ray[i] = ray.thickness;
+            if (ray_wanted) r.ray[i] = ray.thickness;
             r.ray_exit[i] = Vec3f(ray.exit);
+            if (!sphere_wanted) continue;
             const SphereThickness s = sphere_thickness(probe, p.point, p.normal, 0.5 * ray.thickness, ray.exit);
             r.sphere[i] = s.thickness;
             edge[i] = s.edge_stop;
+            shrinks[i] = uint16_t(s.shrinks);
         }
         progress.advance(range.size());
     });
     progress.finish();
     r.edge_stops = size_t(std::count(edge.begin(), edge.end(), uint8_t(1)));
+    double total = 0;
+    for (uint16_t s : shrinks) total += s;
+    r.mean_shrinks = n ? total / double(n) : 0.0;
 }
 
 // Statistics, per-vertex values, the minimum, the regions and the verdict.
@@ -90,10 +98,14 @@ void summarise(ThicknessResult& r, const ThicknessOptions& o) {
     const float nan = std::numeric_limits<float>::quiet_NaN();
     r.vertex_ray.assign(r.surface.positions.size(), nan);
     r.vertex_sphere.assign(r.surface.positions.size(), nan);
+    // A sharp vertex has a point per group of its triangles: its value is the smallest.
+    auto keep_min = [](float& slot, double v) {
+        if (std::isfinite(v) && !(slot <= float(v))) slot = float(v);
+    };
     for (size_t i = 0; i < r.points.size(); ++i)
         if (r.points[i].vertex >= 0) {
-            r.vertex_ray[size_t(r.points[i].vertex)] = float(r.ray[i]);
-            r.vertex_sphere[size_t(r.points[i].vertex)] = float(r.sphere[i]);
+            keep_min(r.vertex_ray[size_t(r.points[i].vertex)], r.ray[i]);
+            keep_min(r.vertex_sphere[size_t(r.points[i].vertex)], r.sphere[i]);
         }
     const std::vector<double>& v = r.chosen(o.method);
     r.min_mm = kNaN;
@@ -104,7 +116,10 @@ void summarise(ThicknessResult& r, const ThicknessOptions& o) {
     if (s.points > s.with_data) {
         std::ostringstream m;
         m << (s.points - s.with_data) << " of " << s.points << " face points (" << s.no_data_area_mm2
-          << " mm²) have no far side: the ray left the grid or found no surface; left out of the statistics";
+          << " mm²) have no far side"
+          << (r.source_kind == "volume" ? " inside the grid (the ray left it, or no crossing of the field)"
+                                        : " (within rounding of an edge)")
+          << "; left out of the statistics";
         r.notes.push_back(m.str());
     }
     if (r.edge_stops > 0) {
@@ -197,10 +212,10 @@ ThicknessResult run_thickness(const TriangleMesh& mesh, const ThicknessOptions& 
     WallProbe probe;
     probe.surface = &bvh;
     probe.search_mm = 2.0 * diagonal;
-    probe.epsilon_mm = 1e-6 * diagonal;
+    probe.epsilon_mm = 1e-9 * diagonal;  // self hits are told apart by facing, not by distance
     probe.max_opening_deg = o.max_opening_deg;
     t0 = std::chrono::steady_clock::now();
-    measure(r, probe, o.quiet);
+    measure(r, probe, o);
     r.seconds.measure = since(t0);
     summarise(r, o);
     return r;
@@ -274,7 +289,7 @@ ThicknessResult run_thickness(const Volume& volume_in, const ThicknessOptions& o
     probe.epsilon_mm = 1e-3 * r.voxel_mm;
     probe.max_opening_deg = o.max_opening_deg;
     t0 = std::chrono::steady_clock::now();
-    measure(r, probe, o.quiet);
+    measure(r, probe, o);
     r.seconds.measure = since(t0);
     summarise(r, o);
     return r;

@@ -37,6 +37,67 @@ bool onto_field(const IsoField& field, ThicknessPoint& p) {
     return true;
 }
 
+
+// A mesh's vertex points. Where the triangles around a vertex meet smoothly (all within
+// kSharpDeg of one another's mean) the vertex is measured once along its pseudo-normal. At a
+// sharp vertex (a box's edge or corner, a wedge's apex) the pseudo-normal points between the
+// walls, so its ray and ball say nothing about either: the vertex is measured once per group of
+// its triangles, along the group's normal, a hair inside the group's largest triangle (1e-3 of
+// the way to its centroid, clear of the edge's grazing hits); the vertex's value is then the
+// smallest (summarise, in thickness.cpp).
+constexpr double kSharpDeg = 30.0;
+
+std::vector<ThicknessPoint> vertex_points(const TriangleMesh& mesh, const std::vector<Vec3d>& vn,
+                                          const std::vector<uint32_t>& vertex_triangle) {
+    const size_t nv = mesh.positions.size();
+    std::vector<uint32_t> start(nv + 1, 0);
+    for (const Triangle& t : mesh.triangles)
+        for (uint32_t v : {t.x, t.y, t.z}) ++start[v + 1];
+    for (size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+    std::vector<uint32_t> incident(start[nv]), fill(start.begin(), start.end() - 1);
+    for (uint32_t t = 0; t < mesh.triangles.size(); ++t)
+        for (uint32_t v : {mesh.triangles[t].x, mesh.triangles[t].y, mesh.triangles[t].z}) incident[fill[v]++] = t;
+    const double cos_sharp = std::cos(kSharpDeg * M_PI / 180.0);
+    std::vector<ThicknessPoint> out;
+    out.reserve(nv);
+    struct Group {
+        Vec3d normal_sum{0.0};
+        uint32_t largest = 0;
+        double largest_area = -1;
+    };
+    std::vector<Group> groups;
+    for (size_t v = 0; v < nv; ++v) {
+        if (vertex_triangle[v] == UINT32_MAX || vn[v] == Vec3d(0.0)) continue;  // unused or degenerate only
+        groups.clear();
+        bool sharp = false;
+        for (uint32_t k = start[v]; k < start[v + 1]; ++k) {
+            const uint32_t t = incident[k];
+            const Vec3d n = triangle_normal(mesh, mesh.triangles[t]);
+            if (n == Vec3d(0.0)) continue;
+            sharp = sharp || glm::dot(n, vn[v]) < cos_sharp;
+            const Triangle& tri = mesh.triangles[t];
+            const double area = 0.5 * glm::length(glm::cross(Vec3d(mesh.positions[tri.y] - mesh.positions[tri.x]),
+                                                              Vec3d(mesh.positions[tri.z] - mesh.positions[tri.x])));
+            Group* g = nullptr;
+            for (Group& h : groups)
+                if (glm::dot(glm::normalize(h.normal_sum), n) >= cos_sharp) g = &h;
+            if (!g) g = &groups.emplace_back();
+            g->normal_sum += area * n;
+            if (area > g->largest_area) g->largest_area = area, g->largest = t;
+        }
+        const Vec3d p(mesh.positions[v]);
+        if (!sharp || groups.size() < 2) {
+            out.push_back(ThicknessPoint{p, vn[v], 0.0, vertex_triangle[v], int64_t(v)});
+            continue;
+        }
+        for (const Group& g : groups) {
+            const Triangle& tri = mesh.triangles[g.largest];
+            const Vec3d centroid = (Vec3d(mesh.positions[tri.x]) + Vec3d(mesh.positions[tri.y]) + Vec3d(mesh.positions[tri.z])) / 3.0;
+            out.push_back(ThicknessPoint{p + 1e-3 * (centroid - p), glm::normalize(g.normal_sum), 0.0, g.largest, int64_t(v)});
+        }
+    }
+    return out;
+}
 }  // namespace
 
 double surface_area(const TriangleMesh& mesh) {
@@ -91,9 +152,13 @@ std::vector<ThicknessPoint> thickness_points(const TriangleMesh& mesh, double pe
     }
     const std::vector<Vec3d> vn = vertex_normals(mesh);
     std::vector<ThicknessPoint> vertices;
-    for (size_t v = 0; v < mesh.positions.size(); ++v) {
-        if (vertex_triangle[v] == UINT32_MAX || vn[v] == Vec3d(0.0)) continue;  // unused or degenerate only
-        vertices.push_back(ThicknessPoint{Vec3d(mesh.positions[v]), vn[v], 0.0, vertex_triangle[v], int64_t(v)});
+    if (field) {
+        // A CT's iso-surface is smooth at the vertices: the field gives the normal (onto_field).
+        for (size_t v = 0; v < mesh.positions.size(); ++v)
+            if (vertex_triangle[v] != UINT32_MAX && vn[v] != Vec3d(0.0))
+                vertices.push_back(ThicknessPoint{Vec3d(mesh.positions[v]), vn[v], 0.0, vertex_triangle[v], int64_t(v)});
+    } else {
+        vertices = vertex_points(mesh, vn, vertex_triangle);
     }
     std::vector<ThicknessPoint> faces(first[nt]);
     const double weight = per_mm2 > 0 ? 1.0 / per_mm2 : 0.0;

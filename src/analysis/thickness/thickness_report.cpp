@@ -209,6 +209,7 @@ std::string thickness_json(const ThicknessResult& r, const ThicknessReportInputs
     j["kind"] = r.source_kind;
     j["command"] = in.command_line;
     j["method"] = thickness_method_name(o.method);
+    j["both_methods"] = o.both_methods;
     j["min_wall_mm"] = o.min_wall_mm ? nlohmann::json(*o.min_wall_mm) : nlohmann::json();
     j["verdict"] = r.pass ? nlohmann::json(*r.pass ? "pass" : "fail") : nlohmann::json();
     if (r.source_kind == "volume") {
@@ -225,7 +226,7 @@ std::string thickness_json(const ThicknessResult& r, const ThicknessReportInputs
     j["seed"] = o.seed;
     size_t vertices = 0;
     for (const ThicknessPoint& p : r.points) vertices += p.vertex >= 0;
-    j["points"] = {{"vertices", vertices}, {"face_points", r.points.size() - vertices}};
+    j["points"] = {{"vertex_points", vertices}, {"face_points", r.points.size() - vertices}};
     j["ray"] = stats_json(r.ray_stats);
     j["sphere"] = stats_json(r.sphere_stats);
     for (const char* m : {"ray", "sphere"}) {
@@ -234,6 +235,7 @@ std::string thickness_json(const ThicknessResult& r, const ThicknessReportInputs
         j[m]["minimum_at_mm"] = vec(at);
     }
     j["sphere"]["edge_stops"] = r.edge_stops;
+    j["sphere"]["mean_shrinks"] = r.mean_shrinks;
     j["minimum_mm"] = num(r.min_mm);
     j["minimum_at_mm"] = vec(r.min_at);
     nlohmann::json regions = nlohmann::json::array();

@@ -56,6 +56,12 @@ TEST(ThicknessMesh, PlateMatchesClosedForm) {
     EXPECT_LT(worst_sphere, kRel);
     EXPECT_LT(worst_no_stop, kRel);
     EXPECT_NEAR(r.sphere_stats.p50, 2.0, 2e-3);
+    // Every corner is as thick as the plate: measured along each of its three faces' normals,
+    // the smallest is the big face's 2 mm (along the pseudo-normal the ray would read 2 sqrt 3).
+    for (size_t v = 0; v < plate.positions.size(); ++v) {
+        EXPECT_NEAR(r.vertex_ray[v], 2.0, 2e-3) << v;
+        EXPECT_NEAR(r.vertex_sphere[v], 2.0, 2e-3) << v;
+    }
 }
 
 // Shell between radii 8 and 10 (icospheres, level 6): 2 mm everywhere, both methods, at face
@@ -118,6 +124,13 @@ TEST(ThicknessMesh, WedgeThicknessIsLinearInPosition) {
     EXPECT_GT(top, 5000u);
     EXPECT_LT(worst_ray, kRel);
     EXPECT_LT(worst_sphere, kRel);
+    // The apex edge's two vertices are the thinnest (a hair inside the faces: 1e-3 of the way to
+    // the largest face's centroid); the back corners are as thick as the back wall.
+    for (uint32_t v : {0u, 4u}) {
+        EXPECT_LT(r.vertex_ray[v], 0.02) << v;
+        EXPECT_LT(r.vertex_sphere[v], 0.02) << v;
+    }
+    EXPECT_NEAR(r.vertex_ray[1], L * std::tan(alpha), 1e-3 * L);
 }
 
 // Thin regions and the verdict: the wedge is thinner than m (sphere method) within

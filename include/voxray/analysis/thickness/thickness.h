@@ -32,6 +32,9 @@ struct ThicknessOptions {
     // is the default because it never reads a convex edge as thin (the sphere method reads a
     // rounded edge's own radius of curvature, and a CT's edges are rounded at the voxel scale).
     ThicknessMethod method = ThicknessMethod::ray;
+    // false: measure only `method` (the other's figures are NaN). The sphere method costs about
+    // twenty times the ray (two or three Embree point queries per point against one ray).
+    bool both_methods = true;
     std::optional<double> min_wall_mm;  // thinner is marked; gives a verdict
     // Face points per mm^2. 0: a mesh gets 200000 points over its area, a CT one per voxel face
     // (1 / h^2 for the smallest spacing h), the scan's own resolution.
@@ -68,6 +71,7 @@ struct ThicknessResult {
     std::vector<double> ray, sphere;    // per point, mm; NaN for no data
     std::vector<Vec3f> ray_exit;        // per point: where the ray left the material
     size_t edge_stops = 0;              // sphere balls stopped at an edge (opening angle)
+    double mean_shrinks = 0;            // sphere method: shrinking steps per point
     ThicknessStats ray_stats, sphere_stats;
     std::vector<float> vertex_ray, vertex_sphere;  // per surface vertex, NaN where not measured
     double min_mm = 0;                  // the chosen method's minimum over every point

@@ -8,6 +8,10 @@
 //                 (histogram, mean, percentiles, thin fraction) are over these points only;
 //   vertices      every used vertex, with the angle-weighted pseudo-normal of its triangles: for
 //                 the per-vertex PLY and the renders, and with the face points for the minimum.
+//                 A mesh's sharp vertex (triangles more than 30 degrees apart) is measured once per
+//                 group of its triangles instead, along that group's normal just inside it; its
+//                 value is the smallest of them (the apex of a wedge is thin, a box's corner is
+//                 as thick as its walls).
 // On a CT's iso-surface every point is first moved onto the reconstructed field (Newton steps,
 // IsoField::project) and takes the field's normal (-gradient), so both methods start on the
 // sub-voxel surface; points outside the grid (the caps that close the surface at the grid's
@@ -31,8 +35,8 @@ struct ThicknessPoint {
     int64_t vertex = -1;          // the vertex index, or -1 for a face point
 };
 
-// Vertices first (in index order, unused ones and, with a field, those outside the grid left
-// out), then the face points. Deterministic in `seed` whatever the thread count.
+// Vertex points first (in index order, one or more per vertex; unused vertices and, with a
+// field, those outside the grid left out), then the face points. Deterministic in `seed` whatever the thread count.
 std::vector<ThicknessPoint> thickness_points(const TriangleMesh& mesh, double per_mm2, uint64_t seed,
                                              const IsoField* field = nullptr);
 
