@@ -30,7 +30,7 @@ struct ThicknessArgs {
     std::string input, output;
     std::string kind = "auto";       // auto | mesh | volume
     std::string method = "ray";
-    double min_wall = 0.0;           // 0: not given
+    double min_wall = std::nan("");  // NaN: not given
     std::string iso = "auto";
     std::string material = "above";
     std::string reconstruction = "trilinear";
@@ -61,8 +61,12 @@ int run_thickness_command(const ThicknessArgs& a, const GlobalOptions& global) {
     const bool talk = !global.quiet && !global.json;
     ThicknessOptions o;
     if (!parse_thickness_method(a.method, o.method)) throw Error("--method: 'ray' or 'sphere', got '" + a.method + "'");
-    if (a.min_wall < 0 || !std::isfinite(a.min_wall)) throw Error("--min-wall: must be a thickness > 0 mm");
-    if (a.min_wall > 0) o.min_wall_mm = a.min_wall;
+    if (!std::isnan(a.min_wall)) {
+        if (!(a.min_wall > 0) || !std::isfinite(a.min_wall))
+            throw Error("--min-wall: must be a thickness > 0 mm, got " + std::to_string(a.min_wall));
+        o.min_wall_mm = a.min_wall;
+    }
+    if (a.csv_rows < 1) throw Error("--csv-rows: at least 1");
     if (!(a.samples_per_mm2 >= 0 && a.samples_per_mm2 <= 1e4))
         throw Error("--samples-per-mm2: must be in [0, 10000] (0: the default density)");
     if (!(a.max_opening > 0 && a.max_opening <= 180)) throw Error("--max-opening: must be in (0, 180] degrees");
