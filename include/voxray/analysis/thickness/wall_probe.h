@@ -13,9 +13,11 @@
 // the surface point q nearest the centre; while it is nearer than r, shrink to the ball through p
 // and q, r = |p - q|^2 / (2 (p - q) . n), until no surface point is inside. Thickness = 2 r.
 // A ball limited by a wall that meets p's wall at an opening angle above max_opening_deg (the
-// angle between n and -n_q: 0 for parallel opposite walls, 90 degrees at a box's edge) stops
-// shrinking there: that is an edge of the part, not the far side of a wall, and without the stop
-// every convex edge would read zero thickness (Ma et al.'s separation-angle condition).
+// angle between n and the direction from q to the centre: 0 for parallel opposite walls, alpha
+// for a wedge of angle alpha, 90 degrees at a box's edge, more than 90 when q lies on p's own
+// side -- a convex corner, or a crease between facets of a curved mesh) stops shrinking there
+// and keeps its last size: that is an edge of the part, not the far side of a wall, and without
+// the stop every convex edge would read zero thickness (Ma et al.'s separation-angle condition).
 #pragma once
 
 #include <limits>
