@@ -56,15 +56,16 @@ std::string css_rgb(const Vec3f& srgb) {
     return s;
 }
 
-// Viridis from the smaller of min wall and the 1st percentile to the 99th percentile (so a few
-// extreme rays across a whole part do not wash the map out); with a min wall, |t| <= min wall
-// (thickness is never negative) is drawn red through the colour map's band.
+// Viridis from the smaller of min wall and the 1st percentile up to twice the median (at most
+// the 99th percentile): the walls get the range, and the few readings across a whole part (a
+// plate's rim, a ray along a flat part) saturate instead of washing the map out. With a min
+// wall, |t| <= min wall (thickness is never negative) is drawn red through the map's band.
 ColorByDesc thickness_colors(const ThicknessResult& r, const ThicknessOptions& o) {
     const ThicknessStats& s = r.chosen_stats(o.method);
     ColorByDesc c;
     c.scalar = "thickness";
     c.map = ColorMapKind::viridis;
-    double lo = std::isfinite(s.p1) ? s.p1 : 0.0, hi = std::isfinite(s.p99) ? s.p99 : 1.0;
+    double lo = std::isfinite(s.p1) ? s.p1 : 0.0, hi = std::isfinite(s.p99) ? std::min(s.p99, 2.0 * s.p50) : 1.0;
     if (o.min_wall_mm) lo = std::min(lo, *o.min_wall_mm), hi = std::max(hi, 1.5 * *o.min_wall_mm);
     if (!(hi > lo)) hi = lo + std::max(1e-3, 0.1 * std::abs(lo));
     c.lo = float(lo), c.hi = float(hi);
