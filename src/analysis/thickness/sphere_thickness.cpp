@@ -19,7 +19,10 @@ SphereThickness sphere_thickness(const WallProbe& probe, const Vec3d& p, const V
     // little beyond the ball so a field point just inside it is not missed behind a facet.
     const double slack = probe.field ? 0.05 * probe.field->geometry().min_spacing() : 0.0;
     const double h = probe.field ? probe.field->geometry().min_spacing() : 0.0;
-    const double tiny = std::max(probe.epsilon_mm, 1e-12);
+    // A surface point this close to p is p itself: on a CT, Newton leaves the field's points
+    // within about 1e-4 voxel of the surface, so a mesh point near p projects back onto p.
+    const double tiny = probe.field ? 0.02 * h : std::max(probe.epsilon_mm, 1e-12);
+    const double field_slack = probe.field ? 1e-4 * h : 0.0;
     double r = start_radius;
     Vec3d touch = start_touch;
     for (int it = 0; it < 100; ++it) {
@@ -34,13 +37,14 @@ SphereThickness sphere_thickness(const WallProbe& probe, const Vec3d& p, const V
         // On the ball or outside it, to the precision of the query (float coordinates): the ball
         // is inscribed.
         const double resolution = 4.0 * double(FLT_EPSILON) * (std::max({std::abs(c.x), std::abs(c.y), std::abs(c.z)}) + r);
-        if (dq >= r - std::max(1e-7 * r, resolution)) break;
+        if (dq >= r - std::max({1e-7 * r, resolution, field_slack})) break;
         const Vec3d pq = p - q;
         const double len2 = glm::dot(pq, pq), along = glm::dot(pq, n);
         if (len2 <= tiny * tiny || !(along > 0)) break;  // q is p itself (to rounding)
         // The wall the ball runs into, seen from its centre: opposite p's wall, or an edge.
-        if (dq > 0 && glm::dot(n, (c - q) / dq) < cos_max_opening) {
-            out.edge_stop = true;
+        const double cos_opening = dq > 0 ? glm::dot(n, (c - q) / dq) : 1.0;
+        if (cos_opening < cos_max_opening) {
+            (cos_opening > 0 ? out.edge_stop : out.own_side_stop) = true;
             break;
         }
         const double r_new = len2 / (2.0 * along);

@@ -65,7 +65,7 @@ void measure(ThicknessResult& r, const WallProbe& probe, const ThicknessOptions&
     r.ray.assign(n, kNaN);
     r.sphere.assign(n, kNaN);
     r.ray_exit.assign(n, Vec3f(0.f));
-    std::vector<uint8_t> edge(n, 0);
+    std::vector<uint8_t> edge(n, 0), own_side(n, 0);
     std::vector<uint16_t> shrinks(n, 0);
     Progress progress("thickness", n, "points", o.quiet);
     tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 256), [&](const tbb::blocked_range<size_t>& range) {
@@ -79,12 +79,14 @@ void measure(ThicknessResult& r, const WallProbe& probe, const ThicknessOptions&
             const SphereThickness s = sphere_thickness(probe, p.point, p.normal, 0.5 * ray.thickness, ray.exit);
             r.sphere[i] = s.thickness;
             edge[i] = s.edge_stop;
+            own_side[i] = s.own_side_stop;
             shrinks[i] = uint16_t(s.shrinks);
         }
         progress.advance(range.size());
     });
     progress.finish();
     r.edge_stops = size_t(std::count(edge.begin(), edge.end(), uint8_t(1)));
+    r.own_side_stops = size_t(std::count(own_side.begin(), own_side.end(), uint8_t(1)));
     double total = 0;
     for (uint16_t s : shrinks) total += s;
     r.mean_shrinks = n ? total / double(n) : 0.0;
@@ -125,8 +127,8 @@ void summarise(ThicknessResult& r, const ThicknessOptions& o) {
     if (r.edge_stops > 0) {
         std::ostringstream m;
         m << "sphere method: " << r.edge_stops << " of " << r.points.size() << " balls stopped shrinking at a wall meeting "
-          << "the point's at more than " << o.max_opening_deg << "° or at the point's own surface (a convex edge or "
-          << "corner, or a crease between facets), not at the far side of a wall: there the thickness is the last ball's";
+          << "the point's at more than " << o.max_opening_deg << "° (an edge of the part, not the far side of a wall): "
+          << "there the thickness is the last ball's (--max-opening sets the angle)";
         r.notes.push_back(m.str());
     }
     if (o.min_wall_mm) {

@@ -236,6 +236,7 @@ std::string thickness_json(const ThicknessResult& r, const ThicknessReportInputs
         j[m]["minimum_at_mm"] = vec(at);
     }
     j["sphere"]["edge_stops"] = r.edge_stops;
+    j["sphere"]["own_side_stops"] = r.own_side_stops;
     j["sphere"]["mean_shrinks"] = r.mean_shrinks;
     j["minimum_mm"] = num(r.min_mm);
     j["minimum_at_mm"] = vec(r.min_at);

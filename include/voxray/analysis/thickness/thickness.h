@@ -71,6 +71,7 @@ struct ThicknessResult {
     std::vector<double> ray, sphere;    // per point, mm; NaN for no data
     std::vector<Vec3f> ray_exit;        // per point: where the ray left the material
     size_t edge_stops = 0;              // sphere balls stopped at an edge (opening angle)
+    size_t own_side_stops = 0;          // and at a point on the point's own side (SphereThickness)
     double mean_shrinks = 0;            // sphere method: shrinking steps per point
     ThicknessStats ray_stats, sphere_stats;
     std::vector<float> vertex_ray, vertex_sphere;  // per surface vertex, NaN where not measured

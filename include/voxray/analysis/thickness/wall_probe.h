@@ -47,7 +47,10 @@ struct SphereThickness {
     Vec3d centre{0.0};
     Vec3d touch{0.0};         // the other point the ball touches (the ray's exit if it never shrank)
     int shrinks = 0;
-    bool edge_stop = false;   // stopped at a wall meeting p's at more than max_opening_deg
+    bool edge_stop = false;   // stopped at a wall meeting p's at more than max_opening_deg (and at most 90)
+    bool own_side_stop = false;  // stopped at a point on p's own side (a convex corner, a crease between
+                                 // facets, a CT iso-surface's voxel-scale ripple): the ball is as big as
+                                 // the far side allows
 };
 
 RayThickness ray_thickness(const WallProbe& probe, const Vec3d& p, const Vec3d& n_out);
