@@ -174,7 +174,7 @@ Command add_thickness_command(CLI::App& root, GlobalOptions& global) {
                     "Sphere method: a ball limited by a wall meeting the point's at more than this angle (deg) is at an edge and stops")
         ->capture_default_str();
     sub->add_flag("--one-method", a->one_method,
-                  "Measure only --method (the sphere method costs about 20x the ray; without this flag both are measured)");
+                  "Measure only --method (the sphere method costs 20-50x the ray; without this flag both are measured)");
     sub->add_option("--seed", a->seed, "Seed of the area-uniform points")->capture_default_str();
     sub->add_option("--max-regions", a->max_regions, "Thin regions listed")->capture_default_str();
     sub->add_option("--csv-rows", a->csv_rows, "At most this many points in thickness.csv")->capture_default_str();

@@ -33,7 +33,7 @@ struct ThicknessOptions {
     // rounded edge's own radius of curvature, and a CT's edges are rounded at the voxel scale).
     ThicknessMethod method = ThicknessMethod::ray;
     // false: measure only `method` (the other's figures are NaN). The sphere method costs about
-    // twenty times the ray (two or three Embree point queries per point against one ray).
+    // 20 to 50 times the ray (two or three Embree point queries per point against one ray).
     bool both_methods = true;
     std::optional<double> min_wall_mm;  // thinner is marked; gives a verdict
     // Face points per mm^2. 0: a mesh gets 200000 points over its area, a CT one per voxel face
