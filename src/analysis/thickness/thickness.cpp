@@ -7,11 +7,11 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <tuple>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "voxray/analysis/compare/deviation_stats.h"
 #include "voxray/analysis/compare/iso_threshold.h"
 #include "voxray/analysis/iso_field.h"
 #include "voxray/analysis/thickness/wall_probe.h"
@@ -110,9 +110,7 @@ void summarise(ThicknessResult& r, const ThicknessOptions& o) {
             keep_min(r.vertex_sphere[size_t(r.points[i].vertex)], r.sphere[i]);
         }
     const std::vector<double>& v = r.chosen(o.method);
-    r.min_mm = kNaN;
-    for (size_t i = 0; i < v.size(); ++i)
-        if (std::isfinite(v[i]) && !(v[i] >= r.min_mm)) r.min_mm = v[i], r.min_at = r.points[i].point;
+    std::tie(r.min_mm, r.min_at) = thickness_minimum(r, v);
     r.seconds.statistics = since(t0);
     const ThicknessStats& s = r.chosen_stats(o.method);
     if (s.points > s.with_data) {
@@ -149,51 +147,6 @@ bool parse_thickness_method(const std::string& name, ThicknessMethod& out) {
     else if (name == "sphere") out = ThicknessMethod::sphere;
     else return false;
     return true;
-}
-
-ThicknessStats thickness_stats(const std::vector<ThicknessPoint>& points, const std::vector<double>& thickness,
-                               std::optional<double> min_wall_mm) {
-    if (points.size() != thickness.size()) throw Error("thickness_stats: one thickness per point is needed");
-    ThicknessStats s;
-    std::vector<std::pair<double, double>> vw;
-    double sum = 0, sum2 = 0, thin = 0;
-    s.min = INFINITY, s.max = -INFINITY;
-    for (size_t i = 0; i < points.size(); ++i) {
-        if (points[i].vertex >= 0) continue;  // vertices are not area-uniform
-        ++s.points;
-        const double w = points[i].weight_mm2, x = thickness[i];
-        if (!std::isfinite(x)) {
-            s.no_data_area_mm2 += w;
-            continue;
-        }
-        ++s.with_data;
-        s.area_mm2 += w;
-        sum += w * x, sum2 += w * x * x;
-        if (min_wall_mm && x < *min_wall_mm) thin += w;
-        s.min = std::min(s.min, x), s.max = std::max(s.max, x);
-        vw.emplace_back(x, w);
-    }
-    if (s.with_data == 0 || !(s.area_mm2 > 0)) {
-        s.min = s.max = s.mean = s.stddev = s.p1 = s.p5 = s.p50 = s.p95 = s.p99 = kNaN;
-        return s;
-    }
-    s.mean = sum / s.area_mm2;
-    s.stddev = std::sqrt(std::max(0.0, sum2 / s.area_mm2 - s.mean * s.mean));
-    s.thin_fraction = thin / s.area_mm2;
-    std::sort(vw.begin(), vw.end());
-    double total = 0;
-    for (const auto& [x, w] : vw) total += w;
-    const std::pair<double*, double> qs[] = {{&s.p1, 0.01}, {&s.p5, 0.05}, {&s.p50, 0.5}, {&s.p95, 0.95}, {&s.p99, 0.99}};
-    for (const auto& [out, q] : qs) {
-        double acc = 0;
-        *out = vw.back().first;
-        for (const auto& [x, w] : vw)
-            if ((acc += w) >= q * total) {
-                *out = x;
-                break;
-            }
-    }
-    return s;
 }
 
 ThicknessResult run_thickness(const TriangleMesh& mesh, const ThicknessOptions& o) {

@@ -1,5 +1,6 @@
-// The thickness report folder (thickness_report.h): figures as JSON and CSV, the surface with its
-// thickness as PLY, renders coloured by thickness through the report renderer, and the HTML page.
+// The thickness report folder (thickness_report.h): CSV, the surface with its thickness as PLY,
+// renders coloured by thickness through the report renderer, and the HTML page; the JSON is
+// thickness_json.cpp.
 #include "voxray/analysis/thickness/thickness_report.h"
 
 #include <algorithm>
@@ -10,8 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "voxray/core/atomic_file.h"
 #include "voxray/core/error.h"
@@ -43,8 +42,6 @@ std::string fmt(double v, int digits = 4) {
 std::string mm(double v) { return std::isfinite(v) ? fmt(v, 4) + " mm" : "n/a"; }
 std::string percent(double f) { return std::isfinite(f) ? fmt(100.0 * f, 4) + " %" : "n/a"; }
 std::string point_text(const Vec3d& p) { return "(" + fmt(p.x, 5) + ", " + fmt(p.y, 5) + ", " + fmt(p.z, 5) + ")"; }
-nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
-nlohmann::json vec(const Vec3d& p) { return {p.x, p.y, p.z}; }
 
 const Vec3f kThinLinear{0.80f, 0.03f, 0.03f};  // thinner than min wall, in the renders
 const char* kThinCss = "rgb(231,49,49)";        // the same in sRGB
@@ -74,28 +71,6 @@ ColorByDesc thickness_colors(const ThicknessResult& r, const ThicknessOptions& o
         c.band_color = kThinLinear;
     }
     return c;
-}
-
-nlohmann::json stats_json(const ThicknessStats& s) {
-    return {{"face_points", s.points},
-            {"with_data", s.with_data},
-            {"area_mm2", s.area_mm2},
-            {"no_data_area_mm2", s.no_data_area_mm2},
-            {"min_mm", num(s.min)},
-            {"max_mm", num(s.max)},
-            {"mean_mm", num(s.mean)},
-            {"stddev_mm", num(s.stddev)},
-            {"percentiles_mm", {{"p1", num(s.p1)}, {"p5", num(s.p5)}, {"p50", num(s.p50)}, {"p95", num(s.p95)}, {"p99", num(s.p99)}}},
-            {"thin_fraction", s.thin_fraction}};
-}
-
-// The minimum over every point (vertices too) of one method.
-std::pair<double, Vec3d> minimum_of(const ThicknessResult& r, const std::vector<double>& v) {
-    double best = INFINITY;
-    Vec3d at(0.0);
-    for (size_t i = 0; i < v.size(); ++i)
-        if (std::isfinite(v[i]) && v[i] < best) best = v[i], at = r.points[i].point;
-    return {std::isfinite(best) ? best : std::nan(""), at};
 }
 
 report::HistogramChart thickness_histogram(const ThicknessResult& r, const ThicknessOptions& o, const ColorByDesc& colors) {
@@ -203,55 +178,6 @@ void write_regions_csv(const ThicknessResult& r, const std::string& path) {
 
 }  // namespace
 
-std::string thickness_json(const ThicknessResult& r, const ThicknessReportInputs& in) {
-    const ThicknessOptions& o = in.options;
-    nlohmann::json j;
-    j["input"] = in.input_path;
-    j["kind"] = r.source_kind;
-    j["command"] = in.command_line;
-    j["method"] = thickness_method_name(o.method);
-    j["both_methods"] = o.both_methods;
-    j["min_wall_mm"] = o.min_wall_mm ? nlohmann::json(*o.min_wall_mm) : nlohmann::json();
-    j["verdict"] = r.pass ? nlohmann::json(*r.pass ? "pass" : "fail") : nlohmann::json();
-    if (r.source_kind == "volume") {
-        j["iso"] = {{"value", r.iso * in.value_slope + in.value_intercept}, {"stored_value", r.iso}, {"how", r.iso_how},
-                    {"material", o.material_above ? "above" : "below"}};
-        j["voxel_mm"] = r.voxel_mm;
-        j["reconstruction"] = name_of(o.sampling.reconstruction);
-        j["iso_surface"] = {{"triangles", r.iso_stats.triangles}, {"vertices", r.iso_stats.vertices},
-                            {"projected_vertices", r.iso_stats.projected}, {"cap_vertices", r.iso_stats.cap_vertices}};
-    }
-    j["surface"] = {{"triangles", r.surface.triangles.size()}, {"vertices", r.surface.positions.size()}, {"area_mm2", r.area_mm2}};
-    j["samples_per_mm2"] = r.samples_per_mm2;
-    j["max_opening_deg"] = o.max_opening_deg;
-    j["seed"] = o.seed;
-    size_t vertices = 0;
-    for (const ThicknessPoint& p : r.points) vertices += p.vertex >= 0;
-    j["points"] = {{"vertex_points", vertices}, {"face_points", r.points.size() - vertices}};
-    j["ray"] = stats_json(r.ray_stats);
-    j["sphere"] = stats_json(r.sphere_stats);
-    for (const char* m : {"ray", "sphere"}) {
-        const auto [v, at] = minimum_of(r, std::string(m) == "ray" ? r.ray : r.sphere);
-        j[m]["minimum_mm"] = num(v);
-        j[m]["minimum_at_mm"] = vec(at);
-    }
-    j["sphere"]["edge_stops"] = r.edge_stops;
-    j["sphere"]["own_side_stops"] = r.own_side_stops;
-    j["sphere"]["mean_shrinks"] = r.mean_shrinks;
-    j["minimum_mm"] = num(r.min_mm);
-    j["minimum_at_mm"] = vec(r.min_at);
-    nlohmann::json regions = nlohmann::json::array();
-    for (const ThinRegion& g : r.regions)
-        regions.push_back({{"area_mm2", g.area_mm2}, {"min_mm", g.min_mm}, {"min_at_mm", vec(g.min_at)},
-                           {"centre_mm", vec(g.centre)}, {"triangles", g.triangles}, {"points", g.points}});
-    j["thin_regions"] = regions;
-    j["thin_regions_total"] = r.total_regions;
-    j["notes"] = r.notes;
-    j["seconds"] = {{"iso_surface", r.seconds.iso}, {"bvh", r.seconds.bvh}, {"points", r.seconds.points},
-                    {"measure", r.seconds.measure}, {"statistics", r.seconds.statistics}, {"regions", r.seconds.regions}};
-    return j.dump(2);
-}
-
 ThicknessReportFiles write_thickness_report(const ThicknessResult& r, const ThicknessReportInputs& in, const std::string& dir) {
     ThicknessReportFiles files;
     std::error_code ec;
@@ -346,7 +272,7 @@ ThicknessReportFiles write_thickness_report(const ThicknessResult& r, const Thic
     page.table({"", ""}, what);
     page.heading("Statistics");
     auto row = [&](const std::string& name, double a, double b) { return std::vector<std::string>{name, mm(a), mm(b)}; };
-    const auto ray_min = minimum_of(r, r.ray), sphere_min = minimum_of(r, r.sphere);
+    const auto ray_min = thickness_minimum(r, r.ray), sphere_min = thickness_minimum(r, r.sphere);
     std::vector<std::vector<std::string>> rows = {
         row("minimum (every point)", ray_min.first, sphere_min.first),
         row("mean", r.ray_stats.mean, r.sphere_stats.mean),

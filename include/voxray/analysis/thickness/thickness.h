@@ -5,13 +5,14 @@
 //   ray        along the inward normal to where the ray leaves the material (ray_thickness);
 //   sphere     the largest inscribed ball touching the point, by shrinking the ray's ball
 //              (sphere_thickness);
-//   statistics area-weighted over the face points (thickness_stats, here);
+//   statistics area-weighted over the face points, the minimum over every point (thickness_stats);
 //   regions    connected patches thinner than --min-wall (thickness_regions).
 // The report (HTML, JSON, CSV, PLY, PNG) is written by thickness_report.
 #pragma once
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "voxray/analysis/isosurface.h"
@@ -100,5 +101,8 @@ ThicknessResult run_thickness(const Volume& volume, const ThicknessOptions& opti
 // Area-weighted statistics of the face points' thickness (NaN: no data).
 ThicknessStats thickness_stats(const std::vector<ThicknessPoint>& points, const std::vector<double>& thickness,
                                std::optional<double> min_wall_mm);
+
+// The smallest finite thickness over every point (vertices too) and where it is; NaN if none.
+std::pair<double, Vec3d> thickness_minimum(const ThicknessResult& result, const std::vector<double>& thickness);
 
 }  // namespace voxray
