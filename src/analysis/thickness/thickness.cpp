@@ -17,6 +17,7 @@
 #include "voxray/analysis/thickness/wall_probe.h"
 #include "voxray/core/error.h"
 #include "voxray/core/progress.h"
+#include "voxray/core/union_find.h"
 #include "voxray/mesh/mesh_diagnostics.h"
 #include "voxray/surface/mesh_bvh.h"
 
@@ -46,11 +47,50 @@ void require_solid(TriangleMesh& mesh, std::vector<std::string>& notes) {
         throw Error("thickness: " + name + " has " + std::to_string(d.misoriented_edges) +
                     " misoriented edges: its triangles are not wound consistently, so inside and outside are not "
                     "defined (re-orient the faces coherently, e.g. MeshLab's 'Re-Orient all faces coherently')");
-    if (d.signed_volume_mm3 < 0) {
-        for (Triangle& t : mesh.triangles) std::swap(t.y, t.z);
-        notes.push_back(name + " was inside out (its triangles face inward: signed volume " +
-                        std::to_string(d.signed_volume_mm3) + " mm³); measured with the triangles turned outward");
+}
+
+// Every connected piece of a solid must face out of the material; a hollow part's inner wall
+// wound like an outer one (or a whole mesh inside out) faces in. Told by ray parity: a point a
+// hair in front of a piece's largest triangle lies outside the solid exactly when a ray from it
+// crosses the surface an even number of times. Winding does not enter the BVH (normals come
+// from the triangles at each hit), so the pieces are turned in place under the built BVH.
+void turn_inward_pieces(TriangleMesh& mesh, const MeshBvh& bvh, std::vector<std::string>& notes) {
+    const size_t nt = mesh.triangles.size();
+    UnionFind uf(mesh.positions.size());
+    for (const Triangle& t : mesh.triangles) uf.unite(t.x, t.y), uf.unite(t.x, t.z);
+    std::vector<int64_t> largest(mesh.positions.size(), -1);
+    std::vector<double> largest_area(mesh.positions.size(), -1.0);
+    for (size_t t = 0; t < nt; ++t) {
+        const Triangle& tri = mesh.triangles[t];
+        const Vec3d a(mesh.positions[tri.x]), b(mesh.positions[tri.y]), c(mesh.positions[tri.z]);
+        const double area = 0.5 * glm::length(glm::cross(b - a, c - a));
+        const uint32_t root = uf.find(tri.x);
+        if (area > largest_area[root]) largest_area[root] = area, largest[root] = int64_t(t);
     }
+    std::vector<uint8_t> inward(mesh.positions.size(), 0);
+    size_t pieces = 0, turned = 0, turned_triangles = 0;
+    std::vector<MeshHit> hits;
+    for (size_t root = 0; root < largest.size(); ++root) {
+        if (largest[root] < 0 || !(largest_area[root] > 0)) continue;
+        ++pieces;
+        const Triangle& tri = mesh.triangles[size_t(largest[root])];
+        const Vec3d a(mesh.positions[tri.x]), b(mesh.positions[tri.y]), c(mesh.positions[tri.z]);
+        const Vec3d n = glm::normalize(glm::cross(b - a, c - a));
+        const Vec3d x = (a + b + c) / 3.0 + 1e-3 * std::sqrt(largest_area[root]) * n;
+        Ray ray;
+        ray.origin = Vec3f(x);
+        ray.dir = Vec3f(n);
+        bvh.all_hits(ray, 0.f, kInfinity, hits);
+        if (hits.size() % 2 == 1) inward[root] = 1, ++turned;
+    }
+    if (turned == 0) return;
+    for (Triangle& t : mesh.triangles)
+        if (inward[uf.find(t.x)]) std::swap(t.y, t.z), ++turned_triangles;
+    const std::string name = mesh.name.empty() ? "the mesh" : mesh.name;
+    notes.push_back(name + ": " + std::to_string(turned) + " of " + std::to_string(pieces) + " connected piece" +
+                    (pieces == 1 ? "" : "s") + " (" + std::to_string(turned_triangles) +
+                    " triangles) faced into the material, inside out (e.g. a hollow part's inner wall wound like an outer "
+                    "one); measured with their triangles turned outward");
 }
 
 std::shared_ptr<const TriangleMesh> borrowed(const TriangleMesh& m) {
@@ -158,6 +198,7 @@ ThicknessResult run_thickness(const TriangleMesh& mesh, const ThicknessOptions& 
     if (!(r.area_mm2 > 0)) throw Error("thickness: the mesh has no area");
     auto t0 = std::chrono::steady_clock::now();
     const MeshBvh bvh(borrowed(r.surface), BvhQuality::medium);
+    turn_inward_pieces(r.surface, bvh, r.notes);
     r.seconds.bvh = since(t0);
     t0 = std::chrono::steady_clock::now();
     r.samples_per_mm2 = o.samples_per_mm2 > 0 ? o.samples_per_mm2 : 200000.0 / r.area_mm2;

@@ -191,6 +191,19 @@ TEST(ThicknessMesh, RefusesWhatIsNotASolid) {
     ASSERT_FALSE(r.notes.empty());
     EXPECT_NE(r.notes.front().find("inside out"), std::string::npos);
     EXPECT_NEAR(r.ray_stats.p5, 1.0, 1e-4);
+
+    // A hollow sphere whose inner wall is wound like an outer one (its volume still positive):
+    // the inner piece is turned, and the wall reads its 2 mm.
+    TriangleMesh hollow = *test::icosphere_mesh(Vec3f(0.f), 10.f, 4);
+    const TriangleMesh inner = *test::icosphere_mesh(Vec3f(0.f), 8.f, 4);
+    const uint32_t base = uint32_t(hollow.positions.size());
+    hollow.positions.insert(hollow.positions.end(), inner.positions.begin(), inner.positions.end());
+    for (const Triangle& t : inner.triangles) hollow.triangles.push_back(t + Triangle(base));
+    const ThicknessResult h = run_thickness(hollow, options(10.0));
+    ASSERT_FALSE(h.notes.empty());
+    EXPECT_NE(h.notes.front().find("1 of 2 connected pieces"), std::string::npos) << h.notes.front();
+    EXPECT_NEAR(h.ray_stats.p1, 2.0, 2e-2);
+    EXPECT_NEAR(h.ray_stats.p99, 2.0, 2e-2);
 }
 
 }  // namespace

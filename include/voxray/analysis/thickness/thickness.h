@@ -91,8 +91,9 @@ struct ThicknessResult {
 };
 
 // A closed, outward-oriented mesh (mm). Throws voxray::Error, naming what is wrong, for a mesh
-// that is not closed or whose edges are misoriented; an inside-out mesh (negative volume) is
-// turned and says so in notes.
+// that is not closed or whose edges are misoriented; a connected piece that faces into the
+// material (a whole mesh inside out, a hollow part's inner wall wound like an outer one: told by
+// ray parity) is turned and says so in notes.
 ThicknessResult run_thickness(const TriangleMesh& mesh, const ThicknessOptions& options);
 
 // The iso-surface of a volume at options.iso (or --iso auto).
