@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
         add_post_command(app, global),
         add_mill_command(app, global),
         add_porosity_command(app, global),
+        add_thickness_command(app, global),
     };
     try {
         app.parse(argc, argv);
