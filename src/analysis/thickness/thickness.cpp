@@ -235,29 +235,17 @@ ThicknessResult run_thickness(const Volume& volume_in, const ThicknessOptions& o
         r.iso = t.iso;
         r.iso_how = t.how;
     }
-    // Material below the iso value (a cavity, a dark material): the negated field, whose
-    // material is above -iso, so the field, the extraction and the normals keep one convention.
-    Volume negated;
-    const Volume* volume = &volume_in;
-    float iso = float(r.iso);
-    if (!o.material_above) {
-        negated = Volume(volume_in.geometry(), VoxelType::f32);
-        float* d = negated.data<float>();
-        const Vec3i n = volume_in.dims();
-        tbb::parallel_for(0, n.z, [&](int k) {
-            for (int j = 0; j < n.y; ++j)
-                for (int i = 0; i < n.x; ++i) d[negated.index(i, j, k)] = float(-volume_in.value(i, j, k));
-        });
-        negated.update_range();
-        volume = &negated;
-        iso = -iso;
-    }
-    const IsoField field(*volume, o.sampling, iso);
+    // Material below the iso value (a cavity, a dark material): the field read negated
+    // (IsoField and the extraction's material_below), so the normals and the ray's inside keep
+    // one convention without a negated copy of the volume.
+    const bool below = !o.material_above;
+    const IsoField field(volume_in, o.sampling, float(r.iso), below);
     IsosurfaceOptions io;
-    io.iso = iso;
+    io.iso = float(r.iso);
     io.sampling = o.sampling;
+    io.material_below = below;
     io.quiet = o.quiet;
-    r.surface = extract_isosurface(*volume, io, &r.iso_stats);
+    r.surface = extract_isosurface(volume_in, io, &r.iso_stats);
     r.seconds.iso = since(t0);
     if (r.surface.triangles.empty() || r.iso_stats.cap_vertices >= r.iso_stats.vertices)
         throw Error("thickness: the volume has no iso-surface at " + std::to_string(r.iso) + " (value range " +
