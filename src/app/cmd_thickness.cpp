@@ -191,7 +191,7 @@ Command add_thickness_command(CLI::App& root, GlobalOptions& global) {
                                const std::string n = opt->get_lnames()[0];
                                if (n == "output" || n == "help" || n == "json" || n == "quiet") continue;
                                a->argv.push_back("--" + n);
-                               if (opt->get_type_size() != 0) a->argv.push_back(opt->as<std::string>());
+                               if (opt->get_expected_min() != 0) a->argv.push_back(opt->as<std::string>());  // not after a flag
                            }
                        return run_thickness_command(*a, global);
                    }};
