@@ -1,7 +1,9 @@
-// voxray render [SCENE] -o OUT: load, build, render, write; Ctrl-C keeps what was rendered.
+// voxray render [SCENE|VOLUME|MESH] -o OUT: load, build, render, write; Ctrl-C keeps what was
+// rendered. A volume or a mesh gets the automatic scene (scene/auto_scene.h).
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <filesystem>
 #include <cstdio>
 #include <iostream>
 
@@ -13,7 +15,10 @@
 #include "voxray/film/image_output.h"
 #include "voxray/integrator/render.h"
 #include "voxray/post/apply_post.h"
+#include "voxray/core/atomic_file.h"
+#include "voxray/scene/auto_scene.h"
 #include "voxray/scene/render_scene.h"
+#include "voxray/volume/io/read_volume.h"
 
 namespace voxray::app {
 
@@ -34,6 +39,7 @@ struct RenderArgs {
     std::string display = "sRGB", view = "Standard";
     bool stats = false;
     double max_memory_gib = 16.0;
+    std::string save_scene;  // the automatic scene, as rendered
 };
 
 double since(std::chrono::steady_clock::time_point t) {
@@ -54,12 +60,33 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
     g_cancel = false;
     std::signal(SIGINT, on_sigint);
     const auto t_parse = std::chrono::steady_clock::now();
-    SceneDesc desc = args.scene.empty() ? parse_scene(default_scene_text(), "<default scene>", overrides)
-                                        : load_scene_file(args.scene, overrides);
-    const double parse_s = since(t_parse);
     VolumeReadOptions read_options;
     read_options.memory_cap_bytes = uint64_t(args.max_memory_gib * double(1ull << 30));
-    RenderScene scene = build_scene(desc, read_options);
+    const InputKind kind = args.scene.empty() ? InputKind::scene : input_kind(args.scene);
+    if (!args.save_scene.empty() && kind == InputKind::scene)
+        throw Error("--save-scene: only for a volume or a mesh (the automatic scene); " +
+                    (args.scene.empty() ? std::string("the default scene is scenes/default.toml") : args.scene + " is a scene already"));
+    // A volume is read once: for its histogram (the transfer function) and for the render.
+    std::vector<Volume> volumes;
+    std::string auto_text;
+    if (kind == InputKind::volume) {
+        volumes.push_back(read_volume(args.scene, read_options));
+        auto_text = auto_volume_scene(args.scene, volumes.back());
+    } else if (kind == InputKind::mesh) {
+        auto_text = auto_mesh_scene(args.scene);
+    }
+    SceneDesc desc = kind != InputKind::scene ? parse_scene(auto_text, "<automatic scene for " + args.scene + ">", overrides)
+                     : args.scene.empty()     ? parse_scene(default_scene_text(), "<default scene>", overrides)
+                                              : load_scene_file(args.scene, overrides);
+    if (!args.save_scene.empty()) {
+        const std::string dir = std::filesystem::path(args.save_scene).parent_path().string();
+        if (!dir.empty()) std::filesystem::create_directories(dir);
+        write_text_atomically(args.save_scene, kind == InputKind::volume
+                                                   ? auto_volume_scene(args.scene, volumes.back(), dir)
+                                                   : auto_mesh_scene(args.scene, dir));
+    }
+    const double parse_s = since(t_parse);
+    RenderScene scene = volumes.empty() ? build_scene(desc, read_options) : build_scene(desc, std::move(volumes), nullptr, read_options);
     // What the scene could only partly build (a broken mesh, an open CSG operand) is said even
     // with --quiet: the picture is not what the scene asked for.
     if (!global.json)
@@ -181,7 +208,10 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
 Command add_render_command(CLI::App& root, GlobalOptions& global) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* sub = root.add_subcommand("render", "Render a scene (the built-in default scene when none is given)");
-    sub->add_option("scene", args->scene, "Scene file (TOML); see docs/scene-format.md")->check(CLI::ExistingFile);
+    sub->add_option("scene", args->scene,
+                    "Scene file (TOML; docs/scene-format.md), or a volume or mesh to look at with an automatic scene")
+        ->check(CLI::ExistingFile);
+    sub->add_option("--save-scene", args->save_scene, "With a volume or mesh: write the automatic scene as TOML to edit");
     sub->add_option("-o,--output", args->output, "Output image: .png/.tif/.jpg (display-referred) or .exr (linear + AOVs)")
         ->capture_default_str();
     sub->add_option("--width", args->width, "Image width in pixels (film.width)")->check(CLI::Range(1, 32768));

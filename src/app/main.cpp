@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
         add_mill_command(app, global),
         add_porosity_command(app, global),
         add_thickness_command(app, global),
+        add_scene_command(app, global),
     };
     try {
         app.parse(argc, argv);

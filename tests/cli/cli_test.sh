@@ -135,4 +135,22 @@ check "render mode = path with an unreadable environment map exits 1 naming file
   printf '[render]\nmode = \"path\"\n[[volume]]\nphantom = { kind = \"sphere\", dims = 8 }\n[[light]]\ntype = \"environment\"\nfile = \"sky.exr\"\n' > badsky.toml &&
   echo 'not an image' > sky.exr && ! '$voxray' render badsky.toml -o badsky.png 2> err.txt && grep -q 'badsky.toml:7:8: ' err.txt && test ! -e badsky.png"
 
+# A one-command look at any scan or mesh (issue 16): no scene file.
+"$voxray" make-phantom sphere --dims 48 --type u16 --radius 15 --material 1000 -q -o look.nrrd
+check "render VOLUME draws it with an automatic scene" bash -c "
+  '$voxray' render look.nrrd --width 64 --height 48 -q -o look.png && test -s look.png"
+check "voxray scene VOLUME writes that scene, and rendering it gives the same image" bash -c "
+  '$voxray' scene look.nrrd -q -o scenes-out/look.toml && grep -q 'Two peaks: one surface at ISO-50' scenes-out/look.toml &&
+  '$voxray' render scenes-out/look.toml --width 64 --height 48 -q -o look-from-scene.png && cmp -s look.png look-from-scene.png"
+check "render VOLUME --save-scene keeps what was rendered" bash -c "
+  '$voxray' render look.nrrd --width 32 --height 32 -q -o l.png --save-scene kept/look.toml && test -s kept/look.toml &&
+  cd kept && '$voxray' render look.toml --width 32 --height 32 -q -o ../l2.png && cmp -s ../l.png ../l2.png"
+check "render MESH draws it" bash -c "
+  '$voxray' mesh look.nrrd --iso 500 -q -o look.stl && '$voxray' render look.stl --width 48 --height 48 -q -o mesh.png && test -s mesh.png"
+check "render of a file voxray does not read names what it reads" bash -c "
+  printf '\\001\\002binary' > scan.dat; '$voxray' render scan.dat -o x.png 2> err.txt; test \$? -eq 1 &&
+  grep -q 'volumes .nrrd .nhdr' err.txt && grep -q 'meshes .stl' err.txt"
+check "--save-scene on a scene file is refused" bash -c "
+  '$voxray' render scenes-out/look.toml --save-scene y.toml -o y.png 2> err.txt; test \$? -eq 1 && grep -q 'is a scene already' err.txt"
+
 finish_checks "cli"

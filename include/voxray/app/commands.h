@@ -32,5 +32,6 @@ Command add_post_command(CLI::App& root, GlobalOptions& global);
 Command add_mill_command(CLI::App& root, GlobalOptions& global);
 Command add_porosity_command(CLI::App& root, GlobalOptions& global);
 Command add_thickness_command(CLI::App& root, GlobalOptions& global);
+Command add_scene_command(CLI::App& root, GlobalOptions& global);
 
 }  // namespace voxray::app

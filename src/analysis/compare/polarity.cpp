@@ -32,7 +32,9 @@ double orientation(const TriangleMesh& m) {
     return closed && v1 < 0 ? -1.0 : 1.0;
 }
 
-double border_median(const Volume& volume) {
+}  // namespace
+
+double grid_border_median(const Volume& volume) {
     const Vec3i d = volume.dims();
     std::vector<float> v;
     const int step = std::max(1, std::max({d.x, d.y, d.z}) / 128);
@@ -49,7 +51,6 @@ double border_median(const Volume& volume) {
     return v[v.size() / 2];
 }
 
-}  // namespace
 
 const char* material_side_name(bool material_below) { return material_below ? "below" : "above"; }
 
@@ -83,7 +84,7 @@ Polarity material_polarity(const Volume& volume, const TriangleMesh& mesh, doubl
             if (fin < 0 && fout > 0) { ++p.votes_below; break; }
         }
     }
-    p.border_median = border_median(volume);
+    p.border_median = grid_border_median(volume);
     const size_t votes = p.votes_above + p.votes_below;
     std::ostringstream s;
     const bool clear = votes >= 20 && double(std::max(p.votes_above, p.votes_below)) >= 0.8 * double(votes);

@@ -36,4 +36,8 @@ Polarity material_polarity(const Volume& volume, const TriangleMesh& mesh, doubl
 
 const char* material_side_name(bool material_below);
 
+// The median of the grid's border voxels (a subsample of the six faces, NaN skipped): the outside
+// of a scanned object in most scans. NaN for an all-NaN border.
+double grid_border_median(const Volume& volume);
+
 }  // namespace voxray

@@ -1,0 +1,184 @@
+#include "voxray/scene/auto_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "voxray/analysis/compare/iso_threshold.h"
+#include "voxray/analysis/compare/polarity.h"
+#include "voxray/core/error.h"
+
+namespace voxray {
+
+namespace {
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+    if (s.size() < suffix.size()) return false;
+    return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(),
+                      [](char want, char have) { return std::tolower(static_cast<unsigned char>(have)) == want; });
+}
+
+// A path as the scene file will read it: relative to the scene's folder when that is shorter.
+std::string path_from(const std::string& path, const std::string& scene_dir) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path abs = fs::absolute(path, ec);
+    if (ec) return path;
+    const fs::path base = fs::absolute(scene_dir.empty() ? fs::path(".") : fs::path(scene_dir), ec);
+    const fs::path rel = ec ? fs::path() : abs.lexically_normal().lexically_relative(base.lexically_normal());
+    // Relative when the file sits at or below the scene's folder; else absolute (no ../../ chains).
+    const bool climbs = rel.empty() || *rel.begin() == "..";
+    return (climbs ? abs.lexically_normal() : rel).generic_string();
+}
+
+// A TOML basic string.
+std::string quoted(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        out += c;
+    }
+    return out + "\"";
+}
+
+std::string num(double v) {
+    std::ostringstream s;
+    s.precision(7);
+    s << v;
+    std::string t = s.str();
+    if (t.find_first_of(".eEn") == std::string::npos) t += ".0";  // TOML: a float, not an integer
+    return t;
+}
+
+const char* kHeader =
+    "# voxray's automatic scene for %s (voxray render FILE / voxray scene FILE).\n"
+    "# The camera frames the data (no position given); edit anything below.\n";
+
+std::string header(const std::string& what) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf, kHeader, what.c_str());
+    return buf;
+}
+
+const char* kCameraAndLights =
+    "[film]\nwidth = 640\nheight = 480\n\n"
+    "[camera]\n"
+    "# An oblique view from the front (LPS: -y is anterior), z up.\n"
+    "fov = 30\nview_dir = [0.45, 1.0, -0.35]\nup = [0, 0, 1]\n\n";
+
+const char* kLights =
+    "[[light]]\ntype = \"headlight\"\nintensity = 0.8\n\n"
+    "[[light]]\ntype = \"ambient\"\nintensity = 0.25\n";
+
+}  // namespace
+
+InputKind input_kind(const std::string& path) {
+    for (const char* ext : {".stl", ".obj", ".ply", ".3mf", ".stl.gz", ".obj.gz", ".ply.gz", ".3mf.gz"})
+        if (ends_with(path, ext)) return InputKind::mesh;
+    for (const char* ext : {".nrrd", ".nhdr", ".mha", ".mhd", ".nii", ".nii.gz", ".tif", ".tiff"})
+        if (ends_with(path, ext)) return InputKind::volume;
+    if (ends_with(path, ".toml")) return InputKind::scene;
+    // Another name: a scene if it reads like TOML (a comment, a [table] or key = value first).
+    std::ifstream in(path, std::ios::binary);
+    std::string line;
+    while (in && std::getline(in, line)) {
+        const size_t a = line.find_first_not_of(" \t\r");
+        if (a == std::string::npos) continue;
+        const char c = line[a];
+        if (c == '#' || c == '[' || line.find('=') != std::string::npos) return InputKind::scene;
+        break;
+    }
+    throw Error(path + ": neither a scene (.toml) nor a file voxray reads: volumes .nrrd .nhdr .mha .mhd .nii "
+                       ".nii.gz .tif .tiff, meshes .stl .obj .ply .3mf (also .gz)");
+}
+
+std::string auto_volume_scene(const std::string& path, const Volume& volume, const std::string& scene_dir) {
+    const double lo = volume.min_value(), hi = volume.max_value();
+    std::ostringstream s;
+    s << header(path);
+    s << kCameraAndLights;
+    s << "[[volume]]\nname = " << quoted(std::filesystem::path(path).stem().string()) << "\nfile = "
+      << quoted(path_from(path, scene_dir)) << "\nstep = 0.5\n\n";
+    std::vector<HistogramPeak> peaks;
+    std::string how;
+    double iso = 0;
+    try {
+        const IsoThreshold t = auto_iso_threshold(volume);
+        peaks = t.peaks;
+        iso = t.iso;
+        how = t.how;
+    } catch (const Error& e) {
+        how = e.what();
+    }
+    std::sort(peaks.begin(), peaks.end(), [](const HistogramPeak& a, const HistogramPeak& b) { return a.value < b.value; });
+    const double range = hi - lo, eps = 1e-6 * std::max(range, 1.0);
+    // The transfer functions' ends, a little beyond the values (a value outside every point is
+    // transparent, and the printed numbers round).
+    const double bottom = lo - 1e-4 * std::max(range, 1.0), top = hi + 1e-4 * std::max(range, 1.0);
+    s << "# Values " << num(lo) << " .. " << num(hi) << " (as stored). Histogram peaks:";
+    for (const HistogramPeak& p : peaks) s << " " << num(p.value) << " (" << num(100 * p.fraction) << " % of the voxels)";
+    s << (peaks.empty() ? " none found" : "") << ".\n";
+    // A CT: three or more peaks (air, soft tissue, bone), or two with a long dense tail above the
+    // upper one -- farther above it than the two peaks lie apart (bone and metal are too few
+    // voxels to make a peak of their own).
+    const bool tail = peaks.size() == 2 && hi - peaks[1].value > peaks[1].value - peaks[0].value;
+    if (peaks.size() >= 3 || tail) {
+        // Air, the first material (soft tissue, resin), and the dense one: the densest significant
+        // peak, or for a tail a quarter of the air|soft distance above the soft peak.
+        const double air = peaks.front().value, soft = peaks[1].value;
+        const double b = tail ? soft + 0.25 * (soft - air) : 0.5 * (soft + peaks.back().value);
+        const double a = 0.5 * (air + soft), w = 0.1 * (b - a);
+        s << "# " << (tail ? "Two peaks and values far above the upper one" : "Three or more peaks")
+          << ": a CT. A faint layer from midway air|soft (" << num(a) << ", peaks " << num(air) << " and " << num(soft)
+          << ")\n# and an opaque surface from " << num(b)
+          << (tail ? " (a quarter of the air|soft distance above the soft peak: the dense tail)" : " (midway soft|densest peak)")
+          << ".\n";
+        s << "[volume.opacity]\npoints = [\n  { value = " << num(std::min(bottom, a - w - eps)) << ", alpha = 0.0 },\n  { value = " << num(a - w)
+          << ", alpha = 0.0 },\n  { value = " << num(a + w) << ", alpha = 0.03 },\n  { value = " << num(b - w)
+          << ", alpha = 0.03 },\n  { value = " << num(b + w) << ", alpha = 0.85 },\n  { value = " << num(std::max(top, b + 2 * w))
+          << ", alpha = 0.9 },\n]\n\n";
+        s << "[volume.material]\npoints = [\n  { value = " << num(std::min(bottom, b - w - eps)) << ", color = [0.85, 0.55, 0.45] },\n  { value = "
+          << num(b - w) << ", color = [0.85, 0.55, 0.45] },\n  { value = " << num(b + w)
+          << ", color = [0.95, 0.92, 0.85], specular = 0.4, shininess = 30 },\n  { value = " << num(std::max(top, b + 2 * w))
+          << ", color = [0.95, 0.92, 0.85], specular = 0.4, shininess = 30 },\n]\n\n";
+    } else if (peaks.size() == 2) {
+        const double outside = grid_border_median(volume);
+        const bool below = std::isfinite(outside) && outside > iso;
+        const double w = 0.02 * range;
+        s << "# Two peaks: one surface at ISO-50, " << num(iso) << " (" << how << ").\n"
+          << "# The grid's border (the outside) has the median value " << num(outside) << ", "
+          << (below ? "above it: the material lies below (a signed distance negative inside, a mould)."
+                    : "below it: the material lies above.")
+          << "\n";
+        if (below)
+            s << "[volume.opacity]\npoints = [\n  { value = " << num(std::min(bottom, iso - 2 * w)) << ", alpha = 1.0 },\n  { value = " << num(iso - w)
+              << ", alpha = 1.0 },\n  { value = " << num(iso + w) << ", alpha = 0.0 },\n  { value = " << num(std::max(top, iso + 2 * w))
+              << ", alpha = 0.0 },\n]\n\n";
+        else
+            s << "[volume.opacity]\npoints = [\n  { value = " << num(std::min(bottom, iso - 2 * w)) << ", alpha = 0.0 },\n  { value = "
+              << num(iso - w) << ", alpha = 0.0 },\n  { value = " << num(iso + w) << ", alpha = 1.0 },\n  { value = "
+              << num(std::max(top, iso + 2 * w)) << ", alpha = 1.0 },\n]\n\n";
+        s << "[volume.material]\npoints = [\n  { value = " << num(bottom) << ", color = [0.9, 0.86, 0.78], specular = 0.3 },\n"
+          << "  { value = " << num(std::max(top, lo + 1e-6)) << ", color = [0.9, 0.86, 0.78], specular = 0.3 },\n]\n\n";
+    } else {
+        s << "# Fewer than two peaks (" << how << "): voxray's default ramp on the value range\n"
+          << "# (transparent below 30 % of it, rising to alpha 0.6 at the top).\n\n";
+    }
+    s << kLights;
+    return s.str();
+}
+
+std::string auto_mesh_scene(const std::string& path, const std::string& scene_dir) {
+    std::ostringstream s;
+    s << header(path);
+    s << kCameraAndLights;
+    s << "[[mesh]]\nname = " << quoted(std::filesystem::path(path).stem().string()) << "\nfile = "
+      << quoted(path_from(path, scene_dir)) << "\nmaterial = { model = \"pbr\", color = [0.75, 0.77, 0.82], roughness = 0.35 }\n\n";
+    s << kLights;
+    return s.str();
+}
+
+}  // namespace voxray

@@ -1,0 +1,133 @@
+// The automatic scene of `voxray render FILE` (issue 16): asserted on the rendered image -- the
+// air stays transparent and the dense material opaque -- for a two-material part, a signed
+// distance (material below the iso value) and a CT-like volume (air, soft tissue, a small dense
+// core: a translucent layer over an opaque one); and what counts as a volume, a mesh or a scene.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "voxray/core/error.h"
+#include "voxray/integrator/render.h"
+#include "voxray/scene/auto_scene.h"
+#include "voxray/scene/render_scene.h"
+
+namespace voxray {
+namespace {
+
+// A 64^3 grid of 0.5 mm voxels about the origin with value f(|x|).
+template <class F>
+Volume radial_volume(F&& f) {
+    GridGeometry g;
+    g.dims = Vec3i(64);
+    g.spacing = Vec3d(0.5);
+    g.origin = Vec3d(-15.75);
+    Volume v(g, VoxelType::f32);
+    float* d = v.data<float>();
+    for (int k = 0; k < 64; ++k)
+        for (int j = 0; j < 64; ++j)
+            for (int i = 0; i < 64; ++i) d[v.index(i, j, k)] = float(f(glm::length(g.world_from_index(Vec3d(i, j, k)))));
+    v.update_range();
+    return v;
+}
+
+// A smooth step from a (inside r) to b (outside), 0.5 mm wide: a scan's partial-volume edge.
+double edge(double r, double radius, double inside, double outside) {
+    const double t = 0.5 * (1.0 + std::tanh((r - radius) / 0.5));
+    return inside + (outside - inside) * t;
+}
+
+Film render_auto(const Volume& v, std::string* text_out = nullptr, SceneDesc* desc_out = nullptr) {
+    const std::string text = auto_volume_scene("scan.nrrd", v);
+    if (text_out) *text_out = text;
+    const SceneDesc desc = parse_scene(text, "<automatic scene>", {"film.width=48", "film.height=48"});
+    if (desc_out) *desc_out = desc;
+    std::vector<Volume> volumes;
+    volumes.push_back(v);
+    const RenderScene scene = build_scene(desc, std::move(volumes));
+    Film film(48, 48, AovSet{});
+    RenderOptions o;
+    o.quiet = true;
+    render(scene, film, o);
+    return film;
+}
+
+// The film's colour over the black background (its alpha is the background's, 1 everywhere).
+float brightness(const Film& f, int x, int y) {
+    const Vec4f c = f.rgba[f.pixel_index(x, y)];
+    return (c.r + c.g + c.b) / 3.f;
+}
+
+// Air: the corners look past the part through air only, and show the black background. The
+// material: the centre sees the part's shaded surface facing the headlight.
+void expect_air_clear_and_core_opaque(const Film& f, const char* what) {
+    const float corner = std::max({brightness(f, 0, 0), brightness(f, 47, 0), brightness(f, 0, 47), brightness(f, 47, 47)});
+    std::printf("%s: corner brightness %.4f, centre %.4f\n", what, corner, brightness(f, 24, 24));
+    EXPECT_LT(corner, 0.005f) << what << ": the air must stay transparent";
+    EXPECT_GT(brightness(f, 24, 24), 0.3f) << what << ": the material must be opaque and lit";
+}
+
+TEST(AutoScene, TwoMaterialPartIsOneOpaqueSurface) {
+    const Volume part = radial_volume([](double r) { return edge(r, 10.0, 1000.0, 0.0); });
+    std::string text;
+    expect_air_clear_and_core_opaque(render_auto(part, &text), "part");
+    EXPECT_NE(text.find("Two peaks: one surface at ISO-50"), std::string::npos) << text;
+    EXPECT_NE(text.find("the material lies above"), std::string::npos);
+}
+
+TEST(AutoScene, SignedDistanceHasItsMaterialBelow) {
+    const Volume sdf = radial_volume([](double r) { return std::clamp(r - 10.0, -2.0, 2.0); });
+    std::string text;
+    expect_air_clear_and_core_opaque(render_auto(sdf, &text), "signed distance");
+    EXPECT_NE(text.find("the material lies below"), std::string::npos) << text;
+}
+
+TEST(AutoScene, CtGetsATranslucentLayerOverAnOpaqueCore) {
+    // Air -1000, soft tissue 40 out to 12 mm, a dense core 1500 of 4 mm radius (a few voxels:
+    // no peak of its own, a tail above the soft peak).
+    const Volume ct = radial_volume([](double r) { return edge(r, 12.0, edge(r, 4.0, 1500.0, 40.0), -1000.0); });
+    std::string text;
+    SceneDesc desc;
+    const Film f = render_auto(ct, &text, &desc);
+    expect_air_clear_and_core_opaque(f, "CT");
+    EXPECT_NE(text.find("a CT"), std::string::npos) << text;
+    // The classification: air clear, soft tissue a faint layer, the dense core opaque.
+    ASSERT_TRUE(desc.volumes.size() == 1 && desc.volumes[0].opacity);
+    const OpacityClassifier& tf = *desc.volumes[0].opacity;
+    std::printf("CT: alpha %.3f at air, %.3f at soft tissue, %.3f at the core\n", tf(-1000.f, 0.f), tf(40.f, 0.f), tf(1500.f, 0.f));
+    EXPECT_EQ(tf(-1000.f, 0.f), 0.f);
+    EXPECT_GT(tf(40.f, 0.f), 0.0f);
+    EXPECT_LT(tf(40.f, 0.f), 0.1f);
+    EXPECT_GT(tf(1500.f, 0.f), 0.8f);
+    // Beside the core the soft layer shows: dimmer than the core, brighter than the air.
+    float layer = 0;
+    for (int x = 2; x < 14; ++x) layer = std::max(layer, brightness(f, x, 24));
+    std::printf("CT: the soft layer beside the core: brightness up to %.3f\n", layer);
+    EXPECT_GT(layer, 0.005f);
+    EXPECT_LT(layer, brightness(f, 24, 24));
+}
+
+TEST(AutoScene, InputKindByNameAndContent) {
+    EXPECT_EQ(input_kind("a/b/part.STL"), InputKind::mesh);
+    EXPECT_EQ(input_kind("x.ply.gz"), InputKind::mesh);
+    EXPECT_EQ(input_kind("ct.nhdr"), InputKind::volume);
+    EXPECT_EQ(input_kind("t1.nii.gz"), InputKind::volume);
+    EXPECT_EQ(input_kind("scene.toml"), InputKind::scene);
+    const auto dir = std::filesystem::temp_directory_path() / "voxray-auto-scene-test";
+    std::filesystem::create_directories(dir);
+    std::ofstream((dir / "my.scene").string()) << "# a scene\n[film]\nwidth = 8\n";
+    std::ofstream((dir / "scan.dat").string()) << "\x01\x02\x03 binary";
+    EXPECT_EQ(input_kind((dir / "my.scene").string()), InputKind::scene);
+    try {
+        input_kind((dir / "scan.dat").string());
+        ADD_FAILURE() << "a file of no known kind must be an error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("volumes .nrrd .nhdr"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("meshes .stl"), std::string::npos) << e.what();
+    }
+    std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace voxray
