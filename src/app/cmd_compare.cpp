@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "command_echo.h"
 #include "option_values.h"
 #include "voxray/analysis/compare/compare.h"
 #include "voxray/analysis/compare/compare_report.h"
@@ -200,13 +201,7 @@ Command add_compare_command(CLI::App& root, GlobalOptions& global) {
     sub->add_flag("-q,--quiet", global.quiet, "No output unless there is an error");
     return Command{sub, [a, &global, sub] {
                        a->argv = {"voxray", "compare", a->volume, a->mesh, "-o", a->output};
-                       for (const CLI::Option* opt : sub->get_options())
-                           if (opt->count() && !opt->get_lnames().empty()) {
-                               const std::string n = opt->get_lnames()[0];
-                               if (n == "output" || n == "help" || n == "json" || n == "quiet") continue;
-                               a->argv.push_back("--" + n);
-                               if (opt->get_expected_min() != 0) a->argv.push_back(opt->as<std::string>());  // not after a flag
-                           }
+                       append_given_options(*sub, a->argv);
                        return run_compare_command(*a, global);
                    }};
 }

@@ -13,6 +13,7 @@
 
 #include "voxray/analysis/porosity/porosity.h"
 #include "voxray/analysis/porosity/porosity_report.h"
+#include "command_echo.h"
 #include "voxray/app/commands.h"
 #include "voxray/core/error.h"
 #include "voxray/volume/io/read_volume.h"
@@ -136,13 +137,7 @@ Command add_porosity_command(CLI::App& root, GlobalOptions& global) {
     sub->add_flag("-q,--quiet", global.quiet, "No output unless there is an error");
     return Command{sub, [a, &global, sub] {
                        a->argv = {"voxray", "porosity", a->volume, "-o", a->output};
-                       for (const CLI::Option* opt : sub->get_options())
-                           if (opt->count() && !opt->get_lnames().empty()) {
-                               const std::string n = opt->get_lnames()[0];
-                               if (n == "output" || n == "help" || n == "json" || n == "quiet") continue;
-                               a->argv.push_back("--" + n);
-                               if (opt->get_expected_min() != 0) a->argv.push_back(opt->as<std::string>());  // not after a flag
-                           }
+                       append_given_options(*sub, a->argv);
                        return run_porosity_command(*a, global);
                    }};
 }

@@ -13,6 +13,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "command_echo.h"
 #include "option_values.h"
 #include "voxray/analysis/thickness/thickness.h"
 #include "voxray/analysis/thickness/thickness_report.h"
@@ -186,13 +187,7 @@ Command add_thickness_command(CLI::App& root, GlobalOptions& global) {
     sub->add_flag("-q,--quiet", global.quiet, "No output unless there is an error");
     return Command{sub, [a, &global, sub] {
                        a->argv = {"voxray", "thickness", a->input, "-o", a->output};
-                       for (const CLI::Option* opt : sub->get_options())
-                           if (opt->count() && !opt->get_lnames().empty()) {
-                               const std::string n = opt->get_lnames()[0];
-                               if (n == "output" || n == "help" || n == "json" || n == "quiet") continue;
-                               a->argv.push_back("--" + n);
-                               if (opt->get_expected_min() != 0) a->argv.push_back(opt->as<std::string>());  // not after a flag
-                           }
+                       append_given_options(*sub, a->argv);
                        return run_thickness_command(*a, global);
                    }};
 }
