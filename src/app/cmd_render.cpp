@@ -40,6 +40,7 @@ struct RenderArgs {
     bool stats = false;
     double max_memory_gib = 16.0;
     std::string save_scene;  // the automatic scene, as rendered
+    std::string mode;        // render.mode; "path" also writes the automatic scene for the path tracer
 };
 
 double since(std::chrono::steady_clock::time_point t) {
@@ -54,6 +55,9 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
     if (args.width) overrides.push_back("film.width=" + std::to_string(args.width));
     if (args.height) overrides.push_back("film.height=" + std::to_string(args.height));
     if (args.spp) overrides.push_back("film.spp=" + std::to_string(args.spp));
+    // First, so that a --set render.mode=... given as well wins.
+    if (!args.mode.empty()) overrides.insert(overrides.begin(), "render.mode=\"" + args.mode + "\"");
+    const AutoRender integrator = args.mode == "path" ? AutoRender::path : AutoRender::ray_cast;
 
     // Ctrl-C from here on stops cleanly: before rendering nothing is written, during rendering
     // the finished tiles are saved under a .partial name.
@@ -71,9 +75,9 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
     std::string auto_text;
     if (kind == InputKind::volume) {
         volumes.push_back(read_volume(args.scene, read_options));
-        auto_text = auto_volume_scene(args.scene, volumes.back());
+        auto_text = auto_volume_scene(args.scene, volumes.back(), "", integrator);
     } else if (kind == InputKind::mesh) {
-        auto_text = auto_mesh_scene(args.scene);
+        auto_text = auto_mesh_scene(args.scene, "", integrator);
     }
     SceneDesc desc = kind != InputKind::scene ? parse_scene(auto_text, "<automatic scene for " + args.scene + ">", overrides)
                      : args.scene.empty()     ? parse_scene(default_scene_text(), "<default scene>", overrides)
@@ -82,8 +86,8 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
         const std::string dir = std::filesystem::path(args.save_scene).parent_path().string();
         if (!dir.empty()) std::filesystem::create_directories(dir);
         write_text_atomically(args.save_scene, kind == InputKind::volume
-                                                   ? auto_volume_scene(args.scene, volumes.back(), dir)
-                                                   : auto_mesh_scene(args.scene, dir));
+                                                   ? auto_volume_scene(args.scene, volumes.back(), dir, integrator)
+                                                   : auto_mesh_scene(args.scene, dir, integrator));
     }
     const double parse_s = since(t_parse);
     RenderScene scene = volumes.empty() ? build_scene(desc, read_options) : build_scene(desc, std::move(volumes), nullptr, read_options);
@@ -211,6 +215,9 @@ Command add_render_command(CLI::App& root, GlobalOptions& global) {
     sub->add_option("scene", args->scene,
                     "Scene file (TOML; docs/scene-format.md), or a volume or mesh to look at with an automatic scene")
         ->check(CLI::ExistingFile);
+    sub->add_option("--mode", args->mode,
+                    "Integrator (render.mode): dvr, path, mip, isosurface, ... (docs/scene-format.md); with a volume or "
+                    "mesh, path also writes the automatic scene for the path tracer (a medium, a key light and a sky)");
     sub->add_option("--save-scene", args->save_scene, "With a volume or mesh: write the automatic scene as TOML to edit");
     sub->add_option("-o,--output", args->output, "Output image: .png/.tif/.jpg (display-referred) or .exr (linear + AOVs)")
         ->capture_default_str();

@@ -19,19 +19,21 @@ namespace {
 struct SceneArgs {
     std::string input, output;
     double max_memory_gib = 16.0;
+    bool path = false;
 };
 
 int run_scene_command(const SceneArgs& a, const GlobalOptions& global) {
     const InputKind kind = input_kind(a.input);
     if (kind == InputKind::scene) throw Error(a.input + " is a scene already: voxray scene makes one for a volume or a mesh");
     const std::string dir = a.output.empty() ? "" : std::filesystem::path(a.output).parent_path().string();
+    const AutoRender integrator = a.path ? AutoRender::path : AutoRender::ray_cast;
     std::string text;
     if (kind == InputKind::volume) {
         VolumeReadOptions ro;
         ro.memory_cap_bytes = uint64_t(a.max_memory_gib * double(uint64_t(1) << 30));
-        text = auto_volume_scene(a.input, read_volume(a.input, ro), dir);
+        text = auto_volume_scene(a.input, read_volume(a.input, ro), dir, integrator);
     } else {
-        text = auto_mesh_scene(a.input, dir);
+        text = auto_mesh_scene(a.input, dir, integrator);
     }
     if (a.output.empty()) {
         std::cout << text;
@@ -52,6 +54,7 @@ Command add_scene_command(CLI::App& root, GlobalOptions& global) {
         ->required()
         ->check(CLI::ExistingFile);
     sub->add_option("-o,--output", a->output, "Scene file to write (default: stdout)");
+    sub->add_flag("--path", a->path, "The scene for the path tracer (voxray render FILE --mode path)");
     sub->add_option("--max-memory", a->max_memory_gib, "Refuse volumes larger than this many GiB")->capture_default_str();
     sub->add_flag("-q,--quiet", global.quiet, "No output unless there is an error");
     return Command{sub, [a, &global] { return run_scene_command(*a, global); }};

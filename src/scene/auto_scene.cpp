@@ -63,15 +63,32 @@ std::string header(const std::string& what) {
     return buf;
 }
 
-const char* kCameraAndLights =
-    "[film]\nwidth = 640\nheight = 480\n\n"
-    "[camera]\n"
-    "# An oblique view from the front (LPS: -y is anterior), z up.\n"
-    "fov = 30\nview_dir = [0.45, 1.0, -0.35]\nup = [0, 0, 1]\n\n";
+// The film, the camera and, path traced, the integrator's settings.
+std::string film_and_camera(AutoRender how) {
+    std::string s = "[film]\nwidth = 640\nheight = 480\n";
+    if (how == AutoRender::path) s += "spp = 64    # enough to judge the look; raise it for a still\n";
+    s += "\n[camera]\n"
+         "# An oblique view from the front (LPS: -y is anterior), z up.\n"
+         "fov = 30\nview_dir = [0.45, 1.0, -0.35]\nup = [0, 0, 1]\n\n";
+    if (how == AutoRender::path) s += "[render]\nmode = \"path\"\n\n[render.path]\nmax_depth = 8\n\n";
+    return s;
+}
 
 const char* kLights =
     "[[light]]\ntype = \"headlight\"\nintensity = 0.8\n\n"
     "[[light]]\ntype = \"ambient\"\nintensity = 0.25\n";
+
+// A key light from the camera's upper left (the camera looks along [0.45, 1, -0.35], z up;
+// this direction travels to its right, away and down) for shadows that show the shape, and a
+// sky that fills them without being seen.
+const char* kPathLights =
+    "[[light]]\ntype = \"directional\"\ndirection = [0.65, 0.35, -0.68]\nintensity = 2.0\n\n"
+    "[[light]]\ntype = \"ambient\"\nintensity = 0.3\n";
+
+// The classified volume as a medium: a strong gradient (a surface) scatters by a BRDF about
+// the gradient (Kroes et al.'s hybrid scattering), elsewhere a slightly forward phase function.
+const char* kPathMedium =
+    "[volume.medium]\nsurface_scattering = 30\nsurface_roughness = 0.45\nphase = \"henyey-greenstein\"\ng = 0.2\n\n";
 
 }  // namespace
 
@@ -95,11 +112,11 @@ InputKind input_kind(const std::string& path) {
                        ".nii.gz .tif .tiff, meshes .stl .obj .ply .3mf (also .gz)");
 }
 
-std::string auto_volume_scene(const std::string& path, const Volume& volume, const std::string& scene_dir) {
+std::string auto_volume_scene(const std::string& path, const Volume& volume, const std::string& scene_dir, AutoRender integrator) {
     const double lo = volume.min_value(), hi = volume.max_value();
     std::ostringstream s;
     s << header(path);
-    s << kCameraAndLights;
+    s << film_and_camera(integrator);
     s << "[[volume]]\nname = " << quoted(std::filesystem::path(path).stem().string()) << "\nfile = "
       << quoted(path_from(path, scene_dir)) << "\nstep = 0.5\n\n";
     std::vector<HistogramPeak> peaks;
@@ -167,17 +184,18 @@ std::string auto_volume_scene(const std::string& path, const Volume& volume, con
         s << "# Fewer than two peaks (" << how << "): voxray's default ramp on the value range\n"
           << "# (transparent below 30 % of it, rising to alpha 0.6 at the top).\n\n";
     }
-    s << kLights;
+    if (integrator == AutoRender::path) s << kPathMedium;
+    s << (integrator == AutoRender::path ? kPathLights : kLights);
     return s.str();
 }
 
-std::string auto_mesh_scene(const std::string& path, const std::string& scene_dir) {
+std::string auto_mesh_scene(const std::string& path, const std::string& scene_dir, AutoRender integrator) {
     std::ostringstream s;
     s << header(path);
-    s << kCameraAndLights;
+    s << film_and_camera(integrator);
     s << "[[mesh]]\nname = " << quoted(std::filesystem::path(path).stem().string()) << "\nfile = "
       << quoted(path_from(path, scene_dir)) << "\nmaterial = { model = \"pbr\", color = [0.75, 0.77, 0.82], roughness = 0.35 }\n\n";
-    s << kLights;
+    s << (integrator == AutoRender::path ? kPathLights : kLights);
     return s.str();
 }
 

@@ -150,6 +150,15 @@ check "render MESH draws it" bash -c "
 check "render of a file voxray does not read names what it reads" bash -c "
   printf '\\001\\002binary' > scan.dat; '$voxray' render scan.dat -o x.png 2> err.txt; test \$? -eq 1 &&
   grep -q 'volumes .nrrd .nhdr' err.txt && grep -q 'meshes .stl' err.txt"
+check "render VOLUME --mode path path-traces the automatic scene, and voxray scene --path writes it" bash -c "
+  '$voxray' render look.nrrd --mode path --spp 4 --width 32 --height 32 -q -o p.png --save-scene kept/look-path.toml &&
+  grep -q 'mode = \"path\"' kept/look-path.toml && grep -q '\[volume.medium\]' kept/look-path.toml &&
+  '$voxray' scene look.nrrd --path -q -o scenes-out/look-path.toml && grep -q 'spp = 64' scenes-out/look-path.toml"
+check "render MESH --mode path" bash -c "
+  '$voxray' render look.stl --mode path --spp 2 --width 32 --height 32 -q -o mp.png && test -s mp.png"
+check "--mode on a scene file overrides render.mode; an unknown mode names the known ones" bash -c "
+  '$voxray' render scenes-out/look.toml --mode mip --width 32 --height 32 -q -o mip.png && test -s mip.png &&
+  ! '$voxray' render scenes-out/look.toml --mode fancy -o f.png 2> err.txt && grep -q 'isosurface' err.txt"
 check "--save-scene on a scene file is refused" bash -c "
   '$voxray' render scenes-out/look.toml --save-scene y.toml -o y.png 2> err.txt; test \$? -eq 1 && grep -q 'is a scene already' err.txt"
 

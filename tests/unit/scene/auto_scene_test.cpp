@@ -38,8 +38,9 @@ double edge(double r, double radius, double inside, double outside) {
     return inside + (outside - inside) * t;
 }
 
-Film render_auto(const Volume& v, std::string* text_out = nullptr, SceneDesc* desc_out = nullptr) {
-    const std::string text = auto_volume_scene("scan.nrrd", v);
+Film render_auto(const Volume& v, std::string* text_out = nullptr, SceneDesc* desc_out = nullptr,
+                 AutoRender integrator = AutoRender::ray_cast) {
+    const std::string text = auto_volume_scene("scan.nrrd", v, "", integrator);
     if (text_out) *text_out = text;
     const SceneDesc desc = parse_scene(text, "<automatic scene>", {"film.width=48", "film.height=48"});
     if (desc_out) *desc_out = desc;
@@ -106,6 +107,30 @@ TEST(AutoScene, CtGetsATranslucentLayerOverAnOpaqueCore) {
     std::printf("CT: the soft layer beside the core: brightness up to %.3f\n", layer);
     EXPECT_GT(layer, 0.005f);
     EXPECT_LT(layer, brightness(f, 24, 24));
+}
+
+// Path traced: the same classification as a medium under a key light and a sky. The corners
+// see the unlit background through air; the centre the lit material (surface-like scattering on
+// the dense surface). 64 spp of a 48^2 film: the centre pixel's noise is a few per cent, far
+// below the margins asserted.
+TEST(AutoScene, PathTracedLookKeepsAirClearAndMaterialLit) {
+    const Volume part = radial_volume([](double r) { return edge(r, 10.0, 1000.0, 0.0); });
+    const Volume ct = radial_volume([](double r) { return edge(r, 12.0, edge(r, 4.0, 1500.0, 40.0), -1000.0); });
+    for (const Volume* v : {&part, &ct}) {
+        std::string text;
+        SceneDesc desc;
+        const Film f = render_auto(*v, &text, &desc, AutoRender::path);
+        EXPECT_EQ(desc.render.mode, RayMode::path);
+        EXPECT_NE(text.find("[volume.medium]"), std::string::npos) << text;
+        // The centre: the mean of a 5x5 block (Monte Carlo noise averages down).
+        float centre = 0;
+        for (int y = 22; y < 27; ++y)
+            for (int x = 22; x < 27; ++x) centre += brightness(f, x, y) / 25.f;
+        const float corner = std::max({brightness(f, 0, 0), brightness(f, 47, 0), brightness(f, 0, 47), brightness(f, 47, 47)});
+        std::printf("%s path traced: corner %.4f, centre %.4f\n", v == &part ? "part" : "CT", corner, centre);
+        EXPECT_LT(corner, 0.005f) << "the air must stay transparent";
+        EXPECT_GT(centre, 0.2f) << "the material must be opaque and lit";
+    }
 }
 
 TEST(AutoScene, InputKindByNameAndContent) {
