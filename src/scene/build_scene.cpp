@@ -5,6 +5,7 @@
 #include "build_fields.h"
 #include "build_surfaces.h"
 #include "voxray/scene/render_scene.h"
+#include "voxray/core/seconds_since.h"
 #include "voxray/volume/filters/volume_filters.h"
 #include "voxray/volume/io/read_volume.h"
 #include "voxray/volume/gradient_statistics.h"
@@ -12,10 +13,6 @@
 namespace voxray {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 Volume load_volume(const SceneDesc& desc, const VolumeDesc& d, const VolumeReadOptions& base,
                    std::vector<std::string>& warnings) {

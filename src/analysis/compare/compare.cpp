@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "voxray/core/seconds_since.h"
 #include "voxray/analysis/compare/global_alignment.h"
 #include "voxray/analysis/compare/icp.h"
 #include "voxray/analysis/compare/iso_threshold.h"
@@ -16,10 +17,6 @@
 namespace voxray {
 
 namespace {
-
-double since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // The field at the mesh's vertices that lie in the grid (for --iso auto's choice of peaks).
 std::vector<float> values_at(const Volume& volume, const TriangleMesh& mesh) {
@@ -175,7 +172,7 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
     // Closed at the grid boundary so the overlap and signs are well defined; the caps are not
     // the scan's surface, so iso samples on them are left out below.
     r.iso_surface = extract_isosurface(volume, io, &r.iso_stats);
-    r.seconds.iso = since(t0);
+    r.seconds.iso = seconds_since(t0);
     if (r.iso_surface.triangles.empty())
         throw Error("compare: the volume has no iso-surface at " + std::to_string(r.iso) + " (value range " +
                     std::to_string(volume.min_value()) + " .. " + std::to_string(volume.max_value()) + ")");
@@ -187,11 +184,11 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
 
     t0 = std::chrono::steady_clock::now();
     const MeshBvh iso_bvh(borrowed(r.iso_surface), BvhQuality::medium);
-    r.seconds.bvh = since(t0);
+    r.seconds.bvh = seconds_since(t0);
     if (o.align != Alignment::none) {
         t0 = std::chrono::steady_clock::now();
         align_mesh(r, *field_holder, iso_bvh, h, o);
-        r.seconds.align = since(t0);
+        r.seconds.align = seconds_since(t0);
         if (r.polarity.detected) {
             const Polarity again = material_polarity(volume, r.mesh, r.iso, MaterialSide::detect);
             if (again.material_below != r.polarity.material_below) {
@@ -221,21 +218,21 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
     for (const SurfaceSample& s : r.iso_samples)
         if (field.inside_grid(s.point)) on_scan.push_back(s);
     r.iso_samples.swap(on_scan);
-    r.seconds.sampling = since(t0);
+    r.seconds.sampling = seconds_since(t0);
 
     DeviationOptions dopt;
     dopt.search_mm = o.search_mm > 0 ? o.search_mm : 10.0 * h;
     dopt.quiet = o.quiet;
     t0 = std::chrono::steady_clock::now();
     const MeshBvh mesh_bvh(borrowed(r.mesh), BvhQuality::medium);
-    r.seconds.bvh += since(t0);
+    r.seconds.bvh += seconds_since(t0);
 
     t0 = std::chrono::steady_clock::now();
     r.mesh_to_iso = mesh_to_iso(r.mesh_samples, field, iso_bvh, dopt);
-    r.seconds.mesh_to_iso = since(t0);
+    r.seconds.mesh_to_iso = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
     r.iso_to_mesh = iso_to_mesh(r.iso_samples, field, mesh_bvh, dopt);
-    r.seconds.iso_to_mesh = since(t0);
+    r.seconds.iso_to_mesh = seconds_since(t0);
 
     t0 = std::chrono::steady_clock::now();
     r.mesh_stats = deviation_stats(r.mesh_samples, r.mesh_to_iso, o.tolerance_mm);
@@ -244,15 +241,15 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
     r.vertex_deviation.assign(r.mesh.positions.size(), std::numeric_limits<float>::quiet_NaN());
     for (size_t i = 0; i < r.mesh_samples.size(); ++i)
         if (r.mesh_samples[i].vertex >= 0) r.vertex_deviation[size_t(r.mesh_samples[i].vertex)] = r.mesh_to_iso[i].distance;
-    r.seconds.statistics = since(t0);
+    r.seconds.statistics = seconds_since(t0);
 
     t0 = std::chrono::steady_clock::now();
     r.regions = deviation_regions(r.mesh, r.vertex_deviation, o.tolerance_mm);
-    r.seconds.regions = since(t0);
+    r.seconds.regions = seconds_since(t0);
     if (o.overlap) {
         t0 = std::chrono::steady_clock::now();
         r.overlap = volume_overlap(volume, r.iso, mesh_bvh, r.polarity.material_below);
-        r.seconds.overlap = since(t0);
+        r.seconds.overlap = seconds_since(t0);
     }
 
     const double w1 = within_with_no_data(r.mesh_stats), w2 = within_with_no_data(r.iso_stats_dev);

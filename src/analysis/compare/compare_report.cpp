@@ -13,6 +13,8 @@
 #include <nlohmann/json.hpp>
 #include <zlib.h>
 
+#include "voxray/report/number_text.h"
+#include "voxray/core/seconds_since.h"
 #include "voxray/core/atomic_file.h"
 #include "voxray/core/error.h"
 #include "voxray/core/progress.h"
@@ -28,20 +30,12 @@ namespace voxray {
 
 namespace {
 
+using report::fmt;
+using report::mm;
+using report::percent;
+
 namespace fs = std::filesystem;
 
-double since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-std::string fmt(double v, int digits = 4) {
-    if (!std::isfinite(v)) return "n/a";
-    char s[64];
-    std::snprintf(s, sizeof s, "%.*g", digits, v);
-    return s;
-}
-std::string mm(double v) { return std::isfinite(v) ? fmt(v, 4) + " mm" : "n/a"; }
-std::string percent(double f) { return std::isfinite(f) ? fmt(100.0 * f, 4) + " %" : "n/a"; }
 
 // The colour map's symmetric range: wide enough for the bulk of the deviations (1st..99th
 // percentile) and never narrower than twice the tolerance, so the band is visible.
@@ -351,7 +345,7 @@ CompareReportFiles write_compare_report(const CompareResult& r, Volume&& volume,
                         "mesh over the semi-transparent volume (oblique view)"};
         progress.advance();
     }
-    files.render_seconds = since(t0);
+    files.render_seconds = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
 
     const std::string json = compare_json(r, in);
@@ -442,7 +436,7 @@ CompareReportFiles write_compare_report(const CompareResult& r, Volume&& volume,
     files.written.push_back(path("report.html"));
     progress.advance();
     progress.finish();
-    files.write_seconds = since(t0);
+    files.write_seconds = seconds_since(t0);
     return files;
 }
 

@@ -22,6 +22,7 @@
 #include <tbb/parallel_for.h>
 
 #include "cube_polygons.h"
+#include "voxray/core/seconds_since.h"
 #include "voxray/analysis/iso_field.h"
 #include "voxray/core/progress.h"
 #include "voxray/volume/volume.h"
@@ -228,10 +229,6 @@ private:
     float m_iso;
     float m_sign;  // -1 with material below the iso value: the grid is read as -(value - iso)
 };
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 }  // namespace
 

@@ -8,6 +8,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "voxray/core/seconds_since.h"
 #include "voxray/analysis/compare/iso_threshold.h"
 #include "voxray/analysis/porosity/phase_labels.h"
 #include "voxray/analysis/porosity/phase_measures.h"
@@ -18,10 +19,6 @@
 namespace voxray {
 
 namespace {
-
-double since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 std::string num(double v) {
     std::ostringstream s;
@@ -48,7 +45,7 @@ PhaseOutcome measure_phase(const Volume& volume, const PhaseLabels& labels, cons
     mo.subsamples = o.subsamples;
     mo.quiet = o.quiet;
     const std::vector<ComponentMoments> moments = measure_components(volume, labels, mo);
-    measure_s += since(t0);
+    measure_s += seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
     std::vector<uint32_t> kept;
     for (uint32_t c = 0; c < labels.components(); ++c) {
@@ -89,7 +86,7 @@ PhaseOutcome measure_phase(const Volume& volume, const PhaseLabels& labels, cons
     // Largest first; ties (equal volumes) by position in scan order, so the order is stable.
     std::stable_sort(out.kept.begin(), out.kept.end(), [](const PoreMeasure& a, const PoreMeasure& b) { return a.volume_mm3 > b.volume_mm3; });
     for (size_t n = 0; n < out.kept.size(); ++n) out.kept[n].id = int(n + 1);
-    surface_s += since(t0);
+    surface_s += seconds_since(t0);
     return out;
 }
 
@@ -127,16 +124,16 @@ PorosityResult run_porosity(const Volume& volume, const PorosityOptions& o) {
             throw Error("porosity: the inclusion threshold " + num(*o.inclusion_threshold) + " must lie above the iso value " + num(r.iso));
         r.inclusion_threshold = o.inclusion_threshold;
     }
-    r.seconds.iso = since(t0);
+    r.seconds.iso = seconds_since(t0);
 
     t0 = std::chrono::steady_clock::now();
     auto voids_ptr = std::make_shared<const PhaseLabels>(label_phase(volume, float(r.iso), Phase::below));
     const PhaseLabels& voids = *voids_ptr;
     r.void_labels = voids_ptr;
-    r.seconds.labels = since(t0);
+    r.seconds.labels = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
     const OuterSurface outer(volume, voids);
-    r.seconds.surfaces += since(t0);
+    r.seconds.surfaces += seconds_since(t0);
     r.outer_surface_points = double(outer.points());
     const PhaseOutcome pv = measure_phase(volume, voids, o, r.min_volume_mm3, &outer, r.seconds.measures, r.seconds.surfaces);
     r.pores = pv.kept;
@@ -160,7 +157,7 @@ PorosityResult run_porosity(const Volume& volume, const PorosityOptions& o) {
         auto dense_ptr = std::make_shared<const PhaseLabels>(label_phase(volume, float(*r.inclusion_threshold), Phase::above));
         const PhaseLabels& dense = *dense_ptr;
         r.inclusion_labels = dense_ptr;
-        r.seconds.labels += since(t0);
+        r.seconds.labels += seconds_since(t0);
         const PhaseOutcome pi = measure_phase(volume, dense, o, r.min_volume_mm3, &outer, r.seconds.measures, r.seconds.surfaces);
         r.inclusions = pi.kept;
         r.small_inclusions = pi.small;
@@ -171,7 +168,7 @@ PorosityResult run_porosity(const Volume& volume, const PorosityOptions& o) {
                               "not counted as inclusions");
     }
     if (o.max_porosity) r.pass = r.porosity <= *o.max_porosity;
-    r.seconds.total = since(start);
+    r.seconds.total = seconds_since(start);
     return r;
 }
 

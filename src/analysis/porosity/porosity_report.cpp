@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "voxray/report/number_text.h"
+#include "voxray/core/seconds_since.h"
 #include "voxray/core/atomic_file.h"
 #include "voxray/core/error.h"
 #include "voxray/core/progress.h"
@@ -26,25 +28,12 @@ namespace voxray {
 
 namespace {
 
+using report::fmt;
+using report::percent;
+using report::point_text;
+
 namespace fs = std::filesystem;
 
-double since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-std::string fmt(double v, int digits = 4) {
-    if (!std::isfinite(v)) return "n/a";
-    char s[64];
-    std::snprintf(s, sizeof s, "%.*g", digits, v);
-    return s;
-}
-// "(x, y, z)" (built in a stream: GCC 12's -Wrestrict misfires on a chain of string +).
-std::string point(const Vec3d& p) {
-    std::ostringstream s;
-    s << "(" << fmt(p.x, 5) << ", " << fmt(p.y, 5) << ", " << fmt(p.z, 5) << ")";
-    return s.str();
-}
-std::string percent(double f) { return std::isfinite(f) ? fmt(100.0 * f, 4) + " %" : "n/a"; }
 nlohmann::json finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
 nlohmann::json pores_json(const std::vector<PoreMeasure>& pores) {
@@ -242,7 +231,7 @@ PorosityReportFiles write_porosity_report(const PorosityResult& r, const Volume&
     write_pores_csv(r, path("pores.csv"));
     files.written.push_back(path("pores.csv"));
     progress.advance();
-    files.write_seconds += since(t0);
+    files.write_seconds += seconds_since(t0);
 
     // The render: pores coloured by size inside the translucent part.
     double dmin = 0, dmax = 0;
@@ -282,7 +271,7 @@ PorosityReportFiles write_porosity_report(const PorosityResult& r, const Volume&
                         "volume render: pores coloured by equivalent diameter (blue smallest, yellow, red largest)" +
                             std::string(r.inclusion_threshold ? ", inclusions magenta" : "") + ", inside the translucent part"};
         progress.advance();
-        files.render_seconds = since(t0);
+        files.render_seconds = seconds_since(t0);
     }
 
     t0 = std::chrono::steady_clock::now();
@@ -351,7 +340,7 @@ PorosityReportFiles write_porosity_report(const PorosityResult& r, const Volume&
         for (size_t n = 0; n < ps.size() && n < 25; ++n) {
             const PoreMeasure& p = ps[n];
             t.push_back({std::to_string(p.id), fmt(p.volume_mm3, 5), fmt(p.equivalent_diameter_mm, 4), fmt(p.sphericity, 3),
-                         point(p.centroid),
+                         point_text(p.centroid),
                          fmt(p.distance_to_surface_mm, 4), std::to_string(p.voxels)});
         }
         page.table({"#", "volume (mm³)", "diameter (mm)", "sphericity", "centroid (mm)", "to surface (mm)", "voxels"}, t,
@@ -375,7 +364,7 @@ PorosityReportFiles write_porosity_report(const PorosityResult& r, const Volume&
     files.written.push_back(path("report.html"));
     progress.advance();
     progress.finish();
-    files.write_seconds += since(t0);
+    files.write_seconds += seconds_since(t0);
     return files;
 }
 

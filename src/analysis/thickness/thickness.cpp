@@ -12,6 +12,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "voxray/core/seconds_since.h"
 #include "voxray/analysis/compare/iso_threshold.h"
 #include "voxray/analysis/iso_field.h"
 #include "voxray/analysis/thickness/wall_probe.h"
@@ -26,10 +27,6 @@ namespace voxray {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-double since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // Thickness is only defined for a solid: a closed, consistently wound surface.
 void require_solid(TriangleMesh& mesh, std::vector<std::string>& notes) {
@@ -151,7 +148,7 @@ void summarise(ThicknessResult& r, const ThicknessOptions& o) {
         }
     const std::vector<double>& v = r.chosen(o.method);
     std::tie(r.min_mm, r.min_at) = thickness_minimum(r, v);
-    r.seconds.statistics = since(t0);
+    r.seconds.statistics = seconds_since(t0);
     const ThicknessStats& s = r.chosen_stats(o.method);
     if (s.points > s.with_data) {
         std::ostringstream m;
@@ -172,7 +169,7 @@ void summarise(ThicknessResult& r, const ThicknessOptions& o) {
     if (o.min_wall_mm) {
         t0 = std::chrono::steady_clock::now();
         r.regions = thin_regions(r.surface, r.points, v, *o.min_wall_mm, o.max_regions, &r.total_regions);
-        r.seconds.regions = since(t0);
+        r.seconds.regions = seconds_since(t0);
         if (s.with_data == 0) throw Error("thickness: no point of the surface could be measured");
         r.pass = !(r.min_mm < *o.min_wall_mm);
     }
@@ -199,11 +196,11 @@ ThicknessResult run_thickness(const TriangleMesh& mesh, const ThicknessOptions& 
     auto t0 = std::chrono::steady_clock::now();
     const MeshBvh bvh(borrowed(r.surface), BvhQuality::medium);
     turn_inward_pieces(r.surface, bvh, r.notes);
-    r.seconds.bvh = since(t0);
+    r.seconds.bvh = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
     r.samples_per_mm2 = o.samples_per_mm2 > 0 ? o.samples_per_mm2 : 200000.0 / r.area_mm2;
     r.points = thickness_points(r.surface, r.samples_per_mm2, o.seed);
-    r.seconds.points = since(t0);
+    r.seconds.points = seconds_since(t0);
     const double diagonal = glm::length(Vec3d(r.surface.bounds().extent()));
     WallProbe probe;
     probe.surface = &bvh;
@@ -212,7 +209,7 @@ ThicknessResult run_thickness(const TriangleMesh& mesh, const ThicknessOptions& 
     probe.max_opening_deg = o.max_opening_deg;
     t0 = std::chrono::steady_clock::now();
     measure(r, probe, o);
-    r.seconds.measure = since(t0);
+    r.seconds.measure = seconds_since(t0);
     summarise(r, o);
     return r;
 }
@@ -246,13 +243,13 @@ ThicknessResult run_thickness(const Volume& volume_in, const ThicknessOptions& o
     io.material_below = below;
     io.quiet = o.quiet;
     r.surface = extract_isosurface(volume_in, io, &r.iso_stats);
-    r.seconds.iso = since(t0);
+    r.seconds.iso = seconds_since(t0);
     if (r.surface.triangles.empty() || r.iso_stats.cap_vertices >= r.iso_stats.vertices)
         throw Error("thickness: the volume has no iso-surface at " + std::to_string(r.iso) + " (value range " +
                     std::to_string(volume_in.min_value()) + " .. " + std::to_string(volume_in.max_value()) + ")");
     t0 = std::chrono::steady_clock::now();
     const MeshBvh bvh(borrowed(r.surface), BvhQuality::medium);
-    r.seconds.bvh = since(t0);
+    r.seconds.bvh = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
     r.samples_per_mm2 = o.samples_per_mm2 > 0 ? o.samples_per_mm2 : 1.0 / (r.voxel_mm * r.voxel_mm);
     r.points = thickness_points(r.surface, r.samples_per_mm2, o.seed, &field);
@@ -262,7 +259,7 @@ ThicknessResult run_thickness(const Volume& volume_in, const ThicknessOptions& o
         const Vec3d a(r.surface.positions[t.x]), b(r.surface.positions[t.y]), c(r.surface.positions[t.z]);
         if (field.inside_grid((a + b + c) / 3.0)) r.area_mm2 += 0.5 * glm::length(glm::cross(b - a, c - a));
     }
-    r.seconds.points = since(t0);
+    r.seconds.points = seconds_since(t0);
     if (r.iso_stats.cap_vertices > 0)
         r.notes.push_back("the iso-surface leaves the grid; it is closed there by caps half a voxel beyond the outermost "
                           "samples, which are not measured, and walls cut by the grid's boundary have no far side there");
@@ -274,7 +271,7 @@ ThicknessResult run_thickness(const Volume& volume_in, const ThicknessOptions& o
     probe.max_opening_deg = o.max_opening_deg;
     t0 = std::chrono::steady_clock::now();
     measure(r, probe, o);
-    r.seconds.measure = since(t0);
+    r.seconds.measure = seconds_since(t0);
     summarise(r, o);
     return r;
 }

@@ -12,6 +12,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "voxray/report/number_text.h"
+#include "voxray/core/seconds_since.h"
 #include "voxray/core/atomic_file.h"
 #include "voxray/core/error.h"
 #include "voxray/core/progress.h"
@@ -27,21 +29,13 @@ namespace voxray {
 
 namespace {
 
+using report::fmt;
+using report::mm;
+using report::percent;
+using report::point_text;
+
 namespace fs = std::filesystem;
 
-double since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-std::string fmt(double v, int digits = 4) {
-    if (!std::isfinite(v)) return "n/a";
-    char s[64];
-    std::snprintf(s, sizeof s, "%.*g", digits, v);
-    return s;
-}
-std::string mm(double v) { return std::isfinite(v) ? fmt(v, 4) + " mm" : "n/a"; }
-std::string percent(double f) { return std::isfinite(f) ? fmt(100.0 * f, 4) + " %" : "n/a"; }
-std::string point_text(const Vec3d& p) { return "(" + fmt(p.x, 5) + ", " + fmt(p.y, 5) + ", " + fmt(p.z, 5) + ")"; }
 
 const Vec3f kThinLinear{0.80f, 0.03f, 0.03f};  // thinner than min wall, in the renders
 const char* kThinCss = "rgb(231,49,49)";        // the same in sRGB
@@ -217,7 +211,7 @@ ThicknessReportFiles write_thickness_report(const ThicknessResult& r, const Thic
         view_images.push_back({report::encode_png(film), std::string("surface coloured by wall thickness, ") + v.caption, v.caption});
         progress.advance();
     }
-    files.render_seconds = since(t0);
+    files.render_seconds = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
 
     write_text_atomically(path("report.json"), thickness_json(r, in) + "\n");
@@ -328,7 +322,7 @@ ThicknessReportFiles write_thickness_report(const ThicknessResult& r, const Thic
     files.written.push_back(path("report.html"));
     progress.advance();
     progress.finish();
-    files.write_seconds = since(t0);
+    files.write_seconds = seconds_since(t0);
     return files;
 }
 

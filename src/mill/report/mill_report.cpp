@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "voxray/report/number_text.h"
 #include "voxray/core/atomic_file.h"
 #include "voxray/core/error.h"
 #include "voxray/core/progress.h"
@@ -27,13 +28,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string fmt(double v, int digits = 4) {
-    std::ostringstream s;
-    s.precision(digits);
-    s << v;
-    return s.str();
-}
-std::string mm(double v) { return std::isfinite(v) ? fmt(v) + " mm" : "n/a"; }
+using report::fmt;
+using report::mm;
+
 
 
 // The thickness colours: the tolerance band green around the allowance, a diverging map from

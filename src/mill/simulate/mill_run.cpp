@@ -3,16 +3,11 @@
 
 #include <chrono>
 
+#include "voxray/core/seconds_since.h"
 #include "voxray/scene/voxelize_object.h"
 #include "voxray/volume/sampler.h"
 
 namespace voxray::mill {
-
-namespace {
-double since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
 
 Stock::Sdf stock_sdf(const StockDesc& s) {
     if (s.shape == StockShape::object) throw Error("stock_sdf: an object stock's distance comes from voxelizing it (run_mill)");
@@ -71,7 +66,7 @@ MillRun run_mill(const MillJob& job, const MillRunOptions& options) {
     part.options.sdf_band = float(std::max(4.0 * job.voxel, job.allowance + 6.0 * job.tolerance));
     part.options.quiet = options.quiet;
     run.part = voxelize_scene_object(job.scene, part, run.warnings);
-    run.seconds_part = since(t_part);
+    run.seconds_part = seconds_since(t_part);
 
     SimulateOptions sopts;
     sopts.chord_tolerance = job.chords();
@@ -92,7 +87,7 @@ MillRun run_mill(const MillJob& job, const MillRunOptions& options) {
             run.part_mesh = scene_mesh_in_world(m, again);
             run.part_mesh_thickness = thickness_at_vertices(*run.stock, run.initial, run.part, *run.part_mesh);
         }
-    run.seconds_verify = since(t_verify);
+    run.seconds_verify = seconds_since(t_verify);
     return run;
 }
 
