@@ -149,16 +149,11 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
     // The BVHs below are local to this function and borrow r's meshes rather than copy them.
     const auto borrowed = [](const TriangleMesh& m) { return std::shared_ptr<const TriangleMesh>(std::shared_ptr<void>(), &m); };
     auto t0 = std::chrono::steady_clock::now();
-    if (o.iso) {
-        r.iso = *o.iso;
-        r.iso_how = "given (--iso)";
-    } else {
-        // In an unknown pose the mesh's vertices say nothing about which peaks it lies between.
-        const IsoThreshold t = auto_iso_threshold(volume, o.align == Alignment::global ? std::vector<float>{}
-                                                                                       : values_at(volume, r.mesh));
-        r.iso = t.iso;
-        r.iso_how = t.how;
-    }
+    // In an unknown pose the mesh's vertices say nothing about which peaks it lies between.
+    const bool hint = !o.iso && o.align != Alignment::global;
+    const IsoThreshold t = given_or_auto_iso(o.iso, volume, hint ? values_at(volume, r.mesh) : std::vector<float>{});
+    r.iso = t.iso;
+    r.iso_how = t.how;
     // The material's side; in an unknown pose the mesh cannot tell yet (the grid's border does),
     // so a detected side is checked again once the mesh is aligned.
     r.polarity = material_polarity(volume, r.mesh, r.iso, o.material);

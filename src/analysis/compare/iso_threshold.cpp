@@ -139,4 +139,12 @@ IsoThreshold auto_iso_threshold(const Volume& volume, const std::vector<float>& 
     return out;
 }
 
+IsoThreshold given_or_auto_iso(std::optional<double> given, const Volume& volume, const std::vector<float>& values_at_mesh) {
+    if (!given) return auto_iso_threshold(volume, values_at_mesh);
+    IsoThreshold t;
+    t.iso = *given;
+    t.how = "given (--iso)";
+    return t;
+}
+
 }  // namespace voxray

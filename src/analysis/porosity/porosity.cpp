@@ -108,14 +108,9 @@ PorosityResult run_porosity(const Volume& volume, const PorosityOptions& o) {
     r.reconstruction = name_of(o.reconstruction);
 
     auto t0 = std::chrono::steady_clock::now();
-    if (o.iso) {
-        r.iso = *o.iso;
-        r.iso_how = "given (--iso)";
-    } else {
-        const IsoThreshold t = auto_iso_threshold(volume);
-        r.iso = t.iso;
-        r.iso_how = t.how;
-    }
+    const IsoThreshold t = given_or_auto_iso(o.iso, volume);
+    r.iso = t.iso;
+    r.iso_how = t.how;
     if (!(r.iso >= volume.min_value() && r.iso < volume.max_value()))
         throw Error("porosity: the iso value " + num(r.iso) + " lies outside the volume's values (" + num(volume.min_value()) +
                     " .. " + num(volume.max_value()) + "): nothing is material or everything is");

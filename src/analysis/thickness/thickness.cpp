@@ -224,14 +224,9 @@ ThicknessResult run_thickness(const Volume& volume_in, const ThicknessOptions& o
     r.source_kind = "volume";
     r.voxel_mm = volume_in.geometry().min_spacing();
     auto t0 = std::chrono::steady_clock::now();
-    if (o.iso) {
-        r.iso = *o.iso;
-        r.iso_how = "given (--iso)";
-    } else {
-        const IsoThreshold t = auto_iso_threshold(volume_in);
-        r.iso = t.iso;
-        r.iso_how = t.how;
-    }
+    const IsoThreshold t = given_or_auto_iso(o.iso, volume_in);
+    r.iso = t.iso;
+    r.iso_how = t.how;
     // Material below the iso value (a cavity, a dark material): the field read negated
     // (IsoField and the extraction's material_below), so the normals and the ray's inside keep
     // one convention without a negated copy of the volume.

@@ -5,6 +5,7 @@
 // air|tissue); otherwise the two most prominent peaks. The peaks found are reported.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,5 +30,10 @@ struct IsoThreshold {
 // `values_at_mesh`: the field at the mesh's vertices, or empty. Throws when the histogram has
 // fewer than two peaks (a constant or one-material volume: give --iso explicitly).
 IsoThreshold auto_iso_threshold(const Volume& volume, const std::vector<float>& values_at_mesh = {});
+
+// What compare, thickness and porosity use: the given value (how = "given (--iso)", no peaks),
+// else auto_iso_threshold's.
+IsoThreshold given_or_auto_iso(std::optional<double> given, const Volume& volume,
+                               const std::vector<float>& values_at_mesh = {});
 
 }  // namespace voxray
