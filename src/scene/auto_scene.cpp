@@ -148,14 +148,19 @@ std::string auto_volume_scene(const std::string& path, const Volume& volume, con
         const double air = peaks.front().value, soft = peaks[1].value;
         const double b = tail ? soft + 0.25 * (soft - air) : 0.5 * (soft + peaks.back().value);
         const double a = 0.5 * (air + soft), w = 0.1 * (b - a);
+        // The faint layer's alpha per unit distance. Path traced, the layer scatters the light
+        // it takes (many times: it brightens and veils what lies beneath) where the ray caster
+        // only attenuates; a fifth of the ray caster's alpha keeps the dense surface readable.
+        const char* faint = integrator == AutoRender::path ? "0.006" : "0.03";
         s << "# " << (tail ? "Two peaks and values far above the upper one" : "Three or more peaks")
           << ": a CT. A faint layer from midway air|soft (" << num(a) << ", peaks " << num(air) << " and " << num(soft)
-          << ")\n# and an opaque surface from " << num(b)
+          << ") of alpha " << faint
+          << "\n# and an opaque surface from " << num(b)
           << (tail ? " (a quarter of the air|soft distance above the soft peak: the dense tail)" : " (midway soft|densest peak)")
           << ".\n";
         s << "[volume.opacity]\npoints = [\n  { value = " << num(std::min(bottom, a - w - eps)) << ", alpha = 0.0 },\n  { value = " << num(a - w)
-          << ", alpha = 0.0 },\n  { value = " << num(a + w) << ", alpha = 0.03 },\n  { value = " << num(b - w)
-          << ", alpha = 0.03 },\n  { value = " << num(b + w) << ", alpha = 0.85 },\n  { value = " << num(std::max(top, b + 2 * w))
+          << ", alpha = 0.0 },\n  { value = " << num(a + w) << ", alpha = " << faint << " },\n  { value = " << num(b - w)
+          << ", alpha = " << faint << " },\n  { value = " << num(b + w) << ", alpha = 0.85 },\n  { value = " << num(std::max(top, b + 2 * w))
           << ", alpha = 0.9 },\n]\n\n";
         s << "[volume.material]\npoints = [\n  { value = " << num(std::min(bottom, b - w - eps)) << ", color = [0.85, 0.55, 0.45] },\n  { value = "
           << num(b - w) << ", color = [0.85, 0.55, 0.45] },\n  { value = " << num(b + w)

@@ -129,7 +129,7 @@ TEST(AutoScene, PathTracedLookKeepsAirClearAndMaterialLit) {
         const float corner = std::max({brightness(f, 0, 0), brightness(f, 47, 0), brightness(f, 0, 47), brightness(f, 47, 47)});
         std::printf("%s path traced: corner %.4f, centre %.4f\n", v == &part ? "part" : "CT", corner, centre);
         EXPECT_LT(corner, 0.005f) << "the air must stay transparent";
-        EXPECT_GT(centre, 0.2f) << "the material must be opaque and lit";
+        EXPECT_GT(centre, 0.1f) << "the material must be opaque and lit";
     }
 }
 
