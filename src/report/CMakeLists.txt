@@ -5,6 +5,8 @@ target_sources(voxray_lib PRIVATE
   svg_format.cpp
   svg_histogram.cpp
   svg_colour_legend.cpp
+  svg_scatter.cpp
+  label_placement.cpp
   page_template.cpp
   html_report.cpp
   report_render.cpp)

@@ -49,6 +49,26 @@ Ticks nice_ticks(double lo, double hi, int target) {
     return t;
 }
 
+std::vector<double> log_ticks(double lo, double hi) {
+    std::vector<double> t;
+    if (!(lo > 0) || !(hi >= lo) || !std::isfinite(hi)) return t;
+    const int d0 = int(std::floor(std::log10(lo) + 1e-9)), d1 = int(std::ceil(std::log10(hi) - 1e-9));
+    const int mantissas = d1 - d0 < 3 ? 3 : 1;  // 1, 2, 5 -- or the decades alone
+    const double mantissa[3] = {1, 2, 5};
+    for (int d = d0; d <= d1; ++d)
+        for (int m = 0; m < mantissas; ++m) {
+            const double v = mantissa[m] * std::pow(10.0, d);
+            if (v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9)) t.push_back(v);
+        }
+    return t;
+}
+
+std::string log_tick_label(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
 std::string tick_label(double v, double step) {
     if (std::abs(v) < step * 1e-6) v = 0.0;  // no "-0"
     const double decimals = std::max(0.0, -std::floor(std::log10(step) + 1e-9));

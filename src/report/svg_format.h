@@ -27,6 +27,14 @@ struct Ticks {
 };
 Ticks nice_ticks(double lo, double hi, int target = 5);
 
+// Ticks of a log axis over [lo, hi] (both > 0): every power of ten inside, and 2 and 5 times
+// them when the range spans fewer than three decades; at least the two ends' neighbouring
+// round values are returned so a narrow range still gets labelled ticks.
+std::vector<double> log_ticks(double lo, double hi);
+
+// A log-axis tick label: "0.01", "20", "5e+04" (the shortest of %g).
+std::string log_tick_label(double v);
+
 // A tick label with as many decimals as the step needs: step 0.05 -> "0.15", step 10 -> "30".
 std::string tick_label(double v, double step);
 

@@ -35,4 +35,49 @@ struct ColourLegend {
 // Throws voxray::Error with fewer than two stops or non-increasing values.
 std::string svg_colour_legend(const ColourLegend& legend, int width = 480, int height = 60);
 
+// A time-against-error chart (voxray sweep's Pareto front, the path tracer's convergence): points
+// in series, optionally joined in order of x, each point optionally labelled. Axes end on round
+// ticks (1-2-5 steps; on a log axis the decades, with 2 and 5 between them when fewer than three
+// decades show); a log axis where the values span more than 1.5 decades (Axis::scale auto).
+// Labels are placed beside their points where they overlap no other label, no point and stay
+// inside the chart; a label with no such place is left out and its text kept in the point's
+// <title> tooltip (ScatterLayout::hidden_labels counts them).
+enum class AxisScale { automatic, linear, log };
+struct ChartAxis {
+    std::string label;  // with units, e.g. "render time (s)"
+    AxisScale scale = AxisScale::automatic;
+};
+struct ScatterPoint {
+    double x = 0, y = 0;
+    std::string label;  // empty: none
+};
+struct ScatterSeries {
+    std::string name, colour = "#1f77b4";
+    std::vector<ScatterPoint> points;
+    bool joined = false;  // a line through the points in order of x
+    bool ringed = false;  // a ring around each point (the Pareto front)
+};
+struct ScatterChart {
+    std::string title;
+    ChartAxis x, y;
+    std::vector<ScatterSeries> series;
+};
+// A rectangle in the chart's pixels (y down).
+struct ChartRect {
+    double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool overlaps(const ChartRect& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+    bool inside(const ChartRect& o) const { return x0 >= o.x0 && x1 <= o.x1 && y0 >= o.y0 && y1 <= o.y1; }
+};
+// What svg_scatter decided: the scales, the plot's frame, each point's marker and each placed
+// label's box (text width estimated at 0.6 em of the 11 px font, a safe bound for sans-serif).
+struct ScatterLayout {
+    bool x_log = false, y_log = false;
+    ChartRect plot;
+    std::vector<ChartRect> markers, labels;
+    int hidden_labels = 0;
+};
+
+// Throws voxray::Error on no points, a non-finite value, or a log axis given a value <= 0.
+std::string svg_scatter(const ScatterChart& chart, int width = 760, int height = 480, ScatterLayout* layout = nullptr);
+
 }  // namespace voxray::report

@@ -1,5 +1,5 @@
-// Sweep results on disk: CSV for spreadsheets, JSON for scripts, and a hand-written SVG chart
-// of time against error with the Pareto front marked (no plotting dependency).
+// Sweep results on disk: CSV for spreadsheets, JSON for scripts, and an SVG chart of time
+// against error with the Pareto front marked (report/svg_charts.h's scatter chart).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,7 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "voxray/analysis/sweep.h"
+#include "voxray/core/atomic_file.h"
 #include "voxray/core/error.h"
+#include "voxray/report/svg_charts.h"
 
 namespace voxray {
 
@@ -33,24 +35,6 @@ std::string csv_field(const std::string& s) {
     return q + "\"";
 }
 
-std::string xml_escape(const std::string& s) {
-    std::string o;
-    for (char c : s) {
-        if (c == '<') o += "&lt;";
-        else if (c == '>') o += "&gt;";
-        else if (c == '&') o += "&amp;";
-        else if (c == '"') o += "&quot;";
-        else o += c;
-    }
-    return o;
-}
-
-std::string num(double v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.4g", v);
-    return b;
-}
-
 }  // namespace
 
 void write_sweep_csv(const std::vector<SweepPoint>& points, const std::string& path) {
@@ -73,47 +57,34 @@ void write_sweep_json(const std::vector<SweepPoint>& points, const std::string& 
 }
 
 void write_sweep_svg(const std::vector<SweepPoint>& points, const std::string& title, const std::string& path) {
-    constexpr double W = 760, H = 480, L = 80, R = 200, T = 50, B = 60;  // right margin: labels
-    double t_max = 0, e_max = 0;
-    for (const SweepPoint& p : points) { t_max = std::max(t_max, p.seconds); e_max = std::max(e_max, p.error.mean_de2000); }
-    t_max = t_max > 0 ? t_max * 1.1 : 1.0;
-    e_max = e_max > 0 ? e_max * 1.1 : 1.0;
-    auto X = [&](double t) { return L + (W - L - R) * t / t_max; };
-    auto Y = [&](double e) { return H - B - (H - T - B) * e / e_max; };
-
-    std::ofstream f = open_out(path);
-    f << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
-      << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-      << "<text x=\"" << L << "\" y=\"28\" font-size=\"15\">" << xml_escape(title) << "</text>\n";
-    // Axes with five ticks each.
-    f << "<line x1=\"" << L << "\" y1=\"" << H - B << "\" x2=\"" << W - R << "\" y2=\"" << H - B << "\" stroke=\"black\"/>\n"
-      << "<line x1=\"" << L << "\" y1=\"" << T << "\" x2=\"" << L << "\" y2=\"" << H - B << "\" stroke=\"black\"/>\n";
-    for (int i = 0; i <= 5; ++i) {
-        const double t = t_max * i / 5, e = e_max * i / 5;
-        f << "<line x1=\"" << X(t) << "\" y1=\"" << H - B << "\" x2=\"" << X(t) << "\" y2=\"" << H - B + 5 << "\" stroke=\"black\"/>"
-          << "<text x=\"" << X(t) << "\" y=\"" << H - B + 18 << "\" text-anchor=\"middle\">" << num(t) << "</text>\n"
-          << "<line x1=\"" << L - 5 << "\" y1=\"" << Y(e) << "\" x2=\"" << L << "\" y2=\"" << Y(e) << "\" stroke=\"black\"/>"
-          << "<text x=\"" << L - 8 << "\" y=\"" << Y(e) + 4 << "\" text-anchor=\"end\">" << num(e) << "</text>\n";
-    }
-    f << "<text x=\"" << (L + W - R) / 2 << "\" y=\"" << H - 18 << "\" text-anchor=\"middle\">render time (s, median)</text>\n"
-      << "<text transform=\"translate(22," << (T + H - B) / 2 << ") rotate(-90)\" text-anchor=\"middle\">mean ΔE2000 vs reference</text>\n";
-    // The front, joined in order of time.
-    std::vector<const SweepPoint*> front;
-    for (const SweepPoint& p : points) if (p.pareto) front.push_back(&p);
-    std::sort(front.begin(), front.end(), [](auto* a, auto* b) { return a->seconds < b->seconds; });
-    if (front.size() > 1) {
-        f << "<polyline fill=\"none\" stroke=\"#d62728\" stroke-width=\"1.5\" points=\"";
-        for (const SweepPoint* p : front) f << X(p->seconds) << ',' << Y(p->error.mean_de2000) << ' ';
-        f << "\"/>\n";
-    }
+    report::ScatterChart chart;
+    chart.title = title;
+    chart.x.label = "render time (s, median of the runs)";
+    chart.y.label = "mean ΔE2000 against the reference";
+    report::ScatterSeries front, dominated;
+    front.name = "Pareto front";
+    front.colour = "#d62728";
+    front.joined = front.ringed = true;
+    dominated.name = "dominated";
+    dominated.colour = "#1f77b4";
+    // Labels of values alone when every point varies the same keys (the keys go in the title):
+    // short labels fit beside more points.
+    const auto keys_of = [](const SweepPoint& p) {
+        std::vector<std::string> k;
+        for (const std::string& o : p.overrides) k.push_back(o.substr(0, o.find('=')));
+        return k;
+    };
+    const std::vector<std::string> keys = points.empty() ? std::vector<std::string>{} : keys_of(points.front());
+    bool same_keys = !keys.empty();
+    for (const SweepPoint& p : points) same_keys = same_keys && keys_of(p) == keys;
+    if (same_keys) chart.title += "  (points: " + join(keys, ", ") + ")";
     for (const SweepPoint& p : points) {
-        const double x = X(p.seconds), y = Y(p.error.mean_de2000);
-        f << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"4\" fill=\"" << (p.pareto ? "#d62728" : "#1f77b4") << "\"/>";
-        if (p.pareto) f << "<circle cx=\"" << x << "\" cy=\"" << y << "\" r=\"7\" fill=\"none\" stroke=\"#d62728\"/>";
-        f << "<text x=\"" << x + 9 << "\" y=\"" << y - 6 << "\">" << xml_escape(join(p.overrides, " ")) << "</text>\n";
+        std::vector<std::string> values;
+        for (const std::string& o : p.overrides) values.push_back(o.substr(o.find('=') + 1));
+        (p.pareto ? front : dominated).points.push_back({p.seconds, p.error.mean_de2000, same_keys ? join(values, ", ") : join(p.overrides, " ")});
     }
-    f << "<text x=\"" << W - R + 10 << "\" y=\"" << T + 10 << "\" fill=\"#d62728\">● Pareto front</text>\n"
-      << "<text x=\"" << W - R + 10 << "\" y=\"" << T + 26 << "\" fill=\"#1f77b4\">● dominated</text>\n</svg>\n";
+    chart.series = {front, dominated};
+    write_text_atomically(path, report::svg_scatter(chart) + "\n");
 }
 
 }  // namespace voxray

@@ -207,3 +207,108 @@ TEST(ReportSvg, ColourLegendRefusesTooFewOrUnorderedStops) {
     legend.stops = {{1, "black"}, {0, "white"}};
     EXPECT_THROW(svg_colour_legend(legend), Error);
 }
+
+// The scatter chart (sweep's Pareto chart, convergence charts): round ticks, log axes where the
+// values span decades, labels that overlap nothing and stay inside the plot.
+namespace {
+
+std::vector<std::string> texts_of_class(const std::string& svg, const std::string& cls) {
+    std::vector<std::string> out;
+    const std::regex re("<text class=\"" + cls + "\"[^>]*>([^<]*)</text>");
+    for (auto it = std::sregex_iterator(svg.begin(), svg.end(), re); it != std::sregex_iterator(); ++it) out.push_back((*it)[1]);
+    return out;
+}
+
+}  // namespace
+
+TEST(SvgScatter, LinearAxesEndOnRoundTicks) {
+    // Today's chart labelled the axis 0, 0.04902, 0.09804, ...: the ends were 1.1 x the maximum.
+    ScatterChart c;
+    c.x.label = "time (s)";
+    c.y.label = "error";
+    c.series.push_back({"runs", "#1f77b4", {{0.2, 0.0446, "a"}, {2.1, 0.0123, "b"}, {0.9, 0.0301, ""}}});
+    ScatterLayout layout;
+    const std::string svg = svg_scatter(c, 760, 480, &layout);
+    EXPECT_EQ(xml_problem(svg), "");
+    EXPECT_FALSE(layout.x_log);
+    EXPECT_FALSE(layout.y_log);
+    std::vector<std::string> ticks = texts_of_class(svg, "tick x");
+    const std::vector<std::string> y_ticks = texts_of_class(svg, "tick y");
+    ticks.insert(ticks.end(), y_ticks.begin(), y_ticks.end());
+    for (const std::string& t : ticks) {
+        // 1-2-5 steps: each label is a multiple of a round step, printed with few digits.
+        EXPECT_LE(t.size(), 5u) << t;
+        const double v = std::stod(t);
+        const double steps[] = {0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0};
+        bool round = false;
+        for (double s : steps) round = round || std::abs(v / s - std::round(v / s)) < 1e-6;
+        EXPECT_TRUE(round) << t;
+    }
+    // Each axis ends on the first round tick beyond the largest value, and starts at 0.
+    const std::vector<std::string> x_ticks = texts_of_class(svg, "tick x");
+    ASSERT_GE(x_ticks.size(), 3u);
+    ASSERT_GE(y_ticks.size(), 3u);
+    const double x_step = std::stod(x_ticks[1]) - std::stod(x_ticks[0]), y_step = std::stod(y_ticks[1]) - std::stod(y_ticks[0]);
+    EXPECT_EQ(std::stod(x_ticks.front()), 0.0);
+    EXPECT_EQ(std::stod(y_ticks.front()), 0.0);
+    EXPECT_GE(std::stod(x_ticks.back()), 2.1);
+    EXPECT_LT(std::stod(x_ticks.back()), 2.1 + x_step);
+    EXPECT_GE(std::stod(y_ticks.back()), 0.0446);
+    EXPECT_LT(std::stod(y_ticks.back()), 0.0446 + y_step);
+}
+
+TEST(SvgScatter, LogAxesWhereValuesSpanDecades) {
+    ScatterChart c;
+    c.x.label = "samples per pixel";
+    c.y.label = "RMSE";
+    c.series.push_back({"uniform", "#1f77b4", {{4, 0.08, "4"}, {16, 0.04, "16"}, {64, 0.02, "64"}, {1024, 0.005, "1024"}}, true});
+    ScatterLayout layout;
+    const std::string svg = svg_scatter(c, 760, 480, &layout);
+    EXPECT_EQ(xml_problem(svg), "");
+    EXPECT_TRUE(layout.x_log);   // 4 .. 1024: 2.4 decades
+    EXPECT_FALSE(layout.y_log);  // 0.005 .. 0.08: 1.2 decades
+    const std::vector<std::string> ticks = texts_of_class(svg, "tick x");
+    for (const char* want : {"1", "10", "100", "1000", "10000"})
+        EXPECT_NE(std::find(ticks.begin(), ticks.end(), want), ticks.end()) << want;
+    EXPECT_NE(svg.find("samples per pixel (log scale)"), std::string::npos);
+    // Asked for, a log y axis of less than three decades gets 1, 2, 5 ticks.
+    c.y.scale = AxisScale::log;
+    const std::string svg2 = svg_scatter(c, 760, 480, &layout);
+    EXPECT_TRUE(layout.y_log);
+    const std::vector<std::string> t2 = texts_of_class(svg2, "tick y");
+    for (const char* want : {"0.001", "0.002", "0.005", "0.01", "0.02", "0.05", "0.1"})
+        EXPECT_NE(std::find(t2.begin(), t2.end(), want), t2.end()) << want;
+    // Zero on a log axis is refused.
+    c.series[0].points.push_back({8, 0.0, "zero"});
+    EXPECT_THROW(svg_scatter(c), Error);
+}
+
+TEST(SvgScatter, LabelsNeverOverlapOrLeaveThePlot) {
+    // 40 long labels in a cluster and a point at the right edge (today's label ran off there).
+    ScatterChart c;
+    c.x.label = "time (s)";
+    c.y.label = "error";
+    ScatterSeries s{"runs", "#1f77b4", {}};
+    for (int i = 0; i < 40; ++i)
+        s.points.push_back({1.0 + 0.03 * (i % 7), 1.0 + 0.05 * (i / 7), "volume.step=0." + std::to_string(i) + " render.refinement=none"});
+    s.points.push_back({10.0, 0.2, "volume.filter=catmull-rom (the slowest)"});
+    c.series.push_back(s);
+    ScatterLayout layout;
+    const std::string svg = svg_scatter(c, 760, 480, &layout);
+    EXPECT_EQ(xml_problem(svg), "");
+    const size_t placed = layout.labels.size();
+    std::printf("%zu labels placed, %d hidden\n", placed, layout.hidden_labels);
+    EXPECT_EQ(placed + size_t(layout.hidden_labels), 41u);
+    EXPECT_EQ(texts_of_class(svg, "label").size(), placed);
+    EXPECT_GE(placed, 5u) << "a cluster still gets some labels";
+    EXPECT_GT(layout.hidden_labels, 0) << "40 long labels cannot all fit around one cluster";
+    for (size_t i = 0; i < placed; ++i) {
+        EXPECT_TRUE(layout.labels[i].inside(layout.plot)) << "label " << i << " leaves the plot";
+        for (size_t j = i + 1; j < placed; ++j) EXPECT_FALSE(layout.labels[i].overlaps(layout.labels[j])) << i << " and " << j;
+        for (const ChartRect& m : layout.markers) EXPECT_FALSE(layout.labels[i].overlaps(m)) << "label " << i << " covers a point";
+    }
+    // The point at the right edge is labelled on its left, inside the plot.
+    EXPECT_NE(svg.find(">volume.filter=catmull-rom (the slowest)<"), std::string::npos);
+    // Every point keeps its label as a tooltip.
+    EXPECT_NE(svg.find("<title>volume.step=0.39 render.refinement=none: (1.12, 1.25)</title>"), std::string::npos);
+}
