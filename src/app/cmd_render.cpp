@@ -4,6 +4,7 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -41,6 +42,7 @@ struct RenderArgs {
     double max_memory_gib = 16.0;
     std::string save_scene;  // the automatic scene, as rendered
     std::string mode;        // render.mode; "path" also writes the automatic scene for the path tracer
+    double time_budget = 0, noise_target = 0;  // the path tracer's budgets (0: none)
 };
 
 double since(std::chrono::steady_clock::time_point t) {
@@ -55,6 +57,9 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
     if (args.width) overrides.push_back("film.width=" + std::to_string(args.width));
     if (args.height) overrides.push_back("film.height=" + std::to_string(args.height));
     if (args.spp) overrides.push_back("film.spp=" + std::to_string(args.spp));
+    // A time or noise budget alone is not capped by the scene's spp: the passes go on to the
+    // most samples --spp allows.
+    else if (args.time_budget > 0 || args.noise_target > 0) overrides.push_back("film.spp=65536");
     // First, so that a --set render.mode=... given as well wins.
     if (!args.mode.empty()) overrides.insert(overrides.begin(), "render.mode=\"" + args.mode + "\"");
     const AutoRender integrator = args.mode == "path" ? AutoRender::path : AutoRender::ray_cast;
@@ -109,6 +114,10 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
     ropts.threads = args.threads;
     ropts.quiet = global.quiet || global.json;
     ropts.cancel = &g_cancel;
+    ropts.budget.seconds = args.time_budget;
+    ropts.budget.noise = args.noise_target;
+    if ((args.time_budget > 0 || args.noise_target > 0) && desc.render.mode != RayMode::path)
+        throw Error("--time and --noise budget the path tracer's passes (render.mode = \"path\", or --mode path); this scene is ray cast");
     const RenderStats rs = render(scene, film, ropts);
     std::signal(SIGINT, SIG_DFL);
     // [[post]] is part of the image the scene describes: every output (EXR colour too) gets it;
@@ -159,6 +168,13 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
                            {"environment", double(scene.stats.environment_bytes) / (1 << 20)}};
         const bool path = desc.render.mode == RayMode::path;
         if (path) {
+            nlohmann::json passes = nlohmann::json::array();
+            for (const PassReport& p : rs.passes)
+                passes.push_back({{"pass", p.pass}, {"spp", p.spp}, {"seconds", p.seconds},
+                                  {"error", std::isfinite(p.error) ? nlohmann::json(p.error) : nlohmann::json()}});
+            j["spp"] = rs.passes.empty() ? 0 : rs.passes.back().spp;
+            j["progressive"] = {{"passes", passes}, {"stopped_by", rs.stopped_by},
+                                {"error_estimate", std::isfinite(rs.error_estimate) ? nlohmann::json(rs.error_estimate) : nlohmann::json()}};
             // A path is one camera sample; its events are the scattering vertices.
             j["path"] = {{"paths", rs.counters.rays},
                          {"paths_per_second", j["rays_per_second"]},
@@ -189,6 +205,9 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
                          (unsigned long long)rs.counters.shaded_samples, (unsigned long long)rs.counters.skipped_cells,
                          j["memory_mib"]["peak"].get<double>(), j["memory_mib"]["volumes"].get<double>(),
                          j["memory_mib"]["fields"].get<double>(), j["memory_mib"]["acceleration"].get<double>());
+            if (path)
+                std::fprintf(stderr, "passes   %zu, %d spp, stopped by %s, estimated relative error %.2f %%\n", rs.passes.size(),
+                             rs.passes.empty() ? 0 : rs.passes.back().spp, rs.stopped_by.c_str(), 100.0 * rs.error_estimate);
             if (path)
                 std::fprintf(stderr,
                              "paths    %llu (%.2f M/s), %.2f scattering events and %.2f shadow rays per path, "
@@ -224,6 +243,12 @@ Command add_render_command(CLI::App& root, GlobalOptions& global) {
     sub->add_option("--width", args->width, "Image width in pixels (film.width)")->check(CLI::Range(1, 32768));
     sub->add_option("--height", args->height, "Image height in pixels (film.height)")->check(CLI::Range(1, 32768));
     sub->add_option("--spp", args->spp, "Samples per pixel (film.spp)")->check(CLI::Range(1, 65536));
+    sub->add_option("--time", args->time_budget,
+                    "Path tracer: stop after the pass that reaches this many seconds (whole passes)")
+        ->check(CLI::PositiveNumber);
+    sub->add_option("--noise", args->noise_target,
+                    "Path tracer: stop once the estimated relative RMSE of the image is at or below this (e.g. 0.02)")
+        ->check(CLI::Range(1e-6, 1.0));
     sub->add_option("--threads", args->threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 4096));
     sub->add_option("--set", args->sets, "Override a scene key, e.g. --set film.width=1024 --set volume.step=0.25");
     sub->add_option("--display", args->display, "OpenColorIO display for .png/.tif/.jpg")->capture_default_str();

@@ -2,3 +2,4 @@ target_sources(voxray_lib PRIVATE dvr.cpp mip.cpp minip.cpp sum.cpp average.cpp 
             parse_render.cpp adaptive.cpp adaptive_relevance.cpp two_level.cpp)
 # The volumetric path tracer (mode = "path"): its medium, tracking and the integrator.
 add_subdirectory(path)
+add_subdirectory(progressive)

@@ -16,6 +16,7 @@
 #include "voxray/camera/camera.h"
 #include "voxray/core/progress.h"
 #include "voxray/core/sobol.h"
+#include "voxray/integrator/progressive.h"
 
 namespace voxray {
 
@@ -59,6 +60,7 @@ PixelSample render_pixel_sample(const RenderScene& scene, const Camera& camera, 
 RenderStats render(const RenderScene& scene, Film& film, const RenderOptions& options) {
     film.space = scene.desc.film.working_space;
     if (scene.desc.film.colour == ColourMode::spectral) return render_spectral(scene, film, options);
+    if (scene.desc.render.mode == RayMode::path) return render_progressive(scene, film, options);
     Progress progress("render", uint64_t(tile_count(film, options)), "tiles", options.quiet);
     RenderStats stats = render_pass(scene, scene_palette(scene), film, options, SampleRange{0, scene.desc.film.spp}, progress);
     progress.finish();

@@ -159,6 +159,11 @@ check "render MESH --mode path" bash -c "
 check "--mode on a scene file overrides render.mode; an unknown mode names the known ones" bash -c "
   '$voxray' render scenes-out/look.toml --mode mip --width 32 --height 32 -q -o mip.png && test -s mip.png &&
   ! '$voxray' render scenes-out/look.toml --mode fancy -o f.png 2> err.txt && grep -q 'isosurface' err.txt"
+check "--noise stops the path tracer at the estimated error; --json reports the passes" bash -c "
+  '$voxray' render '$repo/tests/data/path/heterogeneous.toml' --noise 0.05 --json -o n.png > n.json &&
+  grep -q '\"stopped_by\": \"noise\"' n.json && grep -q '\"error_estimate\"' n.json"
+check "--time on a ray-cast scene is refused with the reason" bash -c "
+  ! '$voxray' render scenes-out/look.toml --time 1 -o t.png 2> err.txt && grep -q 'path tracer' err.txt"
 check "--save-scene on a scene file is refused" bash -c "
   '$voxray' render scenes-out/look.toml --save-scene y.toml -o y.png 2> err.txt; test \$? -eq 1 && grep -q 'is a scene already' err.txt"
 

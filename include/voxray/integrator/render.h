@@ -4,6 +4,8 @@
 
 #include <atomic>
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "voxray/film/film.h"
 #include "voxray/integrator/integrator.h"
@@ -11,7 +13,23 @@
 
 namespace voxray {
 
+// The path tracer's budget (integrator/progressive.h): whole passes until the first of film.spp
+// samples per pixel, `seconds` or an estimated relative error of `noise` is reached.
+struct RenderBudget {
+    double seconds = 0.0;  // > 0: stop after the pass that reaches this time
+    double noise = 0.0;    // > 0: stop once the estimated relative error is at or below it
+    int pass_spp = 4;      // samples per pixel in one pass
+};
+
+struct PassReport {
+    int pass = 0;
+    int spp = 0;           // samples per pixel after the pass
+    double seconds = 0.0;  // elapsed since the render began
+    double error = 0.0;    // the estimated relative RMSE after the pass (NaN before two passes)
+};
+
 struct RenderOptions {
+    RenderBudget budget;                        // the path tracer's; the ray caster renders film.spp
     int threads = 0;                          // 0: all cores
     bool quiet = false;                       // no progress line
     const std::atomic<bool>* cancel = nullptr;  // set (e.g. by SIGINT) to stop after current tiles
@@ -25,6 +43,10 @@ struct RenderStats {
     int tiles_total = 0;
     bool cancelled = false;
     int threads = 0;
+    // The path tracer's passes (progressive.h); empty for the ray caster.
+    std::vector<PassReport> passes;
+    double error_estimate = 0.0;  // the final estimated relative RMSE (NaN: one pass only)
+    std::string stopped_by;       // "spp", "time", "noise" or "cancel"
 };
 
 // Renders into `film` (which fixes the size and the AOVs). Pixels of tiles not rendered
