@@ -25,6 +25,16 @@ Film constant_film(float v) {
     return f;
 }
 
+// The heterogeneous test scene (32^2) rendered under a budget.
+RenderStats render_budgeted(const std::vector<std::string>& overrides, RenderBudget budget) {
+    const PathRig rig(load_scene_file(source("tests/data/path/heterogeneous.toml"), overrides));
+    Film film(32, 32, AovSet{});
+    RenderOptions o;
+    o.quiet = true;
+    o.budget = budget;
+    return render(rig.scene, film, o);
+}
+
 }  // namespace
 
 TEST(Progressive, HalfBufferVarianceOnKnownValues) {
@@ -97,45 +107,30 @@ TEST(Progressive, ErrorEstimateMatchesTheTrueRmse) {
 }
 
 TEST(Progressive, BudgetsStopWhereTheySay) {
-    const std::string scene = source("tests/data/path/heterogeneous.toml");
     // Noise: stops at the first pass whose estimate is at or below the target, well before the cap.
-    {
-        const PathRig rig(load_scene_file(scene, {"film.spp=4096"}));
-        Film film(32, 32, AovSet{});
-        RenderOptions o;
-        o.quiet = true;
-        o.budget.noise = 0.05;
-        const RenderStats s = render(rig.scene, film, o);
-        std::printf("noise 5 %%: stopped at %d spp, estimate %.4f\n", s.passes.back().spp, s.error_estimate);
-        EXPECT_EQ(s.stopped_by, "noise");
-        EXPECT_LE(s.error_estimate, 0.05);
-        ASSERT_GE(s.passes.size(), 3u);
-        EXPECT_GT(s.passes[s.passes.size() - 2].error, 0.05) << "the pass before was still above the target";
-        EXPECT_LT(s.passes.back().spp, 4096);
-    }
+    RenderBudget noise;
+    noise.noise = 0.05;
+    RenderStats s = render_budgeted({"film.spp=4096"}, noise);
+    std::printf("noise 5 %%: stopped at %d spp, estimate %.4f\n", s.passes.back().spp, s.error_estimate);
+    EXPECT_EQ(s.stopped_by, "noise");
+    EXPECT_LE(s.error_estimate, 0.05);
+    ASSERT_GE(s.passes.size(), 3u);
+    EXPECT_GT(s.passes[s.passes.size() - 2].error, 0.05) << "the pass before was still above the target";
+    EXPECT_LT(s.passes.back().spp, 4096);
+
     // Time: whole passes, the last one ending at or after the budget, the one before it earlier.
-    {
-        const PathRig rig(load_scene_file(scene, {"film.spp=65536"}));
-        Film film(32, 32, AovSet{});
-        RenderOptions o;
-        o.quiet = true;
-        o.budget.seconds = 0.5;
-        const RenderStats s = render(rig.scene, film, o);
-        std::printf("time 0.5 s: %zu passes, %d spp in %.3f s\n", s.passes.size(), s.passes.back().spp, s.seconds);
-        EXPECT_EQ(s.stopped_by, "time");
-        EXPECT_GE(s.passes.back().seconds, 0.5);
-        if (s.passes.size() > 1) EXPECT_LT(s.passes[s.passes.size() - 2].seconds, 0.5);
-        EXPECT_EQ(s.passes.back().spp % 4, 0);
-    }
+    RenderBudget time;
+    time.seconds = 0.5;
+    s = render_budgeted({"film.spp=65536"}, time);
+    std::printf("time 0.5 s: %zu passes, %d spp in %.3f s\n", s.passes.size(), s.passes.back().spp, s.seconds);
+    EXPECT_EQ(s.stopped_by, "time");
+    EXPECT_GE(s.passes.back().seconds, 0.5);
+    if (s.passes.size() > 1) EXPECT_LT(s.passes[s.passes.size() - 2].seconds, 0.5);
+    EXPECT_EQ(s.passes.back().spp % 4, 0);
+
     // Samples: an spp that is not a multiple of the pass size ends with a shorter pass.
-    {
-        const PathRig rig(load_scene_file(scene, {"film.spp=10"}));
-        Film film(32, 32, AovSet{});
-        RenderOptions o;
-        o.quiet = true;
-        const RenderStats s = render(rig.scene, film, o);
-        ASSERT_EQ(s.passes.size(), 3u);
-        EXPECT_EQ(s.passes.back().spp, 10);
-        EXPECT_EQ(s.stopped_by, "spp");
-    }
+    s = render_budgeted({"film.spp=10"}, RenderBudget{});
+    ASSERT_EQ(s.passes.size(), 3u);
+    EXPECT_EQ(s.passes.back().spp, 10);
+    EXPECT_EQ(s.stopped_by, "spp");
 }
