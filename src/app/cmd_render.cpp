@@ -43,6 +43,8 @@ struct RenderArgs {
     std::string save_scene;  // the automatic scene, as rendered
     std::string mode;        // render.mode; "path" also writes the automatic scene for the path tracer
     double time_budget = 0, noise_target = 0;  // the path tracer's budgets (0: none)
+    bool adaptive = false;                      // per-pixel stopping at the noise target
+    int min_spp = 16;
 };
 
 double since(std::chrono::steady_clock::time_point t) {
@@ -116,6 +118,9 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
     ropts.cancel = &g_cancel;
     ropts.budget.seconds = args.time_budget;
     ropts.budget.noise = args.noise_target;
+    ropts.budget.adaptive = args.adaptive;
+    ropts.budget.min_spp = args.min_spp;
+    if (args.adaptive && !(args.noise_target > 0)) throw Error("--adaptive stops each pixel at the noise target: give --noise too");
     if ((args.time_budget > 0 || args.noise_target > 0) && desc.render.mode != RayMode::path)
         throw Error("--time and --noise budget the path tracer's passes (render.mode = \"path\", or --mode path); this scene is ray cast");
     const RenderStats rs = render(scene, film, ropts);
@@ -170,7 +175,7 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
         if (path) {
             nlohmann::json passes = nlohmann::json::array();
             for (const PassReport& p : rs.passes)
-                passes.push_back({{"pass", p.pass}, {"spp", p.spp}, {"seconds", p.seconds},
+                passes.push_back({{"pass", p.pass}, {"spp", p.spp}, {"seconds", p.seconds}, {"active", p.active},
                                   {"error", std::isfinite(p.error) ? nlohmann::json(p.error) : nlohmann::json()}});
             j["spp"] = rs.passes.empty() ? 0 : rs.passes.back().spp;
             j["progressive"] = {{"passes", passes}, {"stopped_by", rs.stopped_by},
@@ -249,6 +254,10 @@ Command add_render_command(CLI::App& root, GlobalOptions& global) {
     sub->add_option("--noise", args->noise_target,
                     "Path tracer: stop once the estimated relative RMSE of the image is at or below this (e.g. 0.02)")
         ->check(CLI::Range(1e-6, 1.0));
+    sub->add_flag("--adaptive", args->adaptive,
+                  "Path tracer, with --noise: each pixel stops once its 3x3 neighbourhood meets the target");
+    sub->add_option("--min-spp", args->min_spp, "With --adaptive: samples every pixel takes before it may stop")
+        ->check(CLI::Range(8, 65536))->capture_default_str();
     sub->add_option("--threads", args->threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 4096));
     sub->add_option("--set", args->sets, "Override a scene key, e.g. --set film.width=1024 --set volume.step=0.25");
     sub->add_option("--display", args->display, "OpenColorIO display for .png/.tif/.jpg")->capture_default_str();

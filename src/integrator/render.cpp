@@ -73,7 +73,7 @@ int tile_count(const Film& film, const RenderOptions& options) {
 }
 
 RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, Film& film, const RenderOptions& options,
-                        SampleRange samples, Progress& progress) {
+                        SampleRange samples, Progress& progress, const PassPixels* pixels) {
     const auto t0 = std::chrono::steady_clock::now();
     const FilmDesc& fd = scene.desc.film;
     const Camera camera(scene.camera, film.width(), film.height());
@@ -101,33 +101,43 @@ RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, F
                 if (options.cancel && options.cancel->load(std::memory_order_relaxed)) return;
                 const int x0 = (tile % tiles_x) * ts, y0 = (tile / tiles_x) * ts;
                 const int x1 = std::min(x0 + ts, film.width()), y1 = std::min(y0 + ts, film.height());
-                // 4x4 pixel blocks, one packet per block and sample.
+                // 4x4 pixel blocks, one packet per block and sample (of the active pixels only,
+                // in an adaptive pass).
                 for (int by = y0; by < y1; by += 4)
                     for (int bx = x0; bx < x1; bx += 4) {
                         const int bw = std::min(4, x1 - bx), bh = std::min(4, y1 - by);
-                        const int n = bw * bh;
+                        int px[RayPacket::kSize], py[RayPacket::kSize], first_sample[RayPacket::kSize];
+                        int n = 0;
+                        for (int i = 0; i < bw * bh; ++i) {
+                            const int x = bx + i % bw, y = by + i / bw;
+                            const size_t idx = film.pixel_index(x, y);
+                            if (pixels && !(*pixels->active)[idx]) continue;
+                            px[n] = x, py[n] = y;
+                            first_sample[n] = pixels ? (*pixels->first_sample)[idx] : samples.begin;
+                            ++n;
+                        }
                         glm::dvec4 sum[RayPacket::kSize];  // double: thousands of path samples per pixel
                         PixelSample first[RayPacket::kSize], out[RayPacket::kSize];
                         for (int i = 0; i < n; ++i) sum[i] = glm::dvec4(0.0);
-                        for (int s = samples.begin; s < samples.end; ++s) {
+                        for (int s = 0; n > 0 && s < samples.end - samples.begin; ++s) {
                             RayPacket packet;
                             alignas(Rng) unsigned char rng_storage[RayPacket::kSize * sizeof(Rng)];
                             Rng* rngs = reinterpret_cast<Rng*>(rng_storage);
                             packet.count = n;
                             for (int i = 0; i < n; ++i) {
-                                const int x = bx + i % bw, y = by + i / bw;
-                                Rng* rng = new (&rngs[i]) Rng(pixel_rng(fd, x, y, s));
-                                packet.rays[i] = camera_ray(fd, camera, x, y, s, *rng, progressive);
+                                const int sample = first_sample[i] + s;
+                                Rng* rng = new (&rngs[i]) Rng(pixel_rng(fd, px[i], py[i], sample));
+                                packet.rays[i] = camera_ray(fd, camera, px[i], py[i], sample, *rng, progressive);
                                 packet.rngs[i] = rng;
                             }
                             integrator->trace_packet(packet, out, local);
                             for (int i = 0; i < n; ++i) {
                                 sum[i] += glm::dvec4(out[i].rgba);
-                                if (s == samples.begin) first[i] = out[i];  // AOVs come from the first sample: no averaged ids
+                                if (s == 0) first[i] = out[i];  // AOVs come from the first sample: no averaged ids
                             }
                         }
                         for (int i = 0; i < n; ++i) {
-                            const int x = bx + i % bw, y = by + i / bw;
+                            const int x = px[i], y = py[i];
                             Vec4f c = Vec4f(sum[i] * inv_spp);
                             if (composite_background) c = Vec4f(Vec3f(c) + (1.f - c.a) * palette.background, 1.f);
                             else if (!fd.transparent) c.a = 1.f;

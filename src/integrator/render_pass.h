@@ -12,12 +12,20 @@ struct SampleRange {
     int begin = 0, end = 1;  // pixel samples [begin, end) of film.spp; the pass averages them
 };
 
+// An adaptive pass (integrator/progressive.h): only the pixels `active` marks are traced, each
+// from its own sample index first_sample[pixel] on (so a pixel's samples are the same whichever
+// passes it took them in); the others keep what the film holds.
+struct PassPixels {
+    const std::vector<uint8_t>* active = nullptr;
+    const std::vector<int>* first_sample = nullptr;
+};
+
 // Tiles of one pass over `film` (for sizing a Progress over several passes).
 int tile_count(const Film& film, const RenderOptions& options);
 
 // Writes film.rgba (composited over the palette's background unless the film is transparent),
 // the AOVs of the range's first sample, and done. `progress` advances by one per tile; the caller finishes it.
 RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, Film& film, const RenderOptions& options,
-                        SampleRange samples, Progress& progress);
+                        SampleRange samples, Progress& progress, const PassPixels* pixels = nullptr);
 
 }  // namespace voxray

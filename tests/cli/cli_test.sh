@@ -162,6 +162,10 @@ check "--mode on a scene file overrides render.mode; an unknown mode names the k
 check "--noise stops the path tracer at the estimated error; --json reports the passes" bash -c "
   '$voxray' render '$repo/tests/data/path/heterogeneous.toml' --noise 0.05 --json -o n.png > n.json &&
   grep -q '\"stopped_by\": \"noise\"' n.json && grep -q '\"error_estimate\"' n.json"
+check "--adaptive needs --noise; with it the passes trace ever fewer pixels" bash -c "
+  ! '$voxray' render '$repo/tests/data/path/heterogeneous.toml' --adaptive -o a.png 2> err.txt && grep -q 'give --noise' err.txt &&
+  '$voxray' render '$repo/tests/data/path/heterogeneous.toml' --adaptive --noise 0.1 --json -o a.png > a.json &&
+  python3 -c \"import json; p = json.load(open('a.json'))['progressive']['passes']; assert p[-1]['active'] < p[0]['active'], p[-1]\""
 check "--time on a ray-cast scene is refused with the reason" bash -c "
   ! '$voxray' render scenes-out/look.toml --time 1 -o t.png 2> err.txt && grep -q 'path tracer' err.txt"
 check "--save-scene on a scene file is refused" bash -c "

@@ -19,24 +19,29 @@
 
 namespace voxray {
 
-// The per-pixel sums behind the estimate: the two halves, their sample counts.
+// The per-pixel sums behind the estimate: the two halves and each pixel's sample counts in
+// them (adaptive passes give pixels different counts).
 class HalfBuffers {
 public:
     HalfBuffers(int width, int height);
-    // Adds a pass's film (the mean of its `spp` samples per pixel) to half `half` (0 or 1).
-    void add_pass(const Film& pass, int spp, int half);
-    int spp() const { return m_n[0] + m_n[1]; }
+    // Adds a pass's film (the mean of `spp` samples in each pixel) to half `half` (0 or 1);
+    // with `active`, only the pixels it marks took the pass.
+    void add_pass(const Film& pass, int spp, int half, const std::vector<uint8_t>* active = nullptr);
+    int samples(size_t pixel) const { return m_n[0][pixel] + m_n[1][pixel]; }
+    size_t pixels() const { return m_n[0].size(); }
     // The mean of every sample so far, into film.rgba (the film's AOVs are left alone).
     void resolve(Film& film) const;
     // sqrt(mean over pixels and RGB of the estimated variance of the mean) / mean value;
-    // NaN until both halves hold samples, 0 for a black image with no variance.
+    // NaN until every pixel has samples in both halves, 0 for a black image with no variance.
     double relative_error() const;
-    // The estimated variance of one pixel's mean (RGB averaged).
+    // The estimated variance of one pixel's mean (RGB averaged); NaN with a half empty.
     double pixel_variance(size_t pixel) const;
+    glm::dvec3 pixel_mean(size_t pixel) const;
+    double image_mean() const;  // of the pixel means, RGB averaged
 
 private:
     std::vector<glm::dvec4> m_sum[2];  // per half: the sum of the samples
-    int m_n[2] = {0, 0};
+    std::vector<int> m_n[2];           // per half: each pixel's sample count
 };
 
 // The path tracer's frame loop (render() calls it for mode = "path"): options.budget, with

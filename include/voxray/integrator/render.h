@@ -19,6 +19,10 @@ struct RenderBudget {
     double seconds = 0.0;  // > 0: stop after the pass that reaches this time
     double noise = 0.0;    // > 0: stop once the estimated relative error is at or below it
     int pass_spp = 4;      // samples per pixel in one pass
+    // Adaptive sampling (needs `noise`): a pixel whose own estimated relative error is at or
+    // below `noise` after at least `min_spp` samples takes no more (progressive.h).
+    bool adaptive = false;
+    int min_spp = 16;
 };
 
 struct PassReport {
@@ -26,6 +30,7 @@ struct PassReport {
     int spp = 0;           // samples per pixel after the pass
     double seconds = 0.0;  // elapsed since the render began
     double error = 0.0;    // the estimated relative RMSE after the pass (NaN before two passes)
+    double active = 1.0;   // the fraction of pixels the pass traced (adaptive sampling)
 };
 
 struct RenderOptions {

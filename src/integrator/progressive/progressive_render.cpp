@@ -3,10 +3,12 @@
 // passes, samples, elapsed time, ETA and the current error estimate.
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <unistd.h>
 
 #include "../render_pass.h"
+#include "voxray/core/error.h"
 #include "voxray/integrator/progressive.h"
 #include "voxray/scene/scene_palette.h"
 
@@ -46,11 +48,23 @@ RenderStats render_progressive(const RenderScene& scene, Film& film, const Rende
     out.tiles_total = tile_count(film, options);
     Progress silent("render", 1, "tiles", true);  // the pass line below is the progress
     const int step = std::max(1, budget.pass_spp);
-    for (int pass = 0, spp = 0; spp < max_spp; ++pass) {
+    if (budget.adaptive && !(budget.noise > 0)) throw Error("adaptive sampling needs a noise target (--noise)");
+    const size_t pixels = halves.pixels();
+    // Adaptive: which pixels still take samples, and each one's next sample index.
+    std::vector<uint8_t> active(pixels, 1);
+    std::vector<int> next_sample(pixels, 0);
+    std::vector<double> pixel_error(pixels, INFINITY);  // each pixel's estimated relative error
+    const PassPixels pass_pixels{&active, &next_sample};
+    size_t active_count = pixels;
+    bool any_samples = false;
+    for (int pass = 0; active_count > 0; ++pass) {
+        // Every pixel still active has taken every pass so far: pass x pass_spp samples.
+        const int spp = pass * step;
         const int n = std::min(step, max_spp - spp);
-        // The first pass leaves its AOVs (and alpha-less extras) in the film itself.
+        // The first pass leaves its AOVs in the film itself.
         Film& target = pass == 0 ? film : pass_film;
-        const RenderStats s = render_pass(scene, palette, target, options, SampleRange{spp, spp + n}, silent);
+        const RenderStats s = render_pass(scene, palette, target, options, SampleRange{spp, spp + n}, silent,
+                                          budget.adaptive ? &pass_pixels : nullptr);
         out.counters.add(s.counters);
         out.threads = s.threads;
         if (s.cancelled) {
@@ -60,22 +74,58 @@ RenderStats render_progressive(const RenderScene& scene, Film& film, const Rende
             out.stopped_by = "cancel";
             break;
         }
-        halves.add_pass(target, n, pass & 1);
-        spp += n;
+        halves.add_pass(target, n, pass & 1, budget.adaptive ? &active : nullptr);
+        any_samples = true;
         PassReport r;
         r.pass = pass + 1;
-        r.spp = spp;
-        r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        r.spp = spp + n;
+        r.active = double(active_count) / double(pixels);
         r.error = halves.relative_error();
+        if (budget.adaptive) {
+            // A pixel's error is relative to its value, but never to less than a tenth of
+            // the image's mean (a black pixel's relative error would never fall). It stops once
+            // the largest error in its 3x3 neighbourhood meets the target after min_spp
+            // samples: one pixel's few samples can agree by chance, its neighbours' rarely all do.
+            const double floor = 0.1 * halves.image_mean();
+            for (size_t i = 0; i < pixels; ++i) {
+                if (!active[i]) continue;
+                next_sample[i] += n;
+                const glm::dvec3 m = halves.pixel_mean(i);
+                const double value = std::max((m.x + m.y + m.z) / 3.0, floor);
+                const double var = halves.pixel_variance(i);
+                pixel_error[i] = !std::isfinite(var) ? INFINITY : value > 0 ? std::sqrt(var) / value : (var == 0.0 ? 0.0 : INFINITY);
+            }
+            const int w = film.width(), h = film.height();
+            std::vector<uint8_t> stop(pixels, 0);
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    const size_t i = film.pixel_index(x, y);
+                    if (!active[i] || halves.samples(i) < budget.min_spp) continue;
+                    double worst = 0;
+                    for (int dy = -1; dy <= 1; ++dy)
+                        for (int dx = -1; dx <= 1; ++dx) {
+                            const int xx = std::clamp(x + dx, 0, w - 1), yy = std::clamp(y + dy, 0, h - 1);
+                            worst = std::max(worst, pixel_error[film.pixel_index(xx, yy)]);
+                        }
+                    stop[i] = worst <= budget.noise;
+                }
+            for (size_t i = 0; i < pixels; ++i)
+                if (stop[i]) {
+                    active[i] = 0;
+                    --active_count;
+                }
+        }
+        r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         out.passes.push_back(r);
         out.tiles_done = out.tiles_total;
         if (show) draw(r, budget, max_spp, false);
-        if (spp >= max_spp) out.stopped_by = "spp";
-        else if (budget.noise > 0 && std::isfinite(r.error) && r.error <= budget.noise) out.stopped_by = "noise";
+        if (budget.adaptive && active_count == 0) out.stopped_by = "noise";
+        else if (r.spp >= max_spp) out.stopped_by = "spp";
+        else if (!budget.adaptive && budget.noise > 0 && std::isfinite(r.error) && r.error <= budget.noise) out.stopped_by = "noise";
         else if (budget.seconds > 0 && r.seconds >= budget.seconds) out.stopped_by = "time";
         if (!out.stopped_by.empty()) break;
     }
-    if (halves.spp() > 0) halves.resolve(film);
+    if (any_samples) halves.resolve(film);
     out.error_estimate = halves.relative_error();
     if (show && !out.passes.empty()) draw(out.passes.back(), budget, max_spp, true);
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

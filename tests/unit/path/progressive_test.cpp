@@ -134,3 +134,55 @@ TEST(Progressive, BudgetsStopWhereTheySay) {
     EXPECT_EQ(s.passes.back().spp, 10);
     EXPECT_EQ(s.stopped_by, "spp");
 }
+
+TEST(Progressive, AdaptiveSamplingSpendsWhereTheNoiseIsAndStaysUnbiased) {
+    // Adaptive (per-pixel target 5 %, at least 16 samples) against the 65,536-spp reference and
+    // against a uniform render of the same total samples. The stopping rule reads the pixels'
+    // own estimates, so it could bias the mean (pixels whose samples happen to agree stop early);
+    // the image mean's difference from the reference is asserted within k = 4 standard errors
+    // of the image mean. Measured: 240 spp on average, RMSE 0.0053 against uniform's 0.0084 at
+    // the same cost, mean difference 8.7e-5 (se 9.6e-5; uniform's 4.1e-4).
+    const test_images::LinearImage ref = test_images::read_exr(source("reference/path-heterogeneous.exr"));
+    auto image_stats = [&](const Film& f, double* rmse, double* mean_diff) {
+        double se = 0, d_sum = 0;
+        for (size_t i = 0; i < f.rgba.size(); ++i)
+            for (int c = 0; c < 3; ++c) {
+                const double d = double(f.rgba[i][c]) - ref.rgba[i][c];
+                se += d * d;
+                d_sum += d;
+            }
+        const double n = 3.0 * double(f.rgba.size());
+        *rmse = std::sqrt(se / n);
+        *mean_diff = d_sum / n;
+    };
+    const PathRig rig(load_scene_file(source("tests/data/path/heterogeneous.toml"), {"film.seed=7", "film.spp=4096"}));
+    Film adaptive(32, 32, AovSet{});
+    RenderOptions o;
+    o.quiet = true;
+    o.budget.noise = 0.05;
+    o.budget.adaptive = true;
+    const RenderStats a = render(rig.scene, adaptive, o);
+    ASSERT_EQ(a.stopped_by, "noise");
+    // The samples spent: each pass traced `active` of the pixels.
+    double samples = 0;
+    for (size_t k = 0; k < a.passes.size(); ++k)
+        samples += a.passes[k].active * 1024.0 * (a.passes[k].spp - (k ? a.passes[k - 1].spp : 0));
+    const int mean_spp = int(std::lround(samples / 1024.0));
+    const PathRig uniform_rig(load_scene_file(source("tests/data/path/heterogeneous.toml"), {"film.seed=7", "film.spp=" + std::to_string(mean_spp)}));
+    Film uniform(32, 32, AovSet{});
+    RenderOptions uo;
+    uo.quiet = true;
+    render(uniform_rig.scene, uniform, uo);
+    double rmse_a, diff_a, rmse_u, diff_u;
+    image_stats(adaptive, &rmse_a, &diff_a);
+    image_stats(uniform, &rmse_u, &diff_u);
+    // The image mean's standard error: the pixel channels' errors (RMSE against the reference)
+    // as independent, over their count.
+    const double se_mean = rmse_a / std::sqrt(3.0 * 1024.0);
+    std::printf("adaptive: %zu passes, %.1f spp on average (max %d), RMSE %.5f, mean diff %.2e (se %.2e); "
+                "uniform %d spp: RMSE %.5f, mean diff %.2e\n",
+                a.passes.size(), samples / 1024.0, a.passes.back().spp, rmse_a, diff_a, se_mean, mean_spp, rmse_u, diff_u);
+    EXPECT_LT(samples / 1024.0, 0.8 * a.passes.back().spp) << "adaptive sampling stopped most pixels before the last pass";
+    EXPECT_LT(std::abs(diff_a), 4 * se_mean) << "the adaptive image's mean is biased";
+    EXPECT_LT(rmse_a, 0.9 * rmse_u) << "adaptive sampling must beat uniform sampling at the same cost";
+}
