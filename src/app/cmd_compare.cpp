@@ -17,6 +17,7 @@
 #include "voxray/analysis/compare/compare_report.h"
 #include "voxray/analysis/compare/transform_file.h"
 #include "voxray/app/commands.h"
+#include "dicom_options.h"
 #include "voxray/core/error.h"
 #include "voxray/mesh/read_mesh.h"
 #include "voxray/scene/parse_transform.h"
@@ -44,6 +45,7 @@ struct CompareArgs {
     double search_mm = 0.0;
     bool no_overlap = false;
     double max_memory_gib = 16.0;
+    DicomArgs dicom;  // --series, --dicom-resample
     std::string render = "ray";  // the report views' integrator: ray | path
     int spp = 0;                 // their samples per pixel (0: the integrator's default)
     std::vector<std::string> argv;
@@ -91,6 +93,7 @@ int run_compare_command(const CompareArgs& a, const GlobalOptions& global) {
     const auto t0 = std::chrono::steady_clock::now();
     VolumeReadOptions ro;
     ro.memory_cap_bytes = uint64_t(a.max_memory_gib * double(uint64_t(1) << 30));
+    apply_dicom_options(a.dicom, ro, !talk);
     Volume volume = read_volume(a.volume, ro);
     // --iso is in the file's physical units (e.g. HU); the voxels stay as stored.
     if (!(volume.value_slope > 0)) throw Error(a.volume + ": value scaling slope is not positive");
@@ -196,6 +199,7 @@ Command add_compare_command(CLI::App& root, GlobalOptions& global) {
     sub->add_option("--render", a->render, "The report views' integrator: ray (the ray caster, quick) | path (the path tracer)")
         ->check(CLI::IsMember({"ray", "path"}))->capture_default_str();
     sub->add_option("--spp", a->spp, "Samples per pixel of the report views (default: 4 ray, 64 path)")->check(CLI::Range(1, 65536));
+    add_dicom_options(sub, a->dicom);
     sub->add_option("--max-memory", a->max_memory_gib, "Refuse volumes larger than this many GiB")->capture_default_str();
     sub->add_flag("--json", global.json, "Print every figure as JSON on stdout");
     sub->add_flag("-q,--quiet", global.quiet, "No output unless there is an error");

@@ -13,10 +13,12 @@
 
 #include "voxray/analysis/compare/space_hints.h"
 #include "voxray/app/commands.h"
+#include "dicom_options.h"
 #include "option_values.h"
 #include "voxray/core/error.h"
 #include "voxray/mesh/mesh_diagnostics.h"
 #include "voxray/mesh/read_mesh.h"
+#include "voxray/volume/io/dicom.h"
 #include "voxray/volume/io/read_volume.h"
 
 namespace voxray::app {
@@ -101,6 +103,7 @@ struct InfoArgs {
     uint64_t header_bytes = 0;
     double max_memory_gib = 16.0;
     double weld_tolerance_mm = 0;  // meshes: 0 = 1e-5 x bounding-box diagonal
+    DicomArgs dicom;
 };
 
 
@@ -111,6 +114,7 @@ const char* format_name(VolumeFormat f) {
         case VolumeFormat::metaimage: return "MetaImage";
         case VolumeFormat::nifti: return "NIfTI-1";
         case VolumeFormat::tiff: return "TIFF stack";
+        case VolumeFormat::dicom: return "DICOM";
     }
     return "?";
 }
@@ -242,10 +246,29 @@ int run_info(const InfoArgs& args, const GlobalOptions& global) {
         l.header_bytes = args.header_bytes;
         options.raw = l;
     }
+    apply_dicom_options(args.dicom, options, global.quiet || global.json);
     const VolumeFormat format = detect_volume_format(args.file, options);
+    // DICOM: every series the folder holds first, then the chosen one as a volume.
+    nlohmann::json series = nlohmann::json::array();
+    if (format == VolumeFormat::dicom) {
+        for (const DicomSeriesInfo& d : list_dicom_series(args.file))
+            series.push_back({{"number", d.number}, {"uid", d.uid}, {"description", d.description},
+                              {"modality", d.modality}, {"columns", d.columns}, {"rows", d.rows},
+                              {"slices", d.slices}, {"files", d.files.size()}});
+        if (!global.json) {
+            std::printf("DICOM series in %s:\n", args.file.c_str());
+            for (const auto& d : series)
+                std::printf("  %d: %s  %-4s %d x %d x %d slices (%zu files)  '%s'\n", d["number"].get<int>(),
+                            d["uid"].get<std::string>().c_str(), d["modality"].get<std::string>().c_str(),
+                            d["columns"].get<int>(), d["rows"].get<int>(), d["slices"].get<int>(),
+                            d["files"].get<size_t>(), d["description"].get<std::string>().c_str());
+            std::printf("\n");
+        }
+    }
     const Volume v = read_volume(args.file, options);
     const Stats s = compute_stats(v);
-    const nlohmann::json j = describe(v, args.file, format, s);
+    nlohmann::json j = describe(v, args.file, format, s);
+    if (format == VolumeFormat::dicom) j["dicom_series"] = series;
     if (global.json)
         std::cout << j.dump(2) << "\n";
     else
@@ -258,7 +281,7 @@ int run_info(const InfoArgs& args, const GlobalOptions& global) {
 Command add_info_command(CLI::App& root, GlobalOptions& global) {
     auto args = std::make_shared<InfoArgs>();
     CLI::App* sub = root.add_subcommand("info", "Describe a volume file: grid, geometry, space, value statistics");
-    sub->add_option("file", args->file, "Volume (.nrrd .nhdr .mha .mhd .nii .nii.gz .tif, raw) or mesh")->required();
+    sub->add_option("file", args->file, "Volume (.nrrd .nhdr .mha .mhd .nii .nii.gz .tif .dcm, a DICOM folder or DICOMDIR, raw) or mesh")->required();
     sub->add_option("--dims", args->dims, "Raw only: samples per axis, X,Y,Z");
     sub->add_option("--type", args->type, "Raw only: voxel type u8, i8, u16, i16, u32, i32, f32");
     sub->add_option("--spacing", args->spacing, "Raw/TIFF: spacing in mm, S or SX,SY,SZ")->capture_default_str();
@@ -267,6 +290,7 @@ Command add_info_command(CLI::App& root, GlobalOptions& global) {
     sub->add_option("--header-bytes", args->header_bytes, "Raw only: bytes to skip before the first voxel");
     sub->add_option("--max-memory", args->max_memory_gib, "Refuse volumes larger than this many GiB")
         ->check(CLI::PositiveNumber)->capture_default_str();
+    add_dicom_options(sub, args->dicom);
     sub->add_option("--weld-tolerance", args->weld_tolerance_mm,
                     "Meshes: weld points closer than this many mm (default 1e-5 x bounding-box diagonal)")
         ->check(CLI::NonNegativeNumber);

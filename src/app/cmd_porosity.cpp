@@ -15,6 +15,7 @@
 #include "voxray/analysis/porosity/porosity_report.h"
 #include "command_echo.h"
 #include "voxray/app/commands.h"
+#include "dicom_options.h"
 #include "voxray/core/error.h"
 #include "voxray/volume/io/read_volume.h"
 
@@ -30,6 +31,7 @@ struct PorosityArgs {
     int subsamples = 8;
     bool no_render = false;
     double max_memory_gib = 16.0;
+    DicomArgs dicom;  // --series, --dicom-resample
     std::string render = "ray";
     int spp = 0;
     std::vector<std::string> argv;
@@ -67,6 +69,7 @@ int run_porosity_command(const PorosityArgs& a, const GlobalOptions& global) {
     const auto t0 = std::chrono::steady_clock::now();
     VolumeReadOptions ro;
     ro.memory_cap_bytes = uint64_t(a.max_memory_gib * double(uint64_t(1) << 30));
+    apply_dicom_options(a.dicom, ro, !talk);
     const Volume volume = read_volume(a.volume, ro);
     // Thresholds are in the file's physical units (e.g. HU); the voxels stay as stored.
     if (!(volume.value_slope > 0)) throw Error(a.volume + ": value scaling slope is not positive");
@@ -132,6 +135,7 @@ Command add_porosity_command(CLI::App& root, GlobalOptions& global) {
     sub->add_flag("--no-render", a->no_render, "Skip the report's volume render");
     sub->add_option("--render", a->render, "The report render's integrator: ray | path")->check(CLI::IsMember({"ray", "path"}))->capture_default_str();
     sub->add_option("--spp", a->spp, "Samples per pixel of the render (default: 4 ray, 64 path)")->check(CLI::Range(1, 65536));
+    add_dicom_options(sub, a->dicom);
     sub->add_option("--max-memory", a->max_memory_gib, "Refuse volumes larger than this many GiB")->capture_default_str();
     sub->add_flag("--json", global.json, "Print every figure as JSON on stdout");
     sub->add_flag("-q,--quiet", global.quiet, "No output unless there is an error");

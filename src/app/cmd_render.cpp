@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "voxray/app/commands.h"
+#include "dicom_options.h"
 #include "voxray/core/progress.h"
 #include "voxray/film/image_output.h"
 #include "voxray/integrator/render.h"
@@ -39,6 +40,7 @@ struct RenderArgs {
     std::string display = "sRGB", view = "Standard";
     bool stats = false;
     double max_memory_gib = 16.0;
+    DicomArgs dicom;  // --series, --dicom-resample
     std::string save_scene;  // the automatic scene, as rendered
 };
 
@@ -62,6 +64,7 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
     const auto t_parse = std::chrono::steady_clock::now();
     VolumeReadOptions read_options;
     read_options.memory_cap_bytes = uint64_t(args.max_memory_gib * double(1ull << 30));
+    apply_dicom_options(args.dicom, read_options, global.quiet || global.json);
     const InputKind kind = args.scene.empty() ? InputKind::scene : input_kind(args.scene);
     if (!args.save_scene.empty() && kind == InputKind::scene)
         throw Error("--save-scene: only for a volume or a mesh (the automatic scene); " +
@@ -209,8 +212,9 @@ Command add_render_command(CLI::App& root, GlobalOptions& global) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* sub = root.add_subcommand("render", "Render a scene (the built-in default scene when none is given)");
     sub->add_option("scene", args->scene,
-                    "Scene file (TOML; docs/scene-format.md), or a volume or mesh to look at with an automatic scene")
-        ->check(CLI::ExistingFile);
+                    "Scene file (TOML; docs/scene-format.md), or a volume or mesh to look at with an automatic scene "
+                    "(also a DICOM folder or DICOMDIR)")
+        ->check(CLI::ExistingPath);
     sub->add_option("--save-scene", args->save_scene, "With a volume or mesh: write the automatic scene as TOML to edit");
     sub->add_option("-o,--output", args->output, "Output image: .png/.tif/.jpg (display-referred) or .exr (linear + AOVs)")
         ->capture_default_str();
@@ -221,6 +225,7 @@ Command add_render_command(CLI::App& root, GlobalOptions& global) {
     sub->add_option("--set", args->sets, "Override a scene key, e.g. --set film.width=1024 --set volume.step=0.25");
     sub->add_option("--display", args->display, "OpenColorIO display for .png/.tif/.jpg")->capture_default_str();
     sub->add_option("--view", args->view, "OpenColorIO view of that display")->capture_default_str();
+    add_dicom_options(sub, args->dicom);
     sub->add_option("--max-memory", args->max_memory_gib, "Refuse volumes larger than this many GiB")
         ->check(CLI::PositiveNumber)->capture_default_str();
     sub->add_flag("--stats", args->stats, "Print the time of each phase, rays, samples and peak memory");

@@ -18,6 +18,7 @@
 #include "voxray/analysis/thickness/thickness.h"
 #include "voxray/analysis/thickness/thickness_report.h"
 #include "voxray/app/commands.h"
+#include "dicom_options.h"
 #include "voxray/core/error.h"
 #include "voxray/mesh/read_mesh.h"
 #include "voxray/scene/parse_transform.h"
@@ -43,6 +44,7 @@ struct ThicknessArgs {
     size_t max_regions = 20;
     size_t csv_rows = 10000;
     double max_memory_gib = 16.0;
+    DicomArgs dicom;  // --series, --dicom-resample
     std::string render = "ray";
     int spp = 0;
     std::vector<std::string> argv;
@@ -111,6 +113,7 @@ int run_thickness_command(const ThicknessArgs& a, const GlobalOptions& global) {
     } else {
         VolumeReadOptions ro;
         ro.memory_cap_bytes = uint64_t(a.max_memory_gib * double(uint64_t(1) << 30));
+        apply_dicom_options(a.dicom, ro, !talk);
         const Volume volume = read_volume(a.input, ro);
         if (!(volume.value_slope > 0)) throw Error(a.input + ": value scaling slope is not positive");
         if (a.iso != "auto") {
@@ -182,6 +185,7 @@ Command add_thickness_command(CLI::App& root, GlobalOptions& global) {
     sub->add_option("--render", a->render, "The report views' integrator: ray | path")
         ->check(CLI::IsMember({"ray", "path"}))->capture_default_str();
     sub->add_option("--spp", a->spp, "Samples per pixel of the report views (default: 4 ray, 64 path)")->check(CLI::Range(1, 65536));
+    add_dicom_options(sub, a->dicom);
     sub->add_option("--max-memory", a->max_memory_gib, "Refuse volumes larger than this many GiB")->capture_default_str();
     sub->add_flag("--json", global.json, "Print every figure as JSON on stdout");
     sub->add_flag("-q,--quiet", global.quiet, "No output unless there is an error");

@@ -10,6 +10,7 @@
 #include "voxray/analysis/compare/iso_threshold.h"
 #include "voxray/analysis/compare/polarity.h"
 #include "voxray/core/error.h"
+#include "voxray/volume/io/dicom.h"
 
 namespace voxray {
 
@@ -81,6 +82,8 @@ InputKind input_kind(const std::string& path) {
     for (const char* ext : {".nrrd", ".nhdr", ".mha", ".mhd", ".nii", ".nii.gz", ".tif", ".tiff"})
         if (ends_with(path, ext)) return InputKind::volume;
     if (ends_with(path, ".toml")) return InputKind::scene;
+    // DICOM: a folder holding DICOM files, a DICOMDIR, a .dcm or any file with "DICM" at byte 128.
+    if (ends_with(path, ".dcm") || is_dicom_path(path)) return InputKind::volume;
     // Another name: a scene if it reads like TOML (a comment, a [table] or key = value first).
     std::ifstream in(path, std::ios::binary);
     std::string line;
@@ -92,7 +95,7 @@ InputKind input_kind(const std::string& path) {
         break;
     }
     throw Error(path + ": neither a scene (.toml) nor a file voxray reads: volumes .nrrd .nhdr .mha .mhd .nii "
-                       ".nii.gz .tif .tiff, meshes .stl .obj .ply .3mf (also .gz)");
+                       ".nii.gz .tif .tiff .dcm or a DICOM folder, meshes .stl .obj .ply .3mf (also .gz)");
 }
 
 std::string auto_volume_scene(const std::string& path, const Volume& volume, const std::string& scene_dir) {

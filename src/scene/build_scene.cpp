@@ -23,6 +23,8 @@ Volume load_volume(const SceneDesc& desc, const VolumeDesc& d, const VolumeReadO
     if (d.voxelize) return voxelize_scene_object(desc, *d.voxelize, warnings);
     VolumeReadOptions opts = base;
     if (d.raw) opts.raw = d.raw;
+    if (!d.dicom_series.empty()) opts.dicom_series = d.dicom_series;
+    opts.dicom_resample = opts.dicom_resample || d.dicom_resample;
     try {
         return read_volume(d.file, opts);
     } catch (const Error& e) {

@@ -98,7 +98,7 @@ VoxelizeSource parse_voxelize(TableReader r) {
 // The data's dependencies as text: what a field derived from it is cached under.
 std::string data_key_of(const toml::table& t) {
     std::ostringstream key;
-    for (const char* k : {"file", "raw", "phantom", "translate", "filters"})
+    for (const char* k : {"file", "raw", "series", "dicom_resample", "phantom", "translate", "filters"})
         if (const toml::node* n = t.get(k)) {
             key << k << '=';
             n->visit([&](const auto& v) { key << toml::toml_formatter(v); });
@@ -118,7 +118,7 @@ std::string resolve_path(const std::string& scene_path, const std::string& file)
 
 const std::vector<std::string>& volume_source_keys() {
     static const std::vector<std::string> keys = [] {
-        std::vector<std::string> k = {"file", "phantom", "voxelize", "raw", "translate"};
+        std::vector<std::string> k = {"file", "phantom", "voxelize", "raw", "series", "dicom_resample", "translate"};
         for (const std::string& s : sampling_keys()) k.push_back(s);
         for (const std::string& s : filter_keys()) k.push_back(s);
         return k;
@@ -139,6 +139,13 @@ void parse_volume_source(TableReader& r, const std::string& scene_path, VolumeDe
     if (phantom) v.phantom = parse_phantom(TableReader(*phantom, r.file(), std::string("[") + section + ".phantom]", {"kind", "dims", "type", "spacing", "blur", "noise", "seed", "background", "material"}));
     if (const toml::table* raw = r.subtable("raw"))
         v.raw = parse_raw(TableReader(*raw, r.file(), std::string("[") + section + ".raw]", {"dims", "type", "spacing", "origin", "big_endian", "header_bytes", "gzip"}));
+    // DICOM: series = "UID" or series = N (as `voxray info DIR` numbers them).
+    if (const toml::node* n = r.table().get("series"); n && n->is_integer()) {
+        if (auto i = r.integer("series", 1, 1000000)) v.dicom_series = std::to_string(*i);
+    } else if (auto s = r.string("series")) {
+        v.dicom_series = *s;
+    }
+    if (auto b = r.boolean("dicom_resample")) v.dicom_resample = *b;
     if (auto t = r.vec3("translate")) v.translate = *t;
     v.sampling = parse_sampling_desc(r);
     v.filters = parse_filters(r);

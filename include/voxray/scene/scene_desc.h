@@ -69,6 +69,8 @@ struct VolumeDesc {
     SourceLoc loc;                       // where the [[volume]] table starts
     std::string file;                    // resolved against the scene file's folder
     std::optional<RawLayout> raw;        // for raw files
+    std::string dicom_series;            // DICOM folders: `series` (UID or number; docs/dicom.md)
+    bool dicom_resample = false;         // DICOM: resample irregular stacks (`dicom_resample`)
     std::optional<PhantomSpec> phantom;  // instead of a file
     std::optional<VoxelizeSource> voxelize;  // instead of a file
     Vec3d translate{0.0};                // moves the volume in the world (added to its origin)

@@ -1,5 +1,5 @@
 # Volume readers and the NRRD writer (include/voxray/volume/io/read_volume.h). Hand-written
-# parsers; NIfTI uses only the header struct of Debian's libnifti2-dev (nifti_reader.cpp says why).
+# parsers; DICOM through GDCM (libgdcm-dev, found in cmake/dependencies.cmake); NIfTI uses only the header struct of Debian's libnifti2-dev (nifti_reader.cpp says why).
 target_sources(voxray_lib PRIVATE
   read_volume.cpp
   data_stream.cpp
@@ -11,7 +11,12 @@ target_sources(voxray_lib PRIVATE
   nrrd_writer.cpp
   metaimage_reader.cpp
   nifti_reader.cpp
-  tiff_stack_reader.cpp)
+  tiff_stack_reader.cpp
+  dicom_tags.cpp
+  dicom_series_scan.cpp
+  dicom_geometry.cpp
+  dicom_resample.cpp
+  dicom_reader.cpp)
 if(NOT EXISTS /usr/include/nifti/nifti1.h)
   message(FATAL_ERROR "voxray needs <nifti/nifti1.h>: install the Debian package 'libnifti2-dev'")
 endif()

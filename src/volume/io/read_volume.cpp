@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "readers.h"
+#include "voxray/volume/io/dicom.h"
 
 namespace voxray {
 namespace {
@@ -36,8 +37,12 @@ bool is_nifti_header(const std::string& b) {
 
 VolumeFormat detect_volume_format(const std::string& path, const VolumeReadOptions& options) {
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec) || path.find('%') != std::string::npos) return VolumeFormat::tiff;
+    // A folder is a DICOM series when it holds DICOM files, else a TIFF stack.
+    if (std::filesystem::is_directory(path, ec)) return is_dicom_path(path) ? VolumeFormat::dicom : VolumeFormat::tiff;
+    if (path.find('%') != std::string::npos) return VolumeFormat::tiff;
     std::string b = head_bytes(path, 348);
+    if (b.size() >= 132 && b.compare(128, 4, "DICM") == 0) return VolumeFormat::dicom;
+    if (is_dicom_path(path)) return VolumeFormat::dicom;  // DICOMDIR by name
     if (b.compare(0, 7, "NRRD000") == 0) return VolumeFormat::nrrd;
     if (b.compare(0, 4, "II*\0", 4) == 0 || b.compare(0, 4, "MM\0*", 4) == 0) return VolumeFormat::tiff;
     if (is_nifti_header(b)) return VolumeFormat::nifti;
@@ -47,9 +52,10 @@ VolumeFormat detect_volume_format(const std::string& path, const VolumeReadOptio
     if (ends_with(path, ".mha") || ends_with(path, ".mhd")) return VolumeFormat::metaimage;
     if (ends_with(path, ".nii") || ends_with(path, ".nii.gz")) return VolumeFormat::nifti;
     if (ends_with(path, ".tif") || ends_with(path, ".tiff")) return VolumeFormat::tiff;
+    if (ends_with(path, ".dcm")) return VolumeFormat::dicom;
     if (options.raw || ends_with(path, ".raw") || ends_with(path, ".raw.gz")) return VolumeFormat::raw;
     throw Error(path + ": cannot tell the volume format (known: .nrrd .nhdr .mha .mhd .nii .nii.gz .tif "
-                       ".tiff, or raw with an explicit layout)");
+                       ".tiff .dcm, a DICOM folder or DICOMDIR, or raw with an explicit layout)");
 }
 
 Volume read_volume(const std::string& path, const VolumeReadOptions& options) {
@@ -63,6 +69,7 @@ Volume read_volume(const std::string& path, const VolumeReadOptions& options) {
         case VolumeFormat::metaimage: vol = io::read_metaimage(path, options); break;
         case VolumeFormat::nifti: vol = io::read_nifti(path, options); break;
         case VolumeFormat::tiff: vol = io::read_tiff_stack(path, options); break;
+        case VolumeFormat::dicom: vol = io::read_dicom(path, options); break;
     }
     if (vol.name.empty()) vol.name = std::filesystem::path(path).filename().string();
     vol.update_range();

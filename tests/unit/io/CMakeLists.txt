@@ -1,5 +1,5 @@
 # Volume readers/writer tests. Every file they read is written by the test itself, except the
-# malformed corpus in tests/data/malformed and the optional /work/shared data test.
+# malformed corpora in tests/data/malformed and tests/data/malformed-dicom, and the optional /work/shared data test.
 target_sources(voxray_tests PRIVATE
   nrrd_reader_test.cpp
   nrrd_writer_test.cpp
@@ -7,4 +7,7 @@ target_sources(voxray_tests PRIVATE
   nifti_reader_test.cpp
   raw_tiff_test.cpp
   malformed_corpus_test.cpp
-  shared_data_test.cpp)
+  shared_data_test.cpp
+  dicom_geometry_test.cpp
+  dicom_reader_test.cpp
+  dicom_compressed_test.cpp)

@@ -1,6 +1,6 @@
-// The malformed-file corpus (tests/data/malformed, written by make_corpus.py): every file must
-// fail with a voxray::Error whose message contains the fragment EXPECTED.tsv gives, and never
-// crash, hang or allocate what the header merely claims.
+// The malformed-file corpora (tests/data/malformed and tests/data/malformed-dicom, each written
+// by its make_corpus.py): every file must fail with a voxray::Error whose message contains the
+// fragment EXPECTED.tsv gives, and never crash, hang or allocate what the header merely claims.
 #include <cctype>
 #include <fstream>
 #include <set>
@@ -14,20 +14,21 @@ namespace {
 struct MalformedCase {
     std::string file;
     std::string fragment;
+    std::string dir;
     friend void PrintTo(const MalformedCase& c, std::ostream* os) { *os << c.file; }
 };
 
-std::string corpus_dir() { return std::string(VOXRAY_TEST_DATA_DIR) + "/malformed"; }
+std::string corpus_dir(const char* name = "malformed") { return std::string(VOXRAY_TEST_DATA_DIR) + "/" + name; }
 
-std::vector<MalformedCase> load_expected() {
+std::vector<MalformedCase> load_expected(const char* name = "malformed") {
     std::vector<MalformedCase> out;
-    std::ifstream in(corpus_dir() + "/EXPECTED.tsv");
+    std::ifstream in(corpus_dir(name) + "/EXPECTED.tsv");
     std::string line;
     while (std::getline(in, line)) {
         if (line.empty() || line[0] == '#') continue;
         size_t tab = line.find('\t');
         if (tab == std::string::npos) continue;
-        out.push_back({line.substr(0, tab), line.substr(tab + 1)});
+        out.push_back({line.substr(0, tab), line.substr(tab + 1), corpus_dir(name)});
     }
     return out;
 }
@@ -36,7 +37,7 @@ class MalformedCorpus : public testing::TestWithParam<MalformedCase> {};
 
 TEST_P(MalformedCorpus, FailsWithAClearError) {
     const MalformedCase& c = GetParam();
-    const std::string path = corpus_dir() + "/" + c.file;
+    const std::string path = c.dir + "/" + c.file;
     ASSERT_TRUE(std::filesystem::exists(path)) << path;
     VolumeReadOptions options;
     options.memory_cap_bytes = uint64_t(1) << 30;  // a header may claim more, never get it
@@ -50,16 +51,18 @@ TEST_P(MalformedCorpus, FailsWithAClearError) {
     EXPECT_NE(message.find(c.fragment), std::string::npos)
         << "file: " << c.file << "\nexpected fragment: " << c.fragment << "\nmessage: " << message;
     // Errors name the file they are about (or the data file it points at).
-    EXPECT_NE(message.find(corpus_dir()), std::string::npos) << message;
+    EXPECT_NE(message.find(c.dir), std::string::npos) << message;
 }
 
-INSTANTIATE_TEST_SUITE_P(Files, MalformedCorpus, testing::ValuesIn(load_expected()),
-                         [](const testing::TestParamInfo<MalformedCase>& info) {
-                             std::string name = info.param.file;
-                             for (char& ch : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                             return name;
-                         });
+std::string case_name(const testing::TestParamInfo<MalformedCase>& info) {
+    std::string name = info.param.file;
+    for (char& ch : name)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+    return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, MalformedCorpus, testing::ValuesIn(load_expected()), case_name);
+INSTANTIATE_TEST_SUITE_P(Dicom, MalformedCorpus, testing::ValuesIn(load_expected("malformed-dicom")), case_name);
 
 TEST(MalformedCorpusTable, HasEnoughCasesAndEveryFileIsListed) {
     auto cases = load_expected();
@@ -70,6 +73,15 @@ TEST(MalformedCorpusTable, HasEnoughCasesAndEveryFileIsListed) {
         std::string name = e.path().filename().string();
         if (name == "EXPECTED.tsv" || name == "make_corpus.py") continue;
         EXPECT_TRUE(listed.count(name)) << name << " is in the corpus but not in EXPECTED.tsv";
+    }
+    std::set<std::string> dicom;
+    for (const auto& c : load_expected("malformed-dicom")) dicom.insert(c.file);
+    EXPECT_GE(dicom.size(), 15u);
+    for (const auto& e : std::filesystem::directory_iterator(corpus_dir("malformed-dicom"))) {
+        std::string name = e.path().filename().string();
+        if (name == "EXPECTED.tsv" || name == "make_corpus.py") continue;
+        EXPECT_TRUE(dicom.count(name)) << name << " is in the DICOM corpus but not in its EXPECTED.tsv";
+        EXPECT_LT(std::filesystem::file_size(e.path()), 20000u) << name;
     }
 }
 

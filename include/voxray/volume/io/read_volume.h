@@ -1,6 +1,7 @@
 // Reading and writing volumes. Formats: raw (layout given by the caller), NRRD (attached and
 // detached headers; raw and gzip encodings), MetaImage (.mha, .mhd + data file), NIfTI-1
-// (.nii, .nii.gz), and TIFF stacks (multi-page TIFF or a numbered series) through OpenImageIO.
+// (.nii, .nii.gz), TIFF stacks (multi-page TIFF or a numbered series) through OpenImageIO, and
+// DICOM series (a folder, a DICOMDIR or a file) through GDCM (voxray/volume/io/dicom.h).
 //
 // Every reader validates the header before allocating: dims x type size must fit the file and
 // VolumeReadOptions::memory_cap_bytes. Errors are voxray::Error with file:line:col for text
@@ -40,9 +41,17 @@ struct RawLayout {
 struct VolumeReadOptions {
     uint64_t memory_cap_bytes = uint64_t(16) << 30;  // refuse volumes larger than this
     std::optional<RawLayout> raw;                    // required for raw files
+    // DICOM (docs/dicom.md): which series of a folder -- a SeriesInstanceUID or its 1-based
+    // number in `voxray info DIR`; empty: the largest CT series.
+    std::string dicom_series;
+    // DICOM: resample irregular spacing, missing slices and gantry tilt onto a regular grid (f32,
+    // with a warning) instead of refusing them.
+    bool dicom_resample = false;
+    // Do not print the chosen series and reader warnings on stderr (DICOM).
+    bool quiet = false;
 };
 
-enum class VolumeFormat { raw, nrrd, metaimage, nifti, tiff };
+enum class VolumeFormat { raw, nrrd, metaimage, nifti, tiff, dicom };
 
 // Picks the format from the content (magic bytes) first, then the extension.
 VolumeFormat detect_volume_format(const std::string& path, const VolumeReadOptions& options);
