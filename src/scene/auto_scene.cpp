@@ -82,8 +82,10 @@ InputKind input_kind(const std::string& path) {
     for (const char* ext : {".nrrd", ".nhdr", ".mha", ".mhd", ".nii", ".nii.gz", ".tif", ".tiff"})
         if (ends_with(path, ext)) return InputKind::volume;
     if (ends_with(path, ".toml")) return InputKind::scene;
-    // DICOM: a folder holding DICOM files, a DICOMDIR, a .dcm or any file with "DICM" at byte 128.
-    if (ends_with(path, ".dcm") || is_dicom_path(path)) return InputKind::volume;
+    // A folder is a volume (DICOM series or TIFF stack); so is a DICOMDIR, a .dcm or any file with
+    // "DICM" at byte 128.
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec) || ends_with(path, ".dcm") || is_dicom_path(path)) return InputKind::volume;
     // Another name: a scene if it reads like TOML (a comment, a [table] or key = value first).
     std::ifstream in(path, std::ios::binary);
     std::string line;

@@ -100,6 +100,19 @@ put("fuzz_tiff", "one_page.tif", tiff(1))
 put("fuzz_tiff", "three_pages.tif", tiff(3))
 
 
+# DICOM: valid slices built by the malformed corpus' own writer (one 8 x 8 u16 slice, one with a
+# rescale and two frames stacked at SpacingBetweenSlices).
+sys.dont_write_bytecode = True  # no __pycache__ inside the corpus folder
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "malformed-dicom"))
+import make_corpus as dicom  # noqa: E402
+put("fuzz_dicom", "slice.dcm", dicom.meta() + dicom.slice_elements())
+put("fuzz_dicom", "two_frames.dcm", dicom.meta() + dicom.slice_elements(override={
+    (0x0018, 0x0088): dicom.element(0x0018, 0x0088, b"DS", "2.5"),
+    (0x0028, 0x0008): dicom.element(0x0028, 0x0008, b"IS", "2"),
+    (0x0028, 0x1052): dicom.element(0x0028, 0x1052, b"DS", "-1024"),
+    (0x0028, 0x1053): dicom.element(0x0028, 0x1053, b"DS", "1"),
+    (0x7FE0, 0x0010): dicom.element(0x7FE0, 0x0010, b"OW", bytes(256))}))
+
 # G-code (fuzz_gcode): valid programs over the accepted subset, then the malformed corpus.
 put("fuzz_gcode", "pocket.nc", """%
 O0042 (POCKET AND BOSS)

@@ -12,6 +12,7 @@ target_sources(voxray_lib PRIVATE
   metaimage_reader.cpp
   nifti_reader.cpp
   tiff_stack_reader.cpp
+  dicom_structure.cpp
   dicom_tags.cpp
   dicom_series_scan.cpp
   dicom_geometry.cpp

@@ -1,5 +1,6 @@
 // Shared pieces of the DICOM reader (docs/dicom.md): what one frame says about itself, the
 // geometry plan made from all frames of a series, and the steps that make a Volume of them.
+//   dicom_structure.cpp    element headers checked before GDCM parses a file
 //   dicom_tags.cpp         tag values from a GDCM data set, missing tags named (gggg,eeee)
 //   dicom_series_scan.cpp  folder / DICOMDIR / file -> frame headers grouped by series
 //   dicom_geometry.cpp     sorting along the normal, spacing, tilt, duplicates (pure functions)
@@ -45,6 +46,11 @@ struct DicomFileHeader {
     uint64_t pixel_value_offset = 0;
     std::vector<DicomFrame> frames;
 };
+
+// Checks every element header of a Part 10 file (dicom_structure.cpp) so that GDCM, whose
+// assertions abort on malformed input, only ever sees well-formed files. Throws
+// "file (byte N): ..." naming the element.
+void check_dicom_structure(const std::string& file);
 
 // Header of one file, read up to the pixel data. Throws voxray::Error naming the file and any
 // missing required tag.

@@ -123,7 +123,7 @@ Volume read_dicom(const std::string& path, const VolumeReadOptions& options) {
         say(options, "DICOM series " + std::to_string(chosen.number) + " of " + std::to_string(all.size()) + ": " +
                          chosen.uid + " " + chosen.modality + " '" + chosen.description + "' (" +
                          std::to_string(chosen.slices) + " slices" +
-                         (options.dicom_series.empty() ? "; the largest CT series, choose with --series" : "") + ")");
+                         (options.dicom_series.empty() ? "; by default the largest CT series, choose with --series" : "") + ")");
 
     std::vector<DicomFrame> frames;
     std::vector<FrameRef> refs;
@@ -170,15 +170,17 @@ Volume read_dicom(const std::string& path, const VolumeReadOptions& options) {
         identity &= frames[i].slope == 1.0 && frames[i].intercept == 0.0;
         integral &= frames[i].slope == std::floor(frames[i].slope) && frames[i].intercept == std::floor(frames[i].intercept);
     }
-    auto physical = [&](size_t frame, const char* src, size_t n) {
-        double v = 0;
+    // Calls f(p, value) for the n stored values of frame `frame` at src (one type dispatch per slice).
+    auto each_physical = [&](size_t frame, const char* src, size_t n, auto&& f) {
+        const double slope = frames[frame].slope, intercept = frames[frame].intercept;
         visit_voxel_type(stype, [&](auto t) {
             using T = decltype(t);
-            T x;
-            std::memcpy(&x, src + n * sizeof(T), sizeof(T));
-            v = double(x);
+            for (size_t p = 0; p < n; ++p) {
+                T x;
+                std::memcpy(&x, src + p * sizeof(T), sizeof(T));
+                f(p, double(x) * slope + intercept);
+            }
         });
-        return v * frames[frame].slope + frames[frame].intercept;
     };
 
     Volume vol;
@@ -187,7 +189,10 @@ Volume read_dicom(const std::string& path, const VolumeReadOptions& options) {
         // Physical values of every kept frame, then the regular grid.
         const ResampleGrid grid = resample_grid(frames, plan);
         const int64_t dims[3] = {grid.dims.x, grid.dims.y, grid.dims.z};
+        // The grid and the frames' values as f32 exist together: half the cap each.
         checked_volume_bytes(dims, VoxelType::f32, options.memory_cap_bytes / 2, SourceLoc{path});
+        const int64_t input[3] = {frames[0].columns, frames[0].rows, int64_t(plan.order.size())};
+        checked_volume_bytes(input, VoxelType::f32, options.memory_cap_bytes / 2, SourceLoc{path});
         std::vector<std::vector<float>> px(plan.order.size());
         float background = std::numeric_limits<float>::max();
         for (size_t h = 0; h < series.headers.size(); ++h) {
@@ -198,10 +203,10 @@ Volume read_dicom(const std::string& path, const VolumeReadOptions& options) {
                 std::vector<float>& dst = px[size_t(slice_of[i])];
                 dst.resize(n);
                 const char* src = buf.data() + size_t(frames[i].frame) * frame_bytes(i);
-                for (size_t p = 0; p < n; ++p) {
-                    dst[p] = float(physical(i, src, p));
+                each_physical(i, src, n, [&](size_t p, double v) {
+                    dst[p] = float(v);
                     background = std::min(background, dst[p]);
-                }
+                });
             }
         }
         vol = allocate_volume(dims, VoxelType::f32, options, SourceLoc{path});
@@ -225,21 +230,17 @@ Volume read_dicom(const std::string& path, const VolumeReadOptions& options) {
         } else {
             double lo = std::numeric_limits<double>::max(), hi = std::numeric_limits<double>::lowest();
             const size_t per_slice = size_t(dims[0]) * size_t(dims[1]);
+            auto slice = [&](size_t k) { return reinterpret_cast<const char*>(stored.bytes().data()) + k * slice_bytes; };
             for (size_t k = 0; k < plan.order.size(); ++k)
-                for (size_t p = 0; p < per_slice; ++p) {
-                    const double v = physical(plan.order[k], reinterpret_cast<const char*>(stored.bytes().data()),
-                                              k * per_slice + p);
-                    lo = std::min(lo, v), hi = std::max(hi, v);
-                }
+                each_physical(plan.order[k], slice(k), per_slice, [&](size_t, double v) { lo = std::min(lo, v), hi = std::max(hi, v); });
             const VoxelType target = integral ? integer_type_for(lo, hi) : VoxelType::f32;
             vol = allocate_volume(dims, target, options, SourceLoc{path});
             visit_voxel_type(target, [&](auto t) {
                 using T = decltype(t);
                 T* dst = vol.data<T>();
                 for (size_t k = 0; k < plan.order.size(); ++k)
-                    for (size_t p = 0; p < per_slice; ++p)
-                        dst[k * per_slice + p] = T(physical(plan.order[k], reinterpret_cast<const char*>(stored.bytes().data()),
-                                                            k * per_slice + p));
+                    each_physical(plan.order[k], slice(k), per_slice,
+                                  [&](size_t p, double v) { dst[k * per_slice + p] = T(v); });
             });
         }
         vol.geometry().origin = plan.origin;

@@ -19,6 +19,7 @@ namespace fs = std::filesystem;
 
 // The files a DICOMDIR's IMAGE directory records point at, relative to its folder.
 std::vector<std::string> dicomdir_files(const std::string& path) {
+    check_dicom_structure(path);
     gdcm::Reader reader;
     reader.SetFileName(path.c_str());
     bool ok = false;

@@ -31,7 +31,8 @@ std::string tag_text(const TagName& t) {
 }
 
 constexpr TagName kRows{0x0028, 0x0010, "Rows"}, kColumns{0x0028, 0x0011, "Columns"},
-    kBitsAllocated{0x0028, 0x0100, "BitsAllocated"}, kPixelRepresentation{0x0028, 0x0103, "PixelRepresentation"},
+    kBitsAllocated{0x0028, 0x0100, "BitsAllocated"}, kBitsStored{0x0028, 0x0101, "BitsStored"},
+    kHighBit{0x0028, 0x0102, "HighBit"}, kPixelRepresentation{0x0028, 0x0103, "PixelRepresentation"},
     kSamples{0x0028, 0x0002, "SamplesPerPixel"}, kPhotometric{0x0028, 0x0004, "PhotometricInterpretation"},
     kPosition{0x0020, 0x0032, "ImagePositionPatient"}, kOrientation{0x0020, 0x0037, "ImageOrientationPatient"},
     kPixelSpacing{0x0028, 0x0030, "PixelSpacing"}, kThickness{0x0018, 0x0050, "SliceThickness"},
@@ -198,6 +199,7 @@ bool has_dicm_magic(const std::string& file) {
 
 DicomFileHeader read_dicom_header(const std::string& file) {
     quiet_gdcm();
+    check_dicom_structure(file);
     HeaderParser p(file);
     gdcm::Reader reader;
     reader.SetFileName(file.c_str());
@@ -233,6 +235,14 @@ DicomFileHeader read_dicom_header(const std::string& file) {
     h.samples_per_pixel = find(ds, kSamples) ? p.need_us(ds, kSamples) : 1;
     if (h.bits_allocated != 8 && h.bits_allocated != 16 && h.bits_allocated != 32)
         p.fail(tag_text(kBitsAllocated) + " is " + std::to_string(h.bits_allocated) + " (8, 16 or 32 are read)");
+    // GDCM asserts on inconsistent bit layouts: refuse them here.
+    const int stored = p.need_us(ds, kBitsStored);
+    if (stored < 1 || stored > h.bits_allocated)
+        p.fail(tag_text(kBitsStored) + " is " + std::to_string(stored) + ", not 1 to BitsAllocated (" +
+               std::to_string(h.bits_allocated) + ")");
+    if (find(ds, kHighBit) && p.need_us(ds, kHighBit) != stored - 1)
+        p.fail(tag_text(kHighBit) + " is " + std::to_string(p.need_us(ds, kHighBit)) + ", not BitsStored - 1 (" +
+               std::to_string(stored - 1) + ")");
     if (h.pixel_representation != 0 && h.pixel_representation != 1)
         p.fail(tag_text(kPixelRepresentation) + " is " + std::to_string(h.pixel_representation) + " (0 or 1)");
     if (h.samples_per_pixel != 1)

@@ -263,6 +263,40 @@ TEST(DicomReader, SizeIsCheckedAgainstTheMemoryCap) {
     EXPECT_NE(m.find("more than the memory cap"), std::string::npos) << m;
 }
 
+TEST(DicomReader, DicomdirListsTheFiles) {
+    // The DICOMDIR names the files (in a subfolder, by ReferencedFileID components); a DICOM file
+    // it does not list is not read.
+    TempDir tmp;
+    const Volume v = test::dicom_phantom({4, 3, 5}, {1, 1, 2}, {0, 0, 0}, Mat3d(1.0));
+    const Volume truth = test::nrrd_truth(v, tmp);
+    const std::string dir = dicom_dir(tmp, "disc");
+    std::filesystem::create_directories(dir + "/IMG");
+    test::write_dicom_series(v, dir + "/IMG", [](int k) { return "I" + std::to_string(k); });
+    test::DicomSliceSpec stray;
+    stray.series_uid = "9.9.9", stray.rows = 2, stray.columns = 2, stray.pixels = {1, 2, 3, 4};
+    test::write_dicom_slice(dir + "/STRAY", stray);
+    gdcm::Writer w;
+    gdcm::File& file = w.GetFile();
+    file.GetHeader().SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+    gdcm::DataSet& ds = file.GetDataSet();
+    test::put_text(ds, 0x0008, 0x0016, gdcm::VR::UI, "1.2.840.10008.1.3.10");
+    test::put_text(ds, 0x0008, 0x0018, gdcm::VR::UI, "1.2.826.0.1.3680043.2.1125.42");
+    std::vector<gdcm::DataSet> records;
+    for (int k = 0; k < 5; ++k) {
+        gdcm::DataSet r;
+        test::put_text(r, 0x0004, 0x1430, gdcm::VR::CS, "IMAGE");
+        test::put_text(r, 0x0004, 0x1500, gdcm::VR::CS, "IMG\\I" + std::to_string(k));
+        records.push_back(r);
+    }
+    test::put_sequence(ds, 0x0004, 0x1220, records);
+    w.SetFileName((dir + "/DICOMDIR").c_str());
+    ASSERT_TRUE(w.Write());
+    ASSERT_EQ(list_dicom_series(dir).size(), 1u);
+    EXPECT_EQ(detect_volume_format(dir + "/DICOMDIR", {}), VolumeFormat::dicom);
+    test::expect_same_world_voxels(read_volume(dir, quiet_options()), truth);
+    test::expect_same_world_voxels(read_volume(dir + "/DICOMDIR", quiet_options()), truth);
+}
+
 TEST(DicomReader, FolderWithoutDicomIsATiffStackStill) {
     TempDir tmp;
     const std::string dir = dicom_dir(tmp);

@@ -79,7 +79,7 @@ TEST(MalformedCorpusTable, HasEnoughCasesAndEveryFileIsListed) {
     EXPECT_GE(dicom.size(), 15u);
     for (const auto& e : std::filesystem::directory_iterator(corpus_dir("malformed-dicom"))) {
         std::string name = e.path().filename().string();
-        if (name == "EXPECTED.tsv" || name == "make_corpus.py") continue;
+        if (name == "EXPECTED.tsv" || name == "make_corpus.py" || !e.is_regular_file()) continue;
         EXPECT_TRUE(dicom.count(name)) << name << " is in the DICOM corpus but not in its EXPECTED.tsv";
         EXPECT_LT(std::filesystem::file_size(e.path()), 20000u) << name;
     }

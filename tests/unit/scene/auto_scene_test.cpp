@@ -119,6 +119,11 @@ TEST(AutoScene, InputKindByNameAndContent) {
     std::ofstream((dir / "my.scene").string()) << "# a scene\n[film]\nwidth = 8\n";
     std::ofstream((dir / "scan.dat").string()) << "\x01\x02\x03 binary";
     EXPECT_EQ(input_kind((dir / "my.scene").string()), InputKind::scene);
+    // DICOM: a folder, a .dcm, and a file known only by "DICM" at byte 128.
+    EXPECT_EQ(input_kind(dir.string()), InputKind::volume);
+    EXPECT_EQ(input_kind("slice.dcm"), InputKind::volume);
+    std::ofstream((dir / "IM0001").string()) << std::string(128, '\0') << "DICM";
+    EXPECT_EQ(input_kind((dir / "IM0001").string()), InputKind::volume);
     try {
         input_kind((dir / "scan.dat").string());
         ADD_FAILURE() << "a file of no known kind must be an error";

@@ -106,3 +106,14 @@ TEST(ParseScene, DefaultSceneParses) {
     EXPECT_TRUE(s.volumes[0].opacity.has_value());
     EXPECT_GE(s.lights.size(), 1u);
 }
+
+TEST(ParseScene, DicomSeriesAndResampleKeys) {
+    SceneDesc s = parse_scene("[[volume]]\nfile = \"ct\"\nseries = 2\ndicom_resample = true\n", "dir/scene.toml");
+    ASSERT_EQ(s.volumes.size(), 1u);
+    EXPECT_EQ(s.volumes[0].dicom_series, "2");
+    EXPECT_TRUE(s.volumes[0].dicom_resample);
+    s = parse_scene("[[volume]]\nfile = \"ct\"\nseries = \"1.2.840.1\"\n", "dir/scene.toml");
+    EXPECT_EQ(s.volumes[0].dicom_series, "1.2.840.1");
+    EXPECT_FALSE(s.volumes[0].dicom_resample);
+    EXPECT_NE(error_of("[[volume]]\nfile = \"ct\"\nseries = 0\n").find("series"), std::string::npos);
+}
