@@ -56,6 +56,9 @@ check "--series UID" bash -c "'$voxray' info ct --series 1.2.826.0.1.3680043.2.1
 check "an unknown --series lists the known ones" bash -c "! '$voxray' info ct --series 7 2> err.txt && grep -q \"no series '7'\" err.txt && grep -q scout err.txt"
 check "render DIR writes an image" bash -c "'$voxray' render ct -o ct.png --width 64 --height 48 --spp 1 -q && test -s ct.png"
 check "a .dcm file renders as a volume too" bash -c "cp ct/img0003 one.dcm && '$voxray' info one.dcm | grep -q 'dimensions:  32 x 32 x 1'"
+for cmd in render compare thickness porosity info; do
+  check "$cmd takes --series and --dicom-resample" bash -c "'$voxray' $cmd --help | grep -q -- '--series' && '$voxray' $cmd --help | grep -q -- '--dicom-resample'"
+done
 rm -f ct/img0010
 check "a missing slice is an error naming the gap" bash -c "! '$voxray' info ct 2> err.txt && grep -q 'missing slice' err.txt && grep -q -- '--dicom-resample' err.txt"
 check "--dicom-resample reads it with a warning" bash -c "'$voxray' info ct --dicom-resample 2> err.txt | grep -q 'dimensions:  32 x 32 x 32' && grep -q 'warning' err.txt"

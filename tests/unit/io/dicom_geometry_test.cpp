@@ -167,3 +167,32 @@ TEST(DicomGeometry, ResamplingUndoesATiltShift) {
 
 }  // namespace
 }  // namespace voxray::io
+
+namespace voxray::io {
+namespace {
+
+TEST(DicomGeometry, ResamplingMixedSizesUsesTheFirstSlicesGrid) {
+    // The middle slice is larger (6 x 8 pixels); the grid keeps the first slice's 5 x 4.
+    auto frames = axial_stack({0, 1, 2});
+    frames[1].columns = 6, frames[1].rows = 8;
+    DicomStackPlan p = plan_dicom_stack(frames, true, never_same);
+    ASSERT_FALSE(p.regular);
+    ResampleGrid g = resample_grid(frames, p);
+    EXPECT_EQ(g.dims, Vec3i(5, 4, 3));
+    std::vector<std::vector<float>> px;
+    for (size_t n = 0; n < p.order.size(); ++n) {
+        const DicomFrame& f = frames[p.order[n]];
+        std::vector<float> s;
+        for (int j = 0; j < f.rows; ++j)
+            for (int i = 0; i < f.columns; ++i) s.push_back(float(1000 * n + 10 * j + i));
+        px.push_back(s);
+    }
+    std::vector<float> out(size_t(g.dims.x * g.dims.y * g.dims.z));
+    resample_stack(frames, p, px, g, -1.0f, out.data());
+    for (int k = 0; k < 3; ++k)
+        for (int j = 0; j < 4; ++j)
+            for (int i = 0; i < 5; ++i) EXPECT_EQ(out[size_t((k * 4 + j) * 5 + i)], float(1000 * k + 10 * j + i));
+}
+
+}  // namespace
+}  // namespace voxray::io
