@@ -56,3 +56,21 @@ function(voxray_prune_missing_includes target)
 endfunction()
 voxray_prune_missing_includes(OpenImageIO::OpenImageIO)
 voxray_prune_missing_includes(OpenColorIO::OpenColorIO)
+
+# OpenVDB (src/volume/io/vdb_*.cpp). Debian's FindOpenVDB.cmake wants every optional component
+# found too; the shared library links its own TBB, Blosc and Imath, so find the library and
+# headers directly. Imath's headers come with OpenImageIO's dependencies above.
+find_library(OPENVDB_LIBRARY NAMES openvdb)
+find_path(OPENVDB_INCLUDE_DIR NAMES openvdb/openvdb.h)
+if(NOT OPENVDB_LIBRARY OR NOT OPENVDB_INCLUDE_DIR)
+  message(FATAL_ERROR "voxray needs OpenVDB: install the Debian package 'libopenvdb-dev' (or run scripts/install-deps.sh)")
+endif()
+# OpenVDB 10's headers include Boost headers that libopenvdb-dev does not depend on.
+find_path(OPENVDB_BOOST_INCLUDE_DIR NAMES boost/numeric/conversion/conversion_traits.hpp)
+if(NOT OPENVDB_BOOST_INCLUDE_DIR)
+  message(FATAL_ERROR "voxray needs the Boost headers OpenVDB includes: install the Debian package 'libboost-dev' "
+                      "(or run scripts/install-deps.sh)")
+endif()
+add_library(voxray_openvdb INTERFACE)
+target_link_libraries(voxray_openvdb INTERFACE ${OPENVDB_LIBRARY} TBB::tbb)
+target_include_directories(voxray_openvdb SYSTEM INTERFACE ${OPENVDB_INCLUDE_DIR})

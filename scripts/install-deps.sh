@@ -7,7 +7,7 @@ packages=(
   cmake ninja-build g++ pkg-config ccache
   libembree-dev libopenimageio-dev python3-imath libopencolorio-dev openimageio-tools
   libglm-dev libtbb-dev libtinyobjloader-dev libtomlplusplus-dev libcli11-dev
-  nlohmann-json3-dev zlib1g-dev libnifti2-dev lib3mf-dev
+  nlohmann-json3-dev zlib1g-dev libnifti2-dev lib3mf-dev libopenvdb-dev libboost-dev python3-openvdb
   libgtest-dev libgmock-dev libbenchmark-dev
   clang
   chromium

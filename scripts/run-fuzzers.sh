@@ -37,6 +37,7 @@ for name in "${fuzzers[@]}"; do
   # The scene parser starts from the example scenes and the malformed-scene corpus.
   [ "$name" = fuzz_scene ] && extra+=(scenes tests/data/malformed-scenes tests/data/malformed-mill)
   [ "$name" = fuzz_transform ] && extra+=(tests/data/malformed-transforms)
+  [ "$name" = fuzz_vdb ] && extra+=(tests/data/malformed-vdb)
   # The first folder collects new inputs; the others are read-only seeds.
   echo "== $name for ${seconds}s"
   if ! "$exe" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 \

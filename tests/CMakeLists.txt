@@ -17,6 +17,7 @@ add_test(NAME compare_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_c
 add_test(NAME mill_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/mill_cli_test.sh $<TARGET_FILE:voxray> ${PROJECT_SOURCE_DIR})
 add_test(NAME porosity_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/porosity_cli_test.sh $<TARGET_FILE:voxray> ${PROJECT_SOURCE_DIR})
 add_test(NAME thickness_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/thickness_cli_test.sh $<TARGET_FILE:voxray> ${PROJECT_SOURCE_DIR})
+add_test(NAME vdb_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/vdb_cli_test.sh $<TARGET_FILE:voxray> ${PROJECT_SOURCE_DIR})
 set_tests_properties(compare_cli mill_cli porosity_cli thickness_cli PROPERTIES TIMEOUT 300)
 
 # The HTML report in a real browser (headless Chromium): every image decodes, no script or

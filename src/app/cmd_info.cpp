@@ -101,6 +101,7 @@ struct InfoArgs {
     uint64_t header_bytes = 0;
     double max_memory_gib = 16.0;
     double weld_tolerance_mm = 0;  // meshes: 0 = 1e-5 x bounding-box diagonal
+    std::string grid;              // OpenVDB: the grid to describe
 };
 
 
@@ -111,6 +112,7 @@ const char* format_name(VolumeFormat f) {
         case VolumeFormat::metaimage: return "MetaImage";
         case VolumeFormat::nifti: return "NIfTI-1";
         case VolumeFormat::tiff: return "TIFF stack";
+        case VolumeFormat::vdb: return "OpenVDB";
     }
     return "?";
 }
@@ -172,6 +174,7 @@ nlohmann::json describe(const Volume& v, const std::string& path, VolumeFormat f
     Bounds3f b = g.world_bounds();
     j["world_bounds_mm"] = {{b.lo.x, b.lo.y, b.lo.z}, {b.hi.x, b.hi.y, b.hi.z}};
     j["min"] = v.min_value();
+    if (!v.value_unit.empty()) j["value_unit"] = v.value_unit;
     j["max"] = v.max_value();
     j["nan_count"] = v.nan_count();
     j["percentiles"] = {{"p1", s.p01}, {"p50", s.p50}, {"p99", s.p99}};
@@ -198,7 +201,8 @@ void print_text(const nlohmann::json& j, const Volume& v, const Stats& s) {
     std::printf("space:       %s\n", v.space.empty() ? "(not given)" : v.space.c_str());
     Bounds3f b = g.world_bounds();
     std::printf("world box:   (%.6g, %.6g, %.6g) .. (%.6g, %.6g, %.6g) mm\n", b.lo.x, b.lo.y, b.lo.z, b.hi.x, b.hi.y, b.hi.z);
-    std::printf("value range: %.9g .. %.9g\n", v.min_value(), v.max_value());
+    std::printf("value range: %.9g .. %.9g%s\n", v.min_value(), v.max_value(),
+                v.value_unit.empty() ? "" : (" " + v.value_unit).c_str());
     std::printf("NaN voxels:  %llu\n", (unsigned long long)v.nan_count());
     if (v.value_slope != 1.0 || v.value_intercept != 0.0)
         std::printf("value scale: physical = %.9g * stored + %.9g (voxels kept as stored)\n", v.value_slope, v.value_intercept);
@@ -229,6 +233,7 @@ int run_info(const InfoArgs& args, const GlobalOptions& global) {
     if (is_mesh(args.file)) return info_mesh(args.file, args.weld_tolerance_mm, global);
     VolumeReadOptions options;
     options.memory_cap_bytes = uint64_t(args.max_memory_gib * double(1ull << 30));
+    options.grid = args.grid;
     if (!args.dims.empty() || !args.type.empty()) {
         if (args.dims.empty() || args.type.empty()) throw Error("raw volumes need both --dims and --type");
         RawLayout l;
@@ -258,7 +263,8 @@ int run_info(const InfoArgs& args, const GlobalOptions& global) {
 Command add_info_command(CLI::App& root, GlobalOptions& global) {
     auto args = std::make_shared<InfoArgs>();
     CLI::App* sub = root.add_subcommand("info", "Describe a volume file: grid, geometry, space, value statistics");
-    sub->add_option("file", args->file, "Volume (.nrrd .nhdr .mha .mhd .nii .nii.gz .tif, raw) or mesh")->required();
+    sub->add_option("file", args->file, "Volume (.nrrd .nhdr .mha .mhd .nii .nii.gz .tif .vdb, raw) or mesh")->required();
+    sub->add_option("--grid", args->grid, "OpenVDB: the grid to read, by name (default: density, else the first float grid)");
     sub->add_option("--dims", args->dims, "Raw only: samples per axis, X,Y,Z");
     sub->add_option("--type", args->type, "Raw only: voxel type u8, i8, u16, i16, u32, i32, f32");
     sub->add_option("--spacing", args->spacing, "Raw/TIFF: spacing in mm, S or SX,SY,SZ")->capture_default_str();

@@ -17,6 +17,7 @@
 #include "voxray/post/apply_post.h"
 #include "voxray/core/atomic_file.h"
 #include "voxray/scene/auto_scene.h"
+#include "voxray/scene/classified_extinction.h"
 #include "voxray/scene/render_scene.h"
 #include "voxray/volume/io/read_volume.h"
 
@@ -40,6 +41,8 @@ struct RenderArgs {
     bool stats = false;
     double max_memory_gib = 16.0;
     std::string save_scene;  // the automatic scene, as rendered
+    std::string save_volume;  // the classified extinction, as OpenVDB (save_volume.h)
+    std::string grid;         // OpenVDB input: the grid to read
 };
 
 double since(std::chrono::steady_clock::time_point t) {
@@ -62,6 +65,7 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
     const auto t_parse = std::chrono::steady_clock::now();
     VolumeReadOptions read_options;
     read_options.memory_cap_bytes = uint64_t(args.max_memory_gib * double(1ull << 30));
+    read_options.grid = args.grid;
     const InputKind kind = args.scene.empty() ? InputKind::scene : input_kind(args.scene);
     if (!args.save_scene.empty() && kind == InputKind::scene)
         throw Error("--save-scene: only for a volume or a mesh (the automatic scene); " +
@@ -95,6 +99,7 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
         std::fprintf(stderr, "voxray: interrupted before rendering; nothing written\n");
         return 130;
     }
+    if (!args.save_volume.empty()) save_classified_volume(scene, args.save_volume);
 
     const bool exr = args.output.size() >= 4 && args.output.compare(args.output.size() - 4, 4, ".exr") == 0;
     AovSet aovs;
@@ -212,6 +217,8 @@ Command add_render_command(CLI::App& root, GlobalOptions& global) {
                     "Scene file (TOML; docs/scene-format.md), or a volume or mesh to look at with an automatic scene")
         ->check(CLI::ExistingFile);
     sub->add_option("--save-scene", args->save_scene, "With a volume or mesh: write the automatic scene as TOML to edit");
+    sub->add_option("--save-volume", args->save_volume, "Write the drawn volume's extinction (sigma_t per mm, as classified) as OpenVDB");
+    sub->add_option("--grid", args->grid, "OpenVDB input: the grid to read (default: density, else the first float grid)");
     sub->add_option("-o,--output", args->output, "Output image: .png/.tif/.jpg (display-referred) or .exr (linear + AOVs)")
         ->capture_default_str();
     sub->add_option("--width", args->width, "Image width in pixels (film.width)")->check(CLI::Range(1, 32768));

@@ -1,6 +1,7 @@
 // voxray voxelize MESH|SCENE.toml -o OUT.nrrd --spacing S: a mesh file (any format read_mesh
 // reads) or a scene's CSG solid ([[csg]]) to a binary, anti-aliased or signed-distance volume
-// on the solid's own world coordinates (voxelize/voxelize.h), written atomically as NRRD.
+// on the solid's own world coordinates (voxelize/voxelize.h), written atomically as NRRD, or as
+// OpenVDB when OUT ends in .vdb (a level set for --mode sdf, a fog volume otherwise).
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -17,6 +18,7 @@
 #include "voxray/scene/scene_desc.h"
 #include "voxray/surface/mesh_bvh.h"
 #include "voxray/volume/io/read_volume.h"
+#include "voxray/volume/io/write_vdb.h"
 #include "voxray/voxelize/voxelize.h"
 
 namespace voxray::app {
@@ -93,7 +95,16 @@ int run_voxelize(VoxelizeArgs& args, const GlobalOptions& global) {
         const MeshBvh bvh(std::make_shared<TriangleMesh>(std::move(file.mesh)));
         volume = voxelize_mesh(bvh, args.options, &stats);
     }
-    write_nrrd(volume, args.output, !args.no_gzip);
+    if (args.output.size() > 4 && args.output.compare(args.output.size() - 4, 4, ".vdb") == 0) {
+        // A level set's background is its narrow band: the SDF is clamped to +-band, so the
+        // writer's default (the largest |distance|) is that band.
+        VdbWriteOptions vo;
+        vo.grid_class = args.options.mode == VoxelizeMode::sdf ? VdbGridClass::level_set : VdbGridClass::fog_volume;
+        vo.grid_name = args.options.mode == VoxelizeMode::sdf ? "surface" : "density";
+        write_vdb(volume, args.output, vo);
+    } else {
+        write_nrrd(volume, args.output, !args.no_gzip);
+    }
 
     if (global.json) {
         nlohmann::json j;
@@ -136,7 +147,7 @@ Command add_voxelize_command(CLI::App& root, GlobalOptions& global) {
     CLI::App* sub = root.add_subcommand("voxelize", "Voxelize a mesh or a scene's CSG solid into a volume (NRRD)");
     sub->add_option("input", args->input, "Mesh file (STL, OBJ, PLY, 3MF) or SCENE.toml with a [[csg]] solid")
         ->required();
-    sub->add_option("-o,--output", args->output, "Output volume (.nrrd)")->required();
+    sub->add_option("-o,--output", args->output, "Output volume (.nrrd, or .vdb: OpenVDB level set for sdf, fog volume otherwise)")->required();
     sub->add_option("--spacing", o.spacing, "Voxel spacing, mm")->required();
     sub->add_option("--mode", args->mode, "binary | antialiased | sdf (signed distance, negative inside)")->capture_default_str();
     sub->add_option("--directions", o.directions, "Ray directions voted over (odd, 1..7)")->capture_default_str();

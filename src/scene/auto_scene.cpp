@@ -78,7 +78,7 @@ const char* kLights =
 InputKind input_kind(const std::string& path) {
     for (const char* ext : {".stl", ".obj", ".ply", ".3mf", ".stl.gz", ".obj.gz", ".ply.gz", ".3mf.gz"})
         if (ends_with(path, ext)) return InputKind::mesh;
-    for (const char* ext : {".nrrd", ".nhdr", ".mha", ".mhd", ".nii", ".nii.gz", ".tif", ".tiff"})
+    for (const char* ext : {".nrrd", ".nhdr", ".mha", ".mhd", ".nii", ".nii.gz", ".tif", ".tiff", ".vdb"})
         if (ends_with(path, ext)) return InputKind::volume;
     if (ends_with(path, ".toml")) return InputKind::scene;
     // Another name: a scene if it reads like TOML (a comment, a [table] or key = value first).
@@ -92,7 +92,7 @@ InputKind input_kind(const std::string& path) {
         break;
     }
     throw Error(path + ": neither a scene (.toml) nor a file voxray reads: volumes .nrrd .nhdr .mha .mhd .nii "
-                       ".nii.gz .tif .tiff, meshes .stl .obj .ply .3mf (also .gz)");
+                       ".nii.gz .tif .tiff .vdb, meshes .stl .obj .ply .3mf (also .gz)");
 }
 
 std::string auto_volume_scene(const std::string& path, const Volume& volume, const std::string& scene_dir) {

@@ -23,6 +23,7 @@ Volume load_volume(const SceneDesc& desc, const VolumeDesc& d, const VolumeReadO
     if (d.voxelize) return voxelize_scene_object(desc, *d.voxelize, warnings);
     VolumeReadOptions opts = base;
     if (d.raw) opts.raw = d.raw;
+    if (!d.grid.empty()) opts.grid = d.grid;
     try {
         return read_volume(d.file, opts);
     } catch (const Error& e) {

@@ -98,7 +98,7 @@ VoxelizeSource parse_voxelize(TableReader r) {
 // The data's dependencies as text: what a field derived from it is cached under.
 std::string data_key_of(const toml::table& t) {
     std::ostringstream key;
-    for (const char* k : {"file", "raw", "phantom", "translate", "filters"})
+    for (const char* k : {"file", "raw", "grid", "phantom", "translate", "filters"})
         if (const toml::node* n = t.get(k)) {
             key << k << '=';
             n->visit([&](const auto& v) { key << toml::toml_formatter(v); });
@@ -118,7 +118,7 @@ std::string resolve_path(const std::string& scene_path, const std::string& file)
 
 const std::vector<std::string>& volume_source_keys() {
     static const std::vector<std::string> keys = [] {
-        std::vector<std::string> k = {"file", "phantom", "voxelize", "raw", "translate"};
+        std::vector<std::string> k = {"file", "phantom", "voxelize", "raw", "grid", "translate"};
         for (const std::string& s : sampling_keys()) k.push_back(s);
         for (const std::string& s : filter_keys()) k.push_back(s);
         return k;
@@ -136,6 +136,10 @@ void parse_volume_source(TableReader& r, const std::string& scene_path, VolumeDe
         r.fail("file", std::string("needs a file = \"...\", a [") + section + ".phantom] or a [" + section + ".voxelize] table");
     if (voxelize) v.voxelize = parse_voxelize(TableReader(*voxelize, r.file(), std::string("[") + section + ".voxelize]", {"object", "spacing", "mode", "supersample", "padding", "directions"}));
     if (file) v.file = resolve_path(scene_path, *file);
+    if (auto grid = r.string("grid")) {
+        if (!file) r.fail("grid", "names an OpenVDB grid of a file = \"...\"");
+        v.grid = *grid;
+    }
     if (phantom) v.phantom = parse_phantom(TableReader(*phantom, r.file(), std::string("[") + section + ".phantom]", {"kind", "dims", "type", "spacing", "blur", "noise", "seed", "background", "material"}));
     if (const toml::table* raw = r.subtable("raw"))
         v.raw = parse_raw(TableReader(*raw, r.file(), std::string("[") + section + ".raw]", {"dims", "type", "spacing", "origin", "big_endian", "header_bytes", "gzip"}));

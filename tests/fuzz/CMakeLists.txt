@@ -21,7 +21,7 @@ add_library(voxray_fuzz_lib STATIC ${_fuzz_sources})
 target_include_directories(voxray_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_compile_definitions(voxray_fuzz_lib PUBLIC VOXRAY_VERSION="${PROJECT_VERSION}"
                            VOXRAY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(voxray_fuzz_lib PUBLIC voxray_flags glm::glm TBB::tbb ZLIB::ZLIB OpenImageIO::OpenImageIO
+target_link_libraries(voxray_fuzz_lib PUBLIC voxray_flags glm::glm TBB::tbb ZLIB::ZLIB OpenImageIO::OpenImageIO voxray_openvdb
                       nlohmann_json::nlohmann_json)
 
 add_custom_target(voxray_fuzzers)
@@ -48,6 +48,7 @@ voxray_add_fuzzer(fuzz_metaimage fuzz_metaimage.cpp)
 voxray_add_fuzzer(fuzz_nifti fuzz_nifti.cpp)
 voxray_add_fuzzer(fuzz_raw fuzz_raw.cpp)
 voxray_add_fuzzer(fuzz_tiff fuzz_tiff.cpp)
+voxray_add_fuzzer(fuzz_vdb fuzz_vdb.cpp)
 
 # The scene parser: its own small library (scene parsing, classification, phantom specs) so the
 # fuzz build still compiles no renderer.

@@ -69,6 +69,7 @@ struct VolumeDesc {
     SourceLoc loc;                       // where the [[volume]] table starts
     std::string file;                    // resolved against the scene file's folder
     std::optional<RawLayout> raw;        // for raw files
+    std::string grid;                    // OpenVDB files: the grid to read (empty: the default choice)
     std::optional<PhantomSpec> phantom;  // instead of a file
     std::optional<VoxelizeSource> voxelize;  // instead of a file
     Vec3d translate{0.0};                // moves the volume in the world (added to its origin)

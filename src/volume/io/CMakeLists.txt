@@ -1,4 +1,4 @@
-# Volume readers and the NRRD writer (include/voxray/volume/io/read_volume.h). Hand-written
+# Volume readers and the NRRD and OpenVDB writers (include/voxray/volume/io/read_volume.h). Hand-written
 # parsers; NIfTI uses only the header struct of Debian's libnifti2-dev (nifti_reader.cpp says why).
 target_sources(voxray_lib PRIVATE
   read_volume.cpp
@@ -11,7 +11,10 @@ target_sources(voxray_lib PRIVATE
   nrrd_writer.cpp
   metaimage_reader.cpp
   nifti_reader.cpp
-  tiff_stack_reader.cpp)
+  tiff_stack_reader.cpp
+  vdb_header.cpp
+  vdb_reader.cpp
+  vdb_writer.cpp)
 if(NOT EXISTS /usr/include/nifti/nifti1.h)
   message(FATAL_ERROR "voxray needs <nifti/nifti1.h>: install the Debian package 'libnifti2-dev'")
 endif()

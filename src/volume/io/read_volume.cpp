@@ -41,15 +41,18 @@ VolumeFormat detect_volume_format(const std::string& path, const VolumeReadOptio
     if (b.compare(0, 7, "NRRD000") == 0) return VolumeFormat::nrrd;
     if (b.compare(0, 4, "II*\0", 4) == 0 || b.compare(0, 4, "MM\0*", 4) == 0) return VolumeFormat::tiff;
     if (is_nifti_header(b)) return VolumeFormat::nifti;
+    // OpenVDB: the int64 0x56444220 (" BDV" as little-endian bytes).
+    if (b.compare(0, 8, std::string(" BDV\0\0\0\0", 8)) == 0) return VolumeFormat::vdb;
     for (const char* key : {"ObjectType", "NDims", "ObjectSubType"})
         if (b.compare(0, std::strlen(key), key) == 0) return VolumeFormat::metaimage;
     if (ends_with(path, ".nrrd") || ends_with(path, ".nhdr")) return VolumeFormat::nrrd;
     if (ends_with(path, ".mha") || ends_with(path, ".mhd")) return VolumeFormat::metaimage;
     if (ends_with(path, ".nii") || ends_with(path, ".nii.gz")) return VolumeFormat::nifti;
     if (ends_with(path, ".tif") || ends_with(path, ".tiff")) return VolumeFormat::tiff;
+    if (ends_with(path, ".vdb")) return VolumeFormat::vdb;
     if (options.raw || ends_with(path, ".raw") || ends_with(path, ".raw.gz")) return VolumeFormat::raw;
     throw Error(path + ": cannot tell the volume format (known: .nrrd .nhdr .mha .mhd .nii .nii.gz .tif "
-                       ".tiff, or raw with an explicit layout)");
+                       ".tiff .vdb, or raw with an explicit layout)");
 }
 
 Volume read_volume(const std::string& path, const VolumeReadOptions& options) {
@@ -63,6 +66,7 @@ Volume read_volume(const std::string& path, const VolumeReadOptions& options) {
         case VolumeFormat::metaimage: vol = io::read_metaimage(path, options); break;
         case VolumeFormat::nifti: vol = io::read_nifti(path, options); break;
         case VolumeFormat::tiff: vol = io::read_tiff_stack(path, options); break;
+        case VolumeFormat::vdb: vol = io::read_vdb(path, options); break;
     }
     if (vol.name.empty()) vol.name = std::filesystem::path(path).filename().string();
     vol.update_range();

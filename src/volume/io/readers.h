@@ -16,6 +16,7 @@ Volume read_nrrd(const std::string& path, const VolumeReadOptions& options);
 Volume read_metaimage(const std::string& path, const VolumeReadOptions& options);
 Volume read_nifti(const std::string& path, const VolumeReadOptions& options);
 Volume read_tiff_stack(const std::string& path, const VolumeReadOptions& options);
+Volume read_vdb(const std::string& path, const VolumeReadOptions& options);
 
 // Data file names as NRRD and MetaImage list them (data_files.cpp):
 //   printf form "slice%03d.raw 1 40 1" -> slice001.raw ... slice040.raw

@@ -1,5 +1,6 @@
 # Volume readers/writer tests. Every file they read is written by the test itself, except the
-# malformed corpus in tests/data/malformed and the optional /work/shared data test.
+# malformed corpora in tests/data/malformed and malformed-vdb and the optional /work/shared data
+# tests (the cranium VDB runs /work/shared/tools/cycles_peer/make_vdb.py).
 target_sources(voxray_tests PRIVATE
   nrrd_reader_test.cpp
   nrrd_writer_test.cpp
@@ -7,4 +8,8 @@ target_sources(voxray_tests PRIVATE
   nifti_reader_test.cpp
   raw_tiff_test.cpp
   malformed_corpus_test.cpp
-  shared_data_test.cpp)
+  shared_data_test.cpp
+  vdb_roundtrip_test.cpp
+  vdb_openvdb_test.cpp
+  vdb_corpus_test.cpp
+  vdb_classified_test.cpp)

@@ -1,6 +1,8 @@
 // Reading and writing volumes. Formats: raw (layout given by the caller), NRRD (attached and
 // detached headers; raw and gzip encodings), MetaImage (.mha, .mhd + data file), NIfTI-1
-// (.nii, .nii.gz), and TIFF stacks (multi-page TIFF or a numbered series) through OpenImageIO.
+// (.nii, .nii.gz), TIFF stacks (multi-page TIFF or a numbered series) through OpenImageIO, and
+// OpenVDB (.vdb) through libopenvdb: one float/half/double grid, dense over its active
+// bounding box (docs/openvdb.md; write_vdb.h writes them).
 //
 // Every reader validates the header before allocating: dims x type size must fit the file and
 // VolumeReadOptions::memory_cap_bytes. Errors are voxray::Error with file:line:col for text
@@ -40,9 +42,12 @@ struct RawLayout {
 struct VolumeReadOptions {
     uint64_t memory_cap_bytes = uint64_t(16) << 30;  // refuse volumes larger than this
     std::optional<RawLayout> raw;                    // required for raw files
+    // OpenVDB: the grid to read, by name. Empty: "density" if present, else the first
+    // float-valued grid (the choice is recorded in Volume::metadata["vdb_grid"]).
+    std::string grid;
 };
 
-enum class VolumeFormat { raw, nrrd, metaimage, nifti, tiff };
+enum class VolumeFormat { raw, nrrd, metaimage, nifti, tiff, vdb };
 
 // Picks the format from the content (magic bytes) first, then the extension.
 VolumeFormat detect_volume_format(const std::string& path, const VolumeReadOptions& options);
