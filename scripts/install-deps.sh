@@ -8,6 +8,7 @@ packages=(
   libembree-dev libopenimageio-dev python3-imath libopencolorio-dev openimageio-tools
   libglm-dev libtbb-dev libtinyobjloader-dev libtomlplusplus-dev libcli11-dev
   nlohmann-json3-dev zlib1g-dev libnifti2-dev lib3mf-dev libgdcm-dev libgdcm-tools
+  libopenvdb-dev libboost-dev python3-openvdb
   libgtest-dev libgmock-dev libbenchmark-dev
   clang
   chromium

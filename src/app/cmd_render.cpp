@@ -19,6 +19,7 @@
 #include "voxray/post/apply_post.h"
 #include "voxray/core/atomic_file.h"
 #include "voxray/scene/auto_scene.h"
+#include "voxray/scene/classified_extinction.h"
 #include "voxray/scene/render_scene.h"
 #include "voxray/volume/io/read_volume.h"
 
@@ -47,6 +48,8 @@ struct RenderArgs {
     double time_budget = 0, noise_target = 0;  // the path tracer's budgets (0: none)
     bool adaptive = false;                      // per-pixel stopping at the noise target
     int min_spp = 16;
+    std::string save_volume;  // the classified extinction, as OpenVDB (scene/classified_extinction.h)
+    std::string grid;         // OpenVDB input: the grid to read
 };
 
 double since(std::chrono::steady_clock::time_point t) {
@@ -76,6 +79,7 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
     VolumeReadOptions read_options;
     read_options.memory_cap_bytes = uint64_t(args.max_memory_gib * double(1ull << 30));
     apply_dicom_options(args.dicom, read_options, global.quiet || global.json);
+    read_options.grid = args.grid;
     const InputKind kind = args.scene.empty() ? InputKind::scene : input_kind(args.scene);
     if (!args.save_scene.empty() && kind == InputKind::scene)
         throw Error("--save-scene: only for a volume or a mesh (the automatic scene); " +
@@ -109,6 +113,7 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
         std::fprintf(stderr, "voxray: interrupted before rendering; nothing written\n");
         return 130;
     }
+    if (!args.save_volume.empty()) save_classified_volume(scene, args.save_volume);
 
     const bool exr = args.output.size() >= 4 && args.output.compare(args.output.size() - 4, 4, ".exr") == 0;
     AovSet aovs;
@@ -247,6 +252,8 @@ Command add_render_command(CLI::App& root, GlobalOptions& global) {
                     "Integrator (render.mode): dvr, path, mip, isosurface, ... (docs/scene-format.md); with a volume or "
                     "mesh, path also writes the automatic scene for the path tracer (a medium, a key light and a sky)");
     sub->add_option("--save-scene", args->save_scene, "With a volume or mesh: write the automatic scene as TOML to edit");
+    sub->add_option("--save-volume", args->save_volume, "Write the drawn volume's extinction (sigma_t per mm, as classified) as OpenVDB");
+    sub->add_option("--grid", args->grid, "OpenVDB input: the grid to read (default: density, else the first float grid)");
     sub->add_option("-o,--output", args->output, "Output image: .png/.tif/.jpg (display-referred) or .exr (linear + AOVs)")
         ->capture_default_str();
     sub->add_option("--width", args->width, "Image width in pixels (film.width)")->check(CLI::Range(1, 32768));

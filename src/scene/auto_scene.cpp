@@ -96,7 +96,7 @@ const char* kPathMedium =
 InputKind input_kind(const std::string& path) {
     for (const char* ext : {".stl", ".obj", ".ply", ".3mf", ".stl.gz", ".obj.gz", ".ply.gz", ".3mf.gz"})
         if (ends_with(path, ext)) return InputKind::mesh;
-    for (const char* ext : {".nrrd", ".nhdr", ".mha", ".mhd", ".nii", ".nii.gz", ".tif", ".tiff"})
+    for (const char* ext : {".nrrd", ".nhdr", ".mha", ".mhd", ".nii", ".nii.gz", ".tif", ".tiff", ".vdb"})
         if (ends_with(path, ext)) return InputKind::volume;
     if (ends_with(path, ".toml")) return InputKind::scene;
     // A folder is a volume (DICOM series or TIFF stack); so is a DICOMDIR, a .dcm or any file with
@@ -114,7 +114,7 @@ InputKind input_kind(const std::string& path) {
         break;
     }
     throw Error(path + ": neither a scene (.toml) nor a file voxray reads: volumes .nrrd .nhdr .mha .mhd .nii "
-                       ".nii.gz .tif .tiff .dcm or a DICOM folder, meshes .stl .obj .ply .3mf (also .gz)");
+                       ".nii.gz .tif .tiff .vdb .dcm or a DICOM folder, meshes .stl .obj .ply .3mf (also .gz)");
 }
 
 std::string auto_volume_scene(const std::string& path, const Volume& volume, const std::string& scene_dir, AutoRender integrator) {

@@ -22,6 +22,7 @@ Volume load_volume(const SceneDesc& desc, const VolumeDesc& d, const VolumeReadO
     if (d.raw) opts.raw = d.raw;
     if (!d.dicom_series.empty()) opts.dicom_series = d.dicom_series;
     opts.dicom_resample = opts.dicom_resample || d.dicom_resample;
+    if (!d.grid.empty()) opts.grid = d.grid;
     try {
         return read_volume(d.file, opts);
     } catch (const Error& e) {

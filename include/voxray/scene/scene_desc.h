@@ -71,6 +71,7 @@ struct VolumeDesc {
     std::optional<RawLayout> raw;        // for raw files
     std::string dicom_series;            // DICOM folders: `series` (UID or number; docs/dicom.md)
     bool dicom_resample = false;         // DICOM: resample irregular stacks (`dicom_resample`)
+    std::string grid;                    // OpenVDB files: the grid to read (empty: the default choice)
     std::optional<PhantomSpec> phantom;  // instead of a file
     std::optional<VoxelizeSource> voxelize;  // instead of a file
     Vec3d translate{0.0};                // moves the volume in the world (added to its origin)

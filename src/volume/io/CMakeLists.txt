@@ -1,5 +1,7 @@
-# Volume readers and the NRRD writer (include/voxray/volume/io/read_volume.h). Hand-written
-# parsers; DICOM through GDCM (libgdcm-dev, found in cmake/dependencies.cmake); NIfTI uses only the header struct of Debian's libnifti2-dev (nifti_reader.cpp says why).
+# Volume readers and the NRRD and OpenVDB writers (include/voxray/volume/io/read_volume.h). Hand-written
+# parsers; DICOM through GDCM (libgdcm-dev), OpenVDB through libopenvdb (both found in
+# cmake/dependencies.cmake); NIfTI uses only the header struct of Debian's libnifti2-dev
+# (nifti_reader.cpp says why).
 target_sources(voxray_lib PRIVATE
   read_volume.cpp
   data_stream.cpp
@@ -18,6 +20,9 @@ target_sources(voxray_lib PRIVATE
   dicom_geometry.cpp
   dicom_resample.cpp
   dicom_reader.cpp)
+  vdb_header.cpp
+  vdb_reader.cpp
+  vdb_writer.cpp)
 if(NOT EXISTS /usr/include/nifti/nifti1.h)
   message(FATAL_ERROR "voxray needs <nifti/nifti1.h>: install the Debian package 'libnifti2-dev'")
 endif()

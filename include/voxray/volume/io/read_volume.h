@@ -2,6 +2,8 @@
 // detached headers; raw and gzip encodings), MetaImage (.mha, .mhd + data file), NIfTI-1
 // (.nii, .nii.gz), TIFF stacks (multi-page TIFF or a numbered series) through OpenImageIO, and
 // DICOM series (a folder, a DICOMDIR or a file) through GDCM (voxray/volume/io/dicom.h).
+// OpenVDB (.vdb) through libopenvdb: one float/half/double grid, dense over its active
+// bounding box (docs/openvdb.md; write_vdb.h writes them).
 //
 // Every reader validates the header before allocating: dims x type size must fit the file and
 // VolumeReadOptions::memory_cap_bytes. Errors are voxray::Error with file:line:col for text
@@ -49,9 +51,12 @@ struct VolumeReadOptions {
     bool dicom_resample = false;
     // Do not print the chosen series and reader warnings on stderr (DICOM).
     bool quiet = false;
+    // OpenVDB: the grid to read, by name. Empty: "density" if present, else the first
+    // float-valued grid (the choice is recorded in Volume::metadata["vdb_grid"]).
+    std::string grid;
 };
 
-enum class VolumeFormat { raw, nrrd, metaimage, nifti, tiff, dicom };
+enum class VolumeFormat { raw, nrrd, metaimage, nifti, tiff, dicom, vdb };
 
 // Picks the format from the content (magic bytes) first, then the extension.
 VolumeFormat detect_volume_format(const std::string& path, const VolumeReadOptions& options);
