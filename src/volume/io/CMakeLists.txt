@@ -19,7 +19,7 @@ target_sources(voxray_lib PRIVATE
   dicom_series_scan.cpp
   dicom_geometry.cpp
   dicom_resample.cpp
-  dicom_reader.cpp)
+  dicom_reader.cpp
   vdb_header.cpp
   vdb_reader.cpp
   vdb_writer.cpp)

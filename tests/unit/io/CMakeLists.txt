@@ -11,7 +11,7 @@ target_sources(voxray_tests PRIVATE
   shared_data_test.cpp
   dicom_geometry_test.cpp
   dicom_reader_test.cpp
-  dicom_compressed_test.cpp)
+  dicom_compressed_test.cpp
   vdb_roundtrip_test.cpp
   vdb_openvdb_test.cpp
   vdb_corpus_test.cpp
