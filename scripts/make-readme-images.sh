@@ -33,6 +33,15 @@ done
 oiiotool "$tmp/checker-rgb.png" "$tmp/checker-spectral.png" --mosaic 2x1 -o "$out/colour-checker-a-rgb-vs-spectral.png"
 rm -rf "$tmp"
 if [ -d ../shared/data ]; then
+  # The one-command look: the cranium CT as a DICOM series, rendered with no scene file, ray cast
+  # (left) and path traced (right).
+  look=$(mktemp -d)
+  /usr/bin/python3 scripts/nrrd-to-dicom.py ../shared/data/volumes/invesalius_cranium_ct_256x256x108_int16le.nhdr \
+    "$look/cranium-dicom" --flip-y >/dev/null
+  "$voxray" render "$look/cranium-dicom" --width 480 --height 360 -q -o "$look/dvr.png"
+  "$voxray" render "$look/cranium-dicom" --mode path --width 480 --height 360 -q -o "$look/path.png"
+  oiiotool "$look/dvr.png" "$look/path.png" --mosaic 2x1 -o "$out/look-dicom.png"
+  rm -rf "$look"
   # The photoreal still of the first screen: the print beside its CT (256 spp).
   "$voxray" render scenes/cranium-print.toml -q -o "$out/path-still.png"
   "$voxray" render scenes/ct-head.toml --width 480 --height 480 --spp 4 -q -o "$out/ct-head.png"

@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "dicom_options.h"
 #include "voxray/app/commands.h"
 #include "voxray/core/atomic_file.h"
 #include "voxray/core/error.h"
@@ -20,6 +21,7 @@ struct SceneArgs {
     std::string input, output;
     double max_memory_gib = 16.0;
     bool path = false;
+    DicomArgs dicom;  // --series, --dicom-resample
 };
 
 int run_scene_command(const SceneArgs& a, const GlobalOptions& global) {
@@ -31,6 +33,7 @@ int run_scene_command(const SceneArgs& a, const GlobalOptions& global) {
     if (kind == InputKind::volume) {
         VolumeReadOptions ro;
         ro.memory_cap_bytes = uint64_t(a.max_memory_gib * double(uint64_t(1) << 30));
+        apply_dicom_options(a.dicom, ro, global.quiet);
         text = auto_volume_scene(a.input, read_volume(a.input, ro), dir, integrator);
     } else {
         text = auto_mesh_scene(a.input, dir, integrator);
@@ -50,9 +53,10 @@ int run_scene_command(const SceneArgs& a, const GlobalOptions& global) {
 Command add_scene_command(CLI::App& root, GlobalOptions& global) {
     auto a = std::make_shared<SceneArgs>();
     CLI::App* sub = root.add_subcommand("scene", "Write the automatic scene for a volume or a mesh as TOML to edit");
-    sub->add_option("input", a->input, "Volume (NRRD, MetaImage, NIfTI, TIFF) or mesh (STL, OBJ, PLY, 3MF)")
+    sub->add_option("input", a->input, "Volume (NRRD, MetaImage, NIfTI, TIFF, OpenVDB, a DICOM folder) or mesh (STL, OBJ, PLY, 3MF)")
         ->required()
-        ->check(CLI::ExistingFile);
+        ->check(CLI::ExistingPath);
+    add_dicom_options(sub, a->dicom);
     sub->add_option("-o,--output", a->output, "Scene file to write (default: stdout)");
     sub->add_flag("--path", a->path, "The scene for the path tracer (voxray render FILE --mode path)");
     sub->add_option("--max-memory", a->max_memory_gib, "Refuse volumes larger than this many GiB")->capture_default_str();

@@ -35,6 +35,13 @@ std::string path_from(const std::string& path, const std::string& scene_dir) {
     return (climbs ? abs.lexically_normal() : rel).generic_string();
 }
 
+// The object's name in the scene: the file's stem, or a folder's own name ("ct/" -> "ct").
+std::string display_name(const std::string& path) {
+    std::filesystem::path p(path);
+    if (!p.has_filename()) p = p.parent_path();
+    return p.stem().string();
+}
+
 // A TOML basic string.
 std::string quoted(const std::string& s) {
     std::string out = "\"";
@@ -122,8 +129,13 @@ std::string auto_volume_scene(const std::string& path, const Volume& volume, con
     std::ostringstream s;
     s << header(path);
     s << film_and_camera(integrator);
-    s << "[[volume]]\nname = " << quoted(std::filesystem::path(path).stem().string()) << "\nfile = "
-      << quoted(path_from(path, scene_dir)) << "\nstep = 0.5\n\n";
+    s << "[[volume]]\nname = " << quoted(display_name(path)) << "\nfile = " << quoted(path_from(path, scene_dir)) << "\n";
+    // What the reader chose, so the scene reads the same data again.
+    if (const auto it = volume.metadata.find("SeriesInstanceUID"); it != volume.metadata.end())
+        s << "series = " << quoted(it->second) << "    # the DICOM series drawn (voxray info lists the folder's)\n";
+    if (const auto it = volume.metadata.find("vdb_grid"); it != volume.metadata.end())
+        s << "grid = " << quoted(it->second.substr(0, it->second.find(" ("))) << "    # the OpenVDB grid drawn\n";
+    s << "step = 0.5\n\n";
     std::vector<HistogramPeak> peaks;
     std::string how;
     double iso = 0;
@@ -203,7 +215,7 @@ std::string auto_mesh_scene(const std::string& path, const std::string& scene_di
     std::ostringstream s;
     s << header(path);
     s << film_and_camera(integrator);
-    s << "[[mesh]]\nname = " << quoted(std::filesystem::path(path).stem().string()) << "\nfile = "
+    s << "[[mesh]]\nname = " << quoted(display_name(path)) << "\nfile = "
       << quoted(path_from(path, scene_dir)) << "\nmaterial = { model = \"pbr\", color = [0.75, 0.77, 0.82], roughness = 0.35 }\n\n";
     s << (integrator == AutoRender::path ? kPathLights : kLights);
     return s.str();

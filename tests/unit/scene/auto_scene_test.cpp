@@ -161,3 +161,22 @@ TEST(AutoScene, InputKindByNameAndContent) {
 
 }  // namespace
 }  // namespace voxray
+
+namespace voxray {
+namespace {
+
+TEST(AutoScene, KeepsTheDicomSeriesAndTheVdbGridItDrew) {
+    // The reader's choice goes into the scene, so rendering the written scene reads the same data.
+    Volume v = radial_volume([](double r) { return edge(r, 10.0, 1000.0, 0.0); });
+    v.metadata["SeriesInstanceUID"] = "1.2.3.4";
+    v.metadata["vdb_grid"] = "density (the default, of density, temperature)";
+    const std::string text = auto_volume_scene("ct/", v);
+    EXPECT_NE(text.find("series = \"1.2.3.4\""), std::string::npos) << text;
+    EXPECT_NE(text.find("grid = \"density\""), std::string::npos) << text;
+    EXPECT_NE(text.find("name = \"ct\""), std::string::npos) << "a folder's name, not an empty stem";
+    const SceneDesc desc = parse_scene(text, "<automatic scene>", {});
+    ASSERT_EQ(desc.volumes.size(), 1u);
+}
+
+}  // namespace
+}  // namespace voxray
