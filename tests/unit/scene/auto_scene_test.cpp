@@ -12,6 +12,7 @@
 #include "voxray/integrator/render.h"
 #include "voxray/scene/auto_scene.h"
 #include "voxray/scene/render_scene.h"
+#include "auto_look_util.h"
 
 namespace voxray {
 namespace {
@@ -44,30 +45,11 @@ Film render_auto(const Volume& v, std::string* text_out = nullptr, SceneDesc* de
     if (text_out) *text_out = text;
     const SceneDesc desc = parse_scene(text, "<automatic scene>", {"film.width=48", "film.height=48"});
     if (desc_out) *desc_out = desc;
-    std::vector<Volume> volumes;
-    volumes.push_back(v);
-    const RenderScene scene = build_scene(desc, std::move(volumes));
-    Film film(48, 48, AovSet{});
-    RenderOptions o;
-    o.quiet = true;
-    render(scene, film, o);
-    return film;
+    return test::render_48(desc, {v});
 }
 
-// The film's colour over the black background (its alpha is the background's, 1 everywhere).
-float brightness(const Film& f, int x, int y) {
-    const Vec4f c = f.rgba[f.pixel_index(x, y)];
-    return (c.r + c.g + c.b) / 3.f;
-}
-
-// Air: the corners look past the part through air only, and show the black background. The
-// material: the centre sees the part's shaded surface facing the headlight.
-void expect_air_clear_and_core_opaque(const Film& f, const char* what) {
-    const float corner = std::max({brightness(f, 0, 0), brightness(f, 47, 0), brightness(f, 0, 47), brightness(f, 47, 47)});
-    std::printf("%s: corner brightness %.4f, centre %.4f\n", what, corner, brightness(f, 24, 24));
-    EXPECT_LT(corner, 0.005f) << what << ": the air must stay transparent";
-    EXPECT_GT(brightness(f, 24, 24), 0.3f) << what << ": the material must be opaque and lit";
-}
+using test::brightness;
+using test::expect_air_clear_and_core_opaque;
 
 TEST(AutoScene, TwoMaterialPartIsOneOpaqueSurface) {
     const Volume part = radial_volume([](double r) { return edge(r, 10.0, 1000.0, 0.0); });
