@@ -59,6 +59,14 @@ check "a .dcm file renders as a volume too" bash -c "cp ct/img0003 one.dcm && '$
 for cmd in render compare thickness porosity info; do
   check "$cmd takes --series and --dicom-resample" bash -c "'$voxray' $cmd --help | grep -q -- '--series' && '$voxray' $cmd --help | grep -q -- '--dicom-resample'"
 done
+# The analyses take the folder wherever they take a volume: the ball's own iso-surface compares
+# within tolerance, its wall thickness and porosity reports are written.
+check "mesh DIR, then compare DIR MESH passes" bash -c "
+  '$voxray' mesh ct --iso 0 -q -o ball.stl && '$voxray' compare ct ball.stl --iso 0 -q -o cmp && test -s cmp/report.html"
+check "thickness DIR writes its report" bash -c "
+  '$voxray' thickness ct --iso 0 -q -o th; rc=\$?; test \$rc -eq 0 -o \$rc -eq 3 && test -s th/report.html"
+check "porosity DIR writes its report" bash -c "
+  '$voxray' porosity ct --iso 0 -q -o po; rc=\$?; test \$rc -eq 0 -o \$rc -eq 3 && test -s po/report.html"
 rm -f ct/img0010
 check "a missing slice is an error naming the gap" bash -c "! '$voxray' info ct 2> err.txt && grep -q 'missing slice' err.txt && grep -q -- '--dicom-resample' err.txt"
 check "--dicom-resample reads it with a warning" bash -c "'$voxray' info ct --dicom-resample 2> err.txt | grep -q 'dimensions:  32 x 32 x 32' && grep -q 'warning' err.txt"
