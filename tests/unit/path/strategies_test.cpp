@@ -5,6 +5,7 @@
 // environment map's importance sampling and the MIS weights, end to end. Means over n samples,
 // k = 4 standard errors.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 
@@ -33,7 +34,10 @@ std::string write_sky(const std::string& dir) {
             p[2] = above ? 0.5f : 0.04f;
             if (std::abs(x - 40) <= 2 && std::abs(y - 11) <= 1) p[0] = 10.f, p[1] = 8.f, p[2] = 6.f;
         }
-    const std::string path = dir + "/sky.exr";
+    // One file per test and process: ctest runs this file's tests in parallel, and a shared
+    // name let one test read the sky while another rewrote it.
+    const std::string path = dir + "/sky-" + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "-" +
+                             std::to_string(getpid()) + ".exr";
     auto out = OIIO::ImageOutput::create(path);
     OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::FLOAT);
     out->open(path, spec);
