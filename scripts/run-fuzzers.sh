@@ -39,12 +39,7 @@ for name in "${fuzzers[@]}"; do
   [ "$name" = fuzz_transform ] && extra+=(tests/data/malformed-transforms)
   [ "$name" = fuzz_dicom ] && extra+=(tests/data/malformed-dicom)
   [ "$name" = fuzz_vdb ] && extra+=(tests/data/malformed-vdb)
-  # fuzz_vdb: mutations reach a heap overflow inside libopenvdb 10 itself (bloscFromStream reads
-  # a leaf buffer with a byte count taken from the file; tests/data/openvdb-known-crash/). Until
-  # voxray checks the tree before OpenVDB reads it, the test suite replays the seeds and the
-  # corpus only (every one must read or fail cleanly); VOXRAY_FUZZ_VDB_MUTATE=1 fuzzes it.
   limit=(-max_total_time="$seconds")
-  [ "$name" = fuzz_vdb ] && [ "${VOXRAY_FUZZ_VDB_MUTATE:-0}" != 1 ] && limit=(-runs=0)
   # The first folder collects new inputs; the others are read-only seeds.
   echo "== $name for ${seconds}s"
   if ! "$exe" "${limit[@]}" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 \

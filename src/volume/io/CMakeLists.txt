@@ -21,6 +21,7 @@ target_sources(voxray_lib PRIVATE
   dicom_resample.cpp
   dicom_reader.cpp
   vdb_header.cpp
+  vdb_tree_check.cpp
   vdb_reader.cpp
   vdb_writer.cpp)
 if(NOT EXISTS /usr/include/nifti/nifti1.h)

@@ -14,6 +14,7 @@
 // - Geometry: the transform must be linear (affine); voxel centre (i,j,k) -> world is the map.
 //   Volume origin = world of the box's first voxel, spacing = lengths of the map's index-axis
 //   columns, direction = those columns normalised. A frustum (non-linear) map is an error.
+#include <openvdb/io/DelayedLoadMetadata.h>
 #include <openvdb/io/File.h>
 #include <openvdb/openvdb.h>
 
@@ -30,7 +31,13 @@ namespace voxray::io {
 
 void ensure_openvdb_initialized() {
     static std::once_flag once;
-    std::call_once(once, [] { openvdb::initialize(); });
+    std::call_once(once, [] {
+        openvdb::initialize();
+        // The delayed-load metadata every OpenVDB 10 file carries ("file_delayed_load") is read
+        // with counts and blosc sizes from the file, unchecked (io/DelayedLoadMetadata.cc).
+        // voxray never loads lazily: unregistered, the type is read as its stated bytes and dropped.
+        openvdb::io::DelayedLoadMetadata::unregisterType();
+    });
 }
 
 namespace {
@@ -191,12 +198,14 @@ std::string class_name(openvdb::GridClass c) {
     }
 }
 
-Volume read_grid(const std::string& path, openvdb::io::File& file, const VolumeReadOptions& options) {
+Volume read_grid(const std::string& path, const VdbHeader& header, openvdb::io::File& file,
+                 const VolumeReadOptions& options) {
     const openvdb::GridPtrVecPtr metas = file.readAllGridMetadata();
     std::string why;
     const openvdb::GridBase::Ptr meta = choose_grid(path, *metas, options.grid, why);
     const std::string name = meta->getName();
     if (auto b = statistics_box(*meta)) check_box(path, *b, options, "the grid's recorded bounding box");
+    check_vdb_tree(path, header, name, options.memory_cap_bytes);
 
     const openvdb::GridBase::Ptr grid = file.readGrid(name);
     const openvdb::CoordBBox active = grid->evalActiveVoxelBoundingBox();
@@ -247,12 +256,13 @@ Volume read_grid(const std::string& path, openvdb::io::File& file, const VolumeR
 }  // namespace
 
 Volume read_vdb(const std::string& path, const VolumeReadOptions& options) {
-    check_vdb_structure(path);
     ensure_openvdb_initialized();
+    const VdbHeader header =
+        check_vdb_structure(path, [](const std::string& type) { return openvdb::Metadata::isRegisteredType(type); });
     try {
         openvdb::io::File file(path);
         file.open(/*delayLoad=*/false);  // everything read now, while the errors can be caught
-        Volume vol = read_grid(path, file, options);
+        Volume vol = read_grid(path, header, file, options);
         file.close();
         return vol;
     } catch (const Error&) {

@@ -15,4 +15,5 @@ target_sources(voxray_tests PRIVATE
   vdb_roundtrip_test.cpp
   vdb_openvdb_test.cpp
   vdb_corpus_test.cpp
+  vdb_tree_check_test.cpp
   vdb_classified_test.cpp)
