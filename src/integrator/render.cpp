@@ -73,11 +73,13 @@ int tile_count(const Film& film, const RenderOptions& options) {
 }
 
 RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, Film& film, const RenderOptions& options,
-                        SampleRange samples, Progress& progress, const PassPixels* pixels) {
+                        SampleRange samples, Progress& progress, const PassPixels* pixels, const Integrator* prebuilt) {
     const auto t0 = std::chrono::steady_clock::now();
     const FilmDesc& fd = scene.desc.film;
     const Camera camera(scene.camera, film.width(), film.height());
-    const std::unique_ptr<Integrator> integrator = make_integrator(scene, camera, palette);
+    std::unique_ptr<Integrator> built;
+    if (!prebuilt) built = make_integrator(scene, camera, palette);
+    const Integrator* integrator = prebuilt ? prebuilt : built.get();
     const bool progressive = scene.desc.render.mode == RayMode::path;
     // The path tracer shows the environment (or the background) where camera rays escape itself.
     const bool composite_background = !fd.transparent && !integrator->includes_background();

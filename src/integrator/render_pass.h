@@ -3,6 +3,7 @@
 #pragma once
 
 #include "voxray/core/progress.h"
+#include "voxray/integrator/integrator.h"
 #include "voxray/integrator/render.h"
 #include "voxray/scene/scene_palette.h"
 
@@ -25,7 +26,10 @@ int tile_count(const Film& film, const RenderOptions& options);
 
 // Writes film.rgba (composited over the palette's background unless the film is transparent),
 // the AOVs of the range's first sample, and done. `progress` advances by one per tile; the caller finishes it.
+// `integrator`: one made for this scene, palette and film size by the caller, which renders
+// many passes (building a path integrator costs ~4 % of a 4-spp pass); null: made here.
 RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, Film& film, const RenderOptions& options,
-                        SampleRange samples, Progress& progress, const PassPixels* pixels = nullptr);
+                        SampleRange samples, Progress& progress, const PassPixels* pixels = nullptr,
+                        const Integrator* integrator = nullptr);
 
 }  // namespace voxray

@@ -42,6 +42,8 @@ RenderStats render_progressive(const RenderScene& scene, Film& film, const Rende
     const auto t0 = std::chrono::steady_clock::now();
     const bool show = !options.quiet && isatty(STDERR_FILENO);
     const ScenePalette palette = scene_palette(scene);
+    const Camera camera(scene.camera, film.width(), film.height());
+    const std::unique_ptr<Integrator> integrator = make_integrator(scene, camera, palette);  // once, for every pass
     HalfBuffers halves(film.width(), film.height());
     Film pass_film(film.width(), film.height(), film.aovs());
     RenderStats out;
@@ -64,7 +66,7 @@ RenderStats render_progressive(const RenderScene& scene, Film& film, const Rende
         // The first pass leaves its AOVs in the film itself.
         Film& target = pass == 0 ? film : pass_film;
         const RenderStats s = render_pass(scene, palette, target, options, SampleRange{spp, spp + n}, silent,
-                                          budget.adaptive ? &pass_pixels : nullptr);
+                                          budget.adaptive ? &pass_pixels : nullptr, integrator.get());
         out.counters.add(s.counters);
         out.threads = s.threads;
         if (s.cancelled) {
