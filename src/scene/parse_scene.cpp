@@ -9,6 +9,7 @@
 #include "parse_objects.h"
 #include "parse_surfaces.h"
 #include "parse_volume_source.h"
+#include "source_tables.h"
 #include "voxray/classify/parse_classifiers.h"
 #include "voxray/scene/parse_colour.h"
 #include "voxray/scene/toml_reader.h"
@@ -231,6 +232,7 @@ SceneDesc parse_scene(const std::string& text, const std::string& path, const st
 
     SceneDesc scene;
     scene.path = path;
+    scene.source_tables = scene::source_tables(root);
     // A mill scene read by `voxray render`: say which command it is for rather than "unknown key".
     if (extension.keys.empty() && root.contains("mill"))
         throw Error(scene::loc_of(*root.get("mill"), path), "[mill] is read by `voxray mill SCENE -o DIR`, not by render");

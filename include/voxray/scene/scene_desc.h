@@ -180,6 +180,11 @@ struct SceneDesc {
     std::vector<CsgDesc> solids;
     std::vector<ClipDesc> clips;
     std::vector<PostStep> post;  // [[post]]: image steps on the rendered film (post/apply_post.h)
+    // The scene's TOML as parsed (after --set), one entry per top-level table or array element
+    // ("[camera]", "[[volume]] #2"): what a resumed render compares, to say what changed
+    // (scene/scene_fingerprint.h). Leaves out what may change between the runs of one render:
+    // film.spp (a budget) and [[post]] (applied to the result).
+    std::vector<std::pair<std::string, std::string>> source_tables;
     bool has_surfaces() const { return !meshes.empty() || !solids.empty(); }
 };
 
