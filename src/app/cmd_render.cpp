@@ -15,7 +15,11 @@
 #include "dicom_options.h"
 #include "voxray/core/progress.h"
 #include "voxray/film/image_output.h"
+#include "voxray/core/seconds_since.h"
+#include "voxray/integrator/progressive.h"
 #include "voxray/integrator/render.h"
+#include "voxray/integrator/resume_file.h"
+#include "voxray/scene/scene_fingerprint.h"
 #include "voxray/post/apply_post.h"
 #include "voxray/core/atomic_file.h"
 #include "voxray/scene/auto_scene.h"
@@ -50,15 +54,51 @@ struct RenderArgs {
     int min_spp = 16;
     std::string save_volume;  // the classified extinction, as OpenVDB (scene/classified_extinction.h)
     std::string grid;         // OpenVDB input: the grid to read
+    std::string resume;       // a path-traced EXR to continue (integrator/resume_file.h)
+    double checkpoint_seconds = 0;  // the path tracer: save the state this often
+    bool output_given = false;
 };
 
-double since(std::chrono::steady_clock::time_point t) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+double since(std::chrono::steady_clock::time_point t) { return seconds_since(t); }
+
+// Where a path render keeps its state when interrupted or checkpointed: the .partial EXR of the
+// output (out.png -> out.partial.exr, beside the display image).
+std::string state_path(const std::string& output) {
+    std::filesystem::path p(partial_path(output));
+    p.replace_extension(".exr");
+    return p.string();
 }
 
-int run_render(const RenderArgs& args, const GlobalOptions& global) {
+bool is_exr(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = char(std::tolower((unsigned char)c));
+    return ext == ".exr";
+}
+
+// A path-traced EXR: the image with the sample counts and the error in its header, and the
+// resume state as a second part.
+void write_path_exr(const Film& film, const std::string& path, const ProgressiveState& state, const SceneFingerprint& scene,
+                    double error, bool complete, OutputOptions options) {
+    const ExrDataPart part = resume_part(state, scene);
+    options.exr_half = false;
+    options.exr_attributes = resume_summary(state, error, complete);
+    options.exr_data_part = &part;
+    write_image(film, path, options);
+}
+
+int run_render(RenderArgs args, const GlobalOptions& global) {
     std::string why;
     if (!is_supported_image_path(args.output, &why)) throw Error(args.output + ": " + why);
+    if (!args.resume.empty()) {
+        if (!is_exr(args.resume)) throw Error("--resume " + args.resume + ": continues a path-traced .exr (its resume state)");
+        // Without -o, the render continues into the file it resumes (a .partial one into its final name).
+        if (!args.output_given) {
+            std::filesystem::path p(args.resume);
+            const std::string stem = p.stem().string();
+            if (stem.size() > 8 && stem.ends_with(".partial")) p.replace_filename(stem.substr(0, stem.size() - 8) + ".exr");
+            args.output = p.string();
+        }
+    }
 
     std::vector<std::string> overrides = args.sets;
     if (args.width) overrides.push_back("film.width=" + std::to_string(args.width));
@@ -115,10 +155,26 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
     }
     if (!args.save_volume.empty()) save_classified_volume(scene, args.save_volume);
 
-    const bool exr = args.output.size() >= 4 && args.output.compare(args.output.size() - 4, 4, ".exr") == 0;
+    const bool exr = is_exr(args.output);
+    const bool path = desc.render.mode == RayMode::path;
     AovSet aovs;
-    aovs.depth = aovs.normal = aovs.object_id = exr;  // display images carry no AOVs
+    // Display images carry no AOVs; a path render keeps them for the EXR of its state as well.
+    aovs.depth = aovs.normal = aovs.object_id = exr || path;
     Film film(desc.film.width, desc.film.height, aovs);
+    if ((!args.resume.empty() || args.checkpoint_seconds > 0) && !path)
+        throw Error(std::string(args.resume.empty() ? "--checkpoint" : "--resume") +
+                    " continues the path tracer's passes (render.mode = \"path\", or --mode path); this scene is ray cast");
+    ProgressiveState state;
+    SceneFingerprint fingerprint;
+    if (path) fingerprint = scene_fingerprint(scene);
+    if (!args.resume.empty()) {
+        state = read_resume_state(args.resume, fingerprint, film.width(), film.height(), film.aov_words());
+        if (!global.quiet && !global.json)
+            std::fprintf(stderr, "voxray: continuing %s: %d spp in %d passes, %.1fs so far\n", args.resume.c_str(), state.spp(),
+                         state.passes, state.seconds);
+    }
+    const std::string state_file = state_path(args.output);
+    bool checkpointed = false;
 
     RenderOptions ropts;
     ropts.threads = args.threads;
@@ -128,6 +184,23 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
     ropts.budget.noise = args.noise_target;
     ropts.budget.adaptive = args.adaptive;
     ropts.budget.min_spp = args.min_spp;
+    if (path) ropts.progressive_state = &state;
+    OutputOptions oopts;
+    // A path-traced EXR keeps full float precision: it is an estimate (a reference, a sum to
+    // continue), and half would round its low-noise tail.
+    oopts.exr_half = !path;
+    oopts.display = args.display;
+    oopts.view = args.view;
+    if (args.checkpoint_seconds > 0) {
+        ropts.checkpoint_seconds = args.checkpoint_seconds;
+        ropts.checkpoint = [&](const ProgressiveState& st) {
+            Film copy(film.width(), film.height(), film.aovs());
+            resolve_state(st, copy);
+            apply_post(desc.post, copy);
+            write_path_exr(copy, state_file, st, fingerprint, st.halves.relative_error(), false, oopts);
+            checkpointed = true;
+        };
+    }
     if (args.adaptive && !(args.noise_target > 0)) throw Error("--adaptive stops each pixel at the noise target: give --noise too");
     if ((args.time_budget > 0 || args.noise_target > 0) && desc.render.mode != RayMode::path)
         throw Error("--time and --noise budget the path tracer's passes (render.mode = \"path\", or --mode path); this scene is ray cast");
@@ -137,18 +210,27 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
     // the AOVs are data and stay as rendered.
     apply_post(desc.post, film);
 
-    OutputOptions oopts;
-    // A path-traced EXR keeps full float precision: it is an estimate (a reference, a sum to
-    // continue), and half would round its low-noise tail.
-    oopts.exr_half = desc.render.mode != RayMode::path;
-    oopts.display = args.display;
-    oopts.view = args.view;
     const std::string out = rs.cancelled ? partial_path(args.output) : args.output;
     const auto t_write = std::chrono::steady_clock::now();
-    write_image(film, out, oopts);
+    if (path && exr) {
+        write_path_exr(film, out, state, fingerprint, rs.error_estimate, !rs.cancelled, oopts);
+    } else {
+        write_image(film, out, oopts);
+        // An interrupted path render keeps its state beside the display image.
+        if (path && rs.cancelled) write_path_exr(film, state_file, state, fingerprint, rs.error_estimate, false, oopts);
+    }
+    // A checkpoint this run wrote is superseded by the finished output.
+    if (checkpointed && !rs.cancelled && state_file != out) std::filesystem::remove(state_file);
     const double write_s = since(t_write);
 
-    if (rs.cancelled)
+    if (rs.cancelled && path)
+        std::fprintf(stderr,
+                     "voxray: interrupted after %d whole passes (%d spp), saved to %s%s%s\n"
+                     "voxray: continue with: voxray render %s--resume %s -o %s\n",
+                     state.passes, state.spp(), out.c_str(), out == state_file ? "" : " and its state to ",
+                     out == state_file ? "" : state_file.c_str(), args.scene.empty() ? "" : (args.scene + " ").c_str(),
+                     state_file.c_str(), args.output.c_str());
+    else if (rs.cancelled)
         std::fprintf(stderr, "voxray: interrupted: %d of %d tiles rendered, saved to %s\n", rs.tiles_done,
                      rs.tiles_total, out.c_str());
     else if (!global.quiet && !global.json)
@@ -159,6 +241,8 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
         j["scene"] = desc.path;
         j["output"] = out;
         j["complete"] = !rs.cancelled;
+        if (!args.resume.empty()) j["resumed_from"] = args.resume;
+        if (path && rs.cancelled) j["state"] = exr ? out : state_file;
         j["width"] = film.width();
         j["height"] = film.height();
         j["spp"] = desc.film.spp;
@@ -179,7 +263,6 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
                            {"acceleration", double(scene.stats.acceleration_bytes) / (1 << 20)},
                            {"majorants", double(scene.stats.medium_bytes) / (1 << 20)},
                            {"environment", double(scene.stats.environment_bytes) / (1 << 20)}};
-        const bool path = desc.render.mode == RayMode::path;
         if (path) {
             nlohmann::json passes = nlohmann::json::array();
             for (const PassReport& p : rs.passes)
@@ -255,7 +338,16 @@ Command add_render_command(CLI::App& root, GlobalOptions& global) {
     sub->add_option("--save-volume", args->save_volume, "Write the drawn volume's extinction (sigma_t per mm, as classified) as OpenVDB");
     sub->add_option("--grid", args->grid, "OpenVDB input: the grid to read (default: density, else the first float grid)");
     sub->add_option("-o,--output", args->output, "Output image: .png/.tif/.jpg (display-referred) or .exr (linear + AOVs)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->each([args](const std::string&) { args->output_given = true; });
+    sub->add_option("--resume", args->resume,
+                    "Path tracer: continue the render saved in this EXR (interrupted, checkpointed or finished) to the "
+                    "budget given; the result equals one run to the same samples. Without -o it continues into that file")
+        ->check(CLI::ExistingFile);
+    sub->add_option("--checkpoint", args->checkpoint_seconds,
+                    "Path tracer: save the image and its resume state (OUT.partial.exr) after a pass once this many "
+                    "seconds have passed since the last save")
+        ->check(CLI::PositiveNumber);
     sub->add_option("--width", args->width, "Image width in pixels (film.width)")->check(CLI::Range(1, 32768));
     sub->add_option("--height", args->height, "Image height in pixels (film.height)")->check(CLI::Range(1, 32768));
     sub->add_option("--spp", args->spp, "Samples per pixel (film.spp)")->check(CLI::Range(1, 65536));

@@ -1,6 +1,7 @@
 #include "voxray/film/film.h"
 
 #include <algorithm>
+#include <bit>
 
 #include "voxray/core/error.h"
 
@@ -19,6 +20,38 @@ Film::Film(int width, int height, AovSet aovs) : m_width(width), m_height(height
 
 bool Film::complete() const {
     return std::all_of(done.begin(), done.end(), [](uint8_t d) { return d != 0; });
+}
+
+int Film::aov_words() const { return (m_aovs.depth ? 1 : 0) + (m_aovs.normal ? 3 : 0) + (m_aovs.object_id ? 1 : 0); }
+
+namespace {
+uint32_t bits(float f) { return std::bit_cast<uint32_t>(f); }
+float from_bits(uint32_t w) { return std::bit_cast<float>(w); }
+}  // namespace
+
+std::vector<uint32_t> Film::pack_aovs() const {
+    std::vector<uint32_t> w;
+    w.reserve(rgba.size() * size_t(aov_words()));
+    for (size_t i = 0; i < rgba.size(); ++i) {
+        if (m_aovs.depth) w.push_back(bits(depth[i]));
+        if (m_aovs.normal)
+            for (int c = 0; c < 3; ++c) w.push_back(bits(normal[i][c]));
+        if (m_aovs.object_id) w.push_back(object_id[i]);
+    }
+    return w;
+}
+
+void Film::unpack_aovs(const std::vector<uint32_t>& w) {
+    if (w.size() != rgba.size() * size_t(aov_words()))
+        throw Error("AOV data of " + std::to_string(w.size()) + " words does not fit a " + std::to_string(m_width) + "x" +
+                    std::to_string(m_height) + " film with " + std::to_string(aov_words()) + " words per pixel");
+    size_t k = 0;
+    for (size_t i = 0; i < rgba.size(); ++i) {
+        if (m_aovs.depth) depth[i] = from_bits(w[k++]);
+        if (m_aovs.normal)
+            for (int c = 0; c < 3; ++c) normal[i][c] = from_bits(w[k++]);
+        if (m_aovs.object_id) object_id[i] = w[k++];
+    }
 }
 
 }  // namespace voxray

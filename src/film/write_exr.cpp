@@ -65,6 +65,7 @@ void write_exr(const Film& film, const std::string& path, const OutputOptions& o
     spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), chromaticities);
     spec.attribute("oiio:ColorSpace", ocio_colourspace_name(film.space));
     spec.attribute("Software", "voxray " VOXRAY_VERSION);
+    for (const auto& [key, value] : options.exr_attributes) spec.attribute(key, value);
 
     // Packed native per-channel data, as OIIO expects for TypeUnknown.
     const size_t pixel_bytes = spec.pixel_bytes(true);
@@ -81,11 +82,34 @@ void write_exr(const Film& film, const std::string& path, const OutputOptions& o
 
     std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
     if (!out) throw Error("OpenImageIO cannot write EXR: " + OIIO::geterror());
-    if (!out->open(path, spec)) throw Error("cannot open for writing: " + out->geterror());
-    if (!out->write_image(OIIO::TypeDesc::UNKNOWN, data.data())) {
-        std::string why = out->geterror();
-        out->close();
-        throw Error("writing pixels failed: " + why);
+    const ExrDataPart* part = options.exr_data_part;
+    OIIO::ImageSpec part_spec;
+    if (part) {
+        // A multi-part file: the image first (what every reader shows), the data part after.
+        if (part->data.size() != film.rgba.size() * part->channels.size())
+            throw Error("the EXR data part '" + part->name + "' does not fit the image");
+        part_spec = OIIO::ImageSpec(film.width(), film.height(), int(part->channels.size()), OIIO::TypeDesc::UINT32);
+        part_spec.channelnames = part->channels;
+        part_spec.attribute("compression", "zip");
+        part_spec.attribute("oiio:subimagename", part->name);
+        for (const auto& [key, value] : part->attributes) part_spec.attribute(key, value);
+        spec.attribute("oiio:subimagename", "rgba");
+    }
+    const OIIO::ImageSpec specs[2] = {spec, part_spec};
+    if (!(part ? out->open(path, 2, specs) : out->open(path, spec)))
+        throw Error("cannot open for writing: " + out->geterror());
+    auto write = [&](OIIO::TypeDesc type, const void* pixels) {
+        if (!out->write_image(type, pixels)) {
+            std::string why = out->geterror();
+            out->close();
+            throw Error("writing pixels failed: " + why);
+        }
+    };
+    write(OIIO::TypeDesc::UNKNOWN, data.data());
+    if (part) {
+        if (!out->open(path, part_spec, OIIO::ImageOutput::AppendSubimage))
+            throw Error("cannot add the EXR part '" + part->name + "': " + out->geterror());
+        write(OIIO::TypeDesc::UINT32, part->data.data());
     }
     if (!out->close()) throw Error("finishing the file failed: " + out->geterror());
 }

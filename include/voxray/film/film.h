@@ -45,6 +45,12 @@ public:
 
     bool complete() const;
 
+    // The AOVs bit for bit as 32-bit words, aov_words() per pixel, pixel after pixel: what a
+    // progressive render's resume state keeps of its first pass (integrator/progressive.h).
+    int aov_words() const;
+    std::vector<uint32_t> pack_aovs() const;
+    void unpack_aovs(const std::vector<uint32_t>& words);  // throws if the size does not fit
+
 private:
     int m_width = 0, m_height = 0;
     AovSet m_aovs;

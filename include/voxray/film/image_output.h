@@ -24,6 +24,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <string_view>
 #include <vector>
 
@@ -31,12 +32,24 @@
 
 namespace voxray {
 
+// A part an EXR carries after the image: 32-bit unsigned channels and string attributes in
+// its header (a path-traced render's resume state, integrator/progressive/resume_file.h).
+struct ExrDataPart {
+    std::string name;                   // the part's name
+    std::vector<std::string> channels;  // uint32 channels, as many words per pixel
+    std::vector<uint32_t> data;         // pixel after pixel, channels.size() words each
+    std::vector<std::pair<std::string, std::string>> attributes;
+};
+
 struct OutputOptions {
     std::string display = "sRGB";    // OCIO display; see list_displays()
     std::string view = "Standard";   // OCIO view of that display
     int png_bits = 8;                // 8 or 16; also used for TIFF
     int jpeg_quality = 95;           // 1..100
     bool exr_half = true;            // EXR colour as half (depth, normals, ids are always 32-bit)
+    // EXR only: string attributes on the image's header, and a data part after the image.
+    std::vector<std::pair<std::string, std::string>> exr_attributes;
+    const ExrDataPart* exr_data_part = nullptr;
 };
 
 // Throws voxray::Error naming the file and what went wrong; the target is untouched then.

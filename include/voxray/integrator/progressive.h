@@ -38,14 +38,43 @@ public:
     double pixel_variance(size_t pixel) const;
     glm::dvec3 pixel_mean(size_t pixel) const;
     double image_mean() const;  // of the pixel means, RGB averaged
+    // The sums and counts themselves, for saving and restoring a render (resume_file.h).
+    std::vector<glm::dvec4>& sums(int half) { return m_sum[half & 1]; }
+    std::vector<int>& counts(int half) { return m_n[half & 1]; }
+    const std::vector<glm::dvec4>& sums(int half) const { return m_sum[half & 1]; }
+    const std::vector<int>& counts(int half) const { return m_n[half & 1]; }
 
 private:
     std::vector<glm::dvec4> m_sum[2];  // per half: the sum of the samples
     std::vector<int> m_n[2];           // per half: each pixel's sample count
 };
 
+// Everything a progressive render is after its last whole pass: enough to continue it so that
+// the result equals, bit for bit, one run to the same samples (the random numbers are keyed by
+// pixel and sample index, and the sums are kept in double). integrator/progressive/
+// resume_file.h writes it into the render's EXR and reads it back.
+struct ProgressiveState {
+    int width = 0, height = 0;
+    int pass_spp = 0;            // samples per pass, fixed for the render's life
+    int passes = 0;              // whole passes done (0: a fresh render)
+    double seconds = 0.0;        // the time they took, summed over runs (a --time budget counts it)
+    bool adaptive = false;
+    double noise_target = 0.0;   // adaptive: the target the active pixels were decided with
+    HalfBuffers halves{0, 0};
+    std::vector<uint8_t> active;  // adaptive: the pixels still taking samples
+    std::vector<int> next_sample; // adaptive: each pixel's next sample index
+    std::vector<uint32_t> aovs;   // the first pass's AOVs (Film::pack_aovs)
+    int spp() const { return passes * pass_spp; }  // samples of every pixel still active
+};
+
+// The film of a state: the mean of its samples and the first pass's AOVs.
+void resolve_state(const ProgressiveState& state, Film& film);
+
 // The path tracer's frame loop (render() calls it for mode = "path"): options.budget, with
-// max_spp = film.spp; stats.passes, error_estimate and stopped_by filled.
+// max_spp = film.spp; stats.passes, error_estimate and stopped_by filled. With
+// options.progressive_state, it continues from that state (if it has passes) and leaves the
+// state of its last whole pass there; options.checkpoint is called with it after a whole pass
+// once options.checkpoint_seconds have passed since the last call.
 RenderStats render_progressive(const RenderScene& scene, Film& film, const RenderOptions& options);
 
 }  // namespace voxray

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,8 @@
 #include "voxray/scene/render_scene.h"
 
 namespace voxray {
+
+struct ProgressiveState;  // integrator/progressive.h
 
 // The path tracer's budget (integrator/progressive.h): whole passes until the first of film.spp
 // samples per pixel, `seconds` or an estimated relative error of `noise` is reached.
@@ -39,6 +42,13 @@ struct RenderOptions {
     bool quiet = false;                       // no progress line
     const std::atomic<bool>* cancel = nullptr;  // set (e.g. by SIGINT) to stop after current tiles
     int tile_size = 16;
+    // The path tracer's progressive state (progressive.h): continued from when it holds passes,
+    // and left with the state of the last whole pass. Null: a fresh render, nothing kept.
+    ProgressiveState* progressive_state = nullptr;
+    // Called after a whole pass once checkpoint_seconds have passed since the render began or
+    // the last call (the caller writes the state to disk); not called when 0 or empty.
+    double checkpoint_seconds = 0.0;
+    std::function<void(const ProgressiveState&)> checkpoint;
 };
 
 struct RenderStats {

@@ -25,7 +25,10 @@ void HalfBuffers::add_pass(const Film& pass, int spp, int half, const std::vecto
 
 void HalfBuffers::resolve(Film& film) const {
     for (size_t i = 0; i < film.rgba.size(); ++i)
-        if (const int n = samples(i)) film.rgba[i] = Vec4f((m_sum[0][i] + m_sum[1][i]) / double(n));
+        if (const int n = samples(i)) {
+            film.rgba[i] = Vec4f((m_sum[0][i] + m_sum[1][i]) / double(n));
+            film.done[i] = 1;
+        }
 }
 
 glm::dvec3 HalfBuffers::pixel_mean(size_t i) const {

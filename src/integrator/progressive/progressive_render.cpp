@@ -34,7 +34,84 @@ void draw(const PassReport& p, const RenderBudget& b, int max_spp, bool final) {
     std::fflush(stderr);
 }
 
+// The estimated relative error of each pixel: relative to its value, but never to less than a
+// tenth of the image's mean (a black pixel's relative error would never fall).
+std::vector<double> pixel_errors(const HalfBuffers& halves) {
+    const double floor = 0.1 * halves.image_mean();
+    std::vector<double> e(halves.pixels());
+    for (size_t i = 0; i < e.size(); ++i) {
+        const glm::dvec3 m = halves.pixel_mean(i);
+        const double value = std::max((m.x + m.y + m.z) / 3.0, floor);
+        const double var = halves.pixel_variance(i);
+        e[i] = !std::isfinite(var) ? INFINITY : value > 0 ? std::sqrt(var) / value : (var == 0.0 ? 0.0 : INFINITY);
+    }
+    return e;
+}
+
+// The largest error in a pixel's 3x3 neighbourhood: one pixel's few samples can agree by
+// chance, its neighbours' rarely all do.
+double neighbourhood_error(const std::vector<double>& e, int w, int h, int x, int y) {
+    double worst = 0;
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            const int xx = std::clamp(x + dx, 0, w - 1), yy = std::clamp(y + dy, 0, h - 1);
+            worst = std::max(worst, e[size_t(yy) * size_t(w) + size_t(xx)]);
+        }
+    return worst;
+}
+
+// Adaptive: stops the active pixels whose neighbourhood meets the target after min_spp
+// samples; returns how many stopped.
+size_t stop_converged(ProgressiveState& st, const RenderBudget& budget) {
+    const std::vector<double> e = pixel_errors(st.halves);
+    std::vector<uint8_t> stop(e.size(), 0);
+    for (int y = 0; y < st.height; ++y)
+        for (int x = 0; x < st.width; ++x) {
+            const size_t i = size_t(y) * size_t(st.width) + size_t(x);
+            if (st.active[i] && st.halves.samples(i) >= budget.min_spp)
+                stop[i] = neighbourhood_error(e, st.width, st.height, x, y) <= budget.noise;
+        }
+    size_t stopped = 0;
+    for (size_t i = 0; i < e.size(); ++i)
+        if (stop[i]) {
+            st.active[i] = 0;
+            ++stopped;
+        }
+    return stopped;
+}
+
+// A resumed adaptive render with a lower target: the stopped pixels that miss it take samples
+// again, from their next sample index on.
+void reactivate(ProgressiveState& st, double target) {
+    const std::vector<double> e = pixel_errors(st.halves);
+    for (int y = 0; y < st.height; ++y)
+        for (int x = 0; x < st.width; ++x) {
+            const size_t i = size_t(y) * size_t(st.width) + size_t(x);
+            if (!st.active[i] && neighbourhood_error(e, st.width, st.height, x, y) > target) st.active[i] = 1;
+        }
+}
+
+void check_resumable(const ProgressiveState& st, const Film& film, const RenderBudget& budget) {
+    if (st.width != film.width() || st.height != film.height())
+        throw Error("the render to continue is " + std::to_string(st.width) + "x" + std::to_string(st.height) +
+                    ", this one " + std::to_string(film.width()) + "x" + std::to_string(film.height()));
+    if (st.adaptive != budget.adaptive)
+        throw Error(std::string("the render to continue was ") + (st.adaptive ? "adaptive: continue it with --adaptive --noise"
+                                                                                : "not adaptive: continue it without --adaptive"));
+    if (st.halves.pixels() != size_t(st.width) * size_t(st.height) ||
+        (st.adaptive && (st.active.size() != st.halves.pixels() || st.next_sample.size() != st.halves.pixels())) ||
+        st.pass_spp < 1)
+        throw Error("the render to continue has an inconsistent state");
+    if (size_t(film.aov_words()) * st.halves.pixels() != st.aovs.size())
+        throw Error("the render to continue has other AOVs than this one (it was written for a different output kind)");
+}
+
 }  // namespace
+
+void resolve_state(const ProgressiveState& state, Film& film) {
+    state.halves.resolve(film);
+    if (!state.aovs.empty()) film.unpack_aovs(state.aovs);
+}
 
 RenderStats render_progressive(const RenderScene& scene, Film& film, const RenderOptions& options) {
     const RenderBudget& budget = options.budget;
@@ -44,29 +121,46 @@ RenderStats render_progressive(const RenderScene& scene, Film& film, const Rende
     const ScenePalette palette = scene_palette(scene);
     const Camera camera(scene.camera, film.width(), film.height());
     const std::unique_ptr<Integrator> integrator = make_integrator(scene, camera, palette);  // once, for every pass
-    HalfBuffers halves(film.width(), film.height());
+    if (budget.adaptive && !(budget.noise > 0)) throw Error("adaptive sampling needs a noise target (--noise)");
+    ProgressiveState fresh;
+    ProgressiveState& st = options.progressive_state ? *options.progressive_state : fresh;
+    const size_t pixels = size_t(film.width()) * size_t(film.height());
+    if (st.passes > 0) {
+        check_resumable(st, film, budget);
+        resolve_state(st, film);  // the picture so far (and the AOVs) until a pass adds to it
+        if (budget.adaptive && budget.noise < st.noise_target) reactivate(st, budget.noise);
+    } else {
+        st = ProgressiveState{};
+        st.width = film.width();
+        st.height = film.height();
+        st.pass_spp = std::max(1, budget.pass_spp);
+        st.adaptive = budget.adaptive;
+        st.halves = HalfBuffers(film.width(), film.height());
+        if (st.adaptive) {
+            st.active.assign(pixels, 1);
+            st.next_sample.assign(pixels, 0);
+        }
+    }
+    if (st.adaptive) st.noise_target = budget.noise;
+    const double seconds_before = st.seconds;
+    HalfBuffers& halves = st.halves;
     Film pass_film(film.width(), film.height(), film.aovs());
     RenderStats out;
     out.tiles_total = tile_count(film, options);
     Progress silent("render", 1, "tiles", true);  // the pass line below is the progress
-    const int step = std::max(1, budget.pass_spp);
-    if (budget.adaptive && !(budget.noise > 0)) throw Error("adaptive sampling needs a noise target (--noise)");
-    const size_t pixels = halves.pixels();
-    // Adaptive: which pixels still take samples, and each one's next sample index.
-    std::vector<uint8_t> active(pixels, 1);
-    std::vector<int> next_sample(pixels, 0);
-    std::vector<double> pixel_error(pixels, INFINITY);  // each pixel's estimated relative error
-    const PassPixels pass_pixels{&active, &next_sample};
-    size_t active_count = pixels;
-    bool any_samples = false;
-    for (int pass = 0; active_count > 0; ++pass) {
+    const int step = st.pass_spp;
+    const PassPixels pass_pixels{&st.active, &st.next_sample};
+    size_t active_count = st.adaptive ? size_t(std::count(st.active.begin(), st.active.end(), uint8_t(1))) : pixels;
+    double last_checkpoint = 0.0;
+    bool any_samples = st.passes > 0;
+    for (int pass = st.passes; active_count > 0 && pass * step < max_spp; ++pass) {
         // Every pixel still active has taken every pass so far: pass x pass_spp samples.
         const int spp = pass * step;
         const int n = std::min(step, max_spp - spp);
         // The first pass leaves its AOVs in the film itself.
         Film& target = pass == 0 ? film : pass_film;
         const RenderStats s = render_pass(scene, palette, target, options, SampleRange{spp, spp + n}, silent,
-                                          budget.adaptive ? &pass_pixels : nullptr, integrator.get());
+                                          st.adaptive ? &pass_pixels : nullptr, integrator.get());
         out.counters.add(s.counters);
         out.threads = s.threads;
         if (s.cancelled) {
@@ -76,57 +170,37 @@ RenderStats render_progressive(const RenderScene& scene, Film& film, const Rende
             out.stopped_by = "cancel";
             break;
         }
-        halves.add_pass(target, n, pass & 1, budget.adaptive ? &active : nullptr);
+        halves.add_pass(target, n, pass & 1, st.adaptive ? &st.active : nullptr);
+        if (pass == 0) st.aovs = film.pack_aovs();
         any_samples = true;
+        st.passes = pass + 1;
         PassReport r;
         r.pass = pass + 1;
         r.spp = spp + n;
         r.active = double(active_count) / double(pixels);
         r.error = halves.relative_error();
-        if (budget.adaptive) {
-            // A pixel's error is relative to its value, but never to less than a tenth of
-            // the image's mean (a black pixel's relative error would never fall). It stops once
-            // the largest error in its 3x3 neighbourhood meets the target after min_spp
-            // samples: one pixel's few samples can agree by chance, its neighbours' rarely all do.
-            const double floor = 0.1 * halves.image_mean();
-            for (size_t i = 0; i < pixels; ++i) {
-                if (!active[i]) continue;
-                next_sample[i] += n;
-                const glm::dvec3 m = halves.pixel_mean(i);
-                const double value = std::max((m.x + m.y + m.z) / 3.0, floor);
-                const double var = halves.pixel_variance(i);
-                pixel_error[i] = !std::isfinite(var) ? INFINITY : value > 0 ? std::sqrt(var) / value : (var == 0.0 ? 0.0 : INFINITY);
-            }
-            const int w = film.width(), h = film.height();
-            std::vector<uint8_t> stop(pixels, 0);
-            for (int y = 0; y < h; ++y)
-                for (int x = 0; x < w; ++x) {
-                    const size_t i = film.pixel_index(x, y);
-                    if (!active[i] || halves.samples(i) < budget.min_spp) continue;
-                    double worst = 0;
-                    for (int dy = -1; dy <= 1; ++dy)
-                        for (int dx = -1; dx <= 1; ++dx) {
-                            const int xx = std::clamp(x + dx, 0, w - 1), yy = std::clamp(y + dy, 0, h - 1);
-                            worst = std::max(worst, pixel_error[film.pixel_index(xx, yy)]);
-                        }
-                    stop[i] = worst <= budget.noise;
-                }
+        if (st.adaptive) {
             for (size_t i = 0; i < pixels; ++i)
-                if (stop[i]) {
-                    active[i] = 0;
-                    --active_count;
-                }
+                if (st.active[i]) st.next_sample[i] += n;
+            active_count -= stop_converged(st, budget);
         }
-        r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        r.seconds = seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        st.seconds = r.seconds;
         out.passes.push_back(r);
         out.tiles_done = out.tiles_total;
         if (show) draw(r, budget, max_spp, false);
-        if (budget.adaptive && active_count == 0) out.stopped_by = "noise";
+        if (st.adaptive && active_count == 0) out.stopped_by = "noise";
         else if (r.spp >= max_spp) out.stopped_by = "spp";
-        else if (!budget.adaptive && budget.noise > 0 && std::isfinite(r.error) && r.error <= budget.noise) out.stopped_by = "noise";
+        else if (!st.adaptive && budget.noise > 0 && std::isfinite(r.error) && r.error <= budget.noise) out.stopped_by = "noise";
         else if (budget.seconds > 0 && r.seconds >= budget.seconds) out.stopped_by = "time";
         if (!out.stopped_by.empty()) break;
+        if (options.checkpoint && options.checkpoint_seconds > 0 && r.seconds - last_checkpoint >= options.checkpoint_seconds) {
+            options.checkpoint(st);
+            last_checkpoint = r.seconds;
+        }
     }
+    // A resumed render with nothing left to do (its budget already met) stops at once.
+    if (out.stopped_by.empty()) out.stopped_by = st.adaptive && active_count == 0 ? "noise" : "spp";
     if (any_samples) halves.resolve(film);
     out.error_estimate = halves.relative_error();
     if (show && !out.passes.empty()) draw(out.passes.back(), budget, max_spp, true);
