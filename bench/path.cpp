@@ -1,0 +1,98 @@
+// bench/path: the path tracer's throughput and the cost of its progressive machinery, in one run.
+// Scenes: a generated one (tests/data/path/heterogeneous.toml: a Shepp-Logan scattering volume,
+// a sun and a sky) at --size^2, and the cranium peer scene (scenes/cranium-path.toml, which needs
+// ../shared/data; skipped without it). For each, at 1 and 2 threads: paths/s and samples/s of a
+// --spp render in one pass (no half buffers to judge, no per-pass wait); then at 2 threads the
+// same samples in passes of 4 with the error estimate (the default), and adaptive with a target
+// no pixel meets (every pixel takes every pass: the bookkeeping alone), as ratios to the single
+// pass. Each figure is the median of --frames renders. Target (issue 17): estimate and adaptive
+// overhead under 5 % of a pass.
+//   bench/path [--size N] [--spp N] [--frames N]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "voxray/core/progress.h"
+#include "voxray/integrator/render.h"
+#include "voxray/scene/render_scene.h"
+
+using namespace voxray;
+
+namespace {
+
+struct Timing {
+    double seconds = 0;
+    uint64_t paths = 0;
+};
+
+Timing median_render(const RenderScene& scene, int size, int frames, const RenderOptions& base) {
+    std::vector<Timing> t;
+    for (int i = 0; i < frames; ++i) {
+        Film film(size, size, AovSet{});
+        RenderOptions o = base;
+        o.quiet = true;
+        const auto t0 = std::chrono::steady_clock::now();
+        const RenderStats s = render(scene, film, o);
+        t.push_back({std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), s.counters.rays});
+    }
+    std::sort(t.begin(), t.end(), [](const Timing& a, const Timing& b) { return a.seconds < b.seconds; });
+    return t[t.size() / 2];
+}
+
+void bench_scene(const char* name, const std::string& file, int size, int spp, int frames) {
+    const SceneDesc desc = load_scene_file(file, {"film.width=" + std::to_string(size), "film.height=" + std::to_string(size),
+                                                  "film.spp=" + std::to_string(spp), "render.mode=\"path\""});
+    const RenderScene scene = build_scene(desc);
+    const double samples = double(size) * size * spp;
+    std::printf("\n%s: %dx%d, %d spp, median of %d (build %.2fs)\n", name, size, size, spp, frames, scene.stats.build_seconds);
+    std::printf("%-34s %8s %10s %12s %8s\n", "case", "threads", "seconds", "Mpaths/s", "ratio");
+    double one_pass_2t = 0;
+    auto line = [&](const char* what, int threads, const Timing& t, double ratio_to) {
+        const double ratio = ratio_to > 0 ? t.seconds / ratio_to : 1.0;
+        std::printf("%-34s %8d %10.3f %12.3f %8.3f\n", what, threads, t.seconds, double(t.paths) / t.seconds * 1e-6, ratio);
+        std::printf("{\"bench\":\"path\",\"scene\":\"%s\",\"case\":\"%s\",\"threads\":%d,\"size\":%d,\"spp\":%d,"
+                    "\"seconds\":%.4f,\"paths_per_s\":%.0f,\"samples_per_s\":%.0f,\"ratio\":%.4f,\"peak_mib\":%.1f}\n",
+                    name, what, threads, size, spp, t.seconds, double(t.paths) / t.seconds, samples / t.seconds, ratio,
+                    peak_memory_mib());
+    };
+    for (int threads : {1, 2}) {
+        RenderOptions o;
+        o.threads = threads;
+        o.budget.pass_spp = spp;  // one pass
+        const Timing t = median_render(scene, size, frames, o);
+        if (threads == 2) one_pass_2t = t.seconds;
+        line("one pass", threads, t, threads == 2 ? t.seconds : 0);
+    }
+    RenderOptions passes;
+    passes.threads = 2;
+    line("passes of 4 + error estimate", 2, median_render(scene, size, frames, passes), one_pass_2t);
+    RenderOptions adaptive = passes;
+    adaptive.budget.adaptive = true;
+    adaptive.budget.noise = 1e-9;     // no pixel stops: the per-pass bookkeeping of every pixel
+    adaptive.budget.min_spp = 65536;
+    line("passes of 4, adaptive (none stop)", 2, median_render(scene, size, frames, adaptive), one_pass_2t);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    int size = 128, spp = 64, frames = 3;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        const std::string s = argv[i];
+        if (s == "--size") size = std::stoi(argv[i + 1]);
+        else if (s == "--spp") spp = std::stoi(argv[i + 1]);
+        else if (s == "--frames") frames = std::max(1, std::stoi(argv[i + 1]));
+        else { std::fprintf(stderr, "usage: path [--size N] [--spp N] [--frames N]\n"); return 2; }
+    }
+    std::printf("path bench: the path tracer's paths/s and the progressive machinery's cost (ratios to one pass)\n");
+    const std::string src = VOXRAY_SOURCE_DIR;
+    bench_scene("generated (heterogeneous.toml)", src + "/tests/data/path/heterogeneous.toml", size, spp, frames);
+    if (std::filesystem::exists(src + "/../shared/data/volumes/invesalius_cranium_ct_256x256x108_int16le.nhdr"))
+        bench_scene("cranium (cranium-path.toml)", src + "/scenes/cranium-path.toml", size, spp, frames);
+    else
+        std::printf("\ncranium: skipped (needs ../shared/data)\n");
+    return 0;
+}
