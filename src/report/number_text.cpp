@@ -17,10 +17,10 @@ std::string mm(double v) { return std::isfinite(v) ? fmt(v, 4) + " mm" : "n/a"; 
 
 std::string percent(double fraction) { return std::isfinite(fraction) ? fmt(100.0 * fraction, 4) + " %" : "n/a"; }
 
-std::string point_text(const Vec3d& p) {
+std::string point_text(const Vec3d& p, int digits) {
     // A stream, not a chain of string +: GCC 12's -Wrestrict misfires on the chain.
     std::ostringstream s;
-    s << "(" << fmt(p.x, 5) << ", " << fmt(p.y, 5) << ", " << fmt(p.z, 5) << ")";
+    s << "(" << fmt(p.x, digits) << ", " << fmt(p.y, digits) << ", " << fmt(p.z, digits) << ")";
     return s.str();
 }
 

@@ -11,6 +11,6 @@ namespace voxray::report {
 std::string fmt(double v, int digits = 4);     // "%.*g"; "n/a" when not finite
 std::string mm(double v);                      // "0.1234 mm"
 std::string percent(double fraction);          // 0.5 -> "50 %"
-std::string point_text(const Vec3d& p);        // "(x, y, z)", 5 digits each
+std::string point_text(const Vec3d& p, int digits = 5);  // "(x, y, z)", `digits` significant digits each
 
 }  // namespace voxray::report

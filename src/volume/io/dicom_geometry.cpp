@@ -10,16 +10,15 @@
 #include <numeric>
 
 #include "dicom_internal.h"
+#include "voxray/report/number_text.h"
 
 namespace voxray::io {
 namespace {
 
-std::string mm(double v) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%.6g", v);
-    return b;
-}
-std::string point(const Vec3d& p) { return "(" + mm(p.x) + ", " + mm(p.y) + ", " + mm(p.z) + ")"; }
+// Positions and spacings in messages: six digits, enough for a DICOM decimal string's tenths
+// of a micrometre at scanner coordinates of a few hundred mm.
+std::string mm(double v) { return report::fmt(v, 6); }
+std::string point(const Vec3d& p) { return report::point_text(p, 6); }
 
 bool near(const Vec3d& a, const Vec3d& b, double tol) { return glm::length(a - b) <= tol; }
 

@@ -70,12 +70,15 @@ def put(name, data, fragment):
     expected.append((name, fragment))
 
 
+def with_element(group, elem, vr, value):
+    """A valid slice with one element's value replaced."""
+    return meta() + slice_elements(override={(group, elem): element(group, elem, vr, value)})
+
 def main():
     put("garbage-after-preamble.dcm", b"\0" * 128 + b"DICM" + bytes((i * 37 + 11) % 256 for i in range(300)),
         "TransferSyntaxUID (0002,0010) is missing")
     put("garbage-after-meta.dcm", meta() + bytes((i * 37 + 11) % 256 for i in range(300)), "unknown VR")
-    put("truncated-pixel-data.dcm", meta() + slice_elements(override={
-        (0x7FE0, 0x0010): element(0x7FE0, 0x0010, b"OW", b"\1\0" * 20)}), "truncated pixel data")
+    put("truncated-pixel-data.dcm", with_element(0x7FE0, 0x0010, b"OW", b"\1\0" * 20), "truncated pixel data")
     put("truncated-file.dcm", (meta() + slice_elements())[:-60], "truncated: element (7FE0,0010) needs 128 bytes")
     put("absurd-dimensions.dcm", meta() + slice_elements(rows=65535, cols=65535), "more than the memory cap")
     put("zero-rows.dcm", meta() + slice_elements(rows=0), "is empty")
@@ -87,20 +90,13 @@ def main():
     put("missing-pixel-spacing.dcm", meta() + slice_elements(drop=[(0x0028, 0x0030)]),
         "PixelSpacing (0028,0030) is missing")
     put("missing-pixel-data.dcm", meta() + slice_elements(drop=[(0x7FE0, 0x0010)]), "PixelData (7FE0,0010)")
-    put("parallel-orientation.dcm", meta() + slice_elements(override={
-        (0x0020, 0x0037): element(0x0020, 0x0037, b"DS", "1\\0\\0\\1\\0\\0")}), "two perpendicular unit vectors")
-    put("orientation-five-values.dcm", meta() + slice_elements(override={
-        (0x0020, 0x0037): element(0x0020, 0x0037, b"DS", "1\\0\\0\\0\\1")}), "has 5 values, needs 6")
-    put("pixel-spacing-text.dcm", meta() + slice_elements(override={
-        (0x0028, 0x0030): element(0x0028, 0x0030, b"DS", "abc\\1")}), "not a list of numbers")
-    put("negative-spacing.dcm", meta() + slice_elements(override={
-        (0x0028, 0x0030): element(0x0028, 0x0030, b"DS", "-1\\1")}), "two positive numbers")
-    put("bits-allocated-12.dcm", meta() + slice_elements(override={
-        (0x0028, 0x0100): element(0x0028, 0x0100, b"US", us(12))}), "BitsAllocated (0028,0100) is 12")
-    put("bits-stored-17.dcm", meta() + slice_elements(override={
-        (0x0028, 0x0101): element(0x0028, 0x0101, b"US", us(17))}), "BitsStored (0028,0101) is 17")
-    put("high-bit-wrong.dcm", meta() + slice_elements(override={
-        (0x0028, 0x0102): element(0x0028, 0x0102, b"US", us(3))}), "HighBit (0028,0102) is 3")
+    put("parallel-orientation.dcm", with_element(0x0020, 0x0037, b"DS", "1\\0\\0\\1\\0\\0"), "two perpendicular unit vectors")
+    put("orientation-five-values.dcm", with_element(0x0020, 0x0037, b"DS", "1\\0\\0\\0\\1"), "has 5 values, needs 6")
+    put("pixel-spacing-text.dcm", with_element(0x0028, 0x0030, b"DS", "abc\\1"), "not a list of numbers")
+    put("negative-spacing.dcm", with_element(0x0028, 0x0030, b"DS", "-1\\1"), "two positive numbers")
+    put("bits-allocated-12.dcm", with_element(0x0028, 0x0100, b"US", us(12)), "BitsAllocated (0028,0100) is 12")
+    put("bits-stored-17.dcm", with_element(0x0028, 0x0101, b"US", us(17)), "BitsStored (0028,0101) is 17")
+    put("high-bit-wrong.dcm", with_element(0x0028, 0x0102, b"US", us(3)), "HighBit (0028,0102) is 3")
     put("unknown-vr.dcm", meta() + slice_elements(override={
         (0x0008, 0x0060): struct.pack("<HH2sH", 0x0008, 0x0060, b"ZZ", 2) + b"CT"}), "unknown VR 'ZZ'")
     put("length-past-end.dcm", meta() + slice_elements(override={
@@ -108,18 +104,12 @@ def main():
     put("out-of-order.dcm", meta() + slice_elements() + element(0x0008, 0x0060, b"CS", "CT"), "out of order")
     put("no-transfer-syntax.dcm", b"\0" * 128 + b"DICM" + element(0x0008, 0x0060, b"CS", "CT"),
         "TransferSyntaxUID (0002,0010) is missing")
-    put("rows-three-bytes.dcm", meta() + slice_elements(override={
-        (0x0028, 0x0010): element(0x0028, 0x0010, b"US", b"\x08\x00\x00\x00")}), "not 2")
-    put("colour.dcm", meta() + slice_elements(override={
-        (0x0028, 0x0002): element(0x0028, 0x0002, b"US", us(3))}), "SamplesPerPixel (0028,0002) is 3")
-    put("palette.dcm", meta() + slice_elements(override={
-        (0x0028, 0x0004): element(0x0028, 0x0004, b"CS", "PALETTE COLOR")}), "PhotometricInterpretation (0028,0004)")
-    put("zero-slope.dcm", meta() + slice_elements(override={
-        (0x0028, 0x1053): element(0x0028, 0x1053, b"DS", "0")}), "RescaleSlope (0028,1053) must be one non-zero")
-    put("frames-without-spacing.dcm", meta() + slice_elements(override={
-        (0x0028, 0x0008): element(0x0028, 0x0008, b"IS", "2")}), "SpacingBetweenSlices (0018,0088)")
-    put("frames-absurd.dcm", meta() + slice_elements(override={
-        (0x0028, 0x0008): element(0x0028, 0x0008, b"IS", "99999999")}), "NumberOfFrames (0028,0008) must be")
+    put("rows-three-bytes.dcm", with_element(0x0028, 0x0010, b"US", b"\x08\x00\x00\x00"), "not 2")
+    put("colour.dcm", with_element(0x0028, 0x0002, b"US", us(3)), "SamplesPerPixel (0028,0002) is 3")
+    put("palette.dcm", with_element(0x0028, 0x0004, b"CS", "PALETTE COLOR"), "PhotometricInterpretation (0028,0004)")
+    put("zero-slope.dcm", with_element(0x0028, 0x1053, b"DS", "0"), "RescaleSlope (0028,1053) must be one non-zero")
+    put("frames-without-spacing.dcm", with_element(0x0028, 0x0008, b"IS", "2"), "SpacingBetweenSlices (0018,0088)")
+    put("frames-absurd.dcm", with_element(0x0028, 0x0008, b"IS", "99999999"), "NumberOfFrames (0028,0008) must be")
 
     with open(os.path.join(HERE, "EXPECTED.tsv"), "w") as f:
         f.write("# file<TAB>substring of the voxray::Error message (written by make_corpus.py)\n")

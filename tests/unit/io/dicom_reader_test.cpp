@@ -19,6 +19,19 @@ std::string dicom_dir(const TempDir& tmp, const std::string& name = "series") {
     return tmp.file(name);
 }
 
+// An axis-aligned phantom written as a series IM0, IM1, ... in a fresh folder, with its truth
+// read back from NRRD.
+struct NumberedSeries {
+    TempDir tmp;
+    Volume volume, truth;
+    std::string dir;
+    NumberedSeries(Vec3i dims, Vec3d spacing)
+        : volume(test::dicom_phantom(dims, spacing, {0, 0, 0}, Mat3d(1.0))), truth(test::nrrd_truth(volume, tmp)),
+          dir(dicom_dir(tmp)) {
+        test::write_dicom_series(volume, dir, numbered);
+    }
+};
+
 VolumeReadOptions quiet_options() {
     VolumeReadOptions o;
     o.quiet = true;
@@ -102,11 +115,9 @@ TEST(DicomReader, ShuffledFileNamesAndInstanceNumbers) {
 }
 
 TEST(DicomReader, DuplicateFileIsDroppedAndConflictIsAnError) {
-    TempDir tmp;
-    const Volume v = test::dicom_phantom({4, 4, 5}, {1, 1, 1}, {0, 0, 0}, Mat3d(1.0));
-    const Volume truth = test::nrrd_truth(v, tmp);
-    const std::string dir = dicom_dir(tmp);
-    test::write_dicom_series(v, dir, numbered);
+    const NumberedSeries series({4, 4, 5}, {1, 1, 1});
+    const Volume &v = series.volume, &truth = series.truth;
+    const std::string& dir = series.dir;
     std::filesystem::copy_file(dir + "/IM2", dir + "/IM2-copy");
     test::expect_same_world_voxels(read_volume(dir, quiet_options()), truth);
     // Same position, other pixels.
@@ -121,11 +132,9 @@ TEST(DicomReader, DuplicateFileIsDroppedAndConflictIsAnError) {
 }
 
 TEST(DicomReader, MissingSliceIsAnErrorAndResamplesOnRequest) {
-    TempDir tmp;
-    const Volume v = test::dicom_phantom({4, 3, 6}, {1, 1, 2}, {0, 0, 0}, Mat3d(1.0));
-    const Volume truth = test::nrrd_truth(v, tmp);
-    const std::string dir = dicom_dir(tmp);
-    test::write_dicom_series(v, dir, numbered);
+    const NumberedSeries series({4, 3, 6}, {1, 1, 2});
+    const Volume &v = series.volume, &truth = series.truth;
+    const std::string& dir = series.dir;
     std::filesystem::remove(dir + "/IM3");
     const std::string m = test::error_of([&] { read_volume(dir, quiet_options()); });
     EXPECT_NE(m.find("missing slice"), std::string::npos) << m;

@@ -57,21 +57,23 @@ void round_trip(const Volume& original, const test::TempDir& dir) {
     expect_same(from_nrrd, read_volume(dir.file("out.nrrd")));
 }
 
+GridGeometry grid(Vec3i dims, Vec3d spacing, Vec3d origin = Vec3d(0.0)) {
+    GridGeometry g;
+    g.dims = dims;
+    g.spacing = spacing;
+    g.origin = origin;
+    return g;
+}
+
 TEST(VdbRoundTrip, FloatWithBackgroundBorderIsExact) {
     test::TempDir dir;
-    GridGeometry g;
-    g.dims = {12, 9, 7};
-    g.spacing = {0.5, 0.5, 0.5};
-    g.origin = {-3.25, 10.0, 0.125};
+    const GridGeometry g = grid({12, 9, 7}, {0.5, 0.5, 0.5}, {-3.25, 10.0, 0.125});
     round_trip(blob(g, VoxelType::f32), dir);
 }
 
 TEST(VdbRoundTrip, RotatedDirectionsAndNonUniformSpacingAreExact) {
     test::TempDir dir;
-    GridGeometry g;
-    g.dims = {10, 8, 6};
-    g.spacing = {0.9570312, 0.7, 1.5};
-    g.origin = {12.5, -7.3, 101.1};
+    GridGeometry g = grid({10, 8, 6}, {0.9570312, 0.7, 1.5}, {12.5, -7.3, 101.1});
     // A rotation by 30 degrees about z then 10 about x: no axis is a coordinate axis.
     const double a = kPi / 6, b = kPi / 18;
     const Mat3d rz(Vec3d(std::cos(a), std::sin(a), 0), Vec3d(-std::sin(a), std::cos(a), 0), Vec3d(0, 0, 1));
@@ -82,9 +84,7 @@ TEST(VdbRoundTrip, RotatedDirectionsAndNonUniformSpacingAreExact) {
 
 TEST(VdbRoundTrip, IntegerVolumeBecomesFloatWithTheSameValues) {
     test::TempDir dir;
-    GridGeometry g;
-    g.dims = {9, 9, 9};
-    g.spacing = {1.0, 2.0, 3.0};
+    const GridGeometry g = grid({9, 9, 9}, {1.0, 2.0, 3.0});
     Volume v = blob(g, VoxelType::i16);
     v.set_value(4, 4, 4, -1024);
     v.set_value(5, 4, 4, 30000);
