@@ -118,6 +118,11 @@ int run_render(const RenderArgs& args, const GlobalOptions& global) {
     const bool exr = args.output.size() >= 4 && args.output.compare(args.output.size() - 4, 4, ".exr") == 0;
     AovSet aovs;
     aovs.depth = aovs.normal = aovs.object_id = exr;  // display images carry no AOVs
+    // The denoiser's features: the path tracer's, in its EXRs and wherever a denoise step needs them.
+    const PostStep* denoise = find_denoise(desc.post);
+    if (denoise && desc.render.mode != RayMode::path)
+        throw Error(denoise->loc, "[[post]] filter = \"denoise\" needs the path tracer's features: render.mode = \"path\" (or --mode path)");
+    aovs.albedo = aovs.feature_normal = aovs.variance = desc.render.mode == RayMode::path && (exr || denoise);
     Film film(desc.film.width, desc.film.height, aovs);
 
     RenderOptions ropts;

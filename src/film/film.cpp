@@ -1,6 +1,7 @@
 #include "voxray/film/film.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "voxray/core/error.h"
 
@@ -15,6 +16,9 @@ Film::Film(int width, int height, AovSet aovs) : m_width(width), m_height(height
     if (aovs.depth) depth.assign(n, kInfinity);
     if (aovs.normal) normal.assign(n, Vec3f(0.f));
     if (aovs.object_id) object_id.assign(n, 0u);
+    if (aovs.albedo) albedo.assign(n, Vec3f(0.f));
+    if (aovs.feature_normal) feature_normal.assign(n, Vec3f(0.f));
+    if (aovs.variance) variance.assign(n, Vec3f(std::numeric_limits<float>::quiet_NaN()));
 }
 
 bool Film::complete() const {

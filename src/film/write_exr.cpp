@@ -1,6 +1,8 @@
 // Scene-linear OpenEXR: the film as rendered (premultiplied, in the film's working space, which
 // the chromaticities attribute names) plus its AOVs as extra channels of one part, each in its own type: colour half (or float), depth and normals
-// float, object ids uint -- so ids and depths survive exactly.
+// float, object ids uint -- so ids and depths survive exactly. The path tracer's denoiser
+// features are layers named as OIDN names its inputs: albedo.R/G/B, normal.X/Y/Z, and
+// variance.R/G/B (docs/denoising.md).
 #include <cstring>
 #include <memory>
 #include <vector>
@@ -48,6 +50,12 @@ void write_exr(const Film& film, const std::string& path, const OutputOptions& o
     if (aovs.normal)
         for (const char* n : {"N.X", "N.Y", "N.Z"}) channels.push_back({n, OIIO::TypeDesc::FLOAT});
     if (aovs.object_id) channels.push_back({"objectId", OIIO::TypeDesc::UINT32});
+    const auto layer = [&](bool on, const char* name, const char* xyz) {
+        for (int c = 0; on && c < 3; ++c) channels.push_back({std::string(name) + "." + xyz[c], OIIO::TypeDesc::FLOAT});
+    };
+    layer(aovs.albedo, "albedo", "RGB");
+    layer(aovs.feature_normal, "normal", "XYZ");
+    layer(aovs.variance, "variance", "RGB");
 
     OIIO::ImageSpec spec(film.width(), film.height(), int(channels.size()), colour);
     spec.channelnames.clear();
@@ -77,6 +85,9 @@ void write_exr(const Film& film, const std::string& path, const OutputOptions& o
         if (aovs.normal)
             for (int c = 0; c < 3; ++c) put(p, OIIO::TypeDesc::FLOAT, film.normal[i][c]);
         if (aovs.object_id) put_u32(p, film.object_id[i]);
+        for (const std::vector<Vec3f>* v : {&film.albedo, &film.feature_normal, &film.variance})
+            if (!v->empty())
+                for (int c = 0; c < 3; ++c) put(p, OIIO::TypeDesc::FLOAT, (*v)[i][c]);
     }
 
     std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);

@@ -89,6 +89,9 @@ RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, F
     std::atomic<int> tiles_done{0};
     tbb::enumerable_thread_specific<SampleCounters> counters;
     const double inv_spp = 1.0 / double(samples.end - samples.begin);
+    // The denoiser's features are averaged over the samples like colour (anti-aliased, as
+    // denoisers expect them); the other AOVs are the first sample's.
+    const bool features = !film.albedo.empty() || !film.feature_normal.empty();
     std::optional<glm::mat3> to_working;
     if (fd.colour == ColourMode::xyz) to_working = working_from_film(fd.colour, fd.working_space);
 
@@ -117,8 +120,9 @@ RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, F
                             ++n;
                         }
                         glm::dvec4 sum[RayPacket::kSize];  // double: thousands of path samples per pixel
+                        Vec3f albedo_sum[RayPacket::kSize], normal_sum[RayPacket::kSize];
                         PixelSample first[RayPacket::kSize], out[RayPacket::kSize];
-                        for (int i = 0; i < n; ++i) sum[i] = glm::dvec4(0.0);
+                        for (int i = 0; i < n; ++i) sum[i] = glm::dvec4(0.0), albedo_sum[i] = normal_sum[i] = Vec3f(0.f);
                         for (int s = 0; n > 0 && s < samples.end - samples.begin; ++s) {
                             RayPacket packet;
                             alignas(Rng) unsigned char rng_storage[RayPacket::kSize * sizeof(Rng)];
@@ -133,6 +137,7 @@ RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, F
                             integrator->trace_packet(packet, out, local);
                             for (int i = 0; i < n; ++i) {
                                 sum[i] += glm::dvec4(out[i].rgba);
+                                if (features) albedo_sum[i] += out[i].albedo, normal_sum[i] += out[i].feature_normal;
                                 if (s == 0) first[i] = out[i];  // AOVs come from the first sample: no averaged ids
                             }
                         }
@@ -148,6 +153,8 @@ RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, F
                             if (!film.depth.empty()) film.depth[idx] = first[i].depth;
                             if (!film.normal.empty()) film.normal[idx] = first[i].normal;
                             if (!film.object_id.empty()) film.object_id[idx] = first[i].object_id;
+                            if (!film.albedo.empty()) film.albedo[idx] = albedo_sum[i] * float(inv_spp);
+                            if (!film.feature_normal.empty()) film.feature_normal[idx] = normal_sum[i] * float(inv_spp);
                             film.done[idx] = 1;
                         }
                     }

@@ -1,7 +1,8 @@
 // Runs [[post]] steps on a film through OpenImageIO's ImageBufAlgo: make_kernel + convolve
 // (smooth, edges, emboss), unsharp_mask (sharpen), median_filter (median), mad + clamp
 // (brightness/contrast). By hand only what ImageBufAlgo lacks: the zero-sum kernels
-// (post_kernels.cpp), the Sobel magnitude and the Laplacian's absolute value, the sRGB curve.
+// (post_kernels.cpp), the Sobel magnitude and the Laplacian's absolute value, the sRGB curve;
+// the denoiser runs on the film's planes directly (denoise_atrous.h).
 #include "voxray/post/apply_post.h"
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 
 #include <OpenImageIO/imagebufalgo.h>
 
+#include "voxray/post/denoise_atrous.h"
 #include "voxray/post/post_kernels.h"
 
 namespace voxray {
@@ -131,14 +133,45 @@ ImageBuf run_step(const ImageBuf& src, const PostStep& step) {
         case PostStep::Kind::median:
             // Per channel (a marginal median) over the size x size window, borders clamped.
             return IBA::median_filter(clamp_padded(src, step.size / 2), step.size, step.size, src.roi());
+        case PostStep::Kind::denoise: break;  // not an ImageBuf step: denoise_film
     }
     return src;
 }
 
+// The denoiser on straight colour (and its variance, / alpha^2), guided by the film's features.
+void denoise_film(Film& film, const PostStep& step) {
+    if (film.albedo.empty() || film.feature_normal.empty())
+        throw Error(step.loc, "post denoise: the image has no albedo and normal features; the path tracer makes them "
+                              "(render.mode = \"path\"), an EXR holds them as albedo.R/G/B and normal.X/Y/Z");
+    DenoiseInput in;
+    in.width = film.width(), in.height = film.height();
+    in.colour.resize(film.rgba.size());
+    in.albedo = film.albedo;
+    in.normal = film.feature_normal;
+    if (!film.variance.empty()) in.variance.resize(film.rgba.size());
+    for (size_t i = 0; i < film.rgba.size(); ++i) {
+        const float a = film.rgba[i].a, unpremultiply = a > 0.f ? 1.f / a : 1.f;
+        in.colour[i] = Vec3f(film.rgba[i]) * unpremultiply;
+        if (!in.variance.empty()) in.variance[i] = film.variance[i] * (unpremultiply * unpremultiply);
+    }
+    const std::vector<Vec3f> out = denoise_atrous(in, step.denoise);
+    for (size_t i = 0; i < film.rgba.size(); ++i) film.rgba[i] = Vec4f(out[i] * film.rgba[i].a, film.rgba[i].a);
+}
+
 }  // namespace
+
+const PostStep* find_denoise(const std::vector<PostStep>& steps) {
+    for (const PostStep& step : steps)
+        if (step.kind == PostStep::Kind::denoise) return &step;
+    return nullptr;
+}
 
 void apply_post(const std::vector<PostStep>& steps, Film& film) {
     for (const PostStep& step : steps) {
+        if (step.kind == PostStep::Kind::denoise) {
+            denoise_film(film, step);
+            continue;
+        }
         const ImageBuf src = film_to_rgb(film, step.space);
         ImageBuf out = run_step(src, step);
         check(out, step);

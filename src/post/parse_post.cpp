@@ -10,9 +10,11 @@ namespace {
 const std::vector<std::string> kSpaces{"display", "linear"};
 const std::vector<std::string> kDirections{"n", "ne", "e", "se", "s", "sw", "w", "nw"};
 
-// The keys each filter's table may hold besides `filter` and `space`.
+// The keys each filter's table may hold: `filter`, `space` (but for the denoiser, which works
+// on linear values only) and its own.
 std::vector<std::string> keys_of(PostStep::Kind kind) {
-    std::vector<std::string> keys{"filter", "space"};
+    std::vector<std::string> keys{"filter"};
+    if (kind != PostStep::Kind::denoise) keys.push_back("space");
     switch (kind) {
         case PostStep::Kind::brightness_contrast: keys.insert(keys.end(), {"brightness", "contrast"}); break;
         case PostStep::Kind::smooth: keys.insert(keys.end(), {"size", "kernel"}); break;
@@ -20,8 +22,21 @@ std::vector<std::string> keys_of(PostStep::Kind kind) {
         case PostStep::Kind::edges: keys.insert(keys.end(), {"size", "method"}); break;
         case PostStep::Kind::emboss: keys.insert(keys.end(), {"size", "direction"}); break;
         case PostStep::Kind::median: keys.push_back("size"); break;
+        case PostStep::Kind::denoise:
+            keys.insert(keys.end(), {"iterations", "sigma_luminance", "sigma_normal", "sigma_albedo", "demodulate"});
+            break;
     }
     return keys;
+}
+
+DenoiseParams read_denoise(scene::TableReader& r) {
+    DenoiseParams d;
+    d.iterations = int(r.integer("iterations", 1, 10).value_or(d.iterations));
+    d.sigma_luminance = r.number("sigma_luminance", 1e-3, 1e3).value_or(d.sigma_luminance);
+    d.sigma_normal = r.number("sigma_normal", 1e-3, 1e3).value_or(d.sigma_normal);
+    d.sigma_albedo = r.number("sigma_albedo", 1e-3, 1e3).value_or(d.sigma_albedo);
+    d.demodulate = r.boolean("demodulate").value_or(d.demodulate);
+    return d;
 }
 
 int read_size(scene::TableReader& r) {
@@ -34,7 +49,7 @@ int read_size(scene::TableReader& r) {
 }  // namespace
 
 const std::vector<std::string>& post_filter_names() {
-    static const std::vector<std::string> names{"brightness_contrast", "smooth", "sharpen", "edges", "emboss", "median"};
+    static const std::vector<std::string> names{"brightness_contrast", "smooth", "sharpen", "edges", "emboss", "median", "denoise"};
     return names;
 }
 
@@ -46,7 +61,7 @@ PostStep parse_post_step(const toml::table& table, const std::string& file, cons
     const auto name = scene::TableReader(table, file, where, {}).choice("filter", post_filter_names());
     if (!name)
         throw Error(scene::loc_of(table, file), where + ": filter is required: one of brightness_contrast, smooth, "
-                                                        "sharpen, edges, emboss, median");
+                                                        "sharpen, edges, emboss, median, denoise");
     PostStep step;
     step.loc = scene::loc_of(table, file);
     for (size_t i = 0; i < post_filter_names().size(); ++i)
@@ -80,6 +95,10 @@ PostStep parse_post_step(const toml::table& table, const std::string& file, cons
                     if (kDirections[i] == *d) step.direction = PostStep::Direction(i);
             break;
         case PostStep::Kind::median: step.size = read_size(r); break;
+        case PostStep::Kind::denoise:
+            step.space = PostStep::Space::linear;
+            step.denoise = read_denoise(r);
+            break;
     }
     r.finish();
     return step;

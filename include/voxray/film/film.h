@@ -18,6 +18,12 @@ struct AovSet {
     bool depth = false;      // camera-ray distance to the first significant hit (mm), inf if none
     bool normal = false;     // world-space unit normal at that hit, 0 if none
     bool object_id = false;  // id of the object hit first (0 = background, 1.. = scene objects)
+    // The path tracer's denoiser features (docs/denoising.md): the albedo and the shading normal
+    // at the first non-specular event of the camera path, averaged over the pixel's samples, and
+    // the estimated variance of the pixel's mean per RGB channel (NaN: no estimate yet).
+    bool albedo = false;
+    bool feature_normal = false;
+    bool variance = false;
 };
 
 class Film {
@@ -39,6 +45,9 @@ public:
     std::vector<float> depth;         // empty unless aovs.depth
     std::vector<Vec3f> normal;        // empty unless aovs.normal
     std::vector<uint32_t> object_id;  // empty unless aovs.object_id
+    std::vector<Vec3f> albedo;          // empty unless aovs.albedo
+    std::vector<Vec3f> feature_normal;  // empty unless aovs.feature_normal (not unit: an average)
+    std::vector<Vec3f> variance;        // empty unless aovs.variance
     // 1 where the pixel has been rendered; a Ctrl-C'd render saves only those (the rest stays
     // transparent black) under a ".partial" name.
     std::vector<uint8_t> done;

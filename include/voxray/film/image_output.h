@@ -12,7 +12,8 @@
 //
 // EXR channels (one part; only those the film has): R,G,B,A (half, or float with exr_half
 // off), Z (float, depth in mm, inf = no hit), N.X,N.Y,N.Z (float, world-space unit normal),
-// objectId (uint). The chromaticities attribute gives the primaries and white of Film::space
+// objectId (uint), and the path tracer's denoiser features albedo.R/G/B, normal.X/Y/Z and
+// variance.R/G/B (float; docs/denoising.md). The chromaticities attribute gives the primaries and white of Film::space
 // (Rec.709/D65 by default, ACES AP1 with the ACES white for an ACEScg film); colour is written
 // in that space as it is, not converted.
 //

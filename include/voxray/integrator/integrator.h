@@ -21,6 +21,10 @@ struct PixelSample {
     float depth = kInfinity;
     Vec3f normal{0.f};
     uint32_t object_id = 0;
+    // The denoiser's features (the path tracer only; film.h AovSet): albedo and shading normal at
+    // the first non-specular event, 0 where the path has none.
+    Vec3f albedo{0.f};
+    Vec3f feature_normal{0.f};
 };
 
 // Per-thread counters, summed after the frame (STYLE habit 13: nothing shared per sample).

@@ -20,7 +20,8 @@
 namespace voxray {
 
 // The per-pixel sums behind the estimate: the two halves and each pixel's sample counts in
-// them (adaptive passes give pixels different counts).
+// them (adaptive passes give pixels different counts); beside them, when the passes carry the
+// denoiser's albedo and normal features (film.h AovSet), their sums over all passes.
 class HalfBuffers {
 public:
     HalfBuffers(int width, int height);
@@ -29,12 +30,16 @@ public:
     void add_pass(const Film& pass, int spp, int half, const std::vector<uint8_t>* active = nullptr);
     int samples(size_t pixel) const { return m_n[0][pixel] + m_n[1][pixel]; }
     size_t pixels() const { return m_n[0].size(); }
-    // The mean of every sample so far, into film.rgba (the film's AOVs are left alone).
+    // The mean of every sample so far, into film.rgba, and where the film has them the mean
+    // albedo and normal features over all passes and the variance AOV (pixel_variance_rgb);
+    // the other AOVs are left alone.
     void resolve(Film& film) const;
     // sqrt(mean over pixels and RGB of the estimated variance of the mean) / mean value;
     // NaN until every pixel has samples in both halves, 0 for a black image with no variance.
     double relative_error() const;
-    // The estimated variance of one pixel's mean (RGB averaged); NaN with a half empty.
+    // The estimated variance of one pixel's mean per RGB channel; NaN with a half empty.
+    glm::dvec3 pixel_variance_rgb(size_t pixel) const;
+    // The same, RGB averaged.
     double pixel_variance(size_t pixel) const;
     glm::dvec3 pixel_mean(size_t pixel) const;
     double image_mean() const;  // of the pixel means, RGB averaged
@@ -42,6 +47,7 @@ public:
 private:
     std::vector<glm::dvec4> m_sum[2];  // per half: the sum of the samples
     std::vector<int> m_n[2];           // per half: each pixel's sample count
+    std::vector<glm::dvec3> m_albedo, m_normal;  // sums of the features (empty unless passes have them)
 };
 
 // The path tracer's frame loop (render() calls it for mode = "path"): options.budget, with

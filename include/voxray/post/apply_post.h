@@ -15,7 +15,11 @@
 //    ::make_kernel normalises them so); zero-sum kernels by the sum of their positive weights
 //    (post/post_kernels.h).
 //
-// The AOVs (depth, normals, object ids) are data and never filtered.
+// The AOVs (depth, normals, object ids, the denoiser's features) are data and never filtered.
+//
+// The denoise step (post/denoise_atrous.h, docs/denoising.md) filters linear straight colour
+// guided by the film's albedo, normal and variance AOVs; a film without the albedo and normal
+// is an error naming where they come from.
 #pragma once
 
 #include <vector>
@@ -26,6 +30,9 @@
 namespace voxray {
 
 void apply_post(const std::vector<PostStep>& steps, Film& film);
+
+// The first denoise step, or null: a render it runs on needs the path tracer's features.
+const PostStep* find_denoise(const std::vector<PostStep>& steps);
 
 // The sRGB transfer curve (IEC 61966-2-1) and its inverse, mirrored below 0.
 float srgb_encode(float linear);

@@ -1,14 +1,16 @@
-// One post-render enhancement step (seed 002 §3) as a scene's [[post]] table or `voxray post`
-// describes it; post/apply_post.h runs a list of them on a film. Kept free of TOML and OIIO so
+// One post-render enhancement step (seed 002 §3), or the path tracer's feature-guided denoiser
+// (docs/denoising.md), as a scene's [[post]] table or `voxray post` describes it;
+// post/apply_post.h runs a list of them on a film. Kept free of TOML and OIIO so
 // that SceneDesc can hold steps without the filter code.
 #pragma once
 
 #include "voxray/core/error.h"
+#include "voxray/post/denoise_params.h"
 
 namespace voxray {
 
 struct PostStep {
-    enum class Kind { brightness_contrast, smooth, sharpen, edges, emboss, median };
+    enum class Kind { brightness_contrast, smooth, sharpen, edges, emboss, median, denoise };
     // display: the filter sees sRGB-encoded values (the seed filters the displayed picture, and
     // eq. (1)'s 0.5 pivot and [0,1] clamp are display code values); linear: the film's own
     // scene-linear values.
@@ -27,6 +29,7 @@ struct PostStep {
     double amount = 1.0;                                // sharpen: out = p + amount (p - blur(p))
     EdgeMethod edges = EdgeMethod::sobel;               // edges
     Direction direction = Direction::nw;                // emboss
+    DenoiseParams denoise;                              // denoise (always in linear space)
     SourceLoc loc;  // the [[post]] table, for messages
 };
 

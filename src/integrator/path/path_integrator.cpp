@@ -24,6 +24,12 @@
 // the lobe, the segment's first free flight, roulette -- are Owen-scrambled Sobol points
 // instead (core/sobol.h), each its own dimension, so a pixel's samples stratify them; what is
 // drawn a variable number of times (tracking steps, pass-throughs) stays independent.
+//
+// The denoiser's features (docs/denoising.md) come from the first non-specular event: a camera
+// path passes through delta lobes (mirrors, smooth glass) and records the albedo and shading
+// normal where it first scatters diffusely or glossily -- a surface's BSDF albedo, or in the
+// medium its scattering albedo and gradient normal -- the albedo tinted by the delta lobes'
+// weights before it (clamped to [0, 1]).
 #include "path_integrator.h"
 
 #include <optional>
@@ -71,6 +77,7 @@ struct PathState {
     Vec3f prev_p{0.f};        // where that direction was drawn
     float camera_t = 0.f;     // distance travelled along the camera ray (depth AOV)
     bool fresh_segment = true;  // the segment's first free flight has not drawn its number yet
+    bool features_open = true;  // no non-specular event yet: the denoiser's features are unrecorded
 };
 
 // Event `depth`'s number of dimension d: stratified for the first events, else independent.
@@ -151,7 +158,11 @@ public:
                 s.fresh_segment = false;
                 const float t = ir.iv.empty() ? kInfinity : collide(ray, ir, t_end, first_u, rng, tc);
                 if (t < kInfinity) {
-                    if (first) open_event(out, s.camera_t + t, volume_normal(ir.at(t)), m_volume_id, first);
+                    if (first || s.features_open) {
+                        const Vec3f n = volume_normal(ir.at(t));
+                        if (first) open_event(out, s.camera_t + t, n, m_volume_id, first);
+                        if (s.features_open) record_features(out, s, m_medium->albedo(ir.at(t)), n);
+                    }
                     if (s.depth >= m_desc.max_depth) break;
                     L += scatter_in_medium(ray, ir.at(t), ray.at(t), s, rng, counters, tc);
                     if (!continue_path(s, rng)) break;
@@ -186,8 +197,11 @@ public:
                 continue;
             }
             if (first) open_event(out, s.camera_t + hit.t, hit.normal, obj.object_id, first);
+            const Bsdf bsdf = obj.vertex_scalar ? make_surface_bsdf(material, material.color) : m_bsdfs[hit.object];
+            const Vec3f n = shading_normal(hit, material, ray.dir);
+            if (s.features_open && !bsdf.is_delta()) record_features(out, s, bsdf.albedo(), n);
             if (s.depth >= m_desc.max_depth) break;
-            L += scatter_at_surface(ray, hit, material, p, s, rng, counters, tc);
+            L += scatter_at_surface(ray, hit, bsdf, n, p, s, rng, counters, tc);
             if (!continue_path(s, rng)) break;
         }
         counters.volume_samples += tc.tentative;
@@ -204,6 +218,20 @@ private:
         out.normal = normal;
         out.object_id = id;
         first = false;
+    }
+
+    // The first non-specular event's albedo (tinted by the delta lobes before it) and normal.
+    static void record_features(PixelSample& out, PathState& s, const Vec3f& albedo, const Vec3f& normal) {
+        out.albedo = glm::clamp(s.beta * albedo, Vec3f(0.f), Vec3f(1.f));
+        out.feature_normal = normal;
+        s.features_open = false;
+    }
+
+    // The normal the BSDF shades with. A dielectric keeps the outward normal (its inside differs
+    // from its outside); the other models are two-sided and shade the side they are seen from.
+    static Vec3f shading_normal(const SurfaceHit& hit, const SurfaceMaterial& material, const Vec3f& dir) {
+        if (material.model != SurfaceModel::dielectric && glm::dot(hit.normal, dir) > 0.f) return -hit.normal;
+        return hit.normal;
     }
 
     // The surface-like lobe; its colour is the medium's albedo (in beta at the event), so the
@@ -327,15 +355,10 @@ private:
         return L;
     }
 
-    Vec3f scatter_at_surface(Ray& ray, const SurfaceHit& hit, const SurfaceMaterial& material, const Vec3f& p, PathState& s,
+    // The event at a surface hit p with `bsdf`, shading normal n (shading_normal).
+    Vec3f scatter_at_surface(Ray& ray, const SurfaceHit& hit, const Bsdf& bsdf, const Vec3f& n, const Vec3f& p, PathState& s,
                              Rng& rng, SampleCounters& counters, TrackingCounters& tc) const {
         ++counters.scatter_events;
-        const SurfaceObject& obj = m_surfaces.objects()[hit.object];
-        const Bsdf bsdf = obj.vertex_scalar ? make_surface_bsdf(material, material.color) : m_bsdfs[hit.object];
-        // A dielectric keeps the outward normal (its inside differs from its outside); the
-        // other models are two-sided and shade the side they are seen from.
-        Vec3f n = hit.normal;
-        if (material.model != SurfaceModel::dielectric && glm::dot(n, ray.dir) > 0.f) n = -n;
         const Frame frame = Frame::from_normal(n);
         const Vec3f wo = frame.to_local(-ray.dir);
         Vec3f L(0.f);

@@ -16,16 +16,28 @@ HalfBuffers::HalfBuffers(int width, int height) {
 void HalfBuffers::add_pass(const Film& pass, int spp, int half, const std::vector<uint8_t>* active) {
     std::vector<glm::dvec4>& sum = m_sum[half & 1];
     std::vector<int>& count = m_n[half & 1];
+    const bool albedo = !pass.albedo.empty(), normal = !pass.feature_normal.empty();
+    if (albedo && m_albedo.empty()) m_albedo.assign(sum.size(), glm::dvec3(0.0));
+    if (normal && m_normal.empty()) m_normal.assign(sum.size(), glm::dvec3(0.0));
     for (size_t i = 0; i < sum.size(); ++i) {
         if (active && !(*active)[i]) continue;
         sum[i] += glm::dvec4(pass.rgba[i]) * double(spp);
         count[i] += spp;
+        if (albedo) m_albedo[i] += glm::dvec3(pass.albedo[i]) * double(spp);
+        if (normal) m_normal[i] += glm::dvec3(pass.feature_normal[i]) * double(spp);
     }
 }
 
 void HalfBuffers::resolve(Film& film) const {
-    for (size_t i = 0; i < film.rgba.size(); ++i)
-        if (const int n = samples(i)) film.rgba[i] = Vec4f((m_sum[0][i] + m_sum[1][i]) / double(n));
+    const bool albedo = !film.albedo.empty() && !m_albedo.empty(), normal = !film.feature_normal.empty() && !m_normal.empty();
+    for (size_t i = 0; i < film.rgba.size(); ++i) {
+        const int n = samples(i);
+        if (!n) continue;
+        film.rgba[i] = Vec4f((m_sum[0][i] + m_sum[1][i]) / double(n));
+        if (albedo) film.albedo[i] = Vec3f(m_albedo[i] / double(n));
+        if (normal) film.feature_normal[i] = Vec3f(m_normal[i] / double(n));
+        if (!film.variance.empty()) film.variance[i] = Vec3f(pixel_variance_rgb(i));
+    }
 }
 
 glm::dvec3 HalfBuffers::pixel_mean(size_t i) const {
@@ -33,11 +45,16 @@ glm::dvec3 HalfBuffers::pixel_mean(size_t i) const {
     return n ? (glm::dvec3(m_sum[0][i]) + glm::dvec3(m_sum[1][i])) / double(n) : glm::dvec3(0.0);
 }
 
-double HalfBuffers::pixel_variance(size_t i) const {
+glm::dvec3 HalfBuffers::pixel_variance_rgb(size_t i) const {
     const double na = m_n[0][i], nb = m_n[1][i];
-    if (na == 0 || nb == 0) return std::numeric_limits<double>::quiet_NaN();
+    if (na == 0 || nb == 0) return glm::dvec3(std::numeric_limits<double>::quiet_NaN());
     const glm::dvec3 d = glm::dvec3(m_sum[0][i]) / na - glm::dvec3(m_sum[1][i]) / nb;
-    return (d.x * d.x + d.y * d.y + d.z * d.z) / 3.0 * na * nb / ((na + nb) * (na + nb));
+    return d * d * (na * nb / ((na + nb) * (na + nb)));
+}
+
+double HalfBuffers::pixel_variance(size_t i) const {
+    const glm::dvec3 v = pixel_variance_rgb(i);
+    return (v.x + v.y + v.z) / 3.0;
 }
 
 double HalfBuffers::image_mean() const {

@@ -86,3 +86,35 @@ TEST(PostParse, ErrorsCiteTheValueAndSuggest) {
     e = error_of("filter = \"smooth\"\nspace = \"lineal\"");
     EXPECT_NE(e.find("did you mean 'linear'?"), std::string::npos) << e;
 }
+
+TEST(PostParse, DenoiseDefaultsKeysAndErrors) {
+    PostStep s = parse(R"(filter = "denoise")");
+    EXPECT_EQ(s.kind, PostStep::Kind::denoise);
+    EXPECT_EQ(s.space, PostStep::Space::linear);
+    EXPECT_EQ(s.denoise.iterations, 5);
+    EXPECT_DOUBLE_EQ(s.denoise.sigma_luminance, 4.0);
+    EXPECT_DOUBLE_EQ(s.denoise.sigma_normal, 0.3);
+    EXPECT_DOUBLE_EQ(s.denoise.sigma_albedo, 0.1);
+    EXPECT_TRUE(s.denoise.demodulate);
+    s = parse(R"(filter = "denoise"
+iterations = 3
+sigma_luminance = 2
+sigma_normal = 0.5
+sigma_albedo = 0.2
+demodulate = false)");
+    EXPECT_EQ(s.denoise.iterations, 3);
+    EXPECT_DOUBLE_EQ(s.denoise.sigma_luminance, 2.0);
+    EXPECT_DOUBLE_EQ(s.denoise.sigma_normal, 0.5);
+    EXPECT_DOUBLE_EQ(s.denoise.sigma_albedo, 0.2);
+    EXPECT_FALSE(s.denoise.demodulate);
+    std::string e = error_of("filter = \"denoise\"\nsigma_normals = 0.5");
+    EXPECT_NE(e.find("scene.toml:2:1: [[post]] #1 (denoise): unknown key 'sigma_normals'"), std::string::npos) << e;
+    EXPECT_NE(e.find("did you mean 'sigma_normal'?"), std::string::npos) << e;
+    // The denoiser works on linear values only: no space key.
+    e = error_of("filter = \"denoise\"\nspace = \"linear\"");
+    EXPECT_NE(e.find("unknown key 'space'"), std::string::npos) << e;
+    e = error_of("filter = \"denoise\"\niterations = 11");
+    EXPECT_NE(e.find("iterations: must be in [1, 10]"), std::string::npos) << e;
+    e = error_of(R"(filter = "denoize")");
+    EXPECT_NE(e.find("did you mean 'denoise'?"), std::string::npos) << e;
+}
