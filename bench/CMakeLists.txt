@@ -25,3 +25,8 @@ add_executable(porosity porosity.cpp)
 target_link_libraries(porosity PRIVATE voxray_lib)
 add_executable(thickness thickness.cpp)
 target_link_libraries(thickness PRIVATE voxray_lib)
+add_executable(denoise denoise.cpp)
+target_link_libraries(denoise PRIVATE voxray_lib)
+# Not a benchmark: the table and chart of docs/denoising.md from scripts/make-denoise-figures.sh's renders.
+add_executable(denoise_figures denoise_figures.cpp)
+target_link_libraries(denoise_figures PRIVATE voxray_lib)

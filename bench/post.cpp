@@ -12,6 +12,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "best_post_seconds.h"
 #include "voxray/post/apply_post.h"
 
 using namespace voxray;
@@ -28,15 +29,7 @@ Film noise_film(int w, int h) {
 }
 
 double best_seconds(const Film& source, const PostStep& step, int repeats) {
-    std::vector<double> t;
-    for (int i = 0; i < repeats; ++i) {
-        Film f = source;  // copied outside the timed part
-        const auto t0 = std::chrono::steady_clock::now();
-        apply_post({step}, f);
-        t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    }
-    // The fastest run: load from other processes only ever adds time.
-    return *std::min_element(t.begin(), t.end());
+    return bench::best_post_seconds(source, step, repeats);
 }
 
 struct Case {

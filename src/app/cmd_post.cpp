@@ -162,9 +162,9 @@ Command add_post_command(CLI::App& root, GlobalOptions& global) {
     sub->add_option("--direction", a->direction, "emboss: where the light comes from: n ne e se s sw w nw (default nw)");
     sub->add_option("--iterations", a->iterations, "denoise: a-trous passes, 1-10 (default 5)");
     sub->add_option("--sigma-luminance", a->sigma_luminance, "denoise: luminance edge-stop in noise standard deviations (default 4)");
-    sub->add_option("--sigma-normal", a->sigma_normal, "denoise: normal edge-stop (default 0.3)");
-    sub->add_option("--sigma-albedo", a->sigma_albedo, "denoise: albedo edge-stop (default 0.1)");
-    sub->add_option("--demodulate", a->demodulate, "denoise: filter colour / albedo (default true)");
+    sub->add_option("--sigma-normal", a->sigma_normal, "denoise: normal edge-stop (default 0.6)");
+    sub->add_option("--sigma-albedo", a->sigma_albedo, "denoise: albedo edge-stop (default 0.3)");
+    sub->add_option("--demodulate", a->demodulate, "denoise: filter colour / albedo, then multiply back (default false)");
     sub->add_option("--display", a->display, "OpenColorIO display for .png/.tif/.jpg")->capture_default_str();
     sub->add_option("--view", a->view, "OpenColorIO view of that display")->capture_default_str();
     sub->add_flag("--json", global.json, "Print what was done as JSON on stdout");

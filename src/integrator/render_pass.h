@@ -24,7 +24,7 @@ struct PassPixels {
 int tile_count(const Film& film, const RenderOptions& options);
 
 // Writes film.rgba (composited over the palette's background unless the film is transparent),
-// the AOVs of the range's first sample, and done. `progress` advances by one per tile; the caller finishes it.
+// the AOVs of the range's first sample (the denoiser's albedo and normal: the range's mean), and done. `progress` advances by one per tile; the caller finishes it.
 RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, Film& film, const RenderOptions& options,
                         SampleRange samples, Progress& progress, const PassPixels* pixels = nullptr);
 

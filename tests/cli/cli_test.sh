@@ -80,6 +80,20 @@ check "a scene's [[post]] steps render" bash -c "'$voxray' render post.toml -q -
 printf '[[volume]]\nphantom = { kind = "sphere", dims = 24 }\n[[post]]\nfilter = "smooth"\nsise = 5\n' > post-bad.toml
 check "a bad [[post]] key cites file:line:col with a suggestion" bash -c "
   ! '$voxray' render post-bad.toml -o x.png 2> err.txt && grep -q \"post-bad.toml:5:1: .*did you mean 'size'\" err.txt"
+# The path tracer's denoiser features and the denoiser (docs/denoising.md).
+check "a path-traced EXR carries albedo.*, normal.* and variance.* for denoisers" bash -c "
+  '$voxray' render -q --mode path --width 32 --height 24 --spp 8 -o dn-in.exr &&
+  iinfo -v dn-in.exr > dn-info.txt && grep -q 'albedo.R (float), albedo.G (float), albedo.B (float)' dn-info.txt &&
+  grep -q 'normal.X (float), normal.Y (float), normal.Z (float)' dn-info.txt &&
+  grep -q 'variance.R (float), variance.G (float), variance.B (float)' dn-info.txt"
+check "post --filter denoise reads the features from the EXR" bash -c "
+  '$voxray' post dn-in.exr -o dn-out.exr --filter denoise --iterations 3 --json | grep -q '\"iterations\": 3' && test -s dn-out.exr"
+check "post --filter denoise on an EXR without features is a clear error" bash -c "
+  ! '$voxray' post post-in.exr -o dn-bad.exr --filter denoise 2> err.txt && grep -q 'has no albedo.R/G/B channels' err.txt && test ! -e dn-bad.exr"
+printf '[film]\nwidth = 32\nheight = 24\nspp = 8\n[render]\nmode = \"path\"\n[[volume]]\nphantom = { kind = \"sphere\", dims = 24 }\n[[post]]\nfilter = \"denoise\"\n' > dn.toml
+check "a path scene's [[post]] denoise renders to PNG" bash -c "'$voxray' render dn.toml -q -o dn.png && test -s dn.png"
+check "[[post]] denoise in a ray-cast scene is refused before rendering" bash -c "
+  ! '$voxray' render dn.toml --set 'render.mode=\"dvr\"' -q -o dn-rc.png 2> err.txt && grep -q 'needs the path tracer' err.txt && test ! -e dn-rc.png"
 
 # Relevance-adaptive opacity (seed 000): its keys are sweepable.
 adaptive_scene="$repo/scenes/adaptive-dvr.toml"

@@ -93,20 +93,20 @@ TEST(PostParse, DenoiseDefaultsKeysAndErrors) {
     EXPECT_EQ(s.space, PostStep::Space::linear);
     EXPECT_EQ(s.denoise.iterations, 5);
     EXPECT_DOUBLE_EQ(s.denoise.sigma_luminance, 4.0);
-    EXPECT_DOUBLE_EQ(s.denoise.sigma_normal, 0.3);
-    EXPECT_DOUBLE_EQ(s.denoise.sigma_albedo, 0.1);
-    EXPECT_TRUE(s.denoise.demodulate);
+    EXPECT_DOUBLE_EQ(s.denoise.sigma_normal, 0.6);
+    EXPECT_DOUBLE_EQ(s.denoise.sigma_albedo, 0.3);
+    EXPECT_FALSE(s.denoise.demodulate);
     s = parse(R"(filter = "denoise"
 iterations = 3
 sigma_luminance = 2
 sigma_normal = 0.5
 sigma_albedo = 0.2
-demodulate = false)");
+demodulate = true)");
     EXPECT_EQ(s.denoise.iterations, 3);
     EXPECT_DOUBLE_EQ(s.denoise.sigma_luminance, 2.0);
     EXPECT_DOUBLE_EQ(s.denoise.sigma_normal, 0.5);
     EXPECT_DOUBLE_EQ(s.denoise.sigma_albedo, 0.2);
-    EXPECT_FALSE(s.denoise.demodulate);
+    EXPECT_TRUE(s.denoise.demodulate);
     std::string e = error_of("filter = \"denoise\"\nsigma_normals = 0.5");
     EXPECT_NE(e.find("scene.toml:2:1: [[post]] #1 (denoise): unknown key 'sigma_normals'"), std::string::npos) << e;
     EXPECT_NE(e.find("did you mean 'sigma_normal'?"), std::string::npos) << e;
