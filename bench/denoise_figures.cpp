@@ -5,7 +5,7 @@
 // a Markdown table and the reference's own noise (the square root of its variance AOV's mean),
 // and writes the chart: relative RMSE against samples per pixel, log-log, one series per scene
 // and kind, each point labelled with its time (report::svg_scatter) -- a denoised point below
-// the raw point two steps (4x) to its right is a denoised N spp that beats raw 4N.
+// the next raw point to its right (4x the samples) is a denoised N spp that beats raw 4N.
 //   denoise_figures RUNS.csv CHART.svg
 #include <cmath>
 #include <cstdio>
