@@ -29,3 +29,8 @@ add_executable(path path.cpp)
 target_link_libraries(path PRIVATE voxray_lib)
 add_executable(path_convergence path_convergence.cpp)
 target_link_libraries(path_convergence PRIVATE voxray_lib)
+add_executable(denoise denoise.cpp)
+target_link_libraries(denoise PRIVATE voxray_lib)
+# Not a benchmark: the table and chart of docs/denoising.md from scripts/make-denoise-figures.sh's renders.
+add_executable(denoise_figures denoise_figures.cpp)
+target_link_libraries(denoise_figures PRIVATE voxray_lib)

@@ -158,8 +158,13 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
     const bool exr = is_exr(args.output);
     const bool path = desc.render.mode == RayMode::path;
     AovSet aovs;
-    // Display images carry no AOVs; a path render keeps them for the EXR of its state as well.
+    // Display images carry no AOVs; a path render keeps them, and the denoiser's features, for
+    // the EXR of its state as well (so that any of its states continues into any output).
     aovs.depth = aovs.normal = aovs.object_id = exr || path;
+    const PostStep* denoise = find_denoise(desc.post);
+    if (denoise && !path)
+        throw Error(denoise->loc, "[[post]] filter = \"denoise\" needs the path tracer's features: render.mode = \"path\" (or --mode path)");
+    aovs.albedo = aovs.feature_normal = aovs.variance = path;
     Film film(desc.film.width, desc.film.height, aovs);
     if ((!args.resume.empty() || args.checkpoint_seconds > 0) && !path)
         throw Error(std::string(args.resume.empty() ? "--checkpoint" : "--resume") +
@@ -168,7 +173,7 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
     SceneFingerprint fingerprint;
     if (path) fingerprint = scene_fingerprint(scene);
     if (!args.resume.empty()) {
-        state = read_resume_state(args.resume, fingerprint, film.width(), film.height(), film.aov_words());
+        state = read_resume_state(args.resume, fingerprint, film.width(), film.height(), film.aov_words(), aovs.albedo);
         if (!global.quiet && !global.json)
             std::fprintf(stderr, "voxray: continuing %s: %d spp in %d passes, %.1fs so far\n", args.resume.c_str(), state.spp(),
                          state.passes, state.seconds);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <limits>
 
 #include "voxray/core/error.h"
 
@@ -16,6 +17,9 @@ Film::Film(int width, int height, AovSet aovs) : m_width(width), m_height(height
     if (aovs.depth) depth.assign(n, kInfinity);
     if (aovs.normal) normal.assign(n, Vec3f(0.f));
     if (aovs.object_id) object_id.assign(n, 0u);
+    if (aovs.albedo) albedo.assign(n, Vec3f(0.f));
+    if (aovs.feature_normal) feature_normal.assign(n, Vec3f(0.f));
+    if (aovs.variance) variance.assign(n, Vec3f(std::numeric_limits<float>::quiet_NaN()));
 }
 
 bool Film::complete() const {

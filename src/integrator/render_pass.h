@@ -25,7 +25,8 @@ struct PassPixels {
 int tile_count(const Film& film, const RenderOptions& options);
 
 // Writes film.rgba (composited over the palette's background unless the film is transparent),
-// the AOVs of the range's first sample, and done. `progress` advances by one per tile; the caller finishes it.
+// the AOVs of the range's first sample (the denoiser's albedo and normal: the range's mean), and done.
+// `progress` advances by one per tile; the caller finishes it.
 // `integrator`: one made for this scene, palette and film size by the caller, which renders
 // many passes (building a path integrator costs ~4 % of a 4-spp pass); null: made here.
 RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, Film& film, const RenderOptions& options,

@@ -20,11 +20,15 @@ namespace {
 constexpr const char* kVersion = "1";
 constexpr int kSumWords = 16;  // two halves x RGBA x (lo, hi)
 
-std::vector<std::string> channel_names(bool adaptive, int aov_words) {
+std::vector<std::string> channel_names(bool adaptive, int aov_words, bool features) {
     std::vector<std::string> names;
     for (const char* half : {"A", "B"})
         for (const char* c : {"R", "G", "B", "A"})
             for (const char* word : {"lo", "hi"}) names.push_back(std::string("sum") + half + "." + c + "." + word);
+    if (features)
+        for (const char* f : {"albedo", "normal"})
+            for (const char* c : {"X", "Y", "Z"})
+                for (const char* word : {"lo", "hi"}) names.push_back(std::string("feature.") + f + "." + c + "." + word);
     names.push_back("count.A");
     names.push_back("count.B");
     if (adaptive) {
@@ -48,7 +52,8 @@ ExrDataPart resume_part(const ProgressiveState& st, const SceneFingerprint& scen
     const int aov_words = pixels ? int(st.aovs.size() / pixels) : 0;
     ExrDataPart part;
     part.name = kResumePartName;
-    part.channels = channel_names(st.adaptive, aov_words);
+    const bool features = !st.halves.feature_sums(0).empty() && !st.halves.feature_sums(1).empty();
+    part.channels = channel_names(st.adaptive, aov_words, features);
     const size_t per_pixel = part.channels.size();
     part.data.resize(pixels * per_pixel);
     for (size_t i = 0; i < pixels; ++i) {
@@ -56,6 +61,12 @@ ExrDataPart resume_part(const ProgressiveState& st, const SceneFingerprint& scen
         for (int h = 0; h < 2; ++h)
             for (int c = 0; c < 4; ++c) {
                 const uint64_t bits = std::bit_cast<uint64_t>(st.halves.sums(h)[i][c]);
+                *w++ = uint32_t(bits);
+                *w++ = uint32_t(bits >> 32);
+            }
+        for (int f = 0; features && f < 2; ++f)
+            for (int c = 0; c < 3; ++c) {
+                const uint64_t bits = std::bit_cast<uint64_t>(st.halves.feature_sums(f)[i][c]);
                 *w++ = uint32_t(bits);
                 *w++ = uint32_t(bits >> 32);
             }
@@ -86,7 +97,7 @@ std::vector<std::pair<std::string, std::string>> resume_summary(const Progressiv
 }
 
 ProgressiveState read_resume_state(const std::string& path, const SceneFingerprint& scene, int width, int height,
-                                   int aov_words) {
+                                   int aov_words, bool features) {
     auto fail = [&](const std::string& what) -> Error { return Error(path + ": " + what); };
     std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
     if (!in) throw fail("cannot read it: " + OIIO::geterror());
@@ -139,7 +150,7 @@ ProgressiveState read_resume_state(const std::string& path, const SceneFingerpri
     st.noise_target = real("voxray:noise_target");
     if (st.pass_spp < 1) throw fail("its resume state's pass size is 0");
     // EXR keeps channels sorted by name: find each one the state needs.
-    const std::vector<std::string> names = channel_names(st.adaptive, aov_words);
+    const std::vector<std::string> names = channel_names(st.adaptive, aov_words, features);
     std::vector<size_t> where;
     for (const std::string& n : names) {
         const auto it = std::find(spec.channelnames.begin(), spec.channelnames.end(), n);
@@ -155,6 +166,8 @@ ProgressiveState read_resume_state(const std::string& path, const SceneFingerpri
     for (size_t i = 0; i < pixels; ++i)
         for (size_t c = 0; c < per_pixel; ++c) words[i * per_pixel + c] = file_order[i * per_pixel + where[c]];
     st.halves = HalfBuffers(width, height);
+    if (features)
+        for (int f = 0; f < 2; ++f) st.halves.feature_sums(f).assign(pixels, glm::dvec3(0.0));
     if (st.adaptive) {
         st.active.resize(pixels);
         st.next_sample.resize(pixels);
@@ -164,6 +177,9 @@ ProgressiveState read_resume_state(const std::string& path, const SceneFingerpri
         const uint32_t* w = words.data() + i * per_pixel;
         for (int h = 0; h < 2; ++h)
             for (int c = 0; c < 4; ++c, w += 2) st.halves.sums(h)[i][c] = std::bit_cast<double>(uint64_t(w[0]) | uint64_t(w[1]) << 32);
+        for (int f = 0; features && f < 2; ++f)
+            for (int c = 0; c < 3; ++c, w += 2)
+                st.halves.feature_sums(f)[i][c] = std::bit_cast<double>(uint64_t(w[0]) | uint64_t(w[1]) << 32);
         st.halves.counts(0)[i] = int(*w++);
         st.halves.counts(1)[i] = int(*w++);
         if (st.adaptive) {

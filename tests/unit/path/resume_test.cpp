@@ -29,7 +29,13 @@ std::string temp_file(const std::string& name) {
         .string();
 }
 
-const AovSet kAovs{true, true, true};
+AovSet all_aovs() {
+    AovSet a;
+    a.depth = a.normal = a.object_id = true;
+    a.albedo = a.feature_normal = a.variance = true;  // the denoiser's features: sums kept in the state too
+    return a;
+}
+const AovSet kAovs = all_aovs();
 
 struct Rendered {
     Film film{32, 32, kAovs};
@@ -56,6 +62,13 @@ void expect_bit_equal(const Film& a, const Film& b) {
     for (size_t i = 0; i < a.rgba.size(); ++i) differ += std::memcmp(&a.rgba[i], &b.rgba[i], sizeof(Vec4f)) != 0;
     EXPECT_EQ(differ, 0u) << "pixels whose colour differs in some bit";
     EXPECT_EQ(a.pack_aovs(), b.pack_aovs()) << "the AOVs differ";
+    auto same_bits = [](const std::vector<Vec3f>& x, const std::vector<Vec3f>& y) {
+        return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(Vec3f)) == 0;
+    };
+    EXPECT_FALSE(a.albedo.empty());
+    EXPECT_TRUE(same_bits(a.albedo, b.albedo)) << "the albedo feature differs";
+    EXPECT_TRUE(same_bits(a.feature_normal, b.feature_normal)) << "the normal feature differs";
+    EXPECT_TRUE(same_bits(a.variance, b.variance)) << "the variance AOV differs";
 }
 
 }  // namespace
@@ -85,7 +98,7 @@ TEST(Resume, ThroughTheExrFileBitForBit) {
     o.exr_data_part = &part;
     o.exr_attributes = resume_summary(split, first.stats.error_estimate, false);
     write_image(first.film, path, o);
-    ProgressiveState read = read_resume_state(path, fp, 32, 32, first.film.aov_words());
+    ProgressiveState read = read_resume_state(path, fp, 32, 32, first.film.aov_words(), true);
     EXPECT_EQ(read.passes, 3);
     EXPECT_EQ(read.seconds, split.seconds);
     const Rendered rest = render_to(20, read);
@@ -123,7 +136,7 @@ TEST(Resume, AnotherSceneIsRefusedNamingWhatDiffers) {
     o.exr_data_part = &part;
     write_image(r.film, path, o);
     try {
-        read_resume_state(path, scene_fingerprint(moved.scene), 32, 32, r.film.aov_words());
+        read_resume_state(path, scene_fingerprint(moved.scene), 32, 32, r.film.aov_words(), true);
         FAIL() << "a state from another scene was read";
     } catch (const Error& e) {
         const std::string m = e.what();
@@ -146,7 +159,7 @@ TEST(Resume, ForeignTruncatedAndMissingFilesAreRefused) {
     const Rendered r = render_to(8, st);
     auto message = [&](const std::string& path) {
         try {
-            read_resume_state(path, fp, 32, 32, r.film.aov_words());
+            read_resume_state(path, fp, 32, 32, r.film.aov_words(), true);
         } catch (const Error& e) {
             return std::string(e.what());
         }
@@ -172,7 +185,7 @@ TEST(Resume, ForeignTruncatedAndMissingFilesAreRefused) {
     // Another size, and a render with other AOVs.
     EXPECT_NE([&] {
         try {
-            read_resume_state(good, fp, 16, 32, r.film.aov_words());
+            read_resume_state(good, fp, 16, 32, r.film.aov_words(), true);
         } catch (const Error& e) {
             return std::string(e.what());
         }
