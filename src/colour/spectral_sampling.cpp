@@ -76,4 +76,28 @@ std::vector<SpectralPass> plan_spectral_passes(const SpectralSamplingDesc& d, in
     return passes;
 }
 
+std::vector<SpectralPass> plan_hero_path_passes(const SpectralSamplingDesc& d, int spp, uint64_t seed) {
+    if (!(d.hi_nm > d.lo_nm)) throw Error("spectral range must have hi > lo");
+    const double range = d.hi_nm - d.lo_nm, spacing = range / kPathWavelengths;
+    Rng rng(seed, 0x5bec7a1ull, 1);
+    const double jitter = rng.uniform();
+    std::vector<SpectralPass> passes;
+    for (int s = 0; s < spp; ++s) {
+        double inverse = 0.0, digit = 0.5;  // base-2 radical inverse of s
+        for (uint32_t i = uint32_t(s); i; i >>= 1, digit *= 0.5)
+            if (i & 1u) inverse += digit;
+        const double hero = std::fmod(inverse + jitter, 1.0) * range;
+        SpectralPass p;
+        p.sample_begin = s;
+        p.sample_end = s + 1;
+        p.share = 1.0 / double(spp);
+        for (int c = 0; c < kPathWavelengths; ++c) {
+            const double nm = d.lo_nm + std::fmod(hero + c * spacing, range);
+            p.channels[size_t(c)] = SpectralChannel{nm, nm, cie_1931_xyz_bar(nm) * spacing / d65_luminance_integral()};
+        }
+        passes.push_back(p);
+    }
+    return passes;
+}
+
 }  // namespace voxray

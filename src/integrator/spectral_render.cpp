@@ -15,7 +15,11 @@ namespace voxray {
 RenderStats render_spectral(const RenderScene& scene, Film& film, const RenderOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
     const FilmDesc& fd = scene.desc.film;
-    const std::vector<SpectralPass> passes = plan_spectral_passes(fd.spectral, fd.spp, fd.seed);
+    // The path tracer's hero mode carries its wavelengths along each path (and MIS-weights them
+    // where a dispersive glass separates them, path/spectral_mis.h); it is planned apart.
+    const bool hero_paths = scene.desc.render.mode == RayMode::path && (fd.spectral.method == WavelengthSampling::hero || !fd.spectral.method_given);
+    const std::vector<SpectralPass> passes =
+        hero_paths ? plan_hero_path_passes(fd.spectral, fd.spp, fd.seed) : plan_spectral_passes(fd.spectral, fd.spp, fd.seed);
     const SpectralPalette spectra(scene);
 
     std::vector<Vec3d> xyz(film.rgba.size(), Vec3d(0.0));

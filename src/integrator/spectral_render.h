@@ -4,7 +4,9 @@
 // 1931 observer. The XYZ is then white-balanced -- scaled per component so that unit white
 // light on a white reflector, integrated the same way, lands exactly on D65 (this removes the
 // few 1e-4 a coarse discretisation of the white would otherwise leave) -- and converted to the
-// film's scene-linear Rec.709. Alpha and the AOVs come from the first pass.
+// film's scene-linear Rec.709. Alpha and the AOVs come from the first pass. The path tracer
+// renders here too (docs/spectral-paths.md): bins as above, or hero passes of one sample each
+// (plan_hero_path_passes), without the progressive renderer's budgets.
 #pragma once
 
 #include "voxray/integrator/render.h"

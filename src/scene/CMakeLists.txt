@@ -1,4 +1,4 @@
-target_sources(voxray_lib PRIVATE toml_reader.cpp overrides.cpp parse_transform.cpp parse_colour.cpp parse_surfaces.cpp parse_objects.cpp parse_volume_source.cpp parse_fields.cpp build_fields.cpp build_surfaces.cpp parse_scene.cpp build_scene.cpp scene_palette.cpp spectral_palette.cpp default_scene.cpp auto_scene.cpp classified_extinction.cpp)
+target_sources(voxray_lib PRIVATE toml_reader.cpp overrides.cpp parse_transform.cpp parse_colour.cpp parse_surfaces.cpp parse_dispersion.cpp parse_objects.cpp parse_volume_source.cpp parse_fields.cpp build_fields.cpp build_surfaces.cpp parse_scene.cpp build_scene.cpp scene_palette.cpp spectral_palette.cpp default_scene.cpp auto_scene.cpp classified_extinction.cpp)
 
 # Embed scenes/default.toml as a raw string literal, regenerated when the file changes.
 set(_default_scene ${PROJECT_SOURCE_DIR}/scenes/default.toml)

@@ -104,12 +104,35 @@ std::vector<Light> ray_caster_lights(std::vector<Light> lights, EnvironmentMapCa
     return lights;
 }
 
-// Path tracing reads colours as RGB: spectral paths come with the progressive renderer.
+// The path tracer computes in rgb, or spectrally (hero paths of three wavelengths, or bins,
+// docs/spectral-paths.md); what it would read as RGB in a spectral render is refused.
 void check_path_mode(const SceneDesc& desc) {
     if (desc.render.mode != RayMode::path) return;
-    if (desc.film.colour == ColourMode::spectral || desc.film.colour == ColourMode::xyz)
-        throw Error(desc.render.mode_loc.file.empty() ? SourceLoc{desc.path, 1, 1} : desc.render.mode_loc, "[render] mode = \"path\" computes in film.colour = \"rgb\" (or \"luv\" "
-                                                "transfer-function colours); spectral and XYZ paths are not implemented yet");
+    const SourceLoc mode_loc = desc.render.mode_loc.file.empty() ? SourceLoc{desc.path, 1, 1} : desc.render.mode_loc;
+    if (desc.film.colour == ColourMode::xyz)
+        throw Error(mode_loc, "[render] mode = \"path\" computes in film.colour = \"rgb\" or \"spectral\" (or \"luv\" "
+                              "transfer-function colours); XYZ paths are not implemented");
+    if (desc.film.colour != ColourMode::spectral) return;
+    const SpectralSamplingDesc& sp = desc.film.spectral;
+    const bool hero = sp.method == WavelengthSampling::hero || !sp.method_given;
+    if (hero && sp.wavelengths_given && sp.wavelengths != kPathWavelengths)
+        throw Error(mode_loc, "a spectral path carries " + std::to_string(kPathWavelengths) + " wavelengths (a hero and two "
+                              "rotated companions, its colour channels): film.spectral.wavelengths = " +
+                              std::to_string(kPathWavelengths) + " or leave it out (or sampling = \"bins\")");
+    for (const Light& l : desc.lights)
+        if (l.type == LightType::environment && !l.file.empty())
+            throw Error(l.loc, "an environment map is RGB; spectral paths light with uniform environments, "
+                               "illuminants and RGB colours only (use film.colour = \"rgb\")");
+    for (const VolumeDesc& v : desc.volumes)
+        if (v.medium.albedo)
+            throw Error(v.medium.loc, "[volume.medium] albedo is RGB: in a spectral path render give the colour "
+                                      "through [volume.material] (lifted to a spectrum), or use film.colour = \"rgb\"");
+    auto check_glass = [&](const SurfaceMaterial& m, const SourceLoc& loc) {
+        if (!hero && m.dispersion && m.model == SurfaceModel::dielectric)
+            throw Error(loc, "a dispersive glass needs hero wavelengths along the path: film.spectral.sampling = \"hero\"");
+    };
+    for (const MeshDesc& m : desc.meshes) check_glass(m.material, m.loc);
+    for (const CsgDesc& c : desc.solids) check_glass(c.material, c.loc);
 }
 
 // Checked before anything is loaded, so a bad scene fails at once. (Not at parsing: programs

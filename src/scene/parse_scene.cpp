@@ -57,8 +57,14 @@ void parse_film(TableReader r, FilmDesc& film) {
     if (auto v = r.choice("working_space", working_space_names())) parse_working_space(*v, film.working_space);
     if (const toml::table* t = r.subtable("spectral")) {
         TableReader s(*t, r.file(), "[film.spectral]", {"sampling", "wavelengths"});
-        if (auto v = s.choice("sampling", wavelength_sampling_names())) parse_wavelength_sampling(*v, film.spectral.method);
-        if (auto v = s.integer("wavelengths", 1, 400)) film.spectral.wavelengths = int(*v);
+        if (auto v = s.choice("sampling", wavelength_sampling_names())) {
+            parse_wavelength_sampling(*v, film.spectral.method);
+            film.spectral.method_given = true;
+        }
+        if (auto v = s.integer("wavelengths", 1, 400)) {
+            film.spectral.wavelengths = int(*v);
+            film.spectral.wavelengths_given = true;
+        }
         s.finish();
     }
     r.finish();

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "parse_dispersion.h"
 #include "voxray/scene/parse_colour.h"
 #include "voxray/shading/bsdf/metals.h"
 #include "voxray/csg/parse_csg.h"
@@ -47,11 +48,18 @@ SurfaceMaterial parse_surface_material(TableReader r, std::shared_ptr<const Spec
     if (auto v = r.number("roughness", 0.0, 1.0)) m.roughness = float(*v);
     if (auto v = r.number("metallic", 0.0, 1.0)) m.metallic = float(*v);
     if (r.has("ior")) {
-        const double ior = *r.number("ior");
-        if (!(ior > 0.0) || ior > 10.0)
-            r.fail("ior", "an index of refraction lies in (0, 10] (glass 1.5, water 1.33, resins 1.5-1.6), got " + std::to_string(ior));
         if (m.model != SurfaceModel::dielectric && m.model != SurfaceModel::plastic)
             r.fail("ior", "is read by model = \"dielectric\" and \"plastic\"");
+        double ior = 0.0;
+        const toml::node* node = r.table().get("ior");
+        if (const toml::table* t = node && node->is_table() ? r.subtable("ior") : nullptr) {
+            m.dispersion = parse_dispersion(TableReader(*t, r.file(), "[material.ior]", {"cauchy", "sellmeier", "glass"}));
+            ior = m.dispersion->index(kDLineNm);
+        } else {
+            ior = *r.number("ior");
+        }
+        if (!(ior > 0.0) || ior > 10.0)
+            r.fail("ior", "an index of refraction lies in (0, 10] (glass 1.5, water 1.33, resins 1.5-1.6), got " + std::to_string(ior));
         m.ior = float(ior);
     }
     if (auto v = r.string("metal")) {

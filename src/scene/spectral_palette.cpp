@@ -126,6 +126,17 @@ ScenePalette SpectralPalette::at(const std::array<SpectralChannel, 3>& channels)
     for (size_t i = 0; i < p.surface_materials.size(); ++i) {
         p.surface_materials[i].color = channel_values(m_surfaces[i], channels);
         p.color_by_to_film[i] = basis;
+        // A dispersive glass refracts each channel's wavelength by its own index (path mode
+        // only reads it; the plastic coat keeps its d-line index).
+        SurfaceMaterial& m = p.surface_materials[i];
+        if (m.dispersion && m.model == SurfaceModel::dielectric) {
+            for (int c = 0; c < 3; ++c) {
+                const SpectralChannel& ch = channels[size_t(c)];
+                const double nm = ch.nm1 > 0.0 ? 0.5 * (ch.nm0 + ch.nm1) : kDLineNm;  // unused channels: any index
+                m.channel_ior[c] = float(m.dispersion->index(nm));
+            }
+            m.ior = m.channel_ior[0];
+        }
     }
     return p;
 }

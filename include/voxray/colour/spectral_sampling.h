@@ -31,6 +31,8 @@ struct SpectralSamplingDesc {
     WavelengthSampling method = WavelengthSampling::bins;
     int wavelengths = 18;      // bins, or wavelengths per pixel sample (hero)
     double lo_nm = 380.0, hi_nm = 780.0;
+    // Whether the scene named them: the path tracer defaults to hero paths of three wavelengths.
+    bool method_given = false, wavelengths_given = false;
 };
 
 // One channel of a pass: the wavelength interval it stands for (bins: the bin; hero: nm0 ==
@@ -50,5 +52,14 @@ struct SpectralPass {
 // The passes of one frame: bins -> ceil(n / 3) passes over all samples; hero -> spp x
 // ceil(n / 3) passes of one sample each. `seed` places the hero wavelengths (film.seed).
 std::vector<SpectralPass> plan_spectral_passes(const SpectralSamplingDesc& desc, int spp, uint64_t seed);
+
+// The path tracer's hero passes (render.mode = "path", sampling = "hero"; Wilkie et al. 2014):
+// a path carries three wavelengths, its colour channels -- the hero h in channel 0 and two
+// companions h + (hi - lo) / 3 and h + 2 (hi - lo) / 3, wrapped into [lo, hi) -- each weighted
+// by the observer there times a third of the range. One pass per pixel sample s; h(s) is the
+// base-2 radical inverse of s shifted by one frame-wide random number (mod the range), so any
+// first N samples stratify the range and sample s's wavelengths do not depend on film.spp.
+std::vector<SpectralPass> plan_hero_path_passes(const SpectralSamplingDesc& desc, int spp, uint64_t seed);
+constexpr int kPathWavelengths = 3;
 
 }  // namespace voxray

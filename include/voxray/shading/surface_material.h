@@ -3,10 +3,12 @@
 // an opacity for translucent surfaces composited with the volume around them.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "voxray/core/math.h"
 #include "voxray/shading/blinn_phong.h"
+#include "voxray/shading/bsdf/dispersion.h"
 
 namespace voxray {
 
@@ -27,6 +29,11 @@ struct SurfaceMaterial {
     float metallic = 0.f;           // 0: dielectric with F0 = 0.04; 1: F0 = color
     // path tracer models
     float ior = 1.5f;               // dielectric, plastic: index of refraction inside / outside
+    // A dispersive glass (material.ior = { cauchy | sellmeier | glass }): ior is its index at the
+    // d line; a spectral path pass sets channel_ior to each channel's wavelength's index and
+    // ior to the hero's (channel 0). channel_ior stays 0 elsewhere: no dispersion.
+    std::optional<Dispersion> dispersion;
+    Vec3f channel_ior{0.f};
     std::string metal;              // conductor: a named metal's complex IOR; empty: F0 = color (Schlick)
 };
 

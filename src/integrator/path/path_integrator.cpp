@@ -29,6 +29,7 @@
 #include <optional>
 
 #include "analytic_tracking.h"
+#include "spectral_mis.h"
 #include "tracking.h"
 #include "volume_medium.h"
 #include "voxray/core/sampling.h"
@@ -71,6 +72,10 @@ struct PathState {
     Vec3f prev_p{0.f};        // where that direction was drawn
     float camera_t = 0.f;     // distance travelled along the camera ray (depth AOV)
     bool fresh_segment = true;  // the segment's first free flight has not drawn its number yet
+    // Spectral passes (spectral_mis.h): each wavelength's path density over the hero's, and,
+    // right after a rough dispersive glass, sum(ratio) after and before it (else 0).
+    Vec3f wl_ratio{1.f};
+    Vec2f glass_sums{0.f};
 };
 
 // Event `depth`'s number of dimension d: stratified for the first events, else independent.
@@ -96,6 +101,7 @@ public:
             // One BSDF per object, made here (a named metal's table lookup included); objects
             // coloured per vertex get theirs at each hit.
             m_bsdfs.push_back(make_surface_bsdf(m_materials[i], m_materials[i].color));
+            m_glass.push_back(DispersiveGlass::of(m_materials[i]));  // none outside spectral path passes
         }
         if (!scene.volumes.empty()) {
             const VolumeObject& obj = scene.volumes.front();
@@ -272,9 +278,10 @@ private:
 
     // Next-event estimation from p: one light by the power PMF, MIS-weighted against the
     // scattering function `eval(wi) -> {f_cos, pdf}`. `origin(wi)` is where its shadow ray starts.
-    template <class Eval, class Origin>
+    // `weight(light_pdf, bsdf_pdf)` is the MIS weight of a non-delta light's sample.
+    template <class Eval, class Origin, class Weight = float (*)(float, float)>
     Vec3f direct_light(const Vec3f& p, int depth, Eval&& eval, Origin&& origin, Rng& rng, SampleCounters& counters,
-                       TrackingCounters& tc) const {
+                       TrackingCounters& tc, Weight&& weight = power_heuristic) const {
         const LightSampler::Pick pick = m_light_sampler.pick(sample_1d(rng, depth, kLightPick));
         const Vec2f u = sample_2d(rng, depth, kLightSample);
         if (pick.index < 0 || m_desc.strategy == LightStrategy::bsdf) return Vec3f(0.f);
@@ -286,7 +293,7 @@ private:
         const float tr = shadow(Ray{origin(ls.wi), ls.wi}, ls.distance, pick.index, rng, counters, tc);
         if (tr <= 0.f) return Vec3f(0.f);
         const float light_pdf = pick.pmf * ls.pdf;
-        const float w = ls.delta || m_desc.strategy == LightStrategy::light ? 1.f : power_heuristic(light_pdf, f.pdf);
+        const float w = ls.delta || m_desc.strategy == LightStrategy::light ? 1.f : weight(light_pdf, f.pdf);
         return f.f_cos * ls.radiance * (tr * w / light_pdf);
     }
 
@@ -331,6 +338,8 @@ private:
                              Rng& rng, SampleCounters& counters, TrackingCounters& tc) const {
         ++counters.scatter_events;
         const SurfaceObject& obj = m_surfaces.objects()[hit.object];
+        const std::optional<DispersiveGlass> glass = obj.vertex_scalar ? DispersiveGlass::of(material) : m_glass[hit.object];
+        if (glass) return scatter_in_glass(ray, hit, *glass, p, s, rng, counters, tc);
         const Bsdf bsdf = obj.vertex_scalar ? make_surface_bsdf(material, material.color) : m_bsdfs[hit.object];
         // A dielectric keeps the outward normal (its inside differs from its outside); the
         // other models are two-sided and shade the side they are seen from.
@@ -352,6 +361,37 @@ private:
         return L;
     }
 
+    // A dispersive glass in a spectral pass (spectral_mis.h): its three wavelengths' lobes, the
+    // hero's sample, and the light connection weighted over the three heroes.
+    Vec3f scatter_in_glass(Ray& ray, const SurfaceHit& hit, const DispersiveGlass& glass, const Vec3f& p, PathState& s,
+                           Rng& rng, SampleCounters& counters, TrackingCounters& tc) const {
+        ++counters.scatter_events;
+        const Frame frame = Frame::from_normal(hit.normal);  // a dielectric keeps its outward normal
+        const Vec3f wo = frame.to_local(-ray.dir);
+        Vec3f L(0.f);
+        if (!glass.is_delta()) {
+            Vec3f pdfs(0.f);  // each hero's density of the light's direction
+            const auto eval = [&](const Vec3f& wi) {
+                const DispersiveGlass::Eval e = glass.eval(wo, frame.to_local(wi));
+                pdfs = e.pdf;
+                return BsdfEval{e.f_cos, e.pdf.x};
+            };
+            const auto weight = [&](float light_pdf, float) { return glass_light_weight(s.wl_ratio, pdfs, light_pdf); };
+            L += s.beta * direct_light(
+                              p, s.depth, eval, [&](const Vec3f& wi) { return offset_from(p, hit.normal, wi); }, rng,
+                              counters, tc, weight);
+        }
+        const BsdfSample bs = glass.hero().sample(wo, sample_1d(rng, s.depth, kLobe), sample_2d(rng, s.depth, kDirection));
+        if (!bs.valid()) { s.beta = Vec3f(0.f); return L; }
+        const float before = ratio_sum(s.wl_ratio);
+        disperse(glass, wo, bs, s.beta, s.wl_ratio);
+        const Vec3f wi = frame.to_world(bs.wi);
+        next_segment(ray, s, offset_from(p, hit.normal, wi), wi, bs.pdf, bs.is_delta());
+        s.prev_p = p;
+        if (!bs.is_delta()) s.glass_sums = Vec2f(ratio_sum(s.wl_ratio), before);
+        return L;
+    }
+
     // The MIS weight of emission found by the BSDF/phase sample that led here; light_pdf is the
     // light strategy's density of the same direction (selection pmf included).
     float emission_weight(const PathState& s, float light_pdf) const {
@@ -361,6 +401,7 @@ private:
             case LightStrategy::light: return light_pdf > 0.f ? 0.f : 1.f;  // unreachable by light sampling: keep
             case LightStrategy::mis: break;
         }
+        if (s.glass_sums.x > 0.f) return glass_emission_weight(s.glass_sums.x, s.glass_sums.y, s.prev_pdf, light_pdf);
         return power_heuristic(s.prev_pdf, light_pdf);
     }
 
@@ -369,6 +410,7 @@ private:
         s.prev_pdf = pdf;
         s.specular = delta;
         s.fresh_segment = true;
+        s.glass_sums = Vec2f(0.f);
         ++s.depth;
         ray = Ray{origin, glm::normalize(dir)};
     }
@@ -412,6 +454,7 @@ private:
     PathDesc m_desc;
     std::vector<SurfaceMaterial> m_materials;
     std::vector<Bsdf> m_bsdfs;  // per surface object (from its material colour)
+    std::vector<std::optional<DispersiveGlass>> m_glass;  // per surface object: dispersive in this pass
     std::vector<ColorByDesc> m_color_by;
     Vec3f m_background;
     bool m_transparent_film;

@@ -1,0 +1,225 @@
+// Spectral paths (film.colour = "spectral", render.mode = "path"; docs/spectral-paths.md):
+//  - the hero plan: sample s's wavelengths do not depend on film.spp, and any first 2^k samples
+//    put one hero in each 2^k-th of the range;
+//  - a grey world renders as in rgb: the path random numbers are the same, only the wavelength
+//    weighting of the samples differs, so spectral - rgb is far below the rgb image's own noise;
+//  - a smooth dispersive glass sphere in a uniform environment: every path ends in the sky with
+//    its companions terminated and the hero carrying 3x, so the sphere's XYZ over the sky's is,
+//    exactly, the plan's hero-only sum over its three-wavelength sum;
+//  - a rough dispersive glass lit by a sphere light: the three light strategies (whose weights
+//    over the wavelengths differ) agree within noise;
+//  - the scene errors of the mode.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "path_test_util.h"
+#include "voxray/colour/colour_spaces.h"
+#include "voxray/colour/rgb_uplift.h"
+#include "voxray/colour/spectral_sampling.h"
+#include "voxray/core/error.h"
+
+using namespace voxray;
+using namespace voxray::test_path;
+
+namespace {
+
+Film render_scene(const std::string& text, const std::vector<std::string>& overrides = {}) {
+    return PathRig(text, overrides).render();
+}
+
+double mean_abs_difference(const Film& a, const Film& b) {
+    double sum = 0.0;
+    for (size_t i = 0; i < a.rgba.size(); ++i)
+        for (int c = 0; c < 3; ++c) sum += std::abs(double(a.rgba[i][c]) - double(b.rgba[i][c]));
+    return sum / double(3 * a.rgba.size());
+}
+
+std::string error_of(const std::string& text) {
+    try {
+        build_scene(parse_scene(text, "spectral-path.toml"));
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "";
+}
+
+const char* kGreyWorld = R"(
+[film]
+width = 32
+height = 24
+spp = 16
+background = 0.2
+colour = "rgb"
+[camera]
+position = [60, -70, 50]
+look_at = [0, 0, 0]
+[render]
+mode = "path"
+[[volume]]
+phantom = { kind = "sphere", dims = 32, blur = 1.5 }
+[volume.opacity]
+points = [{ value = 0, alpha = 0 }, { value = 60, alpha = 0.05 }, { value = 255, alpha = 0.6 }]
+[volume.material]
+points = [{ value = 0, color = 0.3 }, { value = 255, color = 0.9 }]
+[[csg]]
+name = "box"
+material = { model = "lambertian", color = 0.6 }
+tree = { primitive = "box", min = [-5, -25, -5], max = [25, 5, 8] }
+[[light]]
+type = "directional"
+direction = [0.3, 0.6, -0.7]
+intensity = 0.8
+[[light]]
+type = "environment"
+intensity = 0.3
+)";
+
+const char* kGlass = R"(
+[film]
+width = 24
+height = 24
+spp = 32
+colour = "spectral"
+[camera]
+position = [0, -80, 0]
+look_at = [0, 0, 0]
+fov = 20
+[render]
+mode = "path"
+[render.path]
+max_depth = 1000
+[[csg]]
+name = "glass"
+material = { model = "dielectric", color = 1, roughness = ROUGHNESS, ior = { cauchy = [1.5, 0.03] } }
+tree = { primitive = "sphere", radius = 10 }
+LIGHTS
+)";
+
+std::string glass_scene(const std::string& roughness, const std::string& lights) {
+    std::string s = kGlass;
+    s.replace(s.find("ROUGHNESS"), 9, roughness);
+    s.replace(s.find("LIGHTS"), 6, lights);
+    return s;
+}
+
+}  // namespace
+
+TEST(SpectralPath, HeroPlanIsStratifiedAndIndependentOfSpp) {
+    SpectralSamplingDesc d;
+    const std::vector<SpectralPass> p8 = plan_hero_path_passes(d, 8, 7), p64 = plan_hero_path_passes(d, 64, 7);
+    ASSERT_EQ(p64.size(), 64u);
+    for (int s = 0; s < 8; ++s)
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(p8[size_t(s)].channels[size_t(c)].nm0, p64[size_t(s)].channels[size_t(c)].nm0);
+    for (int n : {4, 16, 64}) {
+        std::vector<int> hits(size_t(n), 0);
+        for (int s = 0; s < n; ++s) {
+            const SpectralChannel& hero = p64[size_t(s)].channels[0];
+            // The jitter shifts every hero alike: strata of the range, rotated by the first hero.
+            const double u = std::fmod((hero.nm0 - p64[0].channels[0].nm0) / 400.0 + 1.0, 1.0);
+            ++hits[size_t(std::min(n - 1, int(u * n + 1e-9)))];
+            // Companions a third of the range on, wrapped.
+            EXPECT_NEAR(std::fmod(p64[size_t(s)].channels[1].nm0 - hero.nm0 + 400.0, 400.0), 400.0 / 3, 1e-9);
+            EXPECT_NEAR(std::fmod(p64[size_t(s)].channels[2].nm0 - hero.nm0 + 400.0, 400.0), 800.0 / 3, 1e-9);
+        }
+        for (int h : hits) EXPECT_EQ(h, 1) << n << " samples";
+    }
+}
+
+TEST(SpectralPath, GreyWorldRendersAsInRgb) {
+    const Film rgb = render_scene(kGreyWorld);
+    const Film rgb_other_seed = render_scene(kGreyWorld, {"film.seed=2"});
+    const Film spectral = render_scene(kGreyWorld, {"film.colour=\"spectral\""});
+    // Each pixel's spectral value is a weighted mean of the same per-sample path estimates as
+    // its rgb mean (weights from the sample's wavelengths, summing to one), so spectral - rgb
+    // has mean zero and is independent across pixels: its image mean is 0 within k = 4
+    // standard errors, per channel. Pixels whose paths are deterministic (the sky seen
+    // directly: equal in two rgb seeds) must agree to float precision.
+    const double n = double(rgb.rgba.size());
+    for (int c = 0; c < 3; ++c) {
+        double sum = 0.0, sum2 = 0.0;
+        for (size_t i = 0; i < rgb.rgba.size(); ++i) {
+            const double d = double(spectral.rgba[i][c]) - double(rgb.rgba[i][c]);
+            sum += d;
+            sum2 += d * d;
+        }
+        const double mean = sum / n, se = std::sqrt(std::max(0.0, sum2 / n - mean * mean) / (n - 1));
+        std::printf("grey world, path, channel %d: image mean rgb %.4f, spectral - rgb %.5f +- %.5f\n", c, image_mean(rgb, c),
+                    mean, se);
+        EXPECT_NEAR(mean, 0.0, 4.0 * se) << "channel " << c;
+    }
+    int deterministic = 0;
+    for (size_t i = 0; i < rgb.rgba.size(); ++i) {
+        if (rgb.rgba[i] != rgb_other_seed.rgba[i]) continue;
+        ++deterministic;
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(spectral.rgba[i][c], rgb.rgba[i][c], 2e-4f) << "pixel " << i;
+    }
+    std::printf("grey world: %d deterministic pixels, mean |spectral - rgb| %.4f, mean |rgb(seed 1) - rgb(seed 2)| %.4f\n",
+                deterministic, mean_abs_difference(rgb, spectral), mean_abs_difference(rgb, rgb_other_seed));
+    EXPECT_GT(deterministic, 20);
+    EXPECT_GT(image_mean(rgb, 1), 0.1);
+}
+
+TEST(SpectralPath, SmoothDispersiveGlassTerminatesCompanionsExactly) {
+    // Few samples, so that the hero-only sum differs clearly from the full one.
+    const std::string text = glass_scene("0", "[[light]]\ntype = \"environment\"\nintensity = 0.5\n");
+    const SceneDesc desc = parse_scene(text, "glass.toml", {"film.spp=4"});
+    const Film film = render_scene(text, {"film.spp=4"});
+    // The plan's sums (XYZ relative to D65), hero only x 3 and all three wavelengths.
+    const Spectrum white = uplift_emission(Vec3d(1.0));
+    Vec3d hero(0.0), all(0.0);
+    for (const SpectralPass& p : plan_hero_path_passes(desc.film.spectral, desc.film.spp, desc.film.seed)) {
+        hero += 3.0 * p.channels[0].xyz_weight * white(p.channels[0].nm0);
+        for (const SpectralChannel& c : p.channels) all += c.xyz_weight * white(c.nm0);
+    }
+    const Vec3d want = hero / all;
+    const Mat3d to_xyz = rgb_to_xyz(ColourSpace::linear_rec709);
+    const Vec3d sky = to_xyz * Vec3d(Vec3f(film.rgba[film.pixel_index(0, 0)]));
+    for (auto [x, y] : {std::pair{12, 12}, std::pair{10, 13}, std::pair{14, 11}}) {
+        const Vec3d got = to_xyz * Vec3d(Vec3f(film.rgba[film.pixel_index(x, y)])) / sky;
+        std::printf("smooth BK7-like sphere, pixel (%d, %d): XYZ / sky (%.5f, %.5f, %.5f), plan (%.5f, %.5f, %.5f)\n", x, y,
+                    got.x, got.y, got.z, want.x, want.y, want.z);
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], 1e-3 * want[c]) << "XYZ component " << c;
+    }
+    EXPECT_GT(std::max({std::abs(want.x - 1.0), std::abs(want.y - 1.0), std::abs(want.z - 1.0)}), 5e-3)
+        << "the plan's hero-only sum should differ from the full one (else the test could not fail)";
+}
+
+TEST(SpectralPath, RoughDispersiveGlassStrategiesAgree) {
+    const std::string text =
+        glass_scene("0.4", "[[light]]\ntype = \"sphere\"\nposition = [0, 40, 0]\nradius = 6\nintensity = 4\n"
+                           "[[light]]\ntype = \"environment\"\nintensity = 0.1\n");
+    const Film mis = render_scene(text, {"film.spp=64"});
+    double diff_sum[2] = {0, 0}, diff_sq[2] = {0, 0};
+    const char* names[2] = {"bsdf", "light"};
+    for (int k = 0; k < 2; ++k) {
+        const Film other = render_scene(text, {"film.spp=64", std::string("render.path.strategy=\"") + names[k] + "\""});
+        for (size_t i = 0; i < mis.rgba.size(); ++i) {
+            const double d = double(mis.rgba[i].g) - double(other.rgba[i].g);
+            diff_sum[k] += d;
+            diff_sq[k] += d * d;
+        }
+        // Pixels are independent given the frame's wavelengths (shared by both renders): the
+        // mean difference over the image is 0 within k = 4 standard errors.
+        const double n = double(mis.rgba.size()), mean = diff_sum[k] / n;
+        const double se = std::sqrt(std::max(0.0, diff_sq[k] / n - mean * mean) / (n - 1));
+        std::printf("rough dispersive glass, green: mean(mis - %s) %.5f +- %.5f (image mean %.4f)\n", names[k], mean, se,
+                    image_mean(mis, 1));
+        EXPECT_NEAR(mean, 0.0, 4.0 * se) << names[k];
+    }
+    EXPECT_GT(image_mean(mis, 1), 0.02);
+}
+
+TEST(SpectralPath, SceneErrors) {
+    const std::string glass = glass_scene("0", "[[light]]\ntype = \"environment\"\nintensity = 0.5\n");
+    EXPECT_EQ(error_of(glass), "");
+    std::string five = glass;
+    five.replace(five.find("colour = \"spectral\""), 19, "colour = \"spectral\"\nspectral = { wavelengths = 5 }");
+    EXPECT_NE(error_of(five).find("carries 3 wavelengths"), std::string::npos) << error_of(five);
+    std::string bins = glass;
+    bins.replace(bins.find("colour = \"spectral\""), 19, "colour = \"spectral\"\nspectral = { sampling = \"bins\" }");
+    EXPECT_NE(error_of(bins).find("needs hero wavelengths"), std::string::npos) << error_of(bins);
+    std::string xyz = glass;
+    xyz.replace(xyz.find("colour = \"spectral\""), 19, "colour = \"xyz\"");
+    EXPECT_NE(error_of(xyz).find("XYZ paths are not implemented"), std::string::npos) << error_of(xyz);
+}
