@@ -7,6 +7,7 @@
 #include "render_pass.h"
 #include "voxray/colour/colour_spaces.h"
 #include "voxray/colour/spectral_sampling.h"
+#include "voxray/core/error.h"
 #include "voxray/core/progress.h"
 #include "voxray/scene/spectral_palette.h"
 
@@ -15,6 +16,10 @@ namespace voxray {
 RenderStats render_spectral(const RenderScene& scene, Film& film, const RenderOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
     const FilmDesc& fd = scene.desc.film;
+    const RenderBudget& b = options.budget;
+    if (scene.desc.render.mode == RayMode::path && (b.seconds > 0 || b.noise > 0 || b.adaptive))
+        throw Error("spectral paths render a fixed sample count (--spp): --time, --noise and adaptive sampling "
+                    "need film.colour = \"rgb\" for now (docs/spectral-paths.md)");
     // The path tracer's hero mode carries its wavelengths along each path (and MIS-weights them
     // where a dispersive glass separates them, path/spectral_mis.h); it is planned apart.
     const bool hero_paths = scene.desc.render.mode == RayMode::path && (fd.spectral.method == WavelengthSampling::hero || !fd.spectral.method_given);
