@@ -41,7 +41,7 @@ PiecewiseLinear<T> parse_curve(TableReader& r, const char* key, const char* y_ke
 MediumDesc parse_medium(const toml::table& table, const std::string& file) {
     TableReader r(table, file, "[volume.medium]",
                   {"density_scale", "phase", "g", "sigma_t", "albedo", "classification", "surface_scattering",
-                   "surface_roughness", "surface_specular", "majorant_cell", "tracking"});
+                   "surface_roughness", "surface_specular", "majorant_cell", "tracking", "absorption_length"});
     MediumDesc m;
     m.loc = r.loc();
     if (auto v = r.number("density_scale", 0.0, 1e9)) m.density_scale = float(*v);
@@ -78,6 +78,14 @@ MediumDesc parse_medium(const toml::table& table, const std::string& file) {
         m.tracking = *v == "delta" ? MediumTracking::delta : *v == "analytic" ? MediumTracking::analytic : MediumTracking::automatic;
         if (m.tracking == MediumTracking::analytic && m.classification != MediumClassification::pre)
             r.fail("tracking", "\"analytic\" integrates a pre-classified sigma_t grid: add classification = \"pre\", or use \"delta\"");
+    }
+    if (auto v = r.number("absorption_length")) {
+        if (!(*v > 0.0)) r.fail("absorption_length", "a coloured absorber's layer thickness (mm) must be > 0");
+        for (const char* key : {"sigma_t", "albedo", "surface_scattering", "classification", "phase", "tracking"})
+            if (r.has(key))
+                r.fail(key, "a coloured absorber (absorption_length) takes its extinction from the opacity and the "
+                            "material colour, and does not scatter: drop " + std::string(key));
+        m.absorption_length = float(*v);
     }
     r.finish();
     return m;

@@ -97,6 +97,10 @@ struct MediumDesc {
     // (fewer null collisions) at the price of more DDA steps and memory.
     int majorant_cell = 4;
     MediumTracking tracking = MediumTracking::automatic;
+    // > 0: a coloured absorber instead (path/coloured_absorber.h): it absorbs per channel by
+    // render.mode = "absorption"'s extinction, the material colour the transmittance of a layer
+    // this thick (mm), and never scatters.
+    float absorption_length = 0.f;
 };
 
 }  // namespace voxray

@@ -29,6 +29,7 @@
 #include <optional>
 
 #include "analytic_tracking.h"
+#include "coloured_absorber.h"
 #include "spectral_mis.h"
 #include "tracking.h"
 #include "volume_medium.h"
@@ -103,7 +104,14 @@ public:
             m_bsdfs.push_back(make_surface_bsdf(m_materials[i], m_materials[i].color));
             m_glass.push_back(DispersiveGlass::of(m_materials[i]));  // none outside spectral path passes
         }
-        if (!scene.volumes.empty()) {
+        if (!scene.volumes.empty() && scene.desc.volumes.front().medium.absorption_length > 0.f) {
+            const VolumeObject& obj = scene.volumes.front();
+            if (obj.opacity_field >= 0 || obj.material_field >= 0)
+                throw Error(scene.desc.volumes.front().medium.loc, "a coloured absorber (absorption_length) reads the volume's "
+                                                                   "own values; multifield classification is not supported with it");
+            m_absorber.emplace(obj, palette.volume_materials.at(0), scene.desc.volumes.front().medium.absorption_length);
+            m_volume_id = obj.object_id;
+        } else if (!scene.volumes.empty()) {
             const VolumeObject& obj = scene.volumes.front();
             const VolumeDesc& vd = scene.desc.volumes.front();
             m_medium.emplace(obj, vd.medium, palette.volume_materials.at(0));
@@ -148,6 +156,7 @@ public:
                 if (m_lights[size_t(i)].intersect(ray, t_end, t)) { t_end = t; emitter = i; }
             }
 
+            if (m_absorber) s.beta *= absorbed(ray, t_end, rng, tc);
             // The medium before whatever bounds the segment.
             if (m_medium) {
                 const IndexRay ir = m_medium->index_ray(ray);
@@ -255,7 +264,7 @@ private:
 
     // Transmittance from ray.origin over [0, distance): surfaces (opaque ones block, translucent
     // ones pass their 1 - opacity), other emitters (block), and the medium by ratio tracking.
-    float shadow(const Ray& ray, float distance, int target, Rng& rng, SampleCounters& counters, TrackingCounters& tc) const {
+    float shadow_grey(const Ray& ray, float distance, int target, Rng& rng, SampleCounters& counters, TrackingCounters& tc) const {
         ++counters.shadow_rays;
         const float reach = distance < kInfinity ? distance * (1.f - 1e-4f) : kInfinity;
         float tr = m_surfaces.empty() ? 1.f : m_surfaces.transmittance(ray, 0.f, reach);
@@ -276,6 +285,24 @@ private:
         return tr;
     }
 
+    // The same with a coloured absorber's per-channel transmittance.
+    Vec3f shadow(const Ray& ray, float distance, int target, Rng& rng, SampleCounters& counters, TrackingCounters& tc) const {
+        const float grey = shadow_grey(ray, distance, target, rng, counters, tc);
+        if (!m_absorber || grey <= 0.f) return Vec3f(grey);
+        return grey * absorbed(ray, distance < kInfinity ? distance * (1.f - 1e-4f) : kInfinity, rng, tc);
+    }
+
+    // A coloured absorber's transmittance from ray.origin over [0, tmax), within the clips' kept parts.
+    Vec3f absorbed(const Ray& ray, float tmax, Rng& rng, TrackingCounters& tc) const {
+        const IndexRay ir = m_absorber->index_ray(ray);
+        if (ir.iv.empty()) return Vec3f(1.f);
+        if (m_clips.empty()) return m_absorber->transmittance(ir, 0.f, tmax, rng, tc);
+        const ClipIntervals kept = kept_intervals(m_clips, ray, std::max(0.f, ir.iv.t0), std::min(tmax, ir.iv.t1), false);
+        Vec3f tr(1.f);
+        for (int i = 0; i < kept.count; ++i) tr *= m_absorber->transmittance(ir, kept.kept[i].t0, kept.kept[i].t1, rng, tc);
+        return tr;
+    }
+
     // Next-event estimation from p: one light by the power PMF, MIS-weighted against the
     // scattering function `eval(wi) -> {f_cos, pdf}`. `origin(wi)` is where its shadow ray starts.
     // `weight(light_pdf, bsdf_pdf)` is the MIS weight of a non-delta light's sample.
@@ -290,11 +317,11 @@ private:
         if (!ls.valid()) return Vec3f(0.f);
         const BsdfEval f = eval(ls.wi);
         if (f.f_cos == Vec3f(0.f)) return Vec3f(0.f);
-        const float tr = shadow(Ray{origin(ls.wi), ls.wi}, ls.distance, pick.index, rng, counters, tc);
-        if (tr <= 0.f) return Vec3f(0.f);
+        const Vec3f tr = shadow(Ray{origin(ls.wi), ls.wi}, ls.distance, pick.index, rng, counters, tc);
+        if (max_component(tr) <= 0.f) return Vec3f(0.f);
         const float light_pdf = pick.pmf * ls.pdf;
         const float w = ls.delta || m_desc.strategy == LightStrategy::light ? 1.f : weight(light_pdf, f.pdf);
-        return f.f_cos * ls.radiance * (tr * w / light_pdf);
+        return f.f_cos * ls.radiance * tr * (w / light_pdf);
     }
 
     // A real collision at p (index pi, world pw): absorption by the albedo, light gathered, and
@@ -435,7 +462,7 @@ private:
     Vec3f escaped(const Ray& ray, const PathState& s, bool camera) const {
         if (camera) {
             if (m_transparent_film) return Vec3f(0.f);
-            if (!m_environment_visible) return m_background;
+            if (!m_environment_visible) return s.beta * m_background;  // beta: a coloured absorber on the way
         }
         Vec3f L(0.f);
         for (int i : m_infinite) {
@@ -460,6 +487,7 @@ private:
     bool m_transparent_film;
     bool m_environment_visible = false;
     std::optional<VolumeMedium<T>> m_medium;
+    std::optional<ColouredAbsorber<T>> m_absorber;  // instead of m_medium: [volume.medium] absorption_length
     PhaseFunction m_phase;
     const TrilinearF32* m_analytic = nullptr;  // exact optical depth instead of null collisions
     float m_surface_scattering = 0.f;
