@@ -1,5 +1,6 @@
 #include "spectral_render.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include <tbb/parallel_for.h>
@@ -10,8 +11,25 @@
 #include "voxray/core/error.h"
 #include "voxray/core/progress.h"
 #include "voxray/scene/spectral_palette.h"
+#include "voxray/shading/bsdf/bsdf_types.h"
 
 namespace voxray {
+
+namespace {
+
+// Whether a surface is a rough glass with a dispersive index: the hero MIS then weighs the
+// wavelengths' different densities, and the plan rotates each set of wavelengths through the
+// hero (plan_hero_path_passes).
+bool has_rough_dispersive_glass(const RenderScene& scene) {
+    for (const SurfaceObject& o : scene.surfaces.objects()) {
+        const SurfaceMaterial& m = o.material;
+        const float r = std::clamp(m.roughness, 0.f, 1.f);
+        if (m.model == SurfaceModel::dielectric && m.dispersion && r * r >= kSmoothAlpha) return true;
+    }
+    return false;
+}
+
+}  // namespace
 
 RenderStats render_spectral(const RenderScene& scene, Film& film, const RenderOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -23,8 +41,8 @@ RenderStats render_spectral(const RenderScene& scene, Film& film, const RenderOp
     // The path tracer's hero mode carries its wavelengths along each path (and MIS-weights them
     // where a dispersive glass separates them, path/spectral_mis.h); it is planned apart.
     const bool hero_paths = scene.desc.render.mode == RayMode::path && (fd.spectral.method == WavelengthSampling::hero || !fd.spectral.method_given);
-    const std::vector<SpectralPass> passes =
-        hero_paths ? plan_hero_path_passes(fd.spectral, fd.spp, fd.seed) : plan_spectral_passes(fd.spectral, fd.spp, fd.seed);
+    const std::vector<SpectralPass> passes = hero_paths ? plan_hero_path_passes(fd.spectral, fd.spp, fd.seed, has_rough_dispersive_glass(scene))
+                                                        : plan_spectral_passes(fd.spectral, fd.spp, fd.seed);
     const SpectralPalette spectra(scene);
 
     std::vector<Vec3d> xyz(film.rgba.size(), Vec3d(0.0));

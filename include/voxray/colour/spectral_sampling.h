@@ -56,10 +56,16 @@ std::vector<SpectralPass> plan_spectral_passes(const SpectralSamplingDesc& desc,
 // The path tracer's hero passes (render.mode = "path", sampling = "hero"; Wilkie et al. 2014):
 // a path carries three wavelengths, its colour channels -- the hero h in channel 0 and two
 // companions h + (hi - lo) / 3 and h + 2 (hi - lo) / 3, wrapped into [lo, hi) -- each weighted
-// by the observer there times a third of the range. One pass per pixel sample s; h(s) is the
-// base-2 radical inverse of s shifted by one frame-wide random number (mod the range), so any
-// first N samples stratify the range and sample s's wavelengths do not depend on film.spp.
-std::vector<SpectralPass> plan_hero_path_passes(const SpectralSamplingDesc& desc, int spp, uint64_t seed);
+// by the observer there times a third of the range. One pass per pixel sample s, its hero the
+// base-2 radical inverse of s shifted by one frame-wide random number (mod the range): any
+// first 2^j samples put one hero in each 2^j-th of the range. With rotated_sets (a scene whose
+// rough dispersive glass makes the MIS over the heroes matter, integrator/path/spectral_mis.h),
+// samples 3k, 3k + 1, 3k + 2 share one set of wavelengths instead, each member the hero once,
+// the set's offset the radical inverse of k in a third of the range: that MIS is then unbiased
+// for the frame's own wavelengths, not only on average over frames, at the price of a third as
+// many distinct wavelengths. Either way sample s's wavelengths do not depend on film.spp.
+std::vector<SpectralPass> plan_hero_path_passes(const SpectralSamplingDesc& desc, int spp, uint64_t seed,
+                                                bool rotated_sets = false);
 constexpr int kPathWavelengths = 3;
 
 }  // namespace voxray

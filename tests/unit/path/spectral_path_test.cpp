@@ -18,6 +18,7 @@
 #include "voxray/colour/rgb_uplift.h"
 #include "voxray/colour/spectral_sampling.h"
 #include "voxray/core/error.h"
+#include "voxray/shading/bsdf/dispersion.h"
 
 using namespace voxray;
 using namespace voxray::test_path;
@@ -107,22 +108,26 @@ std::string glass_scene(const std::string& roughness, const std::string& lights)
 
 TEST(SpectralPath, HeroPlanIsStratifiedAndIndependentOfSpp) {
     SpectralSamplingDesc d;
-    const std::vector<SpectralPass> p8 = plan_hero_path_passes(d, 8, 7), p64 = plan_hero_path_passes(d, 64, 7);
-    ASSERT_EQ(p64.size(), 64u);
-    for (int s = 0; s < 8; ++s)
-        for (int c = 0; c < 3; ++c) EXPECT_EQ(p8[size_t(s)].channels[size_t(c)].nm0, p64[size_t(s)].channels[size_t(c)].nm0);
-    for (int n : {4, 16, 64}) {
-        std::vector<int> hits(size_t(n), 0);
-        for (int s = 0; s < n; ++s) {
-            const SpectralChannel& hero = p64[size_t(s)].channels[0];
-            // The jitter shifts every hero alike: strata of the range, rotated by the first hero.
-            const double u = std::fmod((hero.nm0 - p64[0].channels[0].nm0) / 400.0 + 1.0, 1.0);
-            ++hits[size_t(std::min(n - 1, int(u * n + 1e-9)))];
-            // Companions a third of the range on, wrapped.
-            EXPECT_NEAR(std::fmod(p64[size_t(s)].channels[1].nm0 - hero.nm0 + 400.0, 400.0), 400.0 / 3, 1e-9);
-            EXPECT_NEAR(std::fmod(p64[size_t(s)].channels[2].nm0 - hero.nm0 + 400.0, 400.0), 800.0 / 3, 1e-9);
+    for (bool rotated : {false, true}) {
+        const std::vector<SpectralPass> p8 = plan_hero_path_passes(d, 8, 7, rotated), p192 = plan_hero_path_passes(d, 192, 7, rotated);
+        ASSERT_EQ(p192.size(), 192u);
+        for (int s = 0; s < 8; ++s)
+            for (int c = 0; c < 3; ++c) EXPECT_EQ(p8[size_t(s)].channels[size_t(c)].nm0, p192[size_t(s)].channels[size_t(c)].nm0);
+        for (int n : rotated ? std::vector<int>{12, 48, 192} : std::vector<int>{4, 16, 128}) {
+            std::vector<int> hits(size_t(n), 0);
+            for (int s = 0; s < n; ++s) {
+                const SpectralChannel& hero = p192[size_t(s)].channels[0];
+                // The jitter shifts every hero alike: strata of the range, rotated by the first hero.
+                const double u = std::fmod((hero.nm0 - p192[0].channels[0].nm0) / 400.0 + 1.0, 1.0);
+                ++hits[size_t(std::min(n - 1, int(u * n + 1e-9)))];
+                // Companions a third of the range on, wrapped.
+                EXPECT_NEAR(std::fmod(p192[size_t(s)].channels[1].nm0 - hero.nm0 + 400.0, 400.0), 400.0 / 3, 1e-9);
+                EXPECT_NEAR(std::fmod(p192[size_t(s)].channels[2].nm0 - hero.nm0 + 400.0, 400.0), 800.0 / 3, 1e-9);
+                // Rotated: each triple of samples is one set of wavelengths, each member the hero once.
+                if (rotated && s % 3) EXPECT_NEAR(hero.nm0, p192[size_t(s - 1)].channels[1].nm0, 1e-9);
+            }
+            for (int h : hits) EXPECT_EQ(h, 1) << n << " samples, rotated " << rotated;
         }
-        for (int h : hits) EXPECT_EQ(h, 1) << n << " samples";
     }
 }
 
@@ -208,6 +213,51 @@ TEST(SpectralPath, RoughDispersiveGlassStrategiesAgree) {
         EXPECT_NEAR(mean, 0.0, 4.0 * se) << names[k];
     }
     EXPECT_GT(image_mean(mis, 1), 0.02);
+}
+
+TEST(SpectralPath, RoughDispersiveGlassIsTheIntegralOfPlainGlasses) {
+    // Given the frame's wavelengths, the spectral render's expectation is the observer-weighted
+    // sum over the plan's wavelengths of what a non-dispersive glass of that wavelength's index
+    // shows (grey glass, lights of one spectrum: each wavelength's image is the rgb image at
+    // n(l) times the light's spectrum there). So spectral - expected has mean 0 in every
+    // pixel, independently: its image mean is 0 within k = 4 standard errors. Exactly so
+    // because the plan rotates each set of wavelengths through the hero in a scene with rough
+    // dispersive glass (48 spp: 16 sets); with a hero per sample alone the frame is off by ~1 %
+    // per channel at 64 spp (2.7 standard errors at 64 x 64 pixels), unbiased only on average
+    // over frames. The expected image comes from rgb renders at the plan's 3 x 16 indices.
+    const std::string lights = "[[light]]\ntype = \"sphere\"\nposition = [0, 40, 0]\nradius = 6\nintensity = 4\n"
+                               "[[light]]\ntype = \"environment\"\nintensity = 0.1\n";
+    const std::vector<std::string> small = {"film.width=32", "film.height=32", "film.spp=48"};
+    const std::string text = glass_scene("0.4", lights);
+    const SceneDesc desc = parse_scene(text, "glass.toml", small);
+    const Film spectral = render_scene(text, small);
+    const Dispersion glass = *desc.solids.at(0).material.dispersion;
+    const Spectrum white = uplift_emission(Vec3d(1.0));
+    std::vector<Vec3d> xyz(spectral.rgba.size(), Vec3d(0.0));
+    Vec3d white_sum(0.0);
+    for (const SpectralPass& p : plan_hero_path_passes(desc.film.spectral, desc.film.spp, desc.film.seed, true))
+        for (const SpectralChannel& c : p.channels) {
+            std::string plain = glass_scene("0.4", lights);
+            plain.replace(plain.find("{ cauchy = [1.5, 0.03] }"), 24, std::to_string(glass.index(c.nm0)));
+            const Film rgb = render_scene(plain, {"film.width=32", "film.height=32", "film.spp=16", "film.colour=\"rgb\""});
+            const Vec3d w = p.share * c.xyz_weight * white(c.nm0);
+            white_sum += w;
+            for (size_t i = 0; i < xyz.size(); ++i) xyz[i] += w * double(rgb.rgba[i].g);
+        }
+    const Vec3d d65 = rgb_to_xyz(ColourSpace::linear_rec709) * Vec3d(1.0);
+    const Mat3d to_rgb = conversion_matrix(ColourSpace::cie_xyz_d65, ColourSpace::linear_rec709);
+    for (int k = 0; k < 3; ++k) {
+        double sum = 0.0, sum2 = 0.0, level = 0.0;
+        for (size_t i = 0; i < xyz.size(); ++i) {
+            const double expected = (to_rgb * (xyz[i] * d65 / white_sum))[k];
+            const double d = double(spectral.rgba[i][k]) - expected;
+            sum += d, sum2 += d * d, level += expected;
+        }
+        const double n = double(xyz.size()), mean = sum / n, se = std::sqrt(sum2 / n / n);  // E[d] = 0 per pixel
+        std::printf("rough dispersive glass vs plain glasses, channel %d: mean(spectral - expected) %.5f +- %.5f "
+                    "(expected image mean %.4f)\n", k, mean, se, level / n);
+        EXPECT_NEAR(mean, 0.0, 4.0 * se) << "channel " << k;
+    }
 }
 
 TEST(SpectralPath, SceneErrors) {
