@@ -34,3 +34,5 @@ target_link_libraries(denoise PRIVATE voxray_lib)
 # Not a benchmark: the table and chart of docs/denoising.md from scripts/make-denoise-figures.sh's renders.
 add_executable(denoise_figures denoise_figures.cpp)
 target_link_libraries(denoise_figures PRIVATE voxray_lib)
+add_executable(spectral_path spectral_path.cpp)
+target_link_libraries(spectral_path PRIVATE voxray_lib)

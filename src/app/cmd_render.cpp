@@ -157,6 +157,9 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
 
     const bool exr = is_exr(args.output);
     const bool path = desc.render.mode == RayMode::path;
+    // The RGB path tracer renders in passes that can stop and continue; spectral paths render a
+    // fixed sample count (integrator/spectral_render.cpp).
+    const bool progressive = path && desc.film.colour != ColourMode::spectral;
     AovSet aovs;
     // Display images carry no AOVs; a path render keeps them, and the denoiser's features, for
     // the EXR of its state as well (so that any of its states continues into any output).
@@ -166,12 +169,13 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
         throw Error(denoise->loc, "[[post]] filter = \"denoise\" needs the path tracer's features: render.mode = \"path\" (or --mode path)");
     aovs.albedo = aovs.feature_normal = aovs.variance = path;
     Film film(desc.film.width, desc.film.height, aovs);
-    if ((!args.resume.empty() || args.checkpoint_seconds > 0) && !path)
+    if ((!args.resume.empty() || args.checkpoint_seconds > 0) && !progressive)
         throw Error(std::string(args.resume.empty() ? "--checkpoint" : "--resume") +
-                    " continues the path tracer's passes (render.mode = \"path\", or --mode path); this scene is ray cast");
+                    " continues the path tracer's passes (render.mode = \"path\", or --mode path); this scene is " +
+                    (path ? "spectral (its paths render a fixed --spp)" : "ray cast"));
     ProgressiveState state;
     SceneFingerprint fingerprint;
-    if (path) fingerprint = scene_fingerprint(scene);
+    if (progressive) fingerprint = scene_fingerprint(scene);
     if (!args.resume.empty()) {
         state = read_resume_state(args.resume, fingerprint, film.width(), film.height(), film.aov_words(), aovs.albedo);
         if (!global.quiet && !global.json)
@@ -189,7 +193,7 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
     ropts.budget.noise = args.noise_target;
     ropts.budget.adaptive = args.adaptive;
     ropts.budget.min_spp = args.min_spp;
-    if (path) ropts.progressive_state = &state;
+    if (progressive) ropts.progressive_state = &state;
     OutputOptions oopts;
     // A path-traced EXR keeps full float precision: it is an estimate (a reference, a sum to
     // continue), and half would round its low-noise tail.
@@ -217,18 +221,18 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
 
     const std::string out = rs.cancelled ? partial_path(args.output) : args.output;
     const auto t_write = std::chrono::steady_clock::now();
-    if (path && exr) {
+    if (progressive && exr) {
         write_path_exr(film, out, state, fingerprint, rs.error_estimate, !rs.cancelled, oopts);
     } else {
         write_image(film, out, oopts);
         // An interrupted path render keeps its state beside the display image.
-        if (path && rs.cancelled) write_path_exr(film, state_file, state, fingerprint, rs.error_estimate, false, oopts);
+        if (progressive && rs.cancelled) write_path_exr(film, state_file, state, fingerprint, rs.error_estimate, false, oopts);
     }
     // A checkpoint this run wrote is superseded by the finished output.
     if (checkpointed && !rs.cancelled && state_file != out) std::filesystem::remove(state_file);
     const double write_s = since(t_write);
 
-    if (rs.cancelled && path)
+    if (rs.cancelled && progressive)
         std::fprintf(stderr,
                      "voxray: interrupted after %d whole passes (%d spp), saved to %s%s%s\n"
                      "voxray: continue with: voxray render %s--resume %s -o %s\n",
@@ -247,7 +251,7 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
         j["output"] = out;
         j["complete"] = !rs.cancelled;
         if (!args.resume.empty()) j["resumed_from"] = args.resume;
-        if (path && rs.cancelled) j["state"] = exr ? out : state_file;
+        if (progressive && rs.cancelled) j["state"] = exr ? out : state_file;
         j["width"] = film.width();
         j["height"] = film.height();
         j["spp"] = desc.film.spp;

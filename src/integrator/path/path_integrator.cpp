@@ -35,6 +35,8 @@
 #include <optional>
 
 #include "analytic_tracking.h"
+#include "coloured_absorber.h"
+#include "spectral_mis.h"
 #include "tracking.h"
 #include "volume_medium.h"
 #include "voxray/core/sampling.h"
@@ -78,6 +80,10 @@ struct PathState {
     float camera_t = 0.f;     // distance travelled along the camera ray (depth AOV)
     bool fresh_segment = true;  // the segment's first free flight has not drawn its number yet
     bool features_open = true;  // no non-specular event yet: the denoiser's features are unrecorded
+    // Spectral passes (spectral_mis.h): each wavelength's path density over the hero's, and,
+    // right after a rough dispersive glass, sum(ratio) after and before it (else 0).
+    Vec3f wl_ratio{1.f};
+    Vec2f glass_sums{0.f};
 };
 
 // Event `depth`'s number of dimension d: stratified for the first events, else independent.
@@ -103,8 +109,16 @@ public:
             // One BSDF per object, made here (a named metal's table lookup included); objects
             // coloured per vertex get theirs at each hit.
             m_bsdfs.push_back(make_surface_bsdf(m_materials[i], m_materials[i].color));
+            m_glass.push_back(DispersiveGlass::of(m_materials[i]));  // none outside spectral path passes
         }
-        if (!scene.volumes.empty()) {
+        if (!scene.volumes.empty() && scene.desc.volumes.front().medium.absorption_length > 0.f) {
+            const VolumeObject& obj = scene.volumes.front();
+            if (obj.opacity_field >= 0 || obj.material_field >= 0)
+                throw Error(scene.desc.volumes.front().medium.loc, "a coloured absorber (absorption_length) reads the volume's "
+                                                                   "own values; multifield classification is not supported with it");
+            m_absorber.emplace(obj, palette.volume_materials.at(0), scene.desc.volumes.front().medium.absorption_length);
+            m_volume_id = obj.object_id;
+        } else if (!scene.volumes.empty()) {
             const VolumeObject& obj = scene.volumes.front();
             const VolumeDesc& vd = scene.desc.volumes.front();
             m_medium.emplace(obj, vd.medium, palette.volume_materials.at(0));
@@ -149,6 +163,7 @@ public:
                 if (m_lights[size_t(i)].intersect(ray, t_end, t)) { t_end = t; emitter = i; }
             }
 
+            if (m_absorber) s.beta *= absorbed(ray, t_end, rng, tc);
             // The medium before whatever bounds the segment.
             if (m_medium) {
                 const IndexRay ir = m_medium->index_ray(ray);
@@ -201,7 +216,11 @@ public:
             const Vec3f n = shading_normal(hit, material, ray.dir);
             if (s.features_open && !bsdf.is_delta()) record_features(out, s, bsdf.albedo(), n);
             if (s.depth >= m_desc.max_depth) break;
-            L += scatter_at_surface(ray, hit, bsdf, n, p, s, rng, counters, tc);
+            // A dispersive glass in a spectral pass has its own event (its features are its
+            // d-line BSDF's, as above).
+            const std::optional<DispersiveGlass> glass = obj.vertex_scalar ? DispersiveGlass::of(material) : m_glass[hit.object];
+            L += glass ? scatter_in_glass(ray, hit, *glass, p, s, rng, counters, tc)
+                       : scatter_at_surface(ray, hit, bsdf, n, p, s, rng, counters, tc);
             if (!continue_path(s, rng)) break;
         }
         counters.volume_samples += tc.tentative;
@@ -277,7 +296,7 @@ private:
 
     // Transmittance from ray.origin over [0, distance): surfaces (opaque ones block, translucent
     // ones pass their 1 - opacity), other emitters (block), and the medium by ratio tracking.
-    float shadow(const Ray& ray, float distance, int target, Rng& rng, SampleCounters& counters, TrackingCounters& tc) const {
+    float shadow_grey(const Ray& ray, float distance, int target, Rng& rng, SampleCounters& counters, TrackingCounters& tc) const {
         ++counters.shadow_rays;
         const float reach = distance < kInfinity ? distance * (1.f - 1e-4f) : kInfinity;
         float tr = m_surfaces.empty() ? 1.f : m_surfaces.transmittance(ray, 0.f, reach);
@@ -298,11 +317,30 @@ private:
         return tr;
     }
 
+    // The same with a coloured absorber's per-channel transmittance.
+    Vec3f shadow(const Ray& ray, float distance, int target, Rng& rng, SampleCounters& counters, TrackingCounters& tc) const {
+        const float grey = shadow_grey(ray, distance, target, rng, counters, tc);
+        if (!m_absorber || grey <= 0.f) return Vec3f(grey);
+        return grey * absorbed(ray, distance < kInfinity ? distance * (1.f - 1e-4f) : kInfinity, rng, tc);
+    }
+
+    // A coloured absorber's transmittance from ray.origin over [0, tmax), within the clips' kept parts.
+    Vec3f absorbed(const Ray& ray, float tmax, Rng& rng, TrackingCounters& tc) const {
+        const IndexRay ir = m_absorber->index_ray(ray);
+        if (ir.iv.empty()) return Vec3f(1.f);
+        if (m_clips.empty()) return m_absorber->transmittance(ir, 0.f, tmax, rng, tc);
+        const ClipIntervals kept = kept_intervals(m_clips, ray, std::max(0.f, ir.iv.t0), std::min(tmax, ir.iv.t1), false);
+        Vec3f tr(1.f);
+        for (int i = 0; i < kept.count; ++i) tr *= m_absorber->transmittance(ir, kept.kept[i].t0, kept.kept[i].t1, rng, tc);
+        return tr;
+    }
+
     // Next-event estimation from p: one light by the power PMF, MIS-weighted against the
     // scattering function `eval(wi) -> {f_cos, pdf}`. `origin(wi)` is where its shadow ray starts.
-    template <class Eval, class Origin>
+    // `weight(light_pdf, bsdf_pdf)` is the MIS weight of a non-delta light's sample.
+    template <class Eval, class Origin, class Weight = float (*)(float, float)>
     Vec3f direct_light(const Vec3f& p, int depth, Eval&& eval, Origin&& origin, Rng& rng, SampleCounters& counters,
-                       TrackingCounters& tc) const {
+                       TrackingCounters& tc, Weight&& weight = power_heuristic) const {
         const LightSampler::Pick pick = m_light_sampler.pick(sample_1d(rng, depth, kLightPick));
         const Vec2f u = sample_2d(rng, depth, kLightSample);
         if (pick.index < 0 || m_desc.strategy == LightStrategy::bsdf) return Vec3f(0.f);
@@ -311,11 +349,11 @@ private:
         if (!ls.valid()) return Vec3f(0.f);
         const BsdfEval f = eval(ls.wi);
         if (f.f_cos == Vec3f(0.f)) return Vec3f(0.f);
-        const float tr = shadow(Ray{origin(ls.wi), ls.wi}, ls.distance, pick.index, rng, counters, tc);
-        if (tr <= 0.f) return Vec3f(0.f);
+        const Vec3f tr = shadow(Ray{origin(ls.wi), ls.wi}, ls.distance, pick.index, rng, counters, tc);
+        if (max_component(tr) <= 0.f) return Vec3f(0.f);
         const float light_pdf = pick.pmf * ls.pdf;
-        const float w = ls.delta || m_desc.strategy == LightStrategy::light ? 1.f : power_heuristic(light_pdf, f.pdf);
-        return f.f_cos * ls.radiance * (tr * w / light_pdf);
+        const float w = ls.delta || m_desc.strategy == LightStrategy::light ? 1.f : weight(light_pdf, f.pdf);
+        return f.f_cos * ls.radiance * tr * (w / light_pdf);
     }
 
     // A real collision at p (index pi, world pw): absorption by the albedo, light gathered, and
@@ -375,6 +413,37 @@ private:
         return L;
     }
 
+    // A dispersive glass in a spectral pass (spectral_mis.h): its three wavelengths' lobes, the
+    // hero's sample, and the light connection weighted over the three heroes.
+    Vec3f scatter_in_glass(Ray& ray, const SurfaceHit& hit, const DispersiveGlass& glass, const Vec3f& p, PathState& s,
+                           Rng& rng, SampleCounters& counters, TrackingCounters& tc) const {
+        ++counters.scatter_events;
+        const Frame frame = Frame::from_normal(hit.normal);  // a dielectric keeps its outward normal
+        const Vec3f wo = frame.to_local(-ray.dir);
+        Vec3f L(0.f);
+        if (!glass.is_delta()) {
+            Vec3f pdfs(0.f);  // each hero's density of the light's direction
+            const auto eval = [&](const Vec3f& wi) {
+                const DispersiveGlass::Eval e = glass.eval(wo, frame.to_local(wi));
+                pdfs = e.pdf;
+                return BsdfEval{e.f_cos, e.pdf.x};
+            };
+            const auto weight = [&](float light_pdf, float) { return glass_light_weight(s.wl_ratio, pdfs, light_pdf); };
+            L += s.beta * direct_light(
+                              p, s.depth, eval, [&](const Vec3f& wi) { return offset_from(p, hit.normal, wi); }, rng,
+                              counters, tc, weight);
+        }
+        const BsdfSample bs = glass.hero().sample(wo, sample_1d(rng, s.depth, kLobe), sample_2d(rng, s.depth, kDirection));
+        if (!bs.valid()) { s.beta = Vec3f(0.f); return L; }
+        const float before = ratio_sum(s.wl_ratio);
+        disperse(glass, wo, bs, s.beta, s.wl_ratio);
+        const Vec3f wi = frame.to_world(bs.wi);
+        next_segment(ray, s, offset_from(p, hit.normal, wi), wi, bs.pdf, bs.is_delta());
+        s.prev_p = p;
+        if (!bs.is_delta()) s.glass_sums = Vec2f(ratio_sum(s.wl_ratio), before);
+        return L;
+    }
+
     // The MIS weight of emission found by the BSDF/phase sample that led here; light_pdf is the
     // light strategy's density of the same direction (selection pmf included).
     float emission_weight(const PathState& s, float light_pdf) const {
@@ -384,6 +453,7 @@ private:
             case LightStrategy::light: return light_pdf > 0.f ? 0.f : 1.f;  // unreachable by light sampling: keep
             case LightStrategy::mis: break;
         }
+        if (s.glass_sums.x > 0.f) return glass_emission_weight(s.glass_sums.x, s.glass_sums.y, s.prev_pdf, light_pdf);
         return power_heuristic(s.prev_pdf, light_pdf);
     }
 
@@ -392,6 +462,7 @@ private:
         s.prev_pdf = pdf;
         s.specular = delta;
         s.fresh_segment = true;
+        s.glass_sums = Vec2f(0.f);
         ++s.depth;
         ray = Ray{origin, glm::normalize(dir)};
     }
@@ -416,7 +487,7 @@ private:
     Vec3f escaped(const Ray& ray, const PathState& s, bool camera) const {
         if (camera) {
             if (m_transparent_film) return Vec3f(0.f);
-            if (!m_environment_visible) return m_background;
+            if (!m_environment_visible) return s.beta * m_background;  // beta: a coloured absorber on the way
         }
         Vec3f L(0.f);
         for (int i : m_infinite) {
@@ -435,11 +506,13 @@ private:
     PathDesc m_desc;
     std::vector<SurfaceMaterial> m_materials;
     std::vector<Bsdf> m_bsdfs;  // per surface object (from its material colour)
+    std::vector<std::optional<DispersiveGlass>> m_glass;  // per surface object: dispersive in this pass
     std::vector<ColorByDesc> m_color_by;
     Vec3f m_background;
     bool m_transparent_film;
     bool m_environment_visible = false;
     std::optional<VolumeMedium<T>> m_medium;
+    std::optional<ColouredAbsorber<T>> m_absorber;  // instead of m_medium: [volume.medium] absorption_length
     PhaseFunction m_phase;
     const TrilinearF32* m_analytic = nullptr;  // exact optical depth instead of null collisions
     float m_surface_scattering = 0.f;
