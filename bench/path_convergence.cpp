@@ -1,9 +1,10 @@
 // bench/path_convergence: RMSE against time for the path tracer, uniform against adaptive
 // sampling, on one scene (default the cranium peer scene, scenes/cranium-path.toml, which needs
-// ../shared/data). A reference is rendered first (--reference-spp, or read from --reference
-// EXR if it exists, written there otherwise); then uniform renders at 4..256 spp and adaptive
-// ones at noise targets 20 %..1.5 %, each timed and compared with the reference (RMSE over
-// pixels and RGB). Prints the table and JSON lines and writes the chart (SVG, log-log).
+// ../shared/data). A reference is rendered first with another seed (its samples must not be the
+// ones it judges: a render sharing them looks closer than it is) -- --reference-spp, or read
+// from --reference EXR if it exists, written there otherwise; then uniform renders at 4..256 spp
+// and adaptive ones at noise targets 20 %..5 %, each timed and compared with the reference
+// (RMSE over pixels and RGB). Prints the table and JSON lines and writes the chart (SVG, log-log).
 //   bench/path_convergence [--scene S.toml] [--size N] [--reference-spp N] [--reference R.exr]
 //                          [--svg docs/images/path-convergence.svg]
 #include <OpenImageIO/imageio.h>
@@ -66,15 +67,17 @@ int main(int argc, char** argv) {
         }
     }
     if (ref_path.empty()) ref_path = (std::filesystem::temp_directory_path() / ("voxray-convergence-ref-" + std::to_string(size) + ".exr")).string();
-    auto load = [&](int spp) {
-        return build_scene(load_scene_file(scene_file, {"film.width=" + std::to_string(size), "film.height=" + std::to_string(size),
-                                                        "film.spp=" + std::to_string(spp), "render.mode=\"path\""}));
+    auto load = [&](int spp, int seed = 0) {
+        std::vector<std::string> sets = {"film.width=" + std::to_string(size), "film.height=" + std::to_string(size),
+                                         "film.spp=" + std::to_string(spp), "render.mode=\"path\""};
+        if (seed) sets.push_back("film.seed=" + std::to_string(seed));
+        return build_scene(load_scene_file(scene_file, sets));
     };
     std::printf("path_convergence: %s, %dx%d, reference %d spp (%s), 2 threads\n", scene_file.c_str(), size, size, ref_spp,
                 ref_path.c_str());
     std::vector<float> ref = read_rgba(ref_path, size);
     if (ref.empty()) {
-        const RenderScene scene = load(ref_spp);
+        const RenderScene scene = load(ref_spp, 7919);
         Film film(size, size, AovSet{});
         RenderOptions o;
         o.quiet = true;
@@ -109,7 +112,7 @@ int main(int argc, char** argv) {
         print("uniform", std::to_string(spp) + " spp", p);
         uniform.points.push_back({p.seconds, p.rmse, std::to_string(spp) + " spp"});
     }
-    for (double target : {0.2, 0.1, 0.05, 0.03, 0.02, 0.015}) {
+    for (double target : {0.2, 0.14, 0.1, 0.07, 0.05}) {
         RenderBudget b;
         b.adaptive = true;
         b.noise = target;

@@ -7,13 +7,14 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 # Only what the volume readers need, so a fuzz build does not compile the whole renderer:
-# src/core, src/volume and src/volume/io (taken from voxray_lib's own source list).
+# src/core, src/volume and src/volume/io (taken from voxray_lib's own source list), and the
+# number formatting their messages share with the reports (src/report/number_text.cpp).
 get_target_property(_voxray_sources voxray_lib SOURCES)
 set(_fuzz_sources)
 foreach(_src IN LISTS _voxray_sources)
   # src/volume/*.cpp (not its subfolders) so that whatever Volume is built from comes along;
   # objects a fuzzer does not use are never linked.
-  if(_src MATCHES "/src/(core|volume|volume/io)/[^/]+\\.cpp$")
+  if(_src MATCHES "/src/(core|volume|volume/io)/[^/]+\\.cpp$" OR _src MATCHES "/src/report/number_text\\.cpp$")
     list(APPEND _fuzz_sources ${_src})
   endif()
 endforeach()
@@ -55,9 +56,9 @@ voxray_add_fuzzer(fuzz_vdb fuzz_vdb.cpp)
 # fuzz build still compiles no renderer.
 set(_scene_sources)
 foreach(_src IN LISTS _voxray_sources)
-  if(_src MATCHES "/src/scene/(toml_reader|overrides|parse_scene|parse_surfaces|parse_objects|parse_fields|parse_volume_source|parse_colour|parse_transform|default_scene)\\.cpp$"
+  if(_src MATCHES "/src/scene/(toml_reader|overrides|parse_scene|source_tables|parse_surfaces|parse_dispersion|parse_objects|parse_fields|parse_volume_source|parse_colour|parse_transform|default_scene)\\.cpp$"
      OR _src MATCHES "/src/csg/(parse_csg|primitives/[^/]+)\\.cpp$" OR _src MATCHES "/src/voxelize/voxelize_mode\\.cpp$"
-     OR _src MATCHES "/src/shading/colormap\\.cpp$" OR _src MATCHES "/src/shading/bsdf/metals\\.cpp$"
+     OR _src MATCHES "/src/shading/colormap\\.cpp$" OR _src MATCHES "/src/shading/bsdf/(metals|dispersion)\\.cpp$"
      OR _src MATCHES "/src/colour/[^/]+\\.cpp$"
      OR _src MATCHES "/src/integrator/parse_render\\.cpp$" OR _src MATCHES "/src/volume/(distance_transform|fields/derive_field)\\.cpp$"
      OR _src MATCHES "/src/(classify|volume/phantom|volume/filters|post)/[^/]+\\.cpp$"
