@@ -157,9 +157,9 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
 
     const bool exr = is_exr(args.output);
     const bool path = desc.render.mode == RayMode::path;
-    // The RGB path tracer renders in passes that can stop and continue; spectral paths render a
-    // fixed sample count (integrator/spectral_render.cpp).
-    const bool progressive = path && desc.film.colour != ColourMode::spectral;
+    // The path tracer renders in passes that can stop and continue (in RGB or with hero
+    // wavelengths; wavelength bins render a fixed sample count, integrator/spectral_render.cpp).
+    const bool progressive = renders_progressively(desc);
     AovSet aovs;
     // Display images carry no AOVs; a path render keeps them, and the denoiser's features, for
     // the EXR of its state as well (so that any of its states continues into any output).
@@ -172,14 +172,14 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
     if ((!args.resume.empty() || args.checkpoint_seconds > 0) && !progressive)
         throw Error(std::string(args.resume.empty() ? "--checkpoint" : "--resume") +
                     " continues the path tracer's passes (render.mode = \"path\", or --mode path); this scene is " +
-                    (path ? "spectral (its paths render a fixed --spp)" : "ray cast"));
+                    (path ? "spectral in wavelength bins (they render a fixed --spp; film.spectral.sampling = \"hero\" renders in passes)" : "ray cast"));
     ProgressiveState state;
     SceneFingerprint fingerprint;
     if (progressive) fingerprint = scene_fingerprint(scene);
     if (!args.resume.empty()) {
         state = read_resume_state(args.resume, fingerprint, film.width(), film.height(), film.aov_words(), aovs.albedo);
         if (!global.quiet && !global.json)
-            std::fprintf(stderr, "voxray: continuing %s: %d spp in %d passes, %.1fs so far\n", args.resume.c_str(), state.spp(),
+            std::fprintf(stderr, "voxray: continuing %s: %d spp in %d passes, %.1fs so far\n", args.resume.c_str(), state.spp,
                          state.passes, state.seconds);
     }
     const std::string state_file = state_path(args.output);
@@ -236,7 +236,7 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
         std::fprintf(stderr,
                      "voxray: interrupted after %d whole passes (%d spp), saved to %s%s%s\n"
                      "voxray: continue with: voxray render %s--resume %s -o %s\n",
-                     state.passes, state.spp(), out.c_str(), out == state_file ? "" : " and its state to ",
+                     state.passes, state.spp, out.c_str(), out == state_file ? "" : " and its state to ",
                      out == state_file ? "" : state_file.c_str(), args.scene.empty() ? "" : (args.scene + " ").c_str(),
                      state_file.c_str(), args.output.c_str());
     else if (rs.cancelled)

@@ -76,31 +76,35 @@ std::vector<SpectralPass> plan_spectral_passes(const SpectralSamplingDesc& d, in
     return passes;
 }
 
-std::vector<SpectralPass> plan_hero_path_passes(const SpectralSamplingDesc& d, int spp, uint64_t seed, bool rotated_sets) {
+SpectralPass hero_path_pass(const SpectralSamplingDesc& d, int s, uint64_t seed, bool rotated_sets) {
     if (!(d.hi_nm > d.lo_nm)) throw Error("spectral range must have hi > lo");
     const double range = d.hi_nm - d.lo_nm, spacing = range / kPathWavelengths;
     Rng rng(seed, 0x5bec7a1ull, 1);
     const double jitter = rng.uniform();
+    // Rotated sets: samples 3k, 3k + 1, 3k + 2 share one set of wavelengths, each member
+    // the hero once, the set's offset the radical inverse of k in a third of the range.
+    // Else the hero of s is the radical inverse of s over the whole range.
+    const int k = rotated_sets ? s / kPathWavelengths : s;
+    double inverse = 0.0, digit = 0.5;  // base-2 radical inverse of k
+    for (uint32_t i = uint32_t(k); i; i >>= 1, digit *= 0.5)
+        if (i & 1u) inverse += digit;
+    const double hero = rotated_sets ? std::fmod(inverse + jitter, 1.0) * spacing + (s % kPathWavelengths) * spacing
+                                     : std::fmod(inverse + jitter, 1.0) * range;
+    SpectralPass p;
+    p.sample_begin = s;
+    p.sample_end = s + 1;
+    for (int c = 0; c < kPathWavelengths; ++c) {
+        const double nm = d.lo_nm + std::fmod(hero + c * spacing, range);
+        p.channels[size_t(c)] = SpectralChannel{nm, nm, cie_1931_xyz_bar(nm) * spacing / d65_luminance_integral()};
+    }
+    return p;
+}
+
+std::vector<SpectralPass> plan_hero_path_passes(const SpectralSamplingDesc& d, int spp, uint64_t seed, bool rotated_sets) {
     std::vector<SpectralPass> passes;
     for (int s = 0; s < spp; ++s) {
-        // Rotated sets: samples 3k, 3k + 1, 3k + 2 share one set of wavelengths, each member
-        // the hero once, the set's offset the radical inverse of k in a third of the range.
-        // Else the hero of s is the radical inverse of s over the whole range.
-        const int k = rotated_sets ? s / kPathWavelengths : s;
-        double inverse = 0.0, digit = 0.5;  // base-2 radical inverse of k
-        for (uint32_t i = uint32_t(k); i; i >>= 1, digit *= 0.5)
-            if (i & 1u) inverse += digit;
-        const double hero = rotated_sets ? std::fmod(inverse + jitter, 1.0) * spacing + (s % kPathWavelengths) * spacing
-                                         : std::fmod(inverse + jitter, 1.0) * range;
-        SpectralPass p;
-        p.sample_begin = s;
-        p.sample_end = s + 1;
-        p.share = 1.0 / double(spp);
-        for (int c = 0; c < kPathWavelengths; ++c) {
-            const double nm = d.lo_nm + std::fmod(hero + c * spacing, range);
-            p.channels[size_t(c)] = SpectralChannel{nm, nm, cie_1931_xyz_bar(nm) * spacing / d65_luminance_integral()};
-        }
-        passes.push_back(p);
+        passes.push_back(hero_path_pass(d, s, seed, rotated_sets));
+        passes.back().share = 1.0 / double(spp);
     }
     return passes;
 }

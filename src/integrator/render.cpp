@@ -15,6 +15,7 @@
 
 #include "voxray/camera/camera.h"
 #include "voxray/core/progress.h"
+#include "voxray/colour/spectral_sampling.h"
 #include "voxray/core/sobol.h"
 #include "voxray/integrator/progressive.h"
 
@@ -59,12 +60,18 @@ PixelSample render_pixel_sample(const RenderScene& scene, const Camera& camera, 
 
 RenderStats render(const RenderScene& scene, Film& film, const RenderOptions& options) {
     film.space = scene.desc.film.working_space;
+    if (renders_progressively(scene.desc)) return render_progressive(scene, film, options);
     if (scene.desc.film.colour == ColourMode::spectral) return render_spectral(scene, film, options);
-    if (scene.desc.render.mode == RayMode::path) return render_progressive(scene, film, options);
     Progress progress("render", uint64_t(tile_count(film, options)), "tiles", options.quiet);
     RenderStats stats = render_pass(scene, scene_palette(scene), film, options, SampleRange{0, scene.desc.film.spp}, progress);
     progress.finish();
     return stats;
+}
+
+bool renders_progressively(const SceneDesc& desc) {
+    const SpectralSamplingDesc& sp = desc.film.spectral;
+    const bool hero = sp.method == WavelengthSampling::hero || !sp.method_given;
+    return desc.render.mode == RayMode::path && (desc.film.colour != ColourMode::spectral || hero);
 }
 
 int tile_count(const Film& film, const RenderOptions& options) {

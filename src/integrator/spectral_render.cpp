@@ -15,11 +15,6 @@
 
 namespace voxray {
 
-namespace {
-
-// Whether a surface is a rough glass with a dispersive index: the hero MIS then weighs the
-// wavelengths' different densities, and the plan rotates each set of wavelengths through the
-// hero (plan_hero_path_passes).
 bool has_rough_dispersive_glass(const RenderScene& scene) {
     for (const SurfaceObject& o : scene.surfaces.objects()) {
         const SurfaceMaterial& m = o.material;
@@ -29,20 +24,16 @@ bool has_rough_dispersive_glass(const RenderScene& scene) {
     return false;
 }
 
-}  // namespace
-
 RenderStats render_spectral(const RenderScene& scene, Film& film, const RenderOptions& options) {
     const auto t0 = std::chrono::steady_clock::now();
     const FilmDesc& fd = scene.desc.film;
     const RenderBudget& b = options.budget;
+    // Hero paths render progressively (progressive/spectral_passes.h); bins take every
+    // sample of a bin in one pass, so they have no budget but the sample count.
     if (scene.desc.render.mode == RayMode::path && (b.seconds > 0 || b.noise > 0 || b.adaptive))
-        throw Error("spectral paths render a fixed sample count (--spp): --time, --noise and adaptive sampling "
-                    "need film.colour = \"rgb\" for now (docs/spectral-paths.md)");
-    // The path tracer's hero mode carries its wavelengths along each path (and MIS-weights them
-    // where a dispersive glass separates them, path/spectral_mis.h); it is planned apart.
-    const bool hero_paths = scene.desc.render.mode == RayMode::path && (fd.spectral.method == WavelengthSampling::hero || !fd.spectral.method_given);
-    const std::vector<SpectralPass> passes = hero_paths ? plan_hero_path_passes(fd.spectral, fd.spp, fd.seed, has_rough_dispersive_glass(scene))
-                                                        : plan_spectral_passes(fd.spectral, fd.spp, fd.seed);
+        throw Error("spectral paths in wavelength bins render a fixed sample count (--spp): --time, --noise and adaptive "
+                    "sampling need film.spectral.sampling = \"hero\" (docs/spectral-paths.md)");
+    const std::vector<SpectralPass> passes = plan_spectral_passes(fd.spectral, fd.spp, fd.seed);
     const SpectralPalette spectra(scene);
 
     std::vector<Vec3d> xyz(film.rgba.size(), Vec3d(0.0));

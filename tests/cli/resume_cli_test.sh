@@ -19,7 +19,7 @@ check "one run to 48 spp" "$voxray" render "$scene" --spp 48 -o one.exr -q
 check "16 spp, continued to 48" bash -c "'$voxray' render '$scene' --spp 16 -o part.exr -q &&
   '$voxray' render '$scene' --resume part.exr --spp 48 -o cont.exr -q"
 check "continued equals one run, bit for bit" same one.exr cont.exr
-check "the EXR header says 48 spp, complete" bash -c "[ \"\$(iinfo -v -a cont.exr | grep -c 'voxray:spp: \"48\"')\" = 1 ] && iinfo -v -a cont.exr | grep -q 'voxray:complete: \"yes\"'"
+check "the EXR header says 48 spp, complete" bash -c "[ \"\$(iinfo -v -a cont.exr | grep -c 'voxray:spp: \"48\"')\" -ge 1 ] && ! iinfo -v -a cont.exr | grep 'voxray:spp:' | grep -vq '\"48\"' && iinfo -v -a cont.exr | grep -q 'voxray:complete: \"yes\"'"
 check "without -o it continues into the file it resumes" bash -c "cp part.exr self.exr &&
   '$voxray' render '$scene' --resume self.exr --spp 48 -q && idiff -q -a -fail 0 -failpercent 0 one.exr self.exr"
 
@@ -77,4 +77,15 @@ check "the checkpoint ($c spp) resumes to $((c + 4)) equal to one run" bash -c "
   '$voxray' render '$scene' --set film.width=64 --set film.height=64 --spp $((c + 4)) -o ck-one.exr -q && idiff -q -a -fail 0 -failpercent 0 ck-one.exr ck.exr"
 check "a finished render removes the checkpoint it wrote" bash -c "
   '$voxray' render '$scene' --spp 400 --checkpoint 0.001 -o fin.exr -q && test -s fin.exr && test ! -e fin.partial.exr"
+# Spectral paths (hero wavelengths) render in passes too: continued equals one run; bins cannot.
+spectral="--set film.colour=\"spectral\""
+check "spectral: 8 spp continued to 20 equals one run to 20, bit for bit" bash -c "
+  '$voxray' render '$scene' $spectral --spp 8 -o sp-part.exr -q &&
+  '$voxray' render '$scene' $spectral --resume sp-part.exr --spp 20 -o sp-cont.exr -q &&
+  '$voxray' render '$scene' $spectral --spp 20 -o sp-one.exr -q && idiff -q -a -fail 0 -failpercent 0 sp-one.exr sp-cont.exr"
+check "spectral: --noise 0.2 stops by the estimate" bash -c "
+  '$voxray' render '$scene' $spectral --noise 0.2 --spp 4096 -o sp-noise.exr -q --json > sp.json &&
+  grep -q '\"stopped_by\": *\"noise\"' sp.json"
+check "an RGB state refused for the spectral scene, naming [film]" bash -c "! '$voxray' render '$scene' $spectral --resume part.exr --spp 48 -o z.exr -q 2> err.txt && grep -q 'film' err.txt"
+check "spectral bins: --resume refused" bash -c "! '$voxray' render '$scene' $spectral --set film.spectral.sampling=\"bins\" --resume sp-part.exr --spp 48 -o z.exr -q 2> err.txt && grep -q 'wavelength bins' err.txt"
 finish_checks resume_cli

@@ -66,6 +66,9 @@ std::vector<SpectralPass> plan_spectral_passes(const SpectralSamplingDesc& desc,
 // many distinct wavelengths. Either way sample s's wavelengths do not depend on film.spp.
 std::vector<SpectralPass> plan_hero_path_passes(const SpectralSamplingDesc& desc, int spp, uint64_t seed,
                                                 bool rotated_sets = false);
+// Sample s's pass of that plan alone (share 1): what the progressive renderer takes one
+// sample at a time, to any sample count (integrator/progressive/spectral_passes.h).
+SpectralPass hero_path_pass(const SpectralSamplingDesc& desc, int sample, uint64_t seed, bool rotated_sets = false);
 constexpr int kPathWavelengths = 3;
 
 }  // namespace voxray

@@ -36,7 +36,8 @@ public:
     void resolve(Film& film) const;
     // sqrt(mean over pixels and RGB of the estimated variance of the mean) / mean value;
     // NaN until every pixel has samples in both halves, 0 for a black image with no variance.
-    double relative_error() const;
+    double relative_error() const { return relative_error(image_mean()); }
+    double relative_error(double image_mean) const;  // with the image mean already at hand
     // The estimated variance of one pixel's mean per RGB channel; NaN with a half empty.
     glm::dvec3 pixel_variance_rgb(size_t pixel) const;
     // The same, RGB averaged.
@@ -73,7 +74,10 @@ struct ProgressiveState {
     std::vector<uint8_t> active;  // adaptive: the pixels still taking samples
     std::vector<int> next_sample; // adaptive: each pixel's next sample index
     std::vector<uint32_t> aovs;   // the first pass's AOVs (Film::pack_aovs)
-    int spp() const { return passes * pass_spp; }  // samples of every pixel still active
+    int spp = 0;                 // samples so far of every pixel never stopped (a last pass can be short)
+    // Spectral paths: white_balance[n] corrects a pixel of n samples at resolve
+    // (progressive/spectral_passes.h); empty for RGB. Rebuilt from the scene, not saved.
+    std::vector<glm::dmat3> white_balance;
 };
 
 // The film of a state: the mean of its samples and the first pass's AOVs.

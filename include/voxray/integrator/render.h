@@ -68,6 +68,10 @@ struct RenderStats {
 // because of a cancel stay at zero with done = 0.
 RenderStats render(const RenderScene& scene, Film& film, const RenderOptions& options);
 
+// Whether render() takes the scene in passes that budgets, adaptive sampling and resume work
+// on (integrator/progressive.h): the path tracer, in RGB or with hero wavelengths.
+bool renders_progressively(const SceneDesc& desc);
+
 // One pixel sample, exactly as render() computes it: for tests and for re-running a sample.
 PixelSample render_pixel_sample(const RenderScene& scene, const Camera& camera, const Integrator& integrator,
                                 int x, int y, int sample, SampleCounters& counters);

@@ -67,11 +67,10 @@ double HalfBuffers::image_mean() const {
     return value / double(std::max<size_t>(1, pixels()));
 }
 
-double HalfBuffers::relative_error() const {
+double HalfBuffers::relative_error(double value) const {
     double variance = 0.0;
     for (size_t i = 0; i < pixels(); ++i) variance += pixel_variance(i);  // NaN while a half is empty
     if (std::isnan(variance)) return variance;
-    const double value = image_mean();
     if (value <= 0.0) return variance > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
     return std::sqrt(variance / double(pixels())) / value;
 }

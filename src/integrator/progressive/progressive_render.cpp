@@ -5,9 +5,11 @@
 #include <cmath>
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <unistd.h>
 
 #include "../render_pass.h"
+#include "spectral_passes.h"
 #include "voxray/core/error.h"
 #include "voxray/integrator/progressive.h"
 #include "voxray/scene/scene_palette.h"
@@ -36,8 +38,8 @@ void draw(const PassReport& p, const RenderBudget& b, int max_spp, bool final) {
 
 // The estimated relative error of each pixel: relative to its value, but never to less than a
 // tenth of the image's mean (a black pixel's relative error would never fall).
-std::vector<double> pixel_errors(const HalfBuffers& halves) {
-    const double floor = 0.1 * halves.image_mean();
+std::vector<double> pixel_errors(const HalfBuffers& halves, double image_mean) {
+    const double floor = 0.1 * image_mean;
     std::vector<double> e(halves.pixels());
     for (size_t i = 0; i < e.size(); ++i) {
         const glm::dvec3 m = halves.pixel_mean(i);
@@ -62,8 +64,8 @@ double neighbourhood_error(const std::vector<double>& e, int w, int h, int x, in
 
 // Adaptive: stops the active pixels whose neighbourhood meets the target after min_spp
 // samples; returns how many stopped.
-size_t stop_converged(ProgressiveState& st, const RenderBudget& budget) {
-    const std::vector<double> e = pixel_errors(st.halves);
+size_t stop_converged(ProgressiveState& st, const RenderBudget& budget, double image_mean) {
+    const std::vector<double> e = pixel_errors(st.halves, image_mean);
     std::vector<uint8_t> stop(e.size(), 0);
     for (int y = 0; y < st.height; ++y)
         for (int x = 0; x < st.width; ++x) {
@@ -83,7 +85,7 @@ size_t stop_converged(ProgressiveState& st, const RenderBudget& budget) {
 // A resumed adaptive render with a lower target: the stopped pixels that miss it take samples
 // again, from their next sample index on.
 void reactivate(ProgressiveState& st, double target) {
-    const std::vector<double> e = pixel_errors(st.halves);
+    const std::vector<double> e = pixel_errors(st.halves, st.halves.image_mean());
     for (int y = 0; y < st.height; ++y)
         for (int x = 0; x < st.width; ++x) {
             const size_t i = size_t(y) * size_t(st.width) + size_t(x);
@@ -106,11 +108,26 @@ void check_resumable(const ProgressiveState& st, const Film& film, const RenderB
         throw Error("the render to continue has other AOVs than this one (it was written for a different output kind)");
 }
 
+// The largest sample count of any pixel (the spectral white balance's table reaches it).
+int max_samples(const ProgressiveState& st) {
+    int n = st.spp;
+    for (const int s : st.next_sample) n = std::max(n, s);
+    return n;
+}
+
 }  // namespace
 
 void resolve_state(const ProgressiveState& state, Film& film) {
     state.halves.resolve(film);
     if (!state.aovs.empty()) film.unpack_aovs(state.aovs);
+    if (state.white_balance.empty()) return;
+    for (size_t i = 0; i < film.rgba.size(); ++i) {
+        const size_t n = size_t(state.halves.samples(i));
+        if (n == 0 || n >= state.white_balance.size()) continue;
+        const glm::dmat3& m = state.white_balance[n];
+        film.rgba[i] = Vec4f(Vec3f(m * glm::dvec3(Vec3f(film.rgba[i]))), film.rgba[i].a);
+        if (!film.albedo.empty()) film.albedo[i] = Vec3f(m * glm::dvec3(film.albedo[i]));
+    }
 }
 
 RenderStats render_progressive(const RenderScene& scene, Film& film, const RenderOptions& options) {
@@ -120,13 +137,19 @@ RenderStats render_progressive(const RenderScene& scene, Film& film, const Rende
     const bool show = !options.quiet && isatty(STDERR_FILENO);
     const ScenePalette palette = scene_palette(scene);
     const Camera camera(scene.camera, film.width(), film.height());
-    const std::unique_ptr<Integrator> integrator = make_integrator(scene, camera, palette);  // once, for every pass
+    // RGB: one integrator for every pass. Spectral: one per sample, of its wavelengths.
+    std::unique_ptr<Integrator> integrator;
+    std::optional<SpectralPathPasses> spectral;
+    if (scene.desc.film.colour == ColourMode::spectral) spectral.emplace(scene, camera);
+    else integrator = make_integrator(scene, camera, palette);
     if (budget.adaptive && !(budget.noise > 0)) throw Error("adaptive sampling needs a noise target (--noise)");
     ProgressiveState fresh;
     ProgressiveState& st = options.progressive_state ? *options.progressive_state : fresh;
     const size_t pixels = size_t(film.width()) * size_t(film.height());
+    st.white_balance.clear();
     if (st.passes > 0) {
         check_resumable(st, film, budget);
+        if (spectral) spectral->extend_white_balance(st.white_balance, max_samples(st));
         resolve_state(st, film);  // the picture so far (and the AOVs) until a pass adds to it
         if (budget.adaptive && budget.noise < st.noise_target) reactivate(st, budget.noise);
     } else {
@@ -145,22 +168,26 @@ RenderStats render_progressive(const RenderScene& scene, Film& film, const Rende
     const double seconds_before = st.seconds;
     HalfBuffers& halves = st.halves;
     Film pass_film(film.width(), film.height(), film.aovs());
+    std::optional<Film> scratch;  // spectral: each sample's own film
+    if (spectral) scratch.emplace(film.width(), film.height(), film.aovs());
     RenderStats out;
     out.tiles_total = tile_count(film, options);
     Progress silent("render", 1, "tiles", true);  // the pass line below is the progress
-    const int step = st.pass_spp;
     const PassPixels pass_pixels{&st.active, &st.next_sample};
     size_t active_count = st.adaptive ? size_t(std::count(st.active.begin(), st.active.end(), uint8_t(1))) : pixels;
     double last_checkpoint = 0.0;
     bool any_samples = st.passes > 0;
-    for (int pass = st.passes; active_count > 0 && pass * step < max_spp; ++pass) {
-        // Every pixel still active has taken every pass so far: pass x pass_spp samples.
-        const int spp = pass * step;
+    for (int pass = st.passes; active_count > 0 && st.spp < max_spp; ++pass) {
+        // Every pixel never stopped has taken every pass so far: st.spp samples.
+        const int spp = st.spp;
+        const int step = st.pass_spp;
         const int n = std::min(step, max_spp - spp);
         // The first pass leaves its AOVs in the film itself.
         Film& target = pass == 0 ? film : pass_film;
-        const RenderStats s = render_pass(scene, palette, target, options, SampleRange{spp, spp + n}, silent,
-                                          st.adaptive ? &pass_pixels : nullptr, integrator.get());
+        const PassPixels* which = st.adaptive ? &pass_pixels : nullptr;
+        const RenderStats s = spectral ? spectral->render(target, *scratch, options, spp, n, which, silent)
+                                       : render_pass(scene, palette, target, options, SampleRange{spp, spp + n}, silent, which,
+                                                     integrator.get());
         out.counters.add(s.counters);
         out.threads = s.threads;
         if (s.cancelled) {
@@ -174,16 +201,19 @@ RenderStats render_progressive(const RenderScene& scene, Film& film, const Rende
         if (pass == 0) st.aovs = film.pack_aovs();
         any_samples = true;
         st.passes = pass + 1;
+        st.spp = spp + n;
         PassReport r;
         r.pass = pass + 1;
         r.spp = spp + n;
         r.active = double(active_count) / double(pixels);
-        r.error = halves.relative_error();
+        const double mean = halves.image_mean();
+        r.error = halves.relative_error(mean);
         if (st.adaptive) {
             for (size_t i = 0; i < pixels; ++i)
                 if (st.active[i]) st.next_sample[i] += n;
-            active_count -= stop_converged(st, budget);
         }
+        if (spectral) spectral->extend_white_balance(st.white_balance, max_samples(st));
+        if (st.adaptive) active_count -= stop_converged(st, budget, mean);
         r.seconds = seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         st.seconds = r.seconds;
         out.passes.push_back(r);
@@ -201,7 +231,7 @@ RenderStats render_progressive(const RenderScene& scene, Film& film, const Rende
     }
     // A resumed render with nothing left to do (its budget already met) stops at once.
     if (out.stopped_by.empty()) out.stopped_by = st.adaptive && active_count == 0 ? "noise" : "spp";
-    if (any_samples) halves.resolve(film);
+    if (any_samples) resolve_state(st, film);
     out.error_estimate = halves.relative_error();
     if (show && !out.passes.empty()) draw(out.passes.back(), budget, max_spp, true);
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -17,7 +17,7 @@ namespace voxray {
 
 namespace {
 
-constexpr const char* kVersion = "1";
+constexpr const char* kVersion = "2";  // 2: the sample count is kept (a last pass can be short)
 constexpr int kSumWords = 16;  // two halves x RGBA x (lo, hi)
 
 std::vector<std::string> channel_names(bool adaptive, int aov_words, bool features) {
@@ -37,6 +37,19 @@ std::vector<std::string> channel_names(bool adaptive, int aov_words, bool featur
     }
     for (int k = 0; k < aov_words; ++k) names.push_back("aov." + std::to_string(k));
     return names;
+}
+
+// A double as two uint32 words (low, high), the bits unchanged: EXR has no 64-bit channels.
+void put_double(uint32_t*& w, double x) {
+    const uint64_t bits = std::bit_cast<uint64_t>(x);
+    *w++ = uint32_t(bits);
+    *w++ = uint32_t(bits >> 32);
+}
+
+double take_double(const uint32_t*& w) {
+    const double x = std::bit_cast<double>(uint64_t(w[0]) | uint64_t(w[1]) << 32);
+    w += 2;
+    return x;
 }
 
 std::string number(double v) {
@@ -59,17 +72,9 @@ ExrDataPart resume_part(const ProgressiveState& st, const SceneFingerprint& scen
     for (size_t i = 0; i < pixels; ++i) {
         uint32_t* w = part.data.data() + i * per_pixel;
         for (int h = 0; h < 2; ++h)
-            for (int c = 0; c < 4; ++c) {
-                const uint64_t bits = std::bit_cast<uint64_t>(st.halves.sums(h)[i][c]);
-                *w++ = uint32_t(bits);
-                *w++ = uint32_t(bits >> 32);
-            }
+            for (int c = 0; c < 4; ++c) put_double(w, st.halves.sums(h)[i][c]);
         for (int f = 0; features && f < 2; ++f)
-            for (int c = 0; c < 3; ++c) {
-                const uint64_t bits = std::bit_cast<uint64_t>(st.halves.feature_sums(f)[i][c]);
-                *w++ = uint32_t(bits);
-                *w++ = uint32_t(bits >> 32);
-            }
+            for (int c = 0; c < 3; ++c) put_double(w, st.halves.feature_sums(f)[i][c]);
         *w++ = uint32_t(st.halves.counts(0)[i]);
         *w++ = uint32_t(st.halves.counts(1)[i]);
         if (st.adaptive) {
@@ -81,6 +86,7 @@ ExrDataPart resume_part(const ProgressiveState& st, const SceneFingerprint& scen
     part.attributes = {{"voxray:resume_version", kVersion},
                        {"voxray:pass_spp", std::to_string(st.pass_spp)},
                        {"voxray:passes", std::to_string(st.passes)},
+                       {"voxray:spp", std::to_string(st.spp)},
                        {"voxray:seconds", number(st.seconds)},
                        {"voxray:adaptive", st.adaptive ? "1" : "0"},
                        {"voxray:noise_target", number(st.noise_target)},
@@ -90,7 +96,7 @@ ExrDataPart resume_part(const ProgressiveState& st, const SceneFingerprint& scen
 
 std::vector<std::pair<std::string, std::string>> resume_summary(const ProgressiveState& st, double error_estimate,
                                                                 bool complete) {
-    return {{"voxray:spp", std::to_string(st.spp())},
+    return {{"voxray:spp", std::to_string(st.spp)},
             {"voxray:passes", std::to_string(st.passes)},
             {"voxray:error_estimate", std::isfinite(error_estimate) ? number(error_estimate) : "unknown"},
             {"voxray:complete", complete ? "yes" : "no (interrupted or a checkpoint: voxray render --resume continues it)"}};
@@ -145,10 +151,15 @@ ProgressiveState read_resume_state(const std::string& path, const SceneFingerpri
     st.height = height;
     st.pass_spp = integer("voxray:pass_spp");
     st.passes = integer("voxray:passes");
+    st.spp = integer("voxray:spp");
     st.seconds = real("voxray:seconds");
     st.adaptive = attr("voxray:adaptive") == "1";
     st.noise_target = real("voxray:noise_target");
     if (st.pass_spp < 1) throw fail("its resume state's pass size is 0");
+    // Passes take pass_spp samples, the last one possibly fewer.
+    if (st.spp > int64_t(st.passes) * st.pass_spp || st.spp <= (int64_t(st.passes) - 1) * st.pass_spp)
+        throw fail("its resume state's sample count " + std::to_string(st.spp) + " does not fit its " +
+                   std::to_string(st.passes) + " passes");
     // EXR keeps channels sorted by name: find each one the state needs.
     const std::vector<std::string> names = channel_names(st.adaptive, aov_words, features);
     std::vector<size_t> where;
@@ -176,10 +187,9 @@ ProgressiveState read_resume_state(const std::string& path, const SceneFingerpri
     for (size_t i = 0; i < pixels; ++i) {
         const uint32_t* w = words.data() + i * per_pixel;
         for (int h = 0; h < 2; ++h)
-            for (int c = 0; c < 4; ++c, w += 2) st.halves.sums(h)[i][c] = std::bit_cast<double>(uint64_t(w[0]) | uint64_t(w[1]) << 32);
+            for (int c = 0; c < 4; ++c) st.halves.sums(h)[i][c] = take_double(w);
         for (int f = 0; features && f < 2; ++f)
-            for (int c = 0; c < 3; ++c, w += 2)
-                st.halves.feature_sums(f)[i][c] = std::bit_cast<double>(uint64_t(w[0]) | uint64_t(w[1]) << 32);
+            for (int c = 0; c < 3; ++c) st.halves.feature_sums(f)[i][c] = take_double(w);
         st.halves.counts(0)[i] = int(*w++);
         st.halves.counts(1)[i] = int(*w++);
         if (st.adaptive) {

@@ -85,6 +85,27 @@ TEST(Resume, ContinuedRenderEqualsOneRunBitForBit) {
     EXPECT_EQ(full.stats.error_estimate, rest.stats.error_estimate);
 }
 
+TEST(Resume, AShortLastPassContinuesFromItsOwnSampleCount) {
+    // 10 spp in passes of 4 ends with a pass of 2; continued to 16, every pixel takes samples
+    // 10..15 next (not 12..15: the state keeps its sample count, not passes x 4). Bit equality
+    // with one run holds only for whole passes (the halves group the samples differently);
+    // the colour agrees to float rounding.
+    ProgressiveState one_run, split;
+    const Rendered full = render_to(16, one_run);
+    render_to(10, split);
+    EXPECT_EQ(split.passes, 3);
+    EXPECT_EQ(split.spp, 10);
+    const Rendered rest = render_to(16, split);
+    EXPECT_EQ(split.spp, 16);
+    for (size_t i = 0; i < split.halves.pixels(); ++i) ASSERT_EQ(split.halves.samples(i), 16) << "pixel " << i;
+    float worst = 0.f;
+    for (size_t i = 0; i < full.film.rgba.size(); ++i)
+        for (int c = 0; c < 3; ++c)
+            worst = std::max(worst, std::abs(full.film.rgba[i][c] - rest.film.rgba[i][c]) / std::max(1e-3f, full.film.rgba[i][c]));
+    std::printf("continued from a short pass: largest relative difference from one run %.2e\n", worst);
+    EXPECT_LT(worst, 1e-5f);
+}
+
 TEST(Resume, ThroughTheExrFileBitForBit) {
     const PathRig rig(load_scene_file(source(kScene)));
     const SceneFingerprint fp = scene_fingerprint(rig.scene);
@@ -100,6 +121,7 @@ TEST(Resume, ThroughTheExrFileBitForBit) {
     write_image(first.film, path, o);
     ProgressiveState read = read_resume_state(path, fp, 32, 32, first.film.aov_words(), true);
     EXPECT_EQ(read.passes, 3);
+    EXPECT_EQ(read.spp, 12);
     EXPECT_EQ(read.seconds, split.seconds);
     const Rendered rest = render_to(20, read);
     expect_bit_equal(full.film, rest.film);
@@ -205,7 +227,7 @@ TEST(Resume, CheckpointsComeAfterWholePassesWithTheStateSoFar) {
     o.checkpoint_seconds = 1e-9;  // after every pass
     o.checkpoint = [&](const ProgressiveState& s) {
         saved.push_back(s.passes);
-        EXPECT_EQ(s.halves.samples(0), s.spp());
+        EXPECT_EQ(s.halves.samples(0), s.spp);
     };
     const PathRig rig(load_scene_file(source(kScene), {"film.spp=16"}));
     render(rig.scene, film, o);
