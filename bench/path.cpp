@@ -5,8 +5,9 @@
 // --spp render in one pass (no half buffers to judge, no per-pass wait); then at 2 threads the
 // same samples in passes of 4 with the error estimate (the default), and adaptive with a target
 // no pixel meets (every pixel takes every pass: the bookkeeping alone), as ratios to the single
-// pass. Each figure is the median of --frames renders. Target (issue 17): estimate and adaptive
-// overhead under 5 % of a pass.
+// pass. Each figure is the median of --frames renders. Then the fixed cost of an adaptive pass
+// when few pixels are left (adaptive_tail). Target (issue 17): estimate and adaptive overhead
+// under 5 % of a pass.
 //   bench/path [--size N] [--spp N] [--frames N]
 #include <algorithm>
 #include <chrono>
@@ -42,6 +43,41 @@ Timing median_render(const RenderScene& scene, int size, int frames, const Rende
     return t[t.size() / 2];
 }
 
+// The fixed cost of an adaptive pass once most pixels have stopped: an adaptive render at a
+// loose target (most pixels stop at min_spp), its passes' times fitted by least squares as
+// a + b x (paths traced in the pass). `a` is what a pass costs whatever few pixels it traces
+// (its tiles, the estimate and the stopping rule over the whole image), against a full pass
+// of 4 (a + b x 4 pixels).
+void adaptive_tail(const RenderScene& scene, int size) {
+    RenderOptions o;
+    o.threads = 2;
+    o.quiet = true;
+    o.budget.adaptive = true;
+    o.budget.noise = 0.2;
+    o.budget.min_spp = 8;
+    Film film(size, size, AovSet{});
+    const RenderStats s = render(scene, film, o);
+    const double pixels = double(size) * size;
+    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (size_t k = 2; k < s.passes.size(); ++k) {
+        const double x = s.passes[k].active * pixels * (s.passes[k].spp - s.passes[k - 1].spp);
+        const double y = s.passes[k].seconds - s.passes[k - 1].seconds;
+        n += 1, sx += x, sy += y, sxx += x * x, sxy += x * y;
+    }
+    if (n < 3) {
+        std::printf("adaptive tail: too few passes (%zu) to fit\n", s.passes.size());
+        return;
+    }
+    const double b = (n * sxy - sx * sy) / std::max(1e-30, n * sxx - sx * sx), a = (sy - b * sx) / n;
+    const double full = a + b * 4 * pixels;
+    std::printf("adaptive tail (target 20 %%, min 8 spp): %zu passes to %d spp, %.2f s; fixed cost per pass %.2f ms = %.2f %% "
+                "of a full pass of 4 (%.1f ms)\n",
+                s.passes.size(), s.passes.back().spp, s.seconds, a * 1e3, 100 * a / full, full * 1e3);
+    std::printf("{\"bench\":\"path\",\"case\":\"adaptive tail\",\"size\":%d,\"passes\":%zu,\"fixed_ms_per_pass\":%.3f,"
+                "\"full_pass_ms\":%.3f,\"fixed_fraction\":%.4f}\n",
+                size, s.passes.size(), a * 1e3, full * 1e3, a / full);
+}
+
 void bench_scene(const char* name, const std::string& file, int size, int spp, int frames) {
     const SceneDesc desc = load_scene_file(file, {"film.width=" + std::to_string(size), "film.height=" + std::to_string(size),
                                                   "film.spp=" + std::to_string(spp), "render.mode=\"path\""});
@@ -74,6 +110,7 @@ void bench_scene(const char* name, const std::string& file, int size, int spp, i
     adaptive.budget.noise = 1e-9;     // no pixel stops: the per-pass bookkeeping of every pixel
     adaptive.budget.min_spp = 65536;
     line("passes of 4, adaptive (none stop)", 2, median_render(scene, size, frames, adaptive), one_pass_2t);
+    adaptive_tail(scene, size);
 }
 
 }  // namespace
