@@ -3,7 +3,8 @@
 // a sun and a sky) at --size^2, and the cranium peer scene (scenes/cranium-path.toml, which needs
 // ../shared/data; skipped without it). For each, at 1 and 2 threads: paths/s and samples/s of a
 // --spp render in one pass (no half buffers to judge, no per-pass wait); then at 2 threads the
-// same samples in passes of 4 with the error estimate (the default), and adaptive with a target
+// same samples in passes of 4 with the error estimate (the default; on 1 thread too, where what
+// the passes add is work rather than waiting), and adaptive with a target
 // no pixel meets (every pixel takes every pass: the bookkeeping alone), as ratios to the single
 // pass. Each figure is the median of --frames renders. Then the fixed cost of an adaptive pass
 // when few pixels are left (adaptive_tail). Target (issue 17): estimate and adaptive overhead
@@ -85,7 +86,7 @@ void bench_scene(const char* name, const std::string& file, int size, int spp, i
     const double samples = double(size) * size * spp;
     std::printf("\n%s: %dx%d, %d spp, median of %d (build %.2fs)\n", name, size, size, spp, frames, scene.stats.build_seconds);
     std::printf("%-34s %8s %10s %12s %8s\n", "case", "threads", "seconds", "Mpaths/s", "ratio");
-    double one_pass_2t = 0;
+    double one_pass_1t = 0, one_pass_2t = 0;
     auto line = [&](const char* what, int threads, const Timing& t, double ratio_to) {
         const double ratio = ratio_to > 0 ? t.seconds / ratio_to : 1.0;
         std::printf("%-34s %8d %10.3f %12.3f %8.3f\n", what, threads, t.seconds, double(t.paths) / t.seconds * 1e-6, ratio);
@@ -99,9 +100,13 @@ void bench_scene(const char* name, const std::string& file, int size, int spp, i
         o.threads = threads;
         o.budget.pass_spp = spp;  // one pass
         const Timing t = median_render(scene, size, frames, o);
-        if (threads == 2) one_pass_2t = t.seconds;
-        line("one pass", threads, t, threads == 2 ? t.seconds : 0);
+        (threads == 1 ? one_pass_1t : one_pass_2t) = t.seconds;
+        line("one pass", threads, t, t.seconds);
     }
+    // The passes on one thread too: what they add there is work, not waiting.
+    RenderOptions one_thread;
+    one_thread.threads = 1;
+    line("passes of 4 + error estimate", 1, median_render(scene, size, frames, one_thread), one_pass_1t);
     RenderOptions passes;
     passes.threads = 2;
     line("passes of 4 + error estimate", 2, median_render(scene, size, frames, passes), one_pass_2t);

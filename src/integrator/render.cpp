@@ -104,74 +104,109 @@ RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, F
     std::optional<glm::mat3> to_working;
     if (fd.colour == ColourMode::xyz) to_working = working_from_film(fd.colour, fd.working_space);
 
+    // One 4x4 block of a tile: one packet per sample (of the active pixels only, in an adaptive
+    // pass). Blocks are laid out from each tile's corner, so a pass renders the same packets
+    // however its work is split.
+    auto render_block = [&](int bx, int by, int x1, int y1, SampleCounters& local) {
+        const int bw = std::min(4, x1 - bx), bh = std::min(4, y1 - by);
+        int px[RayPacket::kSize], py[RayPacket::kSize], first_sample[RayPacket::kSize];
+        int n = 0;
+        for (int i = 0; i < bw * bh; ++i) {
+            const int x = bx + i % bw, y = by + i / bw;
+            const size_t idx = film.pixel_index(x, y);
+            if (pixels && !(*pixels->active)[idx]) continue;
+            px[n] = x, py[n] = y;
+            first_sample[n] = pixels ? (*pixels->first_sample)[idx] : samples.begin;
+            ++n;
+        }
+        glm::dvec4 sum[RayPacket::kSize];  // double: thousands of path samples per pixel
+        Vec3f albedo_sum[RayPacket::kSize], normal_sum[RayPacket::kSize];
+        PixelSample first[RayPacket::kSize], out[RayPacket::kSize];
+        for (int i = 0; i < n; ++i) sum[i] = glm::dvec4(0.0), albedo_sum[i] = normal_sum[i] = Vec3f(0.f);
+        for (int s = 0; n > 0 && s < samples.end - samples.begin; ++s) {
+            RayPacket packet;
+            alignas(Rng) unsigned char rng_storage[RayPacket::kSize * sizeof(Rng)];
+            Rng* rngs = reinterpret_cast<Rng*>(rng_storage);
+            packet.count = n;
+            for (int i = 0; i < n; ++i) {
+                const int sample = first_sample[i] + s;
+                Rng* rng = new (&rngs[i]) Rng(pixel_rng(fd, px[i], py[i], sample));
+                packet.rays[i] = camera_ray(fd, camera, px[i], py[i], sample, *rng, progressive);
+                packet.rngs[i] = rng;
+            }
+            integrator->trace_packet(packet, out, local);
+            for (int i = 0; i < n; ++i) {
+                sum[i] += glm::dvec4(out[i].rgba);
+                if (features) albedo_sum[i] += out[i].albedo, normal_sum[i] += out[i].feature_normal;
+                if (s == 0) first[i] = out[i];  // AOVs come from the first sample: no averaged ids
+            }
+        }
+        for (int i = 0; i < n; ++i) {
+            const int x = px[i], y = py[i];
+            Vec4f c = Vec4f(sum[i] * inv_spp);
+            if (composite_background) c = Vec4f(Vec3f(c) + (1.f - c.a) * palette.background, 1.f);
+            else if (!fd.transparent) c.a = 1.f;
+            // The film holds the working space whatever space colour was computed in.
+            if (to_working) c = Vec4f(*to_working * Vec3f(c), c.a);
+            const size_t idx = film.pixel_index(x, y);
+            film.rgba[idx] = c;
+            if (!film.depth.empty()) film.depth[idx] = first[i].depth;
+            if (!film.normal.empty()) film.normal[idx] = first[i].normal;
+            if (!film.object_id.empty()) film.object_id[idx] = first[i].object_id;
+            if (!film.albedo.empty()) film.albedo[idx] = albedo_sum[i] * float(inv_spp);
+            if (!film.feature_normal.empty()) film.feature_normal[idx] = normal_sum[i] * float(inv_spp);
+            film.done[idx] = 1;
+        }
+    };
+
     tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
     stats.threads = arena.max_concurrency();
-    arena.execute([&] {
-        tbb::parallel_for(tbb::blocked_range<int>(0, stats.tiles_total, 1), [&](const tbb::blocked_range<int>& r) {
-            SampleCounters& local = counters.local();
-            for (int tile = r.begin(); tile != r.end(); ++tile) {
+    if (progressive) {
+        // A path tracer's pass: its blocks (in an adaptive pass those with an active pixel),
+        // each a task of its own, so that a pass's end waits for one block rather than one tile
+        // (a pass lasts tens of ms) and the last pixels an adaptive render has left (often a
+        // few tiles' worth) still spread over the threads.
+        struct Block { int bx, by, x1, y1; };
+        std::vector<Block> blocks;
+        for (int tile = 0; tile < stats.tiles_total; ++tile) {
+            const int x0 = (tile % tiles_x) * ts, y0 = (tile / tiles_x) * ts;
+            const int x1 = std::min(x0 + ts, film.width()), y1 = std::min(y0 + ts, film.height());
+            for (int by = y0; by < y1; by += 4)
+                for (int bx = x0; bx < x1; bx += 4) {
+                    bool any = false;
+                    for (int y = by; y < std::min(by + 4, y1) && !any; ++y)
+                        for (int x = bx; x < std::min(bx + 4, x1) && !any; ++x)
+                            any = !pixels || (*pixels->active)[film.pixel_index(x, y)] != 0;
+                    if (any) blocks.push_back({bx, by, x1, y1});
+                }
+        }
+        std::atomic<size_t> blocks_done{0};
+        arena.execute([&] {
+            tbb::parallel_for(size_t(0), blocks.size(), [&](size_t k) {
                 if (options.cancel && options.cancel->load(std::memory_order_relaxed)) return;
-                const int x0 = (tile % tiles_x) * ts, y0 = (tile / tiles_x) * ts;
-                const int x1 = std::min(x0 + ts, film.width()), y1 = std::min(y0 + ts, film.height());
-                // 4x4 pixel blocks, one packet per block and sample (of the active pixels only,
-                // in an adaptive pass).
-                for (int by = y0; by < y1; by += 4)
-                    for (int bx = x0; bx < x1; bx += 4) {
-                        const int bw = std::min(4, x1 - bx), bh = std::min(4, y1 - by);
-                        int px[RayPacket::kSize], py[RayPacket::kSize], first_sample[RayPacket::kSize];
-                        int n = 0;
-                        for (int i = 0; i < bw * bh; ++i) {
-                            const int x = bx + i % bw, y = by + i / bw;
-                            const size_t idx = film.pixel_index(x, y);
-                            if (pixels && !(*pixels->active)[idx]) continue;
-                            px[n] = x, py[n] = y;
-                            first_sample[n] = pixels ? (*pixels->first_sample)[idx] : samples.begin;
-                            ++n;
-                        }
-                        glm::dvec4 sum[RayPacket::kSize];  // double: thousands of path samples per pixel
-                        Vec3f albedo_sum[RayPacket::kSize], normal_sum[RayPacket::kSize];
-                        PixelSample first[RayPacket::kSize], out[RayPacket::kSize];
-                        for (int i = 0; i < n; ++i) sum[i] = glm::dvec4(0.0), albedo_sum[i] = normal_sum[i] = Vec3f(0.f);
-                        for (int s = 0; n > 0 && s < samples.end - samples.begin; ++s) {
-                            RayPacket packet;
-                            alignas(Rng) unsigned char rng_storage[RayPacket::kSize * sizeof(Rng)];
-                            Rng* rngs = reinterpret_cast<Rng*>(rng_storage);
-                            packet.count = n;
-                            for (int i = 0; i < n; ++i) {
-                                const int sample = first_sample[i] + s;
-                                Rng* rng = new (&rngs[i]) Rng(pixel_rng(fd, px[i], py[i], sample));
-                                packet.rays[i] = camera_ray(fd, camera, px[i], py[i], sample, *rng, progressive);
-                                packet.rngs[i] = rng;
-                            }
-                            integrator->trace_packet(packet, out, local);
-                            for (int i = 0; i < n; ++i) {
-                                sum[i] += glm::dvec4(out[i].rgba);
-                                if (features) albedo_sum[i] += out[i].albedo, normal_sum[i] += out[i].feature_normal;
-                                if (s == 0) first[i] = out[i];  // AOVs come from the first sample: no averaged ids
-                            }
-                        }
-                        for (int i = 0; i < n; ++i) {
-                            const int x = px[i], y = py[i];
-                            Vec4f c = Vec4f(sum[i] * inv_spp);
-                            if (composite_background) c = Vec4f(Vec3f(c) + (1.f - c.a) * palette.background, 1.f);
-                            else if (!fd.transparent) c.a = 1.f;
-                            // The film holds the working space whatever space colour was computed in.
-                            if (to_working) c = Vec4f(*to_working * Vec3f(c), c.a);
-                            const size_t idx = film.pixel_index(x, y);
-                            film.rgba[idx] = c;
-                            if (!film.depth.empty()) film.depth[idx] = first[i].depth;
-                            if (!film.normal.empty()) film.normal[idx] = first[i].normal;
-                            if (!film.object_id.empty()) film.object_id[idx] = first[i].object_id;
-                            if (!film.albedo.empty()) film.albedo[idx] = albedo_sum[i] * float(inv_spp);
-                            if (!film.feature_normal.empty()) film.feature_normal[idx] = normal_sum[i] * float(inv_spp);
-                            film.done[idx] = 1;
-                        }
-                    }
-                tiles_done.fetch_add(1, std::memory_order_relaxed);
-                progress.advance();
-            }
+                render_block(blocks[k].bx, blocks[k].by, blocks[k].x1, blocks[k].y1, counters.local());
+                blocks_done.fetch_add(1, std::memory_order_relaxed);
+            });
         });
-    });
+        const size_t done = blocks_done.load();
+        tiles_done = done == blocks.size() ? stats.tiles_total : int(double(done) / double(blocks.size()) * stats.tiles_total);
+        progress.advance(uint64_t(tiles_done.load()));
+    } else {
+        arena.execute([&] {
+            tbb::parallel_for(tbb::blocked_range<int>(0, stats.tiles_total, 1), [&](const tbb::blocked_range<int>& r) {
+                SampleCounters& local = counters.local();
+                for (int tile = r.begin(); tile != r.end(); ++tile) {
+                    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) return;
+                    const int x0 = (tile % tiles_x) * ts, y0 = (tile / tiles_x) * ts;
+                    const int x1 = std::min(x0 + ts, film.width()), y1 = std::min(y0 + ts, film.height());
+                    for (int by = y0; by < y1; by += 4)
+                        for (int bx = x0; bx < x1; bx += 4) render_block(bx, by, x1, y1, local);
+                    tiles_done.fetch_add(1, std::memory_order_relaxed);
+                    progress.advance();
+                }
+            });
+        });
+    }
     stats.tiles_done = tiles_done.load();
     stats.cancelled = stats.tiles_done < stats.tiles_total;
     for (const SampleCounters& c : counters) stats.counters.add(c);

@@ -26,8 +26,14 @@ class HalfBuffers {
 public:
     HalfBuffers(int width, int height);
     // Adds a pass's film (the mean of `spp` samples in each pixel) to half `half` (0 or 1);
-    // with `active`, only the pixels it marks took the pass.
-    void add_pass(const Film& pass, int spp, int half, const std::vector<uint8_t>* active = nullptr);
+    // with `active`, only the pixels it marks took the pass. Returns image_mean() and
+    // relative_error() after it, from the same sweep.
+    struct Estimate {
+        double image_mean = 0.0, relative_error = 0.0;
+    };
+    Estimate add_pass(const Film& pass, int spp, int half, const std::vector<uint8_t>* active = nullptr);
+    // Per pixel, as of the last add_pass: its mean (RGB averaged) and pixel_variance.
+    const std::vector<glm::dvec2>& last_pixel_stats() const { return m_stats; }
     int samples(size_t pixel) const { return m_n[0][pixel] + m_n[1][pixel]; }
     size_t pixels() const { return m_n[0].size(); }
     // The mean of every sample so far, into film.rgba, and where the film has them the mean
@@ -54,9 +60,12 @@ public:
     const std::vector<glm::dvec3>& feature_sums(int which) const { return which ? m_normal : m_albedo; }
 
 private:
+    double relative_error_of(double variance_sum, double image_mean) const;
+
     std::vector<glm::dvec4> m_sum[2];  // per half: the sum of the samples
     std::vector<int> m_n[2];           // per half: each pixel's sample count
     std::vector<glm::dvec3> m_albedo, m_normal;  // sums of the features (empty unless passes have them)
+    std::vector<glm::dvec2> m_stats;             // add_pass's per-pixel mean and variance
 };
 
 // Everything a progressive render is after its last whole pass: enough to continue it so that

@@ -13,19 +13,32 @@ HalfBuffers::HalfBuffers(int width, int height) {
     }
 }
 
-void HalfBuffers::add_pass(const Film& pass, int spp, int half, const std::vector<uint8_t>* active) {
+HalfBuffers::Estimate HalfBuffers::add_pass(const Film& pass, int spp, int half, const std::vector<uint8_t>* active) {
     std::vector<glm::dvec4>& sum = m_sum[half & 1];
     std::vector<int>& count = m_n[half & 1];
     const bool albedo = !pass.albedo.empty(), normal = !pass.feature_normal.empty();
     if (albedo && m_albedo.empty()) m_albedo.assign(sum.size(), glm::dvec3(0.0));
     if (normal && m_normal.empty()) m_normal.assign(sum.size(), glm::dvec3(0.0));
+    // One sweep adds the pass and sums the image's mean and variance (as image_mean and
+    // relative_error do, in the same order): the progressive loop reads them after every pass.
+    double value = 0.0, variance = 0.0;
+    m_stats.resize(sum.size());
     for (size_t i = 0; i < sum.size(); ++i) {
-        if (active && !(*active)[i]) continue;
-        sum[i] += glm::dvec4(pass.rgba[i]) * double(spp);
-        count[i] += spp;
-        if (albedo) m_albedo[i] += glm::dvec3(pass.albedo[i]) * double(spp);
-        if (normal) m_normal[i] += glm::dvec3(pass.feature_normal[i]) * double(spp);
+        if (!active || (*active)[i]) {
+            sum[i] += glm::dvec4(pass.rgba[i]) * double(spp);
+            count[i] += spp;
+            if (albedo) m_albedo[i] += glm::dvec3(pass.albedo[i]) * double(spp);
+            if (normal) m_normal[i] += glm::dvec3(pass.feature_normal[i]) * double(spp);
+        }
+        const glm::dvec3 m = pixel_mean(i);
+        m_stats[i] = glm::dvec2((m.x + m.y + m.z) / 3.0, pixel_variance(i));
+        value += m_stats[i].x;
+        variance += m_stats[i].y;
     }
+    Estimate e;
+    e.image_mean = value / double(std::max<size_t>(1, pixels()));
+    e.relative_error = relative_error_of(variance, e.image_mean);
+    return e;
 }
 
 void HalfBuffers::resolve(Film& film) const {
@@ -70,6 +83,10 @@ double HalfBuffers::image_mean() const {
 double HalfBuffers::relative_error(double value) const {
     double variance = 0.0;
     for (size_t i = 0; i < pixels(); ++i) variance += pixel_variance(i);  // NaN while a half is empty
+    return relative_error_of(variance, value);
+}
+
+double HalfBuffers::relative_error_of(double variance, double value) const {
     if (std::isnan(variance)) return variance;
     if (value <= 0.0) return variance > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
     return std::sqrt(variance / double(pixels())) / value;

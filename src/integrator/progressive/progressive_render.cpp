@@ -37,17 +37,26 @@ void draw(const PassReport& p, const RenderBudget& b, int max_spp, bool final) {
 }
 
 // The estimated relative error of each pixel: relative to its value, but never to less than a
-// tenth of the image's mean (a black pixel's relative error would never fall).
-std::vector<double> pixel_errors(const HalfBuffers& halves, double image_mean) {
-    const double floor = 0.1 * image_mean;
-    std::vector<double> e(halves.pixels());
-    for (size_t i = 0; i < e.size(); ++i) {
-        const glm::dvec3 m = halves.pixel_mean(i);
-        const double value = std::max((m.x + m.y + m.z) / 3.0, floor);
-        const double var = halves.pixel_variance(i);
-        e[i] = !std::isfinite(var) ? INFINITY : value > 0 ? std::sqrt(var) / value : (var == 0.0 ? 0.0 : INFINITY);
-    }
+// tenth of the image's mean (a black pixel's relative error would never fall). `stats`: each
+// pixel's mean and variance (HalfBuffers::last_pixel_stats).
+double pixel_error(const glm::dvec2& stats, double floor) {
+    const double value = std::max(stats.x, floor), var = stats.y;
+    return !std::isfinite(var) ? INFINITY : value > 0 ? std::sqrt(var) / value : (var == 0.0 ? 0.0 : INFINITY);
+}
+
+std::vector<double> pixel_errors(const std::vector<glm::dvec2>& stats, double image_mean) {
+    std::vector<double> e(stats.size());
+    for (size_t i = 0; i < e.size(); ++i) e[i] = pixel_error(stats[i], 0.1 * image_mean);
     return e;
+}
+
+std::vector<double> pixel_errors(const HalfBuffers& halves, double image_mean) {
+    std::vector<glm::dvec2> stats(halves.pixels());
+    for (size_t i = 0; i < stats.size(); ++i) {
+        const glm::dvec3 m = halves.pixel_mean(i);
+        stats[i] = glm::dvec2((m.x + m.y + m.z) / 3.0, halves.pixel_variance(i));
+    }
+    return pixel_errors(stats, image_mean);
 }
 
 // The largest error in a pixel's 3x3 neighbourhood: one pixel's few samples can agree by
@@ -65,7 +74,7 @@ double neighbourhood_error(const std::vector<double>& e, int w, int h, int x, in
 // Adaptive: stops the active pixels whose neighbourhood meets the target after min_spp
 // samples; returns how many stopped.
 size_t stop_converged(ProgressiveState& st, const RenderBudget& budget, double image_mean) {
-    const std::vector<double> e = pixel_errors(st.halves, image_mean);
+    const std::vector<double> e = pixel_errors(st.halves.last_pixel_stats(), image_mean);
     std::vector<uint8_t> stop(e.size(), 0);
     for (int y = 0; y < st.height; ++y)
         for (int x = 0; x < st.width; ++x) {
@@ -197,7 +206,7 @@ RenderStats render_progressive(const RenderScene& scene, Film& film, const Rende
             out.stopped_by = "cancel";
             break;
         }
-        halves.add_pass(target, n, pass & 1, st.adaptive ? &st.active : nullptr);
+        const HalfBuffers::Estimate estimate = halves.add_pass(target, n, pass & 1, st.adaptive ? &st.active : nullptr);
         if (pass == 0) st.aovs = film.pack_aovs();
         any_samples = true;
         st.passes = pass + 1;
@@ -206,8 +215,8 @@ RenderStats render_progressive(const RenderScene& scene, Film& film, const Rende
         r.pass = pass + 1;
         r.spp = spp + n;
         r.active = double(active_count) / double(pixels);
-        const double mean = halves.image_mean();
-        r.error = halves.relative_error(mean);
+        const double mean = estimate.image_mean;
+        r.error = estimate.relative_error;
         if (st.adaptive) {
             for (size_t i = 0; i < pixels; ++i)
                 if (st.active[i]) st.next_sample[i] += n;
