@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "voxray/core/progress.h"
+#include "voxray/integrator/progressive.h"
 #include "voxray/integrator/render.h"
 #include "voxray/scene/render_scene.h"
 
@@ -42,6 +43,23 @@ Timing median_render(const RenderScene& scene, int size, int frames, const Rende
     }
     std::sort(t.begin(), t.end(), [](const Timing& a, const Timing& b) { return a.seconds < b.seconds; });
     return t[t.size() / 2];
+}
+
+// The error estimate alone: HalfBuffers::add_pass (the sweep that adds a pass and sums the
+// image's mean and variance), timed on a film of the render's size, against a pass's time.
+void estimate_cost(int size, double pass_seconds) {
+    Film pass(size, size, AovSet{});
+    for (size_t i = 0; i < pass.rgba.size(); ++i) pass.rgba[i] = Vec4f(float(i % 7) * 0.1f, 0.2f, float(i % 3) * 0.3f, 1.f);
+    HalfBuffers halves(size, size);
+    constexpr int kRepeats = 64;
+    const auto t0 = std::chrono::steady_clock::now();
+    double sink = 0;
+    for (int k = 0; k < kRepeats; ++k) sink += halves.add_pass(pass, 4, k & 1).relative_error;
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / kRepeats;
+    std::printf("error estimate (add_pass sweep): %.3f ms a pass = %.2f %% of a pass of 4 (%.1f ms)%s\n", seconds * 1e3,
+                100 * seconds / pass_seconds, pass_seconds * 1e3, sink < 0 ? "" : "");
+    std::printf("{\"bench\":\"path\",\"case\":\"error estimate\",\"size\":%d,\"ms_per_pass\":%.4f,\"pass_ms\":%.3f,"
+                "\"fraction\":%.5f}\n", size, seconds * 1e3, pass_seconds * 1e3, seconds / pass_seconds);
 }
 
 // The fixed cost of an adaptive pass once most pixels have stopped: an adaptive render at a
@@ -109,7 +127,9 @@ void bench_scene(const char* name, const std::string& file, int size, int spp, i
     line("passes of 4 + error estimate", 1, median_render(scene, size, frames, one_thread), one_pass_1t);
     RenderOptions passes;
     passes.threads = 2;
-    line("passes of 4 + error estimate", 2, median_render(scene, size, frames, passes), one_pass_2t);
+    const Timing passes_2t = median_render(scene, size, frames, passes);
+    line("passes of 4 + error estimate", 2, passes_2t, one_pass_2t);
+    estimate_cost(size, passes_2t.seconds / double((spp + 3) / 4));
     RenderOptions adaptive = passes;
     adaptive.budget.adaptive = true;
     adaptive.budget.noise = 1e-9;     // no pixel stops: the per-pass bookkeeping of every pixel
