@@ -27,12 +27,13 @@ float fresnel_dielectric(float cos_i, float eta, float* cos_t_out) {
     return 0.5f * (r_s * r_s + r_p * r_p);
 }
 
-Vec3f fresnel_conductor(float cos_i, const Vec3f& eta, const Vec3f& k) {
+template <class Colour>
+Colour fresnel_conductor(float cos_i, const Colour& eta, const Colour& k) {
     using C = std::complex<float>;
     cos_i = std::clamp(cos_i, 0.f, 1.f);
     const float sin2_i = 1.f - cos_i * cos_i;
-    Vec3f r;
-    for (int c = 0; c < 3; ++c) {
+    Colour r;
+    for (int c = 0; c < Colour::length(); ++c) {
         const C n(eta[c], k[c]);
         // Complex Snell: sin_t = sin_i / n, so cos_t = sqrt(1 - sin_i^2 / n^2) (principal root).
         const C cos_t = std::sqrt(C(1.f) - sin2_i / (n * n));
@@ -42,6 +43,8 @@ Vec3f fresnel_conductor(float cos_i, const Vec3f& eta, const Vec3f& k) {
     }
     return r;
 }
+template Vec3f fresnel_conductor(float, const Vec3f&, const Vec3f&);
+template Vec4f fresnel_conductor(float, const Vec4f&, const Vec4f&);
 
 float fresnel_hemispherical(float eta) {
     // Composite Simpson over mu in [0, 1]. From the rarer side (eta >= 1) the integrand is

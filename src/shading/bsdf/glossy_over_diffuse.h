@@ -14,10 +14,10 @@ namespace voxray {
 
 // `o` is wo turned to the upper hemisphere; `below` says whether it was turned, and the sampled
 // direction is turned back with it. eval(o, i) returns the BSDF's BsdfEval for the turned pair.
-template <class Eval>
-BsdfSample sample_glossy_over_diffuse(const Vec3f& o, bool below, float u_lobe, Vec2f u, float p_s,
-                                      const Vec3f& smooth_reflectance, const GgxDistribution& distrib, Eval&& eval) {
-    BsdfSample s;
+template <class C, class Eval>
+BsdfSampleT<C> sample_glossy_over_diffuse(const Vec3f& o, bool below, float u_lobe, Vec2f u, float p_s,
+                                          const C& smooth_reflectance, const GgxDistribution& distrib, Eval&& eval) {
+    BsdfSampleT<C> s;
     if (u_lobe < p_s && distrib.effectively_smooth()) {
         s.wi = reflect_z(o);
         s.weight = smooth_reflectance / p_s;
@@ -35,7 +35,7 @@ BsdfSample sample_glossy_over_diffuse(const Vec3f& o, bool below, float u_lobe, 
             s.lobe = BsdfLobe::reflection | BsdfLobe::diffuse;
         }
         if (!(i.z > 0.f)) return {};
-        const BsdfEval e = eval(o, i);
+        const BsdfEvalT<C> e = eval(o, i);
         if (!(e.pdf > 0.f) || std::isinf(e.pdf)) return {};
         s.wi = i;
         s.weight = e.f_cos / e.pdf;

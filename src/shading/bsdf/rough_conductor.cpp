@@ -6,24 +6,27 @@
 
 namespace voxray {
 
-Vec3f ConductorFresnel::operator()(float cos_i) const {
+template <class C>
+C ConductorFresnelT<C>::operator()(float cos_i) const {
     return m_complex ? fresnel_conductor(cos_i, m_eta, m_k) : fresnel_schlick(m_f0, cos_i);
 }
 
-BsdfEval RoughConductor::eval(const Vec3f& wo, const Vec3f& wi, TransportMode) const {
+template <class C>
+BsdfEvalT<C> RoughConductorT<C>::eval(const Vec3f& wo, const Vec3f& wi, TransportMode) const {
     if (is_delta() || grazing(wo) || !same_hemisphere(wo, wi)) return {};
     const Vec3f o = wo.z < 0.f ? flip_z(wo) : wo;
     const Vec3f i = wo.z < 0.f ? flip_z(wi) : wi;
     const Vec3f m = glm::normalize(o + i);  // both above the surface: never zero
     const float d = m_distrib.d(m);
     const float inv_4cos_o = 1.f / (4.f * o.z);
-    BsdfEval e;
+    BsdfEvalT<C> e;
     e.f_cos = m_fresnel(glm::dot(o, m)) * (d * m_distrib.g2(o, i) * inv_4cos_o);
     e.pdf = m_distrib.g1(o) * d * inv_4cos_o;  // D_o(m) / (4 o.m): the o.m cancel
     return e;
 }
 
-float RoughConductor::pdf(const Vec3f& wo, const Vec3f& wi) const {
+template <class C>
+float RoughConductorT<C>::pdf(const Vec3f& wo, const Vec3f& wi) const {
     if (is_delta() || grazing(wo) || !same_hemisphere(wo, wi)) return 0.f;
     const Vec3f o = wo.z < 0.f ? flip_z(wo) : wo;
     const Vec3f i = wo.z < 0.f ? flip_z(wi) : wi;
@@ -31,11 +34,12 @@ float RoughConductor::pdf(const Vec3f& wo, const Vec3f& wi) const {
     return m_distrib.g1(o) * m_distrib.d(m) / (4.f * o.z);
 }
 
-BsdfSample RoughConductor::sample(const Vec3f& wo, float, Vec2f u, TransportMode) const {
+template <class C>
+BsdfSampleT<C> RoughConductorT<C>::sample(const Vec3f& wo, float, Vec2f u, TransportMode) const {
     if (grazing(wo)) return {};
     const bool below = wo.z < 0.f;
     const Vec3f o = below ? flip_z(wo) : wo;
-    BsdfSample s;
+    BsdfSampleT<C> s;
     if (is_delta()) {
         s.wi = reflect_z(o);
         s.weight = m_fresnel(o.z);
@@ -57,5 +61,10 @@ BsdfSample RoughConductor::sample(const Vec3f& wo, float, Vec2f u, TransportMode
     if (below) s.wi = flip_z(s.wi);
     return s;
 }
+
+template class ConductorFresnelT<Vec3f>;
+template class ConductorFresnelT<Vec4f>;
+template class RoughConductorT<Vec3f>;
+template class RoughConductorT<Vec4f>;
 
 }  // namespace voxray

@@ -7,20 +7,21 @@
 
 namespace voxray {
 
-BsdfEval RoughDielectric::eval(const Vec3f& wo, const Vec3f& wi, TransportMode mode) const {
+template <class C>
+BsdfEvalT<C> RoughDielectricT<C>::eval(const Vec3f& wo, const Vec3f& wi, TransportMode mode) const {
     if (is_delta() || grazing(wo) || wi.z == 0.f) return {};
     const bool inside = wo.z < 0.f;
     const float eta = inside ? 1.f / m_eta : m_eta;
     const Vec3f o = inside ? flip_z(wo) : wo;
     const Vec3f i = inside ? flip_z(wi) : wi;
     const float g1_o = m_distrib.g1(o);
-    BsdfEval e;
+    BsdfEvalT<C> e;
     if (i.z > 0.f) {
         const Vec3f m = glm::normalize(o + i);
         const float f = fresnel_dielectric(glm::dot(o, m), eta);
         const float d = m_distrib.d(m);
         const float inv_4cos_o = 1.f / (4.f * o.z);
-        e.f_cos = Vec3f(f * d * m_distrib.g2(o, i) * inv_4cos_o);
+        e.f_cos = C(f * d * m_distrib.g2(o, i) * inv_4cos_o);
         e.pdf = f * g1_o * d * inv_4cos_o;
         return e;
     }
@@ -41,9 +42,10 @@ BsdfEval RoughDielectric::eval(const Vec3f& wo, const Vec3f& wi, TransportMode m
     return e;
 }
 
-BsdfSample RoughDielectric::sample_smooth(const Vec3f& o, float eta, float u_lobe, TransportMode mode) const {
+template <class C>
+BsdfSampleT<C> RoughDielectricT<C>::sample_smooth(const Vec3f& o, float eta, float u_lobe, TransportMode mode) const {
     const float radiance_scale = mode == TransportMode::radiance ? 1.f / (eta * eta) : 1.f;
-    BsdfSample s;
+    BsdfSampleT<C> s;
     if (index_matched()) {
         s.wi = -o;
         s.weight = m_tint * radiance_scale;
@@ -56,7 +58,7 @@ BsdfSample RoughDielectric::sample_smooth(const Vec3f& o, float eta, float u_lob
     const float f = fresnel_dielectric(o.z, eta, &cos_t);
     if (u_lobe < f) {
         s.wi = reflect_z(o);
-        s.weight = Vec3f(1.f);  // F / F
+        s.weight = C(1.f);  // F / F
         s.pdf = f;
         s.lobe = BsdfLobe::reflection | BsdfLobe::specular;
     } else {
@@ -69,12 +71,13 @@ BsdfSample RoughDielectric::sample_smooth(const Vec3f& o, float eta, float u_lob
     return s;
 }
 
-BsdfSample RoughDielectric::sample(const Vec3f& wo, float u_lobe, Vec2f u, TransportMode mode) const {
+template <class C>
+BsdfSampleT<C> RoughDielectricT<C>::sample(const Vec3f& wo, float u_lobe, Vec2f u, TransportMode mode) const {
     if (grazing(wo)) return {};
     const bool inside = wo.z < 0.f;
     const float eta = inside ? 1.f / m_eta : m_eta;
     const Vec3f o = inside ? flip_z(wo) : wo;
-    BsdfSample s;
+    BsdfSampleT<C> s;
     if (is_delta()) {
         s = sample_smooth(o, eta, u_lobe, mode);
     } else {
@@ -90,7 +93,7 @@ BsdfSample RoughDielectric::sample(const Vec3f& wo, float u_lobe, Vec2f u, Trans
             if (!(i.z > 0.f)) return {};
             s.wi = i;
             s.pdf = f * g1_o * d / (4.f * o.z);
-            s.weight = Vec3f(m_distrib.g2(o, i) / g1_o);
+            s.weight = C(m_distrib.g2(o, i) / g1_o);
             s.lobe = BsdfLobe::reflection | BsdfLobe::glossy;
         } else {
             const Vec3f i = -o / eta + (cos_om / eta - cos_t) * m;  // Snell through m
@@ -109,5 +112,8 @@ BsdfSample RoughDielectric::sample(const Vec3f& wo, float u_lobe, Vec2f u, Trans
     if (inside) s.wi = flip_z(s.wi);
     return s;
 }
+
+template class RoughDielectricT<Vec3f>;
+template class RoughDielectricT<Vec4f>;
 
 }  // namespace voxray

@@ -22,8 +22,10 @@
 // dielectric's refraction differs: radiance carries 1/eta^2). A direction in the surface plane
 // (z = 0, or |wo.z| < kMinCosTheta) gives zero or an invalid sample, never a NaN.
 //
-// To add a BSDF: its header beside this one, a line in the variant, a case in the tests'
-// list (tests/unit/bsdf/bsdf_cases.h) and docs/bsdf.md.
+// Every BSDF is a template on the colour C a path carries (bsdf_types.h): Vec3f, under the
+// plain names, for RGB and three-wavelength paths; Vec4f for four wavelengths. To add a BSDF:
+// its header beside this one (a template on C, instantiated for both in its .cpp), a line in
+// the variant, a case in the tests' list (tests/unit/bsdf/bsdf_cases.h) and docs/bsdf.md.
 #pragma once
 
 #include <variant>
@@ -37,17 +39,18 @@
 
 namespace voxray {
 
-class Bsdf {
+template <class C>
+class BsdfT {
 public:
-    using Variant = std::variant<Lambertian, RoughConductor, RoughDielectric, RoughPlastic, DiffuseSpecular>;
+    using Variant = std::variant<LambertianT<C>, RoughConductorT<C>, RoughDielectricT<C>, RoughPlasticT<C>, DiffuseSpecularT<C>>;
 
-    Bsdf() = default;  // a grey Lambertian
-    template <class B> Bsdf(B bsdf) : m_impl(std::move(bsdf)) {}
+    BsdfT() = default;  // a grey Lambertian
+    template <class B> BsdfT(B bsdf) : m_impl(std::move(bsdf)) {}
 
-    BsdfEval eval(const Vec3f& wo, const Vec3f& wi, TransportMode mode = TransportMode::radiance) const {
+    BsdfEvalT<C> eval(const Vec3f& wo, const Vec3f& wi, TransportMode mode = TransportMode::radiance) const {
         return std::visit([&](const auto& b) { return b.eval(wo, wi, mode); }, m_impl);
     }
-    BsdfSample sample(const Vec3f& wo, float u_lobe, Vec2f u, TransportMode mode = TransportMode::radiance) const {
+    BsdfSampleT<C> sample(const Vec3f& wo, float u_lobe, Vec2f u, TransportMode mode = TransportMode::radiance) const {
         return std::visit([&](const auto& b) { return b.sample(wo, u_lobe, u, mode); }, m_impl);
     }
     float pdf(const Vec3f& wo, const Vec3f& wi) const {
@@ -59,7 +62,7 @@ public:
     bool is_delta() const {
         return std::visit([](const auto& b) { return b.is_delta(); }, m_impl);
     }
-    Vec3f albedo() const {
+    C albedo() const {
         return std::visit([](const auto& b) { return b.albedo(); }, m_impl);
     }
     const Variant& variant() const { return m_impl; }
@@ -67,5 +70,6 @@ public:
 private:
     Variant m_impl;
 };
+using Bsdf = BsdfT<Vec3f>;
 
 }  // namespace voxray

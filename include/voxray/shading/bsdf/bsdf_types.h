@@ -34,24 +34,32 @@ constexpr uint32_t specular = 1u << 4;
 
 // eval(): f_cos = f(wo, wi) |cos theta_i| (the cosine included, as Mitsuba does) and the
 // solid-angle density with which sample() produces wi (delta lobes excluded: their eval is 0).
-struct BsdfEval {
-    Vec3f f_cos{0.f};
+//
+// The colour C a path carries is Vec3f (RGB, or three wavelengths) or Vec4f (four wavelengths:
+// spectral paths, Wilkie et al.'s hero and three companions); every BSDF is a template on it,
+// its Vec3f instantiation under the plain name (BsdfEval, Lambertian, ...).
+template <class C>
+struct BsdfEvalT {
+    C f_cos{0.f};
     float pdf = 0.f;
 };
+using BsdfEval = BsdfEvalT<Vec3f>;
 
 // sample(): weight = f |cos theta_i| / pdf. For a delta lobe, weight = its reflectance or
 // transmittance / the probability of choosing it, and pdf = that probability. eta is the
 // relative index crossed (eta_t / eta_i for a refraction, 1 otherwise). pdf = 0 and weight 0
 // mark an invalid sample (the path ends).
-struct BsdfSample {
+template <class C>
+struct BsdfSampleT {
     Vec3f wi{0.f, 0.f, 1.f};
-    Vec3f weight{0.f};
+    C weight{0.f};
     float pdf = 0.f;
     uint32_t lobe = BsdfLobe::none;
     float eta = 1.f;
     bool valid() const { return pdf > 0.f; }
     bool is_delta() const { return (lobe & BsdfLobe::specular) != 0; }
 };
+using BsdfSample = BsdfSampleT<Vec3f>;
 
 // Below this GGX alpha a lobe is treated as a perfect mirror or refractor: the microfacet
 // density would be too sharp for float (D peaks at 1/(pi alpha^2)) and sampling it is pointless.
@@ -98,5 +106,6 @@ inline bool refract(const Vec3f& w, const Vec3f& m, float eta, Vec3f& wt) {
 
 // Average of a colour, the weight lobe selection uses (the lobes' albedos are colours).
 inline float average(const Vec3f& c) { return (c.x + c.y + c.z) * (1.f / 3.f); }
+inline float average(const Vec4f& c) { return (c.x + c.y + c.z + c.w) * 0.25f; }
 
 }  // namespace voxray

@@ -26,13 +26,14 @@
 
 namespace voxray {
 
-class DiffuseSpecular {
+template <class C>
+class DiffuseSpecularT {
 public:
-    DiffuseSpecular(const Vec3f& diffuse, const Vec3f& f0, float alpha)
-        : m_diffuse(glm::max(diffuse, Vec3f(0.f))), m_f0(glm::clamp(f0, Vec3f(0.f), Vec3f(1.f))), m_distrib(alpha) {}
+    DiffuseSpecularT(const C& diffuse, const C& f0, float alpha)
+        : m_diffuse(glm::max(diffuse, C(0.f))), m_f0(glm::clamp(f0, C(0.f), C(1.f))), m_distrib(alpha) {}
 
-    BsdfEval eval(const Vec3f& wo, const Vec3f& wi, TransportMode mode = TransportMode::radiance) const;
-    BsdfSample sample(const Vec3f& wo, float u_lobe, Vec2f u, TransportMode mode = TransportMode::radiance) const;
+    BsdfEvalT<C> eval(const Vec3f& wo, const Vec3f& wi, TransportMode mode = TransportMode::radiance) const;
+    BsdfSampleT<C> sample(const Vec3f& wo, float u_lobe, Vec2f u, TransportMode mode = TransportMode::radiance) const;
     float pdf(const Vec3f& wo, const Vec3f& wi) const { return eval(wo, wi).pdf; }
 
     uint32_t lobes() const {
@@ -40,10 +41,10 @@ public:
                (m_distrib.effectively_smooth() ? BsdfLobe::specular : BsdfLobe::glossy);
     }
     bool is_delta() const { return false; }
-    Vec3f albedo() const { return glm::min(m_diffuse + m_f0, Vec3f(1.f)); }
+    C albedo() const { return glm::min(m_diffuse + m_f0, C(1.f)); }
 
-    const Vec3f& diffuse() const { return m_diffuse; }
-    const Vec3f& f0() const { return m_f0; }
+    const C& diffuse() const { return m_diffuse; }
+    const C& f0() const { return m_f0; }
     float alpha() const { return m_distrib.alpha(); }
 
     // 1 - (1 - cos)^5: the Schlick transmittance over 1 - F0, the diffuse lobe's weight per side.
@@ -55,8 +56,9 @@ public:
 private:
     float specular_probability(float cos_o) const;
 
-    Vec3f m_diffuse, m_f0;
+    C m_diffuse, m_f0;
     GgxDistribution m_distrib;
 };
+using DiffuseSpecular = DiffuseSpecularT<Vec3f>;
 
 }  // namespace voxray

@@ -19,13 +19,15 @@ float fresnel_dielectric(float cos_i, float eta, float* cos_t = nullptr);
 // Unpolarised reflectance of a conductor with complex index eta + i k (relative to the outside
 // medium), per channel. Exact: r_s, r_p from the complex Snell cosine. cos_i is clamped to
 // [0, 1]. At normal incidence it is ((n-1)^2 + k^2) / ((n+1)^2 + k^2).
-Vec3f fresnel_conductor(float cos_i, const Vec3f& eta, const Vec3f& k);
+template <class C>
+C fresnel_conductor(float cos_i, const C& eta, const C& k);
 
 // Schlick's approximation F0 + (1 - F0)(1 - cos)^5, the ray caster's and glTF's form.
-inline Vec3f fresnel_schlick(const Vec3f& f0, float cos_i) {
+template <class C>
+inline C fresnel_schlick(const C& f0, float cos_i) {
     const float m = std::clamp(1.f - cos_i, 0.f, 1.f);
     const float m2 = m * m;
-    return f0 + (Vec3f(1.f) - f0) * (m2 * m2 * m);
+    return f0 + (C(1.f) - f0) * (m2 * m2 * m);
 }
 
 // The cosine-weighted hemispherical average of the dielectric reflectance seen from the side

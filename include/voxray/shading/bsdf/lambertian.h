@@ -8,17 +8,18 @@
 
 namespace voxray {
 
-class Lambertian {
+template <class C>
+class LambertianT {
 public:
-    explicit Lambertian(const Vec3f& albedo = Vec3f(0.5f)) : m_albedo(albedo) {}
+    explicit LambertianT(const C& albedo = C(0.5f)) : m_albedo(albedo) {}
 
-    BsdfEval eval(const Vec3f& wo, const Vec3f& wi, TransportMode = TransportMode::radiance) const {
+    BsdfEvalT<C> eval(const Vec3f& wo, const Vec3f& wi, TransportMode = TransportMode::radiance) const {
         if (!same_hemisphere(wo, wi)) return {};
         const float c = std::abs(wi.z);
         return {m_albedo * (c * kInvPiF), c * kInvPiF};
     }
 
-    BsdfSample sample(const Vec3f& wo, float, Vec2f u, TransportMode = TransportMode::radiance) const {
+    BsdfSampleT<C> sample(const Vec3f& wo, float, Vec2f u, TransportMode = TransportMode::radiance) const {
         if (wo.z == 0.f) return {};
         Vec3f wi = sample_cosine_hemisphere(u);
         if (!(wi.z > 0.f)) return {};  // the disk's rim maps to z = 0
@@ -33,10 +34,11 @@ public:
 
     uint32_t lobes() const { return BsdfLobe::reflection | BsdfLobe::diffuse; }
     bool is_delta() const { return false; }
-    Vec3f albedo() const { return m_albedo; }
+    C albedo() const { return m_albedo; }
 
 private:
-    Vec3f m_albedo;
+    C m_albedo;
 };
+using Lambertian = LambertianT<Vec3f>;
 
 }  // namespace voxray

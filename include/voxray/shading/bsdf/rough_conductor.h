@@ -16,53 +16,57 @@
 namespace voxray {
 
 // The conductor's Fresnel term: one of the two forms, chosen at creation.
-class ConductorFresnel {
+template <class C>
+class ConductorFresnelT {
 public:
-    static ConductorFresnel schlick(const Vec3f& f0) {
-        ConductorFresnel f;
+    static ConductorFresnelT schlick(const C& f0) {
+        ConductorFresnelT f;
         f.m_f0 = f0;
         return f;
     }
     // eta + i k relative to the outside medium (air: the named metals' values as they are).
-    static ConductorFresnel complex_ior(const Vec3f& eta, const Vec3f& k) {
-        ConductorFresnel f;
+    static ConductorFresnelT complex_ior(const C& eta, const C& k) {
+        ConductorFresnelT f;
         f.m_complex = true;
         f.m_eta = eta;
         f.m_k = k;
         return f;
     }
 
-    Vec3f operator()(float cos_i) const;
+    C operator()(float cos_i) const;
     bool is_complex() const { return m_complex; }
-    const Vec3f& f0() const { return m_f0; }   // Schlick
-    const Vec3f& eta() const { return m_eta; } // complex
-    const Vec3f& k() const { return m_k; }
+    const C& f0() const { return m_f0; }   // Schlick
+    const C& eta() const { return m_eta; } // complex
+    const C& k() const { return m_k; }
 
 private:
     bool m_complex = false;
-    Vec3f m_f0{1.f}, m_eta{1.f}, m_k{0.f};
+    C m_f0{1.f}, m_eta{1.f}, m_k{0.f};
 };
+using ConductorFresnel = ConductorFresnelT<Vec3f>;
 
-class RoughConductor {
+template <class C>
+class RoughConductorT {
 public:
-    RoughConductor(float alpha, const ConductorFresnel& fresnel) : m_distrib(alpha), m_fresnel(fresnel) {}
+    RoughConductorT(float alpha, const ConductorFresnelT<C>& fresnel) : m_distrib(alpha), m_fresnel(fresnel) {}
 
-    BsdfEval eval(const Vec3f& wo, const Vec3f& wi, TransportMode mode = TransportMode::radiance) const;
-    BsdfSample sample(const Vec3f& wo, float u_lobe, Vec2f u, TransportMode mode = TransportMode::radiance) const;
+    BsdfEvalT<C> eval(const Vec3f& wo, const Vec3f& wi, TransportMode mode = TransportMode::radiance) const;
+    BsdfSampleT<C> sample(const Vec3f& wo, float u_lobe, Vec2f u, TransportMode mode = TransportMode::radiance) const;
     float pdf(const Vec3f& wo, const Vec3f& wi) const;
 
     uint32_t lobes() const {
         return BsdfLobe::reflection | (is_delta() ? BsdfLobe::specular : BsdfLobe::glossy);
     }
     bool is_delta() const { return m_distrib.effectively_smooth(); }
-    Vec3f albedo() const { return m_fresnel(1.f); }  // the normal-incidence reflectance
+    C albedo() const { return m_fresnel(1.f); }  // the normal-incidence reflectance
 
     float alpha() const { return m_distrib.alpha(); }
-    const ConductorFresnel& fresnel() const { return m_fresnel; }
+    const ConductorFresnelT<C>& fresnel() const { return m_fresnel; }
 
 private:
     GgxDistribution m_distrib;
-    ConductorFresnel m_fresnel;
+    ConductorFresnelT<C> m_fresnel;
 };
+using RoughConductor = RoughConductorT<Vec3f>;
 
 }  // namespace voxray

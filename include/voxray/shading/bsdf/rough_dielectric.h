@@ -30,13 +30,14 @@
 
 namespace voxray {
 
-class RoughDielectric {
+template <class C>
+class RoughDielectricT {
 public:
-    RoughDielectric(float eta, float alpha, const Vec3f& tint = Vec3f(1.f))
+    RoughDielectricT(float eta, float alpha, const C& tint = C(1.f))
         : m_eta(eta > 0.f ? eta : 1.f), m_distrib(alpha), m_tint(tint) {}
 
-    BsdfEval eval(const Vec3f& wo, const Vec3f& wi, TransportMode mode = TransportMode::radiance) const;
-    BsdfSample sample(const Vec3f& wo, float u_lobe, Vec2f u, TransportMode mode = TransportMode::radiance) const;
+    BsdfEvalT<C> eval(const Vec3f& wo, const Vec3f& wi, TransportMode mode = TransportMode::radiance) const;
+    BsdfSampleT<C> sample(const Vec3f& wo, float u_lobe, Vec2f u, TransportMode mode = TransportMode::radiance) const;
     float pdf(const Vec3f& wo, const Vec3f& wi) const { return eval(wo, wi).pdf; }
 
     uint32_t lobes() const {
@@ -45,19 +46,20 @@ public:
                (is_delta() ? BsdfLobe::specular : BsdfLobe::glossy);
     }
     bool is_delta() const { return index_matched() || m_distrib.effectively_smooth(); }
-    Vec3f albedo() const { return m_tint; }
+    C albedo() const { return m_tint; }
 
     float eta() const { return m_eta; }
     float alpha() const { return m_distrib.alpha(); }
-    const Vec3f& tint() const { return m_tint; }
+    const C& tint() const { return m_tint; }
     bool index_matched() const { return std::abs(m_eta - 1.f) < kIndexMatched; }
 
 private:
-    BsdfSample sample_smooth(const Vec3f& o, float eta, float u_lobe, TransportMode mode) const;
+    BsdfSampleT<C> sample_smooth(const Vec3f& o, float eta, float u_lobe, TransportMode mode) const;
 
     float m_eta;
     GgxDistribution m_distrib;
-    Vec3f m_tint;
+    C m_tint;
 };
+using RoughDielectric = RoughDielectricT<Vec3f>;
 
 }  // namespace voxray

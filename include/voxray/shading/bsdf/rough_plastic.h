@@ -25,12 +25,13 @@
 
 namespace voxray {
 
-class RoughPlastic {
+template <class C>
+class RoughPlasticT {
 public:
-    RoughPlastic(const Vec3f& diffuse, float eta, float alpha);
+    RoughPlasticT(const C& diffuse, float eta, float alpha);
 
-    BsdfEval eval(const Vec3f& wo, const Vec3f& wi, TransportMode mode = TransportMode::radiance) const;
-    BsdfSample sample(const Vec3f& wo, float u_lobe, Vec2f u, TransportMode mode = TransportMode::radiance) const;
+    BsdfEvalT<C> eval(const Vec3f& wo, const Vec3f& wi, TransportMode mode = TransportMode::radiance) const;
+    BsdfSampleT<C> sample(const Vec3f& wo, float u_lobe, Vec2f u, TransportMode mode = TransportMode::radiance) const;
     float pdf(const Vec3f& wo, const Vec3f& wi) const { return eval(wo, wi).pdf; }
 
     uint32_t lobes() const {
@@ -38,9 +39,9 @@ public:
                (m_distrib.effectively_smooth() ? BsdfLobe::specular : BsdfLobe::glossy);
     }
     bool is_delta() const { return false; }  // the base is always diffuse
-    Vec3f albedo() const { return m_diffuse; }
+    C albedo() const { return m_diffuse; }
 
-    const Vec3f& diffuse() const { return m_diffuse; }
+    const C& diffuse() const { return m_diffuse; }
     float eta() const { return m_eta; }
     float alpha() const { return m_distrib.alpha(); }
     float internal_reflectance() const { return m_f_int; }
@@ -50,12 +51,13 @@ private:
     // coating reflectance is f_o.
     float specular_probability(float f_o) const;
 
-    Vec3f m_diffuse;
+    C m_diffuse;
     float m_eta;
     GgxDistribution m_distrib;
     float m_f_int;            // F_int(eta)
-    Vec3f m_diffuse_scale;    // rho / (pi eta^2 (1 - rho F_int))
+    C m_diffuse_scale;        // rho / (pi eta^2 (1 - rho F_int))
     float m_diffuse_weight;   // mean of rho (1 - F_int) / (1 - rho F_int): the albedo over 1 - F(cos o)
 };
+using RoughPlastic = RoughPlasticT<Vec3f>;
 
 }  // namespace voxray
