@@ -21,33 +21,48 @@
 
 #include <array>
 #include <optional>
+#include <type_traits>
+#include <utility>
 
 #include "voxray/shading/bsdf/rough_dielectric.h"
 #include "voxray/shading/surface_material.h"
 
 namespace voxray {
 
-// The three channels' dielectric lobes of a glass that disperses in this pass.
-class DispersiveGlass {
+// Each channel's dielectric lobe of a glass that disperses in this pass (C: three channels,
+// or four).
+template <class C>
+class DispersiveGlassT {
 public:
-    static std::optional<DispersiveGlass> of(const SurfaceMaterial& m) {
-        const Vec3f& n = m.channel_ior;
-        if (m.model != SurfaceModel::dielectric || !(n.x > 0.f) || (n.x == n.y && n.x == n.z)) return std::nullopt;
+    static constexpr int kLanes = C::length();
+
+    // The glass of material m whose channels have the indices n and the tint `tint`; none if it
+    // does not disperse in this pass (no index given, or the same in every channel).
+    static std::optional<DispersiveGlassT> of(const SurfaceMaterial& m, const C& n, const C& tint) {
+        if (m.model != SurfaceModel::dielectric || !(n[0] > 0.f)) return std::nullopt;
+        bool same = true;
+        for (int k = 1; k < kLanes; ++k) same = same && n[k] == n[0];
+        if (same) return std::nullopt;
         const float r = std::clamp(m.roughness, 0.f, 1.f);
-        return DispersiveGlass(n, r * r, m.color);
+        return DispersiveGlassT(n, r * r, tint);
+    }
+    static std::optional<DispersiveGlassT> of(const SurfaceMaterial& m)
+        requires std::is_same_v<C, Vec3f>
+    {
+        return of(m, m.channel_ior, m.color);
     }
 
-    const RoughDielectric& hero() const { return m_lobe[0]; }
+    const RoughDielectricT<C>& hero() const { return m_lobe[0]; }
     bool is_delta() const { return m_lobe[0].is_delta(); }
 
     // Channel k's f cos from lobe k, and each lobe's density of wi.
     struct Eval {
-        Vec3f f_cos{0.f}, pdf{0.f};
+        C f_cos{0.f}, pdf{0.f};
     };
     Eval eval(const Vec3f& wo, const Vec3f& wi) const {
         Eval e;
-        for (int k = 0; k < 3; ++k) {
-            const BsdfEval ek = m_lobe[size_t(k)].eval(wo, wi);
+        for (int k = 0; k < kLanes; ++k) {
+            const BsdfEvalT<C> ek = m_lobe[size_t(k)].eval(wo, wi);
             e.f_cos[k] = ek.f_cos[k];
             e.pdf[k] = ek.pdf;
         }
@@ -55,16 +70,27 @@ public:
     }
 
 private:
-    DispersiveGlass(const Vec3f& n, float alpha, const Vec3f& tint)
-        : m_lobe{RoughDielectric(n.x, alpha, tint), RoughDielectric(n.y, alpha, tint), RoughDielectric(n.z, alpha, tint)} {}
-    std::array<RoughDielectric, 3> m_lobe;
+    DispersiveGlassT(const C& n, float alpha, const C& tint)
+        : m_lobe(lobes(n, alpha, tint, std::make_index_sequence<size_t(kLanes)>())) {}
+    template <size_t... K>
+    static std::array<RoughDielectricT<C>, kLanes> lobes(const C& n, float alpha, const C& tint, std::index_sequence<K...>) {
+        return {RoughDielectricT<C>(n[int(K)], alpha, tint)...};
+    }
+    std::array<RoughDielectricT<C>, kLanes> m_lobe;
 };
+using DispersiveGlass = DispersiveGlassT<Vec3f>;
 
-inline float ratio_sum(const Vec3f& r) { return r.x + r.y + r.z; }
+template <class C>
+inline float ratio_sum(const C& r) {
+    float sum = 0.f;
+    for (int k = 0; k < C::length(); ++k) sum += r[k];
+    return sum;
+}
 
-// The light connection's weight at a rough dispersive glass, relative to the 3 / sum(r) the
-// throughput holds: the balance heuristic over {light, BSDF} x the three heroes.
-inline float glass_light_weight(const Vec3f& r, const Vec3f& bsdf_pdf, float light_pdf) {
+// The light connection's weight at a rough dispersive glass, relative to the C / sum(r) the
+// throughput holds: the balance heuristic over {light, BSDF} x the heroes.
+template <class C>
+inline float glass_light_weight(const C& r, const C& bsdf_pdf, float light_pdf) {
     const float denom = ratio_sum(r) + glm::dot(r, bsdf_pdf) / light_pdf;
     return denom > 0.f ? ratio_sum(r) / denom : 0.f;
 }
@@ -76,16 +102,25 @@ inline float glass_emission_weight(float sum_after, float sum_before, float hero
     return denom > 0.f ? sum_after / denom : 0.f;
 }
 
-// The throughput and ratios after the hero lobe's sample bs at a dispersive glass (local wo).
-inline void disperse(const DispersiveGlass& glass, const Vec3f& wo, const BsdfSample& bs, Vec3f& beta, Vec3f& r) {
+// The throughput and ratios after the hero lobe's sample bs at a dispersive glass (local wo):
+// a smooth glass ends the companions (the hero carries them all), a rough one weighs each
+// companion's f and density at the hero's direction.
+template <class C>
+inline void disperse(const DispersiveGlassT<C>& glass, const Vec3f& wo, const BsdfSampleT<C>& bs, C& beta, C& r) {
     const float before = ratio_sum(r);
     if (bs.is_delta()) {
-        beta = Vec3f(beta.x * bs.weight.x, 0.f, 0.f);
-        r = Vec3f(r.x, 0.f, 0.f);
+        const float hero_beta = beta[0] * bs.weight[0], hero_r = r[0];
+        beta = C(0.f);
+        r = C(0.f);
+        beta[0] = hero_beta;
+        r[0] = hero_r;
     } else {
-        const DispersiveGlass::Eval e = glass.eval(wo, bs.wi);
-        beta = Vec3f(beta.x * bs.weight.x, beta.y * e.f_cos.y / bs.pdf, beta.z * e.f_cos.z / bs.pdf);
-        r = Vec3f(r.x, r.y * e.pdf.y / bs.pdf, r.z * e.pdf.z / bs.pdf);
+        const typename DispersiveGlassT<C>::Eval e = glass.eval(wo, bs.wi);
+        beta[0] *= bs.weight[0];
+        for (int k = 1; k < C::length(); ++k) {
+            beta[k] *= e.f_cos[k] / bs.pdf;
+            r[k] *= e.pdf[k] / bs.pdf;
+        }
     }
     beta *= before / ratio_sum(r);
 }

@@ -27,11 +27,16 @@ namespace voxray {
 // Throws voxray::Error for a conductor whose metal name conductor_ior does not know (the scene
 // parser rejects those first, with a did-you-mean).
 Bsdf make_surface_bsdf(const SurfaceMaterial& m, const Vec3f& color);
+// The same in C lanes: `color` in place of m.color, and a named metal's complex index per lane
+// (eta, k; read only for a conductor with m.metal set).
+template <class C>
+BsdfT<C> make_surface_bsdf(const SurfaceMaterial& m, const C& color, const C& metal_eta, const C& metal_k);
 
 // GGX alpha standing in for a Blinn-Phong exponent: sqrt(2 / (shininess + 2)).
 float blinn_phong_alpha(float shininess);
 
 // DiffuseSpecular with rho_d and F0 scaled down together where rho_d + F0 > 1 in a channel.
-DiffuseSpecular make_diffuse_specular(const Vec3f& diffuse, const Vec3f& f0, float alpha);
+template <class C>
+DiffuseSpecularT<C> make_diffuse_specular(const C& diffuse, const C& f0, float alpha);
 
 }  // namespace voxray
