@@ -72,6 +72,19 @@ private:
 // the result equals, bit for bit, one run to the same samples (the random numbers are keyed by
 // pixel and sample index, and the sums are kept in double). integrator/progressive/
 // resume_file.h writes it into the render's EXR and reads it back.
+// Spectral paths: entry n corrects a pixel of n samples at resolve (progressive/
+// spectral_passes.h); white_sum, the white of the samples it covers, lets the table grow by
+// one entry per sample (summing again from sample 0 would be quadratic in a long render).
+struct WhiteBalanceTable {
+    std::vector<glm::dmat3> per_count;  // [0] the identity once built
+    glm::dvec3 white_sum{0.0};          // XYZ white summed over samples [0, size() - 1)
+
+    bool empty() const { return per_count.empty(); }
+    size_t size() const { return per_count.size(); }
+    const glm::dmat3& operator[](size_t n) const { return per_count[n]; }
+    void clear() { *this = WhiteBalanceTable{}; }
+};
+
 struct ProgressiveState {
     int width = 0, height = 0;
     int pass_spp = 0;            // samples per pass, fixed for the render's life
@@ -84,9 +97,9 @@ struct ProgressiveState {
     std::vector<int> next_sample; // adaptive: each pixel's next sample index
     std::vector<uint32_t> aovs;   // the first pass's AOVs (Film::pack_aovs)
     int spp = 0;                 // samples so far of every pixel never stopped (a last pass can be short)
-    // Spectral paths: white_balance[n] corrects a pixel of n samples at resolve
-    // (progressive/spectral_passes.h); empty for RGB. Rebuilt from the scene, not saved.
-    std::vector<glm::dmat3> white_balance;
+    // Spectral paths: the per-sample-count white balance; empty for RGB. Rebuilt from the
+    // scene, not saved.
+    WhiteBalanceTable white_balance;
 };
 
 // The film of a state: the mean of its samples and the first pass's AOVs.

@@ -59,24 +59,17 @@ glm::dmat3 SpectralPathPasses::to_film(const SpectralPass& p) const {
     return m_xyz_to_film * balance * channel_weights(p);
 }
 
-void SpectralPathPasses::extend_white_balance(std::vector<glm::dmat3>& table, int samples) const {
-    if (table.empty()) table.push_back(glm::dmat3(1.0));
-    // The white of the first n samples, rebuilt from table's last entry would lose precision:
-    // keep it simple and sum again from the last count (the plan is cheap to evaluate).
-    Vec3d sum(0.0);
-    for (int s = 0; s < int(table.size()) - 1; ++s) {
-        const SpectralPass p = pass(s);
-        sum += channel_weights(p) * channel_white(m_spectra.white(), p);
-    }
+void SpectralPathPasses::extend_white_balance(WhiteBalanceTable& table, int samples) const {
+    if (table.empty()) table.per_count.push_back(glm::dmat3(1.0));
     const glm::dmat3 from_film = glm::inverse(m_xyz_to_film);
     for (int n = int(table.size()); n <= samples; ++n) {
         const SpectralPass p = pass(n - 1);
-        sum += channel_weights(p) * channel_white(m_spectra.white(), p);
+        table.white_sum += channel_weights(p) * channel_white(m_spectra.white(), p);
         // The balance by these n samples' own white, over the fixed one.
-        const Vec3d exact = d65_xyz() / glm::max(sum / double(n), Vec3d(1e-30));
+        const Vec3d exact = d65_xyz() / glm::max(table.white_sum / double(n), Vec3d(1e-30));
         Mat3d ratio(0.0);
         for (int c = 0; c < 3; ++c) ratio[c][c] = exact[c] / m_fixed_balance[c];
-        table.push_back(m_xyz_to_film * ratio * from_film);
+        table.per_count.push_back(m_xyz_to_film * ratio * from_film);
     }
 }
 

@@ -9,7 +9,7 @@
 // the plan, i.e. the observer integrated against the white over the range (exact, not
 // sampled). The spectral mode has always balanced by the white of the very wavelengths a
 // pixel took instead (then a white surface in white light is white at any sample count, and
-// coloured ones carry only their own spectral noise): white_balance() gives, per sample count
+// coloured ones carry only their own spectral noise): extend_white_balance() gives, per sample count
 // n, the matrix that turns the first onto the second, which resolve_state applies per pixel.
 #pragma once
 
@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "../render_pass.h"
+#include "voxray/integrator/progressive.h"
 #include "voxray/camera/camera.h"
 #include "voxray/colour/spectral_sampling.h"
 #include "voxray/scene/spectral_palette.h"
@@ -36,8 +37,9 @@ public:
                        const PassPixels* pixels, Progress& progress) const;
 
     // table[n] for every sample count n up to `samples` (table[0] the identity): the
-    // correction a pixel of n samples takes at resolve (see above). Extends `table`.
-    void extend_white_balance(std::vector<glm::dmat3>& table, int samples) const;
+    // correction a pixel of n samples takes at resolve (see above). Extends `table`, one
+    // sample's white per new entry.
+    void extend_white_balance(WhiteBalanceTable& table, int samples) const;
 
 private:
     SpectralPass pass(int sample) const;
