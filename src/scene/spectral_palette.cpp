@@ -1,5 +1,7 @@
 #include "voxray/scene/spectral_palette.h"
 
+#include "voxray/shading/bsdf/metals.h"
+
 #include "voxray/colour/colour_spaces.h"
 #include "voxray/colour/rgb_uplift.h"
 #include "voxray/scene/render_scene.h"
@@ -136,6 +138,13 @@ ScenePalette SpectralPalette::at(const std::array<SpectralChannel, 3>& channels)
                 m.channel_ior[c] = float(m.dispersion->index(nm));
             }
             m.ior = m.channel_ior[0];
+        }
+        if (m.model == SurfaceModel::conductor && !m.metal.empty()) {
+            for (int c = 0; c < 3; ++c) {
+                const SpectralChannel& ch = channels[size_t(c)];
+                const double nm = ch.nm1 > 0.0 ? 0.5 * (ch.nm0 + ch.nm1) : 550.0;  // unused channels: any index
+                if (!conductor_ior_at(m.metal, nm, m.channel_metal_eta[c], m.channel_metal_k[c])) m.channel_metal_eta = Vec3f(0.f);
+            }
         }
     }
     return p;

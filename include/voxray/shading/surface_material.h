@@ -35,6 +35,9 @@ struct SurfaceMaterial {
     std::optional<Dispersion> dispersion;
     Vec3f channel_ior{0.f};
     std::string metal;              // conductor: a named metal's complex IOR; empty: F0 = color (Schlick)
+    // A spectral pass sets a named metal's index per channel, at each channel's wavelength
+    // (metals.h conductor_ior_at); 0 elsewhere: the RGB triple.
+    Vec3f channel_metal_eta{0.f}, channel_metal_k{0.f};
 };
 
 // Radiance leaving a surface point towards the viewer. `normal` faces the viewer (the caller

@@ -10,6 +10,7 @@ namespace {
 struct MetalIor {
     const char* name;
     Vec3f eta, k;
+    Vec3f nm{650.f, 550.f, 450.f};  // the wavelengths of eta and k's three entries
 };
 
 // n and k at 650 / 550 / 450 nm as tabulated for RGB rendering (from the measured optical
@@ -25,7 +26,7 @@ const MetalIor kMetals[] = {
     {"platinum", {2.3757f, 2.0847f, 1.8453f}, {4.2655f, 3.7153f, 3.1365f}},
     {"silver", {0.15943f, 0.14512f, 0.13547f}, {3.9291f, 3.1900f, 2.3808f}},
     {"steel", {2.9114f, 2.9497f, 2.5845f}, {3.0893f, 2.9318f, 2.7670f}},
-    {"titanium", {2.18385f, 1.8364f, 1.72103f}, {2.9550f, 2.5188f, 2.3034f}},
+    {"titanium", {2.18385f, 1.8364f, 1.72103f}, {2.9550f, 2.5188f, 2.3034f}, {642.f, 529.f, 464.f}},
 };
 
 }  // namespace
@@ -37,6 +38,20 @@ bool conductor_ior(const std::string& name, Vec3f& eta, Vec3f& k) {
             k = m.k;
             return true;
         }
+    }
+    return false;
+}
+
+bool conductor_ior_at(const std::string& name, double nm, float& eta, float& k) {
+    for (const MetalIor& m : kMetals) {
+        if (name != m.name) continue;
+        // The entries run from long to short wavelengths: clamp outside, linear between.
+        const float x = float(nm);
+        const int i = x >= m.nm[1] ? 0 : 1;
+        const float t = std::clamp((m.nm[i] - x) / (m.nm[i] - m.nm[i + 1]), 0.f, 1.f);
+        eta = m.eta[i] + t * (m.eta[i + 1] - m.eta[i]);
+        k = m.k[i] + t * (m.k[i + 1] - m.k[i]);
+        return true;
     }
     return false;
 }

@@ -21,6 +21,7 @@ DiffuseSpecularT<C> make_diffuse_specular(const C& diffuse, const C& f0, float a
 }
 
 Bsdf make_surface_bsdf(const SurfaceMaterial& m, const Vec3f& color) {
+    if (m.channel_metal_eta.x > 0.f) return make_surface_bsdf(m, color, m.channel_metal_eta, m.channel_metal_k);
     Vec3f eta(1.f), k(0.f);
     if (m.model == SurfaceModel::conductor && !m.metal.empty() && !conductor_ior(m.metal, eta, k)) {
         const std::string hint = did_you_mean(m.metal, known_metals());

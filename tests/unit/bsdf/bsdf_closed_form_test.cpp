@@ -197,6 +197,32 @@ TEST(BsdfClosedForm, NamedMetals) {
     EXPECT_FALSE(conductor_ior("Gold", eta, k));  // names are lower case
 }
 
+TEST(BsdfClosedForm, NamedMetalsPerWavelength) {
+    // A spectral channel's index: the table's entry at its own wavelength, linear between, held
+    // beyond (gold: 650 / 550 / 450 nm; titanium: 642 / 529 / 464 nm).
+    for (const std::string& name : known_metals()) {
+        Vec3f eta, k;
+        ASSERT_TRUE(conductor_ior(name, eta, k));
+        const Vec3f nm = name == "titanium" ? Vec3f(642.f, 529.f, 464.f) : Vec3f(650.f, 550.f, 450.f);
+        for (int c = 0; c < 3; ++c) {
+            float e = 0.f, kk = 0.f;
+            ASSERT_TRUE(conductor_ior_at(name, nm[c], e, kk));
+            EXPECT_FLOAT_EQ(e, eta[c]) << name << " at " << nm[c] << " nm";
+            EXPECT_FLOAT_EQ(kk, k[c]) << name << " at " << nm[c] << " nm";
+        }
+        float e = 0.f, kk = 0.f;
+        conductor_ior_at(name, 0.5 * (nm.x + nm.y), e, kk);
+        EXPECT_NEAR(e, 0.5f * (eta.x + eta.y), 1e-5f) << name;
+        EXPECT_NEAR(kk, 0.5f * (k.x + k.y), 1e-5f) << name;
+        conductor_ior_at(name, 380.0, e, kk);
+        EXPECT_FLOAT_EQ(e, eta.z) << name;
+        conductor_ior_at(name, 780.0, e, kk);
+        EXPECT_FLOAT_EQ(kk, k.x) << name;
+    }
+    float e = 0.f, kk = 0.f;
+    EXPECT_FALSE(conductor_ior_at("unobtainium", 550.0, e, kk));
+}
+
 TEST(BsdfClosedForm, CoatingInternalDiffuseReflectance) {
     // Direct integration from inside, TIR included: F_int = integral 2 mu F(mu, 1/eta) dmu.
     for (double eta : {1.33, 1.5, 2.0, 1.0 / 1.5}) {

@@ -18,6 +18,12 @@ namespace voxray {
 // unknown name; names are lower case ("gold", "aluminium" or "aluminum", "steel").
 bool conductor_ior(const std::string& name, Vec3f& eta, Vec3f& k);
 
+// The same at one wavelength (nm), for spectral renders: linear in wavelength between the
+// three tabulated ones, held constant beyond them (the table says nothing outside). A coarse
+// reading of the measured curves, but a wavelength's own one -- the RGB triple's entries do
+// not stand for a spectral channel's wavelength.
+bool conductor_ior_at(const std::string& name, double nm, float& eta, float& k);
+
 // Every name conductor_ior accepts, sorted, for the scene parser's "did you mean".
 const std::vector<std::string>& known_metals();
 
