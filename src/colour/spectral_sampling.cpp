@@ -76,37 +76,41 @@ std::vector<SpectralPass> plan_spectral_passes(const SpectralSamplingDesc& d, in
     return passes;
 }
 
-SpectralPass hero_path_pass(const SpectralSamplingDesc& d, int s, uint64_t seed, bool rotated_sets) {
+HeroWavelengths hero_path_wavelengths(const SpectralSamplingDesc& d, int s, uint64_t seed, bool rotated_sets) {
     if (!(d.hi_nm > d.lo_nm)) throw Error("spectral range must have hi > lo");
     const double range = d.hi_nm - d.lo_nm, spacing = range / kPathWavelengths;
+    // Blocks of kHeroBlock samples alternate between two sequences, each its own jitter; m is
+    // the sample's index within its sequence.
+    const int block = s / kHeroBlock, half = block & 1;
+    const int m = (block >> 1) * kHeroBlock + s % kHeroBlock;
     Rng rng(seed, 0x5bec7a1ull, 1);
-    const double jitter = rng.uniform();
-    // Rotated sets: samples 3k, 3k + 1, 3k + 2 share one set of wavelengths, each member
-    // the hero once, the set's offset the radical inverse of k in a third of the range.
-    // Else the hero of s is the radical inverse of s over the whole range.
-    const int k = rotated_sets ? s / kPathWavelengths : s;
+    double jitter[2];
+    jitter[0] = rng.uniform();
+    jitter[1] = rng.uniform();
+    // The set's offset in the spacing: the radical inverse of m (each sample its own set), or
+    // of m / 4 (rotated sets: four samples share one, each member the hero once).
+    const int k = rotated_sets ? m / kPathWavelengths : m;
     double inverse = 0.0, digit = 0.5;  // base-2 radical inverse of k
     for (uint32_t i = uint32_t(k); i; i >>= 1, digit *= 0.5)
         if (i & 1u) inverse += digit;
-    const double hero = rotated_sets ? std::fmod(inverse + jitter, 1.0) * spacing + (s % kPathWavelengths) * spacing
-                                     : std::fmod(inverse + jitter, 1.0) * range;
-    SpectralPass p;
-    p.sample_begin = s;
-    p.sample_end = s + 1;
+    const double offset = std::fmod(inverse + jitter[half], 1.0) * spacing;
+    const double hero = offset + (s % kPathWavelengths) * spacing;
+    HeroWavelengths w;
+    w.sample = s;
     for (int c = 0; c < kPathWavelengths; ++c) {
         const double nm = d.lo_nm + std::fmod(hero + c * spacing, range);
-        p.channels[size_t(c)] = SpectralChannel{nm, nm, cie_1931_xyz_bar(nm) * spacing / d65_luminance_integral()};
+        w.channels[size_t(c)] = SpectralChannel{nm, nm, cie_1931_xyz_bar(nm) * spacing / d65_luminance_integral()};
     }
-    return p;
+    return w;
 }
 
-std::vector<SpectralPass> plan_hero_path_passes(const SpectralSamplingDesc& d, int spp, uint64_t seed, bool rotated_sets) {
-    std::vector<SpectralPass> passes;
+std::vector<HeroWavelengths> plan_hero_path_passes(const SpectralSamplingDesc& d, int spp, uint64_t seed, bool rotated_sets) {
+    std::vector<HeroWavelengths> plan;
     for (int s = 0; s < spp; ++s) {
-        passes.push_back(hero_path_pass(d, s, seed, rotated_sets));
-        passes.back().share = 1.0 / double(spp);
+        plan.push_back(hero_path_wavelengths(d, s, seed, rotated_sets));
+        plan.back().share = 1.0 / double(spp);
     }
-    return passes;
+    return plan;
 }
 
 }  // namespace voxray

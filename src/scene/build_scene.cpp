@@ -104,7 +104,7 @@ std::vector<Light> ray_caster_lights(std::vector<Light> lights, EnvironmentMapCa
     return lights;
 }
 
-// The path tracer computes in rgb, or spectrally (hero paths of three wavelengths, or bins,
+// The path tracer computes in rgb, or spectrally (hero paths of four wavelengths, or bins,
 // docs/spectral-paths.md); what it would read as RGB in a spectral render is refused.
 void check_path_mode(const SceneDesc& desc) {
     if (desc.render.mode != RayMode::path) return;
@@ -116,8 +116,8 @@ void check_path_mode(const SceneDesc& desc) {
     const SpectralSamplingDesc& sp = desc.film.spectral;
     const bool hero = sp.method == WavelengthSampling::hero || !sp.method_given;
     if (hero && sp.wavelengths_given && sp.wavelengths != kPathWavelengths)
-        throw Error(mode_loc, "a spectral path carries " + std::to_string(kPathWavelengths) + " wavelengths (a hero and two "
-                              "rotated companions, its colour channels): film.spectral.wavelengths = " +
+        throw Error(mode_loc, "a spectral path carries " + std::to_string(kPathWavelengths) + " wavelengths (a hero and three "
+                              "rotated companions, its colour lanes): film.spectral.wavelengths = " +
                               std::to_string(kPathWavelengths) + " or leave it out (or sampling = \"bins\")");
     for (const Light& l : desc.lights)
         if (l.type == LightType::environment && !l.file.empty())

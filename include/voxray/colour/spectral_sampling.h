@@ -31,7 +31,7 @@ struct SpectralSamplingDesc {
     WavelengthSampling method = WavelengthSampling::bins;
     int wavelengths = 18;      // bins, or wavelengths per pixel sample (hero)
     double lo_nm = 380.0, hi_nm = 780.0;
-    // Whether the scene named them: the path tracer defaults to hero paths of three wavelengths.
+    // Whether the scene named them: the path tracer defaults to hero paths of four wavelengths.
     bool method_given = false, wavelengths_given = false;
 };
 
@@ -53,22 +53,43 @@ struct SpectralPass {
 // ceil(n / 3) passes of one sample each. `seed` places the hero wavelengths (film.seed).
 std::vector<SpectralPass> plan_spectral_passes(const SpectralSamplingDesc& desc, int spp, uint64_t seed);
 
-// The path tracer's hero passes (render.mode = "path", sampling = "hero"; Wilkie et al. 2014):
-// a path carries three wavelengths, its colour channels -- the hero h in channel 0 and two
-// companions h + (hi - lo) / 3 and h + 2 (hi - lo) / 3, wrapped into [lo, hi) -- each weighted
-// by the observer there times a third of the range. One pass per pixel sample s, its hero the
-// base-2 radical inverse of s shifted by one frame-wide random number (mod the range): any
-// first 2^j samples put one hero in each 2^j-th of the range. With rotated_sets (a scene whose
-// rough dispersive glass makes the MIS over the heroes matter, integrator/path/spectral_mis.h),
-// samples 3k, 3k + 1, 3k + 2 share one set of wavelengths instead, each member the hero once,
-// the set's offset the radical inverse of k in a third of the range: that MIS is then unbiased
-// for the frame's own wavelengths, not only on average over frames, at the price of a third as
-// many distinct wavelengths. Either way sample s's wavelengths do not depend on film.spp.
-std::vector<SpectralPass> plan_hero_path_passes(const SpectralSamplingDesc& desc, int spp, uint64_t seed,
-                                                bool rotated_sets = false);
-// Sample s's pass of that plan alone (share 1): what the progressive renderer takes one
-// sample at a time, to any sample count (integrator/progressive/spectral_passes.h).
-SpectralPass hero_path_pass(const SpectralSamplingDesc& desc, int sample, uint64_t seed, bool rotated_sets = false);
-constexpr int kPathWavelengths = 3;
+// The path tracer's hero wavelengths (render.mode = "path", sampling = "hero"; Wilkie et al.
+// 2014): a path carries four wavelengths, its colour lanes -- the hero h in lane 0 and three
+// companions h + k (hi - lo) / 4, k = 1..3, wrapped into [lo, hi) -- each weighted by the
+// observer there times a quarter of the range. So every path's four wavelengths are already
+// one per quarter of the range; what varies from sample to sample is the set's offset within
+// a quarter, and which member is the hero (sample s: member s mod 4, so the hero visits every
+// quarter in turn).
+//
+// Offsets: samples come in blocks of kHeroBlock (the progressive renderer's pass, whose
+// alternate passes are the error estimate's two halves, integrator/progressive.h HalfBuffers).
+// Even and odd blocks take two sequences of offsets, each the base-2 radical inverse of the
+// sample's index within it shifted by its own frame-wide random number: each half is
+// stratified (any first 2^j samples of it put one offset in each 2^j-th of the quarter) and the
+// two are independent, as the estimate assumes. (One sequence split into the blocks would give
+// the two halves different parts of the quarter, and the estimate would never fall.)
+//
+// With rotated_sets (a scene whose rough dispersive glass makes the MIS over the heroes
+// matter, integrator/path/spectral_mis.h), the four samples of a block share one set, each
+// member the hero once: that MIS is then unbiased for the frame's own wavelengths, not only on
+// average over frames, at the price of a quarter as many distinct sets. Either way sample s's
+// wavelengths do not depend on film.spp.
+constexpr int kPathWavelengths = 4;
+constexpr int kHeroBlock = 4;  // == RenderBudget::pass_spp's default (integrator/render.h)
+struct HeroWavelengths {
+    std::array<SpectralChannel, kPathWavelengths> channels;  // [0] the hero
+    int sample = 0;
+    double share = 1.0;  // in a plan of n samples, 1 / n
+    // The first three lanes as one pass's channels, and the fourth in every channel: what
+    // SpectralPalette::at evaluates the scene's colours at.
+    std::array<SpectralChannel, 3> first_three() const { return {channels[0], channels[1], channels[2]}; }
+    std::array<SpectralChannel, 3> fourth() const { return {channels[3], channels[3], channels[3]}; }
+};
+// Sample s's wavelengths (integrator/progressive/spectral_passes.h takes one at a time, to any
+// sample count); `seed` places the heroes (film.seed).
+HeroWavelengths hero_path_wavelengths(const SpectralSamplingDesc& desc, int sample, uint64_t seed, bool rotated_sets = false);
+// Samples 0 .. spp - 1, each of share 1 / spp.
+std::vector<HeroWavelengths> plan_hero_path_passes(const SpectralSamplingDesc& desc, int spp, uint64_t seed,
+                                                   bool rotated_sets = false);
 
 }  // namespace voxray

@@ -113,5 +113,6 @@ struct Frame {
 // Russian roulette and environment importance use.
 inline float luminance(const Vec3f& rgb) { return 0.2126f * rgb.x + 0.7152f * rgb.y + 0.0722f * rgb.z; }
 inline float max_component(const Vec3f& v) { return std::max(v.x, std::max(v.y, v.z)); }
+inline float max_component(const Vec4f& v) { return std::max(std::max(v.x, v.y), std::max(v.z, v.w)); }
 
 }  // namespace voxray

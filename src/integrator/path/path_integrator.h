@@ -11,6 +11,11 @@
 
 namespace voxray {
 
-std::unique_ptr<Integrator> make_path_integrator(const RenderScene& scene, const Camera& camera, const ScenePalette& palette);
+struct HeroLanes;  // hero_lanes.h
+
+// lanes: a four-wavelength hero path's fourth lane (progressive/spectral_passes.cpp); null for
+// RGB paths and the spectral bins' three channels.
+std::unique_ptr<Integrator> make_path_integrator(const RenderScene& scene, const Camera& camera, const ScenePalette& palette,
+                                                 const HeroLanes* lanes = nullptr);
 
 }  // namespace voxray

@@ -1,21 +1,22 @@
 // Hero-wavelength MIS for a dispersive glass (Wilkie et al. 2014, "Hero Wavelength Spectral
-// Sampling"; docs/spectral-paths.md). A spectral path pass carries three wavelengths in the
-// colour channels: the hero in channel 0, whose BSDF samples choose the directions, and two
-// companions rotated by a third of the visible range. Each of the three could have been the
-// hero with the same probability, so each wavelength j's estimate of a path x is
-//     f_j(x) / ((1/3) sum_m p_m(x))         (the balance heuristic over the three heroes),
+// Sampling"; docs/spectral-paths.md). A spectral path carries four wavelengths in its colour
+// lanes (C = Vec4f; the templates also take three): the hero in lane 0, whose BSDF samples
+// choose the directions, and three companions rotated by a quarter of the visible range. Each
+// of the four could have been the hero with the same probability, so each wavelength j's
+// estimate of a path x is
+//     f_j(x) / ((1/4) sum_m p_m(x))         (the balance heuristic over the four heroes),
 // p_m the path's density had wavelength m chosen its directions. Everything but a dispersive
 // glass samples the same directions for every wavelength (the medium's extinction is grey, the
 // phase function and the other BSDFs do not depend on the wavelength), so the ratios
 // r_m = p_m / p_hero stay 1 and the weight is 1. At a dispersive glass:
 //   * smooth: a companion's refraction goes elsewhere (its density of the hero's direction is
-//     0): r = (1, 0, 0), the companions end and the hero carries 3x (pbrt's TerminateSecondary);
+//     0): r = (1, 0, 0, 0), the companions end and the hero carries 4x (pbrt's TerminateSecondary);
 //   * rough: every wavelength's lobe can make the hero's direction; the companions' throughput
 //     takes f_m / p_hero and their ratio p_m / p_hero.
-// The weight 3 / sum(r) is the same for every channel, so it lives in the throughput: a change
+// The weight 4 / sum(r) is the same for every lane, so it lives in the throughput: a change
 // of r multiplies beta by sum(r_before) / sum(r_after). Only the glass event's own light
 // connection and the emitter its sampled direction finds combine the two strategies over the
-// three heroes with the balance heuristic (light_weight and emission_weight below); elsewhere
+// four heroes with the balance heuristic (light_weight and emission_weight below); elsewhere
 // the power heuristic of the hero's pdfs holds, which is the same for every hero.
 #pragma once
 

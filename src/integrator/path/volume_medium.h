@@ -108,6 +108,23 @@ public:
         const Vec3f a = m_albedo ? (*m_albedo)(f) : m_material(f).color;
         return glm::clamp(a, Vec3f(0.f), Vec3f(1.f));
     }
+    // Four-wavelength paths: the material colour at the fourth wavelength (the first three are
+    // the material's own). A physical albedo curve is RGB, which spectral paths refuse
+    // (build_scene.cpp); so is it here.
+    void set_fourth_lane(const LinearMaterial& fourth) {
+        if (m_albedo) throw Error("a spectral path cannot read an RGB [volume.medium] albedo");
+        m_fourth = fourth;
+    }
+    // The albedo in the lanes a path carries: three (as albedo()) or four.
+    template <class C>
+    C albedo_lanes(const Vec3f& p) const {
+        if constexpr (C::length() == 3) {
+            return albedo(p);
+        } else {
+            const float f = material_value(p);
+            return glm::clamp(Vec4f(m_material(f).color, m_fourth->operator()(f).color.x), Vec4f(0.f), Vec4f(1.f));
+        }
+    }
     // The material at p (its specular coefficient shapes the surface-like lobe).
     Material material(const Vec3f& p) const { return m_material(material_value(p)); }
 
@@ -132,6 +149,7 @@ private:
     std::optional<Sampler<float>> m_sigma_sampler;  // classification = "pre", the other filters
     std::optional<Vec3f> m_constant_albedo;
     LinearMaterial m_material;
+    std::optional<LinearMaterial> m_fourth;  // four-wavelength paths: the fourth lane's colours
     std::optional<PiecewiseLinear<Vec3f>> m_albedo;
     const MediumClassifier& m_classifier;
     bool m_needs_gradient;

@@ -4,6 +4,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include "../path/hero_lanes.h"
+#include "../path/path_integrator.h"
 #include "../spectral_render.h"
 #include "voxray/colour/colour_spaces.h"
 #include "voxray/colour/spectrum.h"
@@ -14,16 +16,16 @@ namespace {
 
 Vec3d d65_xyz() { return rgb_to_xyz(ColourSpace::linear_rec709) * Vec3d(1.0); }
 
-// Channel -> XYZ of one pass: column c is channel c's weight.
-Mat3d channel_weights(const SpectralPass& p) {
-    Mat3d w(0.0);
-    for (int c = 0; c < 3; ++c) w[c] = p.channels[size_t(c)].xyz_weight;
-    return w;
+// Lane -> XYZ of one sample: column c is lane c's weight.
+glm::dmat4x3 lane_weights(const HeroWavelengths& w) {
+    glm::dmat4x3 m(0.0);
+    for (int c = 0; c < kPathWavelengths; ++c) m[c] = w.channels[size_t(c)].xyz_weight;
+    return m;
 }
 
-Vec3d channel_white(const Spectrum& white, const SpectralPass& p) {
-    Vec3d v;
-    for (int c = 0; c < 3; ++c) v[c] = channel_value(white, p.channels[size_t(c)]);
+glm::dvec4 lane_white(const Spectrum& white, const HeroWavelengths& w) {
+    glm::dvec4 v;
+    for (int c = 0; c < kPathWavelengths; ++c) v[c] = channel_value(white, w.channels[size_t(c)]);
     return v;
 }
 
@@ -33,8 +35,8 @@ SpectralPathPasses::SpectralPathPasses(const RenderScene& scene, const Camera& c
     : m_scene(scene), m_camera(camera), m_spectra(scene), m_rotated_sets(has_rough_dispersive_glass(scene)) {
     const FilmDesc& fd = scene.desc.film;
     m_xyz_to_film = conversion_matrix(ColourSpace::cie_xyz_d65, fd.working_space);
-    // The plan's expected white: every channel's wavelength is uniform over the range and
-    // weighs the observer times a third of it, so the three sum to the observer's integral
+    // The plan's expected white: every lane's wavelength is uniform over the range and weighs
+    // the observer times a quarter of it, so the four sum to the observer's integral
     // against the white over the range (a 0.05 nm midpoint sum: the tables are linear in 5 nm).
     const double lo = fd.spectral.lo_nm, hi = fd.spectral.hi_nm;
     const int steps = std::max(1, int(std::ceil((hi - lo) / 0.05)));
@@ -48,23 +50,23 @@ SpectralPathPasses::SpectralPathPasses(const RenderScene& scene, const Camera& c
     m_fixed_balance = d65_xyz() / glm::max(white, Vec3d(1e-30));
 }
 
-SpectralPass SpectralPathPasses::pass(int sample) const {
+HeroWavelengths SpectralPathPasses::wavelengths(int sample) const {
     const FilmDesc& fd = m_scene.desc.film;
-    return hero_path_pass(fd.spectral, sample, fd.seed, m_rotated_sets);
+    return hero_path_wavelengths(fd.spectral, sample, fd.seed, m_rotated_sets);
 }
 
-glm::dmat3 SpectralPathPasses::to_film(const SpectralPass& p) const {
+glm::dmat4x3 SpectralPathPasses::to_film(const HeroWavelengths& w) const {
     Mat3d balance(0.0);
     for (int c = 0; c < 3; ++c) balance[c][c] = m_fixed_balance[c];
-    return m_xyz_to_film * balance * channel_weights(p);
+    return m_xyz_to_film * balance * lane_weights(w);
 }
 
 void SpectralPathPasses::extend_white_balance(WhiteBalanceTable& table, int samples) const {
     if (table.empty()) table.per_count.push_back(glm::dmat3(1.0));
     const glm::dmat3 from_film = glm::inverse(m_xyz_to_film);
     for (int n = int(table.size()); n <= samples; ++n) {
-        const SpectralPass p = pass(n - 1);
-        table.white_sum += channel_weights(p) * channel_white(m_spectra.white(), p);
+        const HeroWavelengths w = wavelengths(n - 1);
+        table.white_sum += lane_weights(w) * lane_white(m_spectra.white(), w);
         // The balance by these n samples' own white, over the fixed one.
         const Vec3d exact = d65_xyz() / glm::max(table.white_sum / double(n), Vec3d(1e-30));
         Mat3d ratio(0.0);
@@ -75,8 +77,12 @@ void SpectralPathPasses::extend_white_balance(WhiteBalanceTable& table, int samp
 
 RenderStats SpectralPathPasses::render_sample(Film& out, const RenderOptions& options, int sample, const PassPixels* pixels,
                                               Progress& progress) const {
-    const ScenePalette palette = m_spectra.at(pass(sample).channels);
-    return render_pass(m_scene, palette, out, options, SampleRange{sample, sample + 1}, progress, pixels);
+    // The path carries all four wavelengths and returns film colour (path/hero_lanes.h).
+    const HeroWavelengths w = wavelengths(sample);
+    const ScenePalette palette = m_spectra.at(w.first_three());
+    HeroLanes lanes{m_spectra.at(w.fourth()), glm::mat4x3(to_film(w)), Vec4f(lane_white(m_spectra.white(), w))};
+    const std::unique_ptr<Integrator> path = make_path_integrator(m_scene, m_camera, palette, &lanes);
+    return render_pass(m_scene, palette, out, options, SampleRange{sample, sample + 1}, progress, pixels, path.get());
 }
 
 RenderStats SpectralPathPasses::render(Film& target, Film& scratch, const RenderOptions& options, int first, int n,
@@ -124,15 +130,10 @@ RenderStats SpectralPathPasses::render(Film& target, Film& scratch, const Render
                 stats.cancelled = true;
                 break;
             }
-            const SpectralPass p = pass(sample);
-            const glm::dmat3 m = to_film(p);
-            const glm::dvec3 white = channel_white(m_spectra.white(), p);
             tbb::parallel_for(size_t(0), count, [&](size_t i) {
                 if (pixels ? !group[i] : !out.done[i]) return;
-                const Vec4f& c = out.rgba[i];
-                sum[i] += glm::dvec4(m * glm::dvec3(Vec3f(c)), double(c.a));
-                // The albedo is a reflectance: in colour, it is what it makes of white light.
-                if (albedo) albedo_sum[i] += m * (glm::dvec3(out.albedo[i]) * white);
+                sum[i] += glm::dvec4(out.rgba[i]);
+                if (albedo) albedo_sum[i] += glm::dvec3(out.albedo[i]);
                 if (normal) normal_sum[i] += glm::dvec3(out.feature_normal[i]);
             });
             if (s.cancelled) {

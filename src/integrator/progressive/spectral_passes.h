@@ -1,9 +1,9 @@
 // Spectral paths in the progressive renderer (film.colour = "spectral", hero sampling): a pass
 // of n samples per pixel is n renders of one sample each, sample s with the palette of its own
-// three wavelengths (colour/spectral_sampling.h hero_path_pass, which does not depend on the
-// sample count), each converted at once from its wavelengths to the film's working space. So
-// the half buffers hold film colour as for RGB paths, and budgets, adaptive sampling, the
-// error estimate and resume work unchanged.
+// four wavelengths (colour/spectral_sampling.h hero_path_wavelengths, which does not depend on
+// the sample count), each path turning its four lanes into the film's working space itself
+// (path/hero_lanes.h). So the half buffers hold film colour as for RGB paths, and budgets,
+// adaptive sampling, the error estimate and resume work unchanged.
 //
 // The conversion uses one fixed white balance: the expected XYZ of unit white light through
 // the plan, i.e. the observer integrated against the white over the range (exact, not
@@ -42,9 +42,9 @@ public:
     void extend_white_balance(WhiteBalanceTable& table, int samples) const;
 
 private:
-    SpectralPass pass(int sample) const;
-    // Channel values -> working-space RGB, with the fixed white balance.
-    glm::dmat3 to_film(const SpectralPass& pass) const;
+    HeroWavelengths wavelengths(int sample) const;
+    // Lane values -> working-space RGB, with the fixed white balance.
+    glm::dmat4x3 to_film(const HeroWavelengths& w) const;
     RenderStats render_sample(Film& out, const RenderOptions& options, int sample, const PassPixels* pixels,
                               Progress& progress) const;
 

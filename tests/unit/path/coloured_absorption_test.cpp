@@ -6,7 +6,7 @@
 //    standard errors;
 //  - spectral (hero paths): the film's mean over its 16 pixels (independent given the frame's
 //    wavelengths) is, within k = 4 standard errors, the exact expectation given the hero plan
-//    -- each pass's three wavelengths' T(l) = tau1(l)^1.95 tau2(l)^1.95 weighed into XYZ as the
+//    -- each sample's four wavelengths' T(l) = tau1(l)^1.95 tau2(l)^1.95 weighed into XYZ as the
 //    renderer does -- and that expectation is the 1 nm closed form within 5e-3 (the wavelength
 //    sampling of 256 stratified heroes); rgb misses the closed form by far more.
 #include <gtest/gtest.h>
@@ -80,7 +80,7 @@ TEST(PathColouredAbsorption, SpectralSlabMatchesBeerLambertPerWavelength) {
     };
     const Spectrum tau1 = table(filter1), tau2 = table(filter2);
     Vec3d xyz(0.0), white(0.0);
-    for (const SpectralPass& p : plan_hero_path_passes(desc.film.spectral, desc.film.spp, desc.film.seed))
+    for (const HeroWavelengths& p : plan_hero_path_passes(desc.film.spectral, desc.film.spp, desc.film.seed))
         for (const SpectralChannel& c : p.channels) {
             const double e = light(c.nm0), t = std::pow(tau1(c.nm0), 1.95) * std::pow(tau2(c.nm0), 1.95);
             xyz += p.share * c.xyz_weight * e * t;

@@ -3,8 +3,11 @@
 // caster's spectral table (81 bins, converged: max 0.04) for the same chart. The patches are lit
 // head-on by the headlight and see a black background (the ray caster's background lights
 // nothing; a grey one would light the path-traced patches by a bounce). Path noise is small (a
-// patch averages 40 x 40 pixels); what is left is the hero plan's wavelength sampling at 16
-// samples, which the ray caster's own hero mode bounds by 0.2 (ColourChecker.HeroWavelengthsConverge).
+// patch averages 40 x 40 pixels); what is left is the hero plan's wavelength sampling. At 32
+// samples of four wavelengths (two independent sequences of 16 sets, colour/spectral_sampling.h)
+// the path's largest dE2000 is 0.065, within the 0.2 the ray caster's own hero mode reaches at
+// 3 x 16 (ColourChecker.HeroWavelengthsConverge); at 16 samples the neutrals reach 0.23, at 64
+// 0.024.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -38,9 +41,9 @@ PatchErrors errors_of(const std::string& text, const std::vector<std::string>& o
 
 TEST(SpectralPathColourChecker, MatchesTheRayCastersTableUnderA) {
     const PatchErrors ray = errors_of(colour_checker_scene(CieIlluminant::A), {"film.spectral.wavelengths=81", "film.background=0"});
-    const PatchErrors path = errors_of(path_scene(), {"render.mode=\"path\"", "film.spectral.sampling=\"hero\"", "film.spectral.wavelengths=3",
-                                        "film.spp=16", "film.background=0"});
-    std::printf("ColorChecker under A, dE2000 per patch: ray caster (81 bins) | path (hero 3 x 16 spp)\n");
+    const PatchErrors path = errors_of(path_scene(), {"render.mode=\"path\"", "film.spectral.sampling=\"hero\"", "film.spectral.wavelengths=4",
+                                        "film.spp=32", "film.background=0"});
+    std::printf("ColorChecker under A, dE2000 per patch: ray caster (81 bins) | path (hero 4 x 32 spp)\n");
     for (size_t i = 0; i < path.delta_e.size(); ++i)
         std::printf("  %-14s %.3f | %.3f\n", colour_checker_ohta()[i].name, ray.delta_e[i], path.delta_e[i]);
     std::printf("  mean %.3f | %.3f, max %.3f | %.3f\n", ray.mean, path.mean, ray.max, path.max);

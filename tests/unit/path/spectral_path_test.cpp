@@ -107,27 +107,44 @@ std::string glass_scene(const std::string& roughness, const std::string& lights)
 }  // namespace
 
 TEST(SpectralPath, HeroPlanIsStratifiedAndIndependentOfSpp) {
+    // Four wavelengths a quarter of the range (100 nm) apart; blocks of four samples alternate
+    // between two sequences of set offsets, each stratified in the quarter on its own.
     SpectralSamplingDesc d;
     for (bool rotated : {false, true}) {
-        const std::vector<SpectralPass> p8 = plan_hero_path_passes(d, 8, 7, rotated), p192 = plan_hero_path_passes(d, 192, 7, rotated);
-        ASSERT_EQ(p192.size(), 192u);
+        const std::vector<HeroWavelengths> p8 = plan_hero_path_passes(d, 8, 7, rotated),
+                                           p256 = plan_hero_path_passes(d, 256, 7, rotated);
+        ASSERT_EQ(p256.size(), 256u);
         for (int s = 0; s < 8; ++s)
-            for (int c = 0; c < 3; ++c) EXPECT_EQ(p8[size_t(s)].channels[size_t(c)].nm0, p192[size_t(s)].channels[size_t(c)].nm0);
-        for (int n : rotated ? std::vector<int>{12, 48, 192} : std::vector<int>{4, 16, 128}) {
-            std::vector<int> hits(size_t(n), 0);
-            for (int s = 0; s < n; ++s) {
-                const SpectralChannel& hero = p192[size_t(s)].channels[0];
-                // The jitter shifts every hero alike: strata of the range, rotated by the first hero.
-                const double u = std::fmod((hero.nm0 - p192[0].channels[0].nm0) / 400.0 + 1.0, 1.0);
-                ++hits[size_t(std::min(n - 1, int(u * n + 1e-9)))];
-                // Companions a third of the range on, wrapped.
-                EXPECT_NEAR(std::fmod(p192[size_t(s)].channels[1].nm0 - hero.nm0 + 400.0, 400.0), 400.0 / 3, 1e-9);
-                EXPECT_NEAR(std::fmod(p192[size_t(s)].channels[2].nm0 - hero.nm0 + 400.0, 400.0), 800.0 / 3, 1e-9);
-                // Rotated: each triple of samples is one set of wavelengths, each member the hero once.
-                if (rotated && s % 3) EXPECT_NEAR(hero.nm0, p192[size_t(s - 1)].channels[1].nm0, 1e-9);
-            }
-            for (int h : hits) EXPECT_EQ(h, 1) << n << " samples, rotated " << rotated;
+            for (int c = 0; c < 4; ++c) EXPECT_EQ(p8[size_t(s)].channels[size_t(c)].nm0, p256[size_t(s)].channels[size_t(c)].nm0);
+        for (int s = 0; s < 256; ++s) {
+            const SpectralChannel& hero = p256[size_t(s)].channels[0];
+            for (int c = 1; c < 4; ++c)
+                EXPECT_NEAR(std::fmod(p256[size_t(s)].channels[size_t(c)].nm0 - hero.nm0 + 400.0, 400.0), 100.0 * c, 1e-9);
+            // The hero is member s mod 4 of its set: it visits the quarters in turn.
+            EXPECT_EQ(int((hero.nm0 - d.lo_nm) / 100.0), s % 4) << "sample " << s;
+            // Rotated: the four samples of a block are one set, each member the hero once.
+            if (rotated && s % 4) EXPECT_NEAR(hero.nm0, p256[size_t(s - 1)].channels[1].nm0, 1e-9);
         }
+        // Each half (even blocks, odd blocks) stratifies its set offsets: its first n sets put
+        // one offset in each n-th of the quarter (the half's jitter shifts them all alike).
+        for (int half = 0; half < 2; ++half) {
+            std::vector<double> offsets;  // in quarters, one per distinct set, in the half's order
+            for (int s = 0; s < 256; ++s) {
+                if ((s / 4) % 2 != half || (rotated && s % 4)) continue;
+                offsets.push_back(std::fmod(p256[size_t(s)].channels[0].nm0 - d.lo_nm, 100.0) / 100.0);
+            }
+            for (int n : rotated ? std::vector<int>{4, 16, 32} : std::vector<int>{4, 16, 128}) {
+                ASSERT_LE(size_t(n), offsets.size());
+                std::vector<int> hits(size_t(n), 0);
+                for (int i = 0; i < n; ++i) {
+                    const double u = std::fmod(offsets[size_t(i)] - offsets[0] + 1.0, 1.0);
+                    ++hits[size_t(std::min(n - 1, int(u * n + 1e-9)))];
+                }
+                for (int h : hits) EXPECT_EQ(h, 1) << n << " sets of half " << half << ", rotated " << rotated;
+            }
+        }
+        // The two halves' jitters differ (independent sequences).
+        EXPECT_GT(std::abs(std::fmod(p256[4].channels[0].nm0 - p256[0].channels[0].nm0 + 400.0, 100.0)), 1e-6);
     }
 }
 
@@ -170,11 +187,11 @@ TEST(SpectralPath, SmoothDispersiveGlassTerminatesCompanionsExactly) {
     const std::string text = glass_scene("0", "[[light]]\ntype = \"environment\"\nintensity = 0.5\n");
     const SceneDesc desc = parse_scene(text, "glass.toml", {"film.spp=4"});
     const Film film = render_scene(text, {"film.spp=4"});
-    // The plan's sums (XYZ relative to D65), hero only x 3 and all three wavelengths.
+    // The plan's sums (XYZ relative to D65), hero only x 4 and all four wavelengths.
     const Spectrum white = uplift_emission(Vec3d(1.0));
     Vec3d hero(0.0), all(0.0);
-    for (const SpectralPass& p : plan_hero_path_passes(desc.film.spectral, desc.film.spp, desc.film.seed)) {
-        hero += 3.0 * p.channels[0].xyz_weight * white(p.channels[0].nm0);
+    for (const HeroWavelengths& p : plan_hero_path_passes(desc.film.spectral, desc.film.spp, desc.film.seed)) {
+        hero += 4.0 * p.channels[0].xyz_weight * white(p.channels[0].nm0);
         for (const SpectralChannel& c : p.channels) all += c.xyz_weight * white(c.nm0);
     }
     const Vec3d want = hero / all;
@@ -222,9 +239,9 @@ TEST(SpectralPath, RoughDispersiveGlassIsTheIntegralOfPlainGlasses) {
     // n(l) times the light's spectrum there). So spectral - expected has mean 0 in every
     // pixel, independently: its image mean is 0 within k = 4 standard errors. Exactly so
     // because the plan rotates each set of wavelengths through the hero in a scene with rough
-    // dispersive glass (48 spp: 16 sets); with a hero per sample alone the frame is off by ~1 %
+    // dispersive glass (48 spp: 12 sets); with a hero per sample alone the frame is off by ~1 %
     // per channel at 64 spp (2.7 standard errors at 64 x 64 pixels), unbiased only on average
-    // over frames. The expected image comes from rgb renders at the plan's 3 x 16 indices.
+    // over frames. The expected image comes from rgb renders at the plan's 4 x 12 indices.
     const std::string lights = "[[light]]\ntype = \"sphere\"\nposition = [0, 40, 0]\nradius = 6\nintensity = 4\n"
                                "[[light]]\ntype = \"environment\"\nintensity = 0.1\n";
     const std::vector<std::string> small = {"film.width=32", "film.height=32", "film.spp=48"};
@@ -235,7 +252,7 @@ TEST(SpectralPath, RoughDispersiveGlassIsTheIntegralOfPlainGlasses) {
     const Spectrum white = uplift_emission(Vec3d(1.0));
     std::vector<Vec3d> xyz(spectral.rgba.size(), Vec3d(0.0));
     Vec3d white_sum(0.0);
-    for (const SpectralPass& p : plan_hero_path_passes(desc.film.spectral, desc.film.spp, desc.film.seed, true))
+    for (const HeroWavelengths& p : plan_hero_path_passes(desc.film.spectral, desc.film.spp, desc.film.seed, true))
         for (const SpectralChannel& c : p.channels) {
             std::string plain = glass_scene("0.4", lights);
             plain.replace(plain.find("{ cauchy = [1.5, 0.03] }"), 24, std::to_string(glass.index(c.nm0)));
@@ -265,7 +282,7 @@ TEST(SpectralPath, SceneErrors) {
     EXPECT_EQ(error_of(glass), "");
     std::string five = glass;
     five.replace(five.find("colour = \"spectral\""), 19, "colour = \"spectral\"\nspectral = { wavelengths = 5 }");
-    EXPECT_NE(error_of(five).find("carries 3 wavelengths"), std::string::npos) << error_of(five);
+    EXPECT_NE(error_of(five).find("carries 4 wavelengths"), std::string::npos) << error_of(five);
     std::string bins = glass;
     bins.replace(bins.find("colour = \"spectral\""), 19, "colour = \"spectral\"\nspectral = { sampling = \"bins\" }");
     EXPECT_NE(error_of(bins).find("needs hero wavelengths"), std::string::npos) << error_of(bins);

@@ -35,7 +35,7 @@ constexpr uint32_t specular = 1u << 4;
 // eval(): f_cos = f(wo, wi) |cos theta_i| (the cosine included, as Mitsuba does) and the
 // solid-angle density with which sample() produces wi (delta lobes excluded: their eval is 0).
 //
-// The colour C a path carries is Vec3f (RGB, or three wavelengths) or Vec4f (four wavelengths:
+// The colour C a path carries is Vec3f (RGB, or the spectral bins' three) or Vec4f (four wavelengths:
 // spectral paths, Wilkie et al.'s hero and three companions); every BSDF is a template on it,
 // its Vec3f instantiation under the plain name (BsdfEval, Lambertian, ...).
 template <class C>
