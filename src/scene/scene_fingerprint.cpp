@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "voxray/colour/spectral_sampling.h"
 #include "voxray/core/content_hash.h"
 #include "voxray/core/error.h"
 
@@ -55,6 +56,13 @@ SceneFingerprint scene_fingerprint(const RenderScene& scene) {
     for (size_t i = 0; i < scene.desc.lights.size(); ++i)
         if (!scene.desc.lights[i].file.empty())
             f.push_back({"map of [[light]] #" + std::to_string(i + 1), file_hash(scene.desc.lights[i].file)});
+    // Hero paths' wavelength plan is the code's, not the scene's: a state written by a voxray
+    // whose paths carried other wavelengths must not be continued with these samples.
+    if (scene.desc.render.mode == RayMode::path && scene.desc.film.colour == ColourMode::spectral) {
+        const std::string plan = "hero paths of " + std::to_string(kPathWavelengths) + " wavelengths, offsets in blocks of " +
+                                 std::to_string(kHeroBlock);
+        f.push_back({"the spectral path plan (" + plan + ")", ContentHash().add(plan).hex()});
+    }
     return f;
 }
 

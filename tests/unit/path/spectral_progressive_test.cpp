@@ -17,6 +17,7 @@
 
 #include "path_test_util.h"
 #include "voxray/integrator/progressive.h"
+#include "voxray/scene/scene_fingerprint.h"
 
 using namespace voxray;
 using namespace voxray::test_path;
@@ -199,4 +200,26 @@ intensity = 1.0
                     f.rgba[0].g, f.rgba[0].b, off);
         EXPECT_GT(off, 1e-3) << "the per-sample-count balance should matter at " << spp << " spp (else the test could not fail)";
     }
+}
+
+TEST(SpectralProgressive, AStateOfAnotherWavelengthPlanIsRefused) {
+    // The hero plan is the code's, not the scene's: the fingerprint carries it for spectral
+    // paths (only), so a state written when paths carried three wavelengths -- its fingerprint
+    // without this entry -- is refused, naming the plan.
+    const std::string path = source("tests/data/path/heterogeneous.toml");
+    const PathRig spectral(load_scene_file(path, {"film.colour=\"spectral\""}));
+    const PathRig rgb(load_scene_file(path, {}));
+    auto plan = [](const SceneFingerprint& f) {
+        int n = 0;
+        for (const FingerprintEntry& e : f) n += e.what.rfind("the spectral path plan", 0) == 0;
+        return n;
+    };
+    const SceneFingerprint now = scene_fingerprint(spectral.scene);
+    EXPECT_EQ(plan(now), 1);
+    EXPECT_EQ(plan(scene_fingerprint(rgb.scene)), 0);
+    SceneFingerprint older = now;
+    std::erase_if(older, [](const FingerprintEntry& e) { return e.what.rfind("the spectral path plan", 0) == 0; });
+    const std::string differs = fingerprint_differences(older, now);
+    std::printf("a three-wavelength state: %s\n", differs.c_str());
+    EXPECT_NE(differs.find("the spectral path plan (hero paths of 4 wavelengths"), std::string::npos) << differs;
 }
