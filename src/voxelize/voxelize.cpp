@@ -20,6 +20,7 @@
 #include "voxray/csg/csg_solid.h"
 #include "voxray/surface/mesh_bvh.h"
 #include "voxray/surface/mesh_span_tracer.h"
+#include "voxray/volume/distance_transform.h"
 
 namespace voxray {
 
@@ -242,23 +243,70 @@ using DistanceQuery = std::function<float(const Vec3f& p, float band)>;  // unsi
 // (exact for planes, off by ~l^2/(2R) for a surface of curvature radius R and lateral offset l),
 // or to the sample itself where the plane's foot point is more than one voxel from it (edges and
 // corners, where the tangent plane would underestimate). Values beyond `band` are `band`.
-// Works per z slice over the samples whose cell lies within the band: cost ~ samples x band^3.
+//
+// Which sample is "nearest": within kSplatRadius voxels of a sample, the nearest of all samples
+// (each sample visits the voxels around it: cost ~ samples x kSplatRadius^3, fixed). Farther
+// out, the sample of the nearest sample cell (an exact Euclidean feature transform over the
+// cells holding a sample: cost ~ voxels), which is within a voxel of the nearest sample. So the
+// cost is linear in the grid and does not grow with the band; splatting to the whole band cost
+// samples x band^3 (a 1.2 mm band at 0.05 mm voxels: 51^3 voxels per sample).
+constexpr int kSplatRadius = 3;
+
+float sample_distance(const SurfaceSample& s, const Vec3f& p, double h) {
+    const Vec3f d = p - s.point;
+    const float d2 = glm::dot(d, d);
+    const float plane_d = std::abs(glm::dot(d, s.normal));
+    const float lateral2 = std::max(0.f, d2 - plane_d * plane_d);
+    // Distance to a disc of radius ~h/sqrt(2) around the sample in its tangent plane (the patch
+    // of boundary this crossing stands for).
+    const float over = std::max(0.f, std::sqrt(lateral2) - 0.71f * float(h));
+    return std::min(std::sqrt(d2), std::sqrt(plane_d * plane_d + over * over));
+}
+
 void sample_distances(const GridGeometry& grid, float band, SampleSink& sink, Progress& progress, float* out) {
     std::vector<SurfaceSample> samples;
     for (auto& local : sink) samples.insert(samples.end(), local.begin(), local.end());
     const Vec3i dims = grid.dims;
     const double h = grid.spacing.x;
-    const int R = int(std::ceil(band / h)) + 1;
+    const int R = std::min(int(std::ceil(band / h)) + 1, kSplatRadius);
+    const size_t slice = size_t(dims.x) * dims.y;
     std::vector<std::vector<uint32_t>> by_slice(size_t(dims.z));
     std::vector<Vec3i> cell(samples.size());
+    // The feature transform's seeds: each sample cell's sample nearest its centre.
+    const bool far = band > float(R * h);
+    std::vector<uint32_t> seed(far ? size_t(grid.voxel_count()) : 0, kNoFeature);
+    std::vector<float> seed_d2(seed.size(), kInfinity);
     for (size_t s = 0; s < samples.size(); ++s) {
         const Vec3d x = grid.index_from_world(Vec3d(samples[s].point));
         cell[s] = Vec3i(glm::round(x));
         const int k = std::clamp(cell[s].z, 0, dims.z - 1);
         by_slice[size_t(k)].push_back(uint32_t(s));
+        if (far) {
+            const Vec3i c = glm::clamp(cell[s], Vec3i(0), dims - 1);
+            const size_t idx = size_t(c.z) * slice + size_t(c.y) * dims.x + size_t(c.x);
+            const Vec3f d = Vec3f(grid.world_from_index(Vec3d(c))) - samples[s].point;
+            if (glm::dot(d, d) < seed_d2[idx]) seed_d2[idx] = glm::dot(d, d), seed[idx] = uint32_t(s);
+        }
     }
+    std::vector<float>().swap(seed_d2);  // freed before the transform allocates
+    const std::vector<uint32_t> nearest_cell = far ? euclidean_feature_transform(std::move(seed), dims, grid.spacing) : seed;
+    // Beyond the splat: of the samples the voxel's and its six neighbours' nearest cells hold,
+    // the nearest (the nearest cell's own sample can be a voxel off the nearest sample).
+    const float trusted_d2 = float((R - 0.5) * h * (R - 0.5) * h);
+    auto nearest_sample_around = [&](int i, int j, int k, const Vec3f& p) {
+        uint32_t chosen = kNoFeature;
+        float chosen_d2 = kInfinity;
+        const Vec3i around[7] = {{i, j, k}, {i - 1, j, k}, {i + 1, j, k}, {i, j - 1, k}, {i, j + 1, k}, {i, j, k - 1}, {i, j, k + 1}};
+        for (const Vec3i& c : around) {
+            if (glm::any(glm::lessThan(c, Vec3i(0))) || glm::any(glm::greaterThanEqual(c, dims))) continue;
+            const uint32_t s = nearest_cell[size_t(c.z) * slice + size_t(c.y) * dims.x + size_t(c.x)];
+            if (s == kNoFeature || s == chosen) continue;
+            const Vec3f d = p - samples[s].point;
+            if (glm::dot(d, d) < chosen_d2) chosen_d2 = glm::dot(d, d), chosen = s;
+        }
+        return chosen;
+    };
     tbb::parallel_for(tbb::blocked_range<int>(0, dims.z), [&](const tbb::blocked_range<int>& r) {
-        const size_t slice = size_t(dims.x) * dims.y;
         std::vector<float> best_d2(slice);
         std::vector<uint32_t> best(slice);
         for (int k = r.begin(); k != r.end(); ++k) {
@@ -277,19 +325,15 @@ void sample_distances(const GridGeometry& grid, float band, SampleSink& sink, Pr
             for (int j = 0; j < dims.y; ++j)
                 for (int i = 0; i < dims.x; ++i) {
                     const size_t idx = size_t(j) * dims.x + size_t(i);
-                    float dist = band;
-                    if (best_d2[idx] < kInfinity) {
-                        const SurfaceSample& s = samples[best[idx]];
-                        const float point_d = std::sqrt(best_d2[idx]);
-                        const Vec3f d = Vec3f(grid.world_from_index(Vec3d(i, j, k))) - s.point;
-                        const float plane_d = std::abs(glm::dot(d, s.normal));
-                        const float lateral2 = std::max(0.f, best_d2[idx] - plane_d * plane_d);
-                        // Distance to a disc of radius ~h/sqrt(2) around the sample in its tangent
-                        // plane (the patch of boundary this crossing stands for).
-                        const float over = std::max(0.f, std::sqrt(lateral2) - 0.71f * float(h));
-                        dist = std::min({band, point_d, std::sqrt(plane_d * plane_d + over * over)});
+                    const Vec3f p(grid.world_from_index(Vec3d(i, j, k)));
+                    // The splat's nearest is the nearest of all samples only when it lies within
+                    // R - 1/2 voxels (then every sample as near has its cell in the window).
+                    uint32_t s = best_d2[idx] < kInfinity ? best[idx] : kNoFeature;
+                    if (far && !(best_d2[idx] <= trusted_d2)) {
+                        const uint32_t t = nearest_sample_around(i, j, k, p);
+                        if (t != kNoFeature && (s == kNoFeature || glm::dot(p - samples[t].point, p - samples[t].point) < best_d2[idx])) s = t;
                     }
-                    out[size_t(k) * slice + idx] = dist;
+                    out[size_t(k) * slice + idx] = s == kNoFeature ? band : std::min(band, sample_distance(samples[s], p, h));
                 }
             progress.advance();
         }
@@ -355,6 +399,11 @@ Volume voxelize(const Bounds3f& bounds, const LineTracer& trace, const DistanceQ
         std::vector<uint8_t> votes(count, 0);
         SampleSink samples;
         const bool sample_surface = options.mode == VoxelizeMode::sdf && !distance;
+        if (sample_surface && band > float(kSplatRadius * h) &&
+            voxelize_memory_bytes(grid, options) + count * 8 > options.max_memory_bytes)
+            throw Error("voxelize: the signed distance's band beyond " + std::to_string(kSplatRadius) +
+                        " voxels needs 8 more bytes per voxel (" + std::to_string((count * 8) >> 20) +
+                        " MiB) than the memory limit leaves; use a narrower band or coarser voxels");
         for (int d = 0; d < ndir; ++d)
             vote_direction(job, kLatticeDirections[d], votes, sample_surface && d < 3 ? &samples : nullptr);
         const int majority = ndir / 2 + 1;
@@ -411,7 +460,7 @@ uint64_t voxelize_memory_bytes(const GridGeometry& grid, const VoxelizeOptions& 
     const uint64_t n = grid.voxel_count();
     switch (o.mode) {
         case VoxelizeMode::binary: return n * 2;  // votes + u8 output
-        case VoxelizeMode::sdf: return n * 5;     // votes + f32 output
+        case VoxelizeMode::sdf: return n * 5;     // votes + f32 output (+ csg_band_bytes for CSG)
         case VoxelizeMode::antialiased: {
             // Per-axis estimates + their combination (+ the normal-weighted one), freed before the
             // output is allocated beside the combination.

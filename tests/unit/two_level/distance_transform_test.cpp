@@ -42,3 +42,41 @@ TEST(DistanceTransform, NoFeatureIsInfinitelyFar) {
     const std::vector<float> d = euclidean_distance_transform(std::vector<uint8_t>(8, 0), Vec3i(2), Vec3d(1.0));
     for (float v : d) EXPECT_TRUE(std::isinf(v));
 }
+
+TEST(DistanceTransform, FeatureTransformFindsTheNearestFeature) {
+    // Each voxel gets the payload of a nearest feature voxel: its distance to that feature
+    // equals the brute-force minimum (ties may go to either).
+    const Vec3i dims(9, 7, 8);
+    const Vec3d spacing(1.0, 0.5, 2.0);
+    std::mt19937 rng(11);
+    for (int trial = 0; trial < 5; ++trial) {
+        const size_t n = size_t(dims.x * dims.y * dims.z);
+        std::vector<uint32_t> payload(n, kNoFeature);
+        std::vector<Vec3i> where;  // payload -> its voxel
+        for (size_t i = 0; i < n; ++i)
+            if (rng() % 23 == 0 || i == size_t(trial)) {
+                payload[i] = uint32_t(where.size());
+                where.push_back(Vec3i(int(i % size_t(dims.x)), int(i / size_t(dims.x) % size_t(dims.y)), int(i / size_t(dims.x * dims.y))));
+            }
+        const std::vector<uint32_t> nearest = euclidean_feature_transform(payload, dims, spacing);
+        double worst = 0.0;
+        for (int k = 0; k < dims.z; ++k)
+            for (int j = 0; j < dims.y; ++j)
+                for (int i = 0; i < dims.x; ++i) {
+                    double best = std::numeric_limits<double>::infinity();
+                    for (const Vec3i& w : where) {
+                        const Vec3d r = Vec3d(w - Vec3i(i, j, k)) * spacing;
+                        best = std::min(best, std::sqrt(glm::dot(r, r)));
+                    }
+                    const uint32_t got = nearest[size_t((k * dims.y + j) * dims.x + i)];
+                    ASSERT_LT(got, where.size());
+                    const Vec3d r = Vec3d(where[got] - Vec3i(i, j, k)) * spacing;
+                    worst = std::max(worst, std::sqrt(glm::dot(r, r)) - best);
+                }
+        std::printf("  trial %d: %zu features, largest distance to the chosen one over the nearest %.3g mm\n", trial, where.size(), worst);
+        EXPECT_LT(worst, 1e-6);
+    }
+    // None: no payload anywhere.
+    const std::vector<uint32_t> none = euclidean_feature_transform(std::vector<uint32_t>(size_t(dims.x * dims.y * dims.z), kNoFeature), dims, spacing);
+    for (uint32_t v : none) ASSERT_EQ(v, kNoFeature);
+}

@@ -450,6 +450,39 @@ TEST(VoxelizeCsg, OntoAGivenAnisotropicGrid) {
 // The signed distance onto a given axis-aligned grid of one spacing whose origin is off the
 // solid's own lattice (a mill stock's grid): within a voxel of the surface it is the sphere's
 // closed-form distance |x - c| - r.
+// Beyond the splat's three voxels the nearest sample comes from a feature transform over the
+// sample cells (voxelize.cpp sample_distances): a wide band (8 voxels) against |p - c| - r.
+// The nearest sample cell can hold a sample up to a voxel from the nearest sample; that costs
+// nothing in front of flat or gently curved parts and most near the medial axis, where every
+// direction is almost as near (0.21 voxel at 7.4 voxels inside this sphere of 10).
+TEST(VoxelizeCsg, SignedDistanceFarFromTheSurface) {
+    const Vec3f c(0.37f, -0.21f, 0.11f);
+    const CsgSolid sphere(csg_sphere(c, 10.f));
+    VoxelizeOptions o;
+    o.spacing = 1.0;
+    o.mode = VoxelizeMode::sdf;
+    o.sdf_band = 8.f;
+    const Volume sdf = voxelize_csg(sphere, o);
+    double max_near = 0.0, max_far = 0.0, sum_far = 0.0;
+    uint64_t n_far = 0;
+    for (int k = 0; k < sdf.dims().z; ++k)
+        for (int j = 0; j < sdf.dims().y; ++j)
+            for (int i = 0; i < sdf.dims().x; ++i) {
+                const Vec3d p = sdf.geometry().world_from_index(Vec3d(i, j, k));
+                const double d = glm::length(p - Vec3d(c)) - 10.0;
+                if (std::abs(d) >= 8.0) continue;
+                const double err = std::abs(double(sdf.data<float>()[sdf.index(i, j, k)]) - d);
+                if (std::abs(d) < 3.0) max_near = std::max(max_near, err);
+                else max_far = std::max(max_far, err), sum_far += err, ++n_far;
+            }
+    std::printf("CSG sphere r=10 h=1 sdf, band 8: max |error| %.4f mm within 3 voxels, %.4f beyond (mean %.5f over %llu voxels)\n",
+                max_near, max_far, sum_far / double(n_far), (unsigned long long)n_far);
+    EXPECT_GT(n_far, 5000u);
+    EXPECT_LT(max_near, 0.05);
+    EXPECT_LT(max_far, 0.25);
+    EXPECT_LT(sum_far / double(n_far), 0.02);
+}
+
 TEST(VoxelizeCsg, SignedDistanceOntoAGivenCubicGrid) {
     const Vec3f c(1.3f, -0.4f, 2.2f);
     const CsgSolid sphere(csg_sphere(c, 10.f));
