@@ -1,6 +1,7 @@
 // Residue and gouges of a cut stock against the part: see voxray/mill/verify/verify.h.
 #include "voxray/mill/verify/verify.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -138,12 +139,11 @@ VerifyResult verify_part(const Stock& stock, const Stock::Sdf& initial, const Vo
     const Sampler<float> sampler(part);
     r.vertex_thickness = thickness_at_vertices(stock, initial, part, r.part_surface);
     std::vector<float> deviation(r.vertex_thickness.size());
-    for (size_t i = 0; i < deviation.size(); ++i) {
+    for (size_t i = 0; i < deviation.size(); ++i)
         deviation[i] = float(r.vertex_thickness[i] - options.allowance);  // NaN stays NaN: no data
-        if (!std::isfinite(r.vertex_thickness[i])) continue;
-        r.max_thickness = std::max(r.max_thickness, double(r.vertex_thickness[i]));
-        r.max_gouge_depth = std::max(r.max_gouge_depth, -double(r.vertex_thickness[i]));
-    }
+    const ExtremeThickness extremes = refine_extremes(stock, initial, part, r.part_surface, r.vertex_thickness);
+    r.max_thickness = extremes.max_thickness;
+    r.max_gouge_depth = extremes.max_gouge_depth;
     // Zone areas by the triangles' mean deviation.
     const auto& P = r.part_surface.positions;
     for (const Triangle& t : r.part_surface.triangles) {
@@ -170,50 +170,209 @@ VerifyResult verify_part(const Stock& stock, const Stock::Sdf& initial, const Vo
     return r;
 }
 
+namespace {
+
+// The thickness at a point of the part's surface along its normal (the part's signed distance
+// gradient): residue outwards, a gouge's depth inwards (negative); NaN outside the raw stock.
+// A gouge's depth is the distance from the design surface to the nearest remaining material:
+// phi itself inside the narrow band (sub-voxel), beyond it the distance transform of the
+// material voxels (to half a voxel) -- or the depth along the inward normal (sub-voxel) when
+// that agrees with it within a voxel, as for a plunge or an overcut face. Along the normal
+// alone it would be ill-posed: a side face whose slab was cut away reads the part's width.
+class SurfaceThickness {
+public:
+    SurfaceThickness(const Stock& stock, const Stock::Sdf& initial, const Volume& part)
+        : m_stock(stock), m_initial(initial), m_g(stock.geometry()), m_h(stock.voxel_size()), m_sampler(part),
+          m_max_mm(glm::length(Vec3d(m_g.dims - 1) * m_h)) {
+        std::vector<uint8_t> material(m_g.voxel_count());
+        for (int k = 0; k < m_g.dims.z; ++k)
+            for (int j = 0; j < m_g.dims.y; ++j)
+                for (int i = 0; i < m_g.dims.x; ++i)
+                    material[(size_t(k) * m_g.dims.y + j) * m_g.dims.x + i] = stock.sdf(i, j, k) < 0;
+        m_to_material = distance_to(material, m_g);
+    }
+
+    // The part's outward unit normal at p, or 0 outside the grid / where it is flat.
+    Vec3d normal(const Vec3d& p) const {
+        const Vec3d q = m_g.index_from_world(p);
+        const bool in_grid = q.x >= 0 && q.y >= 0 && q.z >= 0 && q.x <= m_g.dims.x - 1 && q.y <= m_g.dims.y - 1 &&
+                             q.z <= m_g.dims.z - 1;
+        const Vec3d grad = in_grid ? Vec3d(m_sampler.gradient(Vec3f(q))) : Vec3d(0.0);
+        const double len = glm::length(grad);
+        return len > 0 ? grad / len : Vec3d(0.0);
+    }
+
+    // p moved onto the part's surface: Newton steps on its signed distance.
+    Vec3d onto_surface(Vec3d p) const {
+        for (int it = 0; it < 4; ++it) {
+            const Vec3d n = normal(p);
+            if (n == Vec3d(0.0)) break;
+            p -= double(m_sampler.value(Vec3f(m_g.index_from_world(p)))) * n;
+        }
+        return p;
+    }
+
+    double at(const Vec3d& p) const {
+        const Vec3d n = normal(p);
+        // Outside the raw stock (beyond 0.05 voxel: the surface's own extraction error) there
+        // is nothing to measure.
+        if (n == Vec3d(0.0) || m_initial(p) > 0.05 * m_h) return std::numeric_limits<double>::quiet_NaN();
+        const double phi = m_stock.sample(p);
+        const double along = thickness_along_normal(m_stock, p, n, m_max_mm);
+        if (phi <= 0) return along;
+        const double nearest = gouge_depth(p, phi);
+        return -(-along <= nearest + m_h ? -along : nearest);
+    }
+
+    double voxel() const { return m_h; }
+
+private:
+    double gouge_depth(const Vec3d& p, double phi) const {
+        if (phi < m_stock.band() - m_h) return phi;
+        const Vec3i v = glm::clamp(Vec3i(glm::round(m_g.index_from_world(p))), Vec3i(0), m_g.dims - 1);
+        return std::max(phi, double(m_to_material[(size_t(v.z) * m_g.dims.y + v.y) * m_g.dims.x + v.x]));
+    }
+
+    const Stock& m_stock;
+    const Stock::Sdf& m_initial;
+    const GridGeometry& m_g;
+    double m_h;
+    Sampler<float> m_sampler;
+    double m_max_mm;
+    std::vector<float> m_to_material;
+};
+
+// The largest sign * thickness near the surface point p0. Two steps:
+//  1. a compass search over the part's surface (steps in its tangent plane, each point moved
+//     back onto the surface), from half a voxel down to 1e-3 voxel: the vertices sample the
+//     surface about a voxel apart, and the best vertex can sit beside the extreme;
+//  2. a ridge -- a scallop's cusp, where two cutter sweeps meet at an angle -- is a kink in the
+//     stock's surface, which its voxel distance field rounds off: interpolated across the kink
+//     it reads low by about (slope x half a voxel). Across the ridge (the tangent direction in
+//     which the thickness falls fastest) each flank, sampled one to three voxels away where the
+//     field is smooth, is fitted by a parabola; the two parabolas' upper crossing within a
+//     voxel of the found point is the ridge's height (a smooth maximum has one parabola on both
+//     sides, so the crossing is its top). Kept only if it lies between the measured value and
+//     half a voxel above it.
+double refine_extreme(const SurfaceThickness& t, const Vec3d& p0, double sign) {
+    const double h = t.voxel();
+    Vec3d p = t.onto_surface(p0);
+    double best = sign * t.at(p);
+    if (!std::isfinite(best)) return best;
+    auto tangent_frame = [](const Vec3d& n, Vec3d& u, Vec3d& v) {
+        u = glm::normalize(std::abs(n.x) < 0.9 ? glm::cross(n, Vec3d(1, 0, 0)) : glm::cross(n, Vec3d(0, 1, 0)));
+        v = glm::cross(n, u);
+    };
+    Vec3d u, v;
+    tangent_frame(t.normal(p), u, v);
+    const Vec3d dirs[8] = {u, -u, v, -v, glm::normalize(u + v), glm::normalize(u - v), glm::normalize(-u + v), glm::normalize(-u - v)};
+    int evaluations = 0;
+    for (double step = 0.5 * h; step > 1e-3 * h && evaluations < 400;) {
+        bool moved = false;
+        for (const Vec3d& d : dirs) {
+            const Vec3d q = t.onto_surface(p + step * d);
+            // Stay near where it started: the search refines an extreme, it does not roam.
+            if (glm::length(q - p0) > 2.0 * h) continue;
+            const double value = sign * t.at(q);
+            ++evaluations;
+            if (value > best) {
+                best = value, p = q, moved = true;
+                break;
+            }
+        }
+        if (!moved) step *= 0.5;
+    }
+    // 2. Across the ridge: of four tangent directions, the one whose +-2 voxel points fall most.
+    tangent_frame(t.normal(p), u, v);
+    const Vec3d axes[4] = {u, v, glm::normalize(u + v), glm::normalize(u - v)};
+    Vec3d across(0.0);
+    double steepest = -1.0;
+    for (const Vec3d& a : axes) {
+        const double drop = 2.0 * best - sign * (t.at(t.onto_surface(p + 2.0 * h * a)) + t.at(t.onto_surface(p - 2.0 * h * a)));
+        if (std::isfinite(drop) && drop > steepest) steepest = drop, across = a;
+    }
+    if (!(steepest > 1e-3 * h)) return sign * best;
+    // Each flank's parabola through its samples at 1 .. 3 voxels (least squares in s / h).
+    struct Parabola { double a = 0, b = 0, c = 0; double operator()(double x) const { return a + x * (b + x * c); } };
+    auto fit = [&](double side, Parabola& out) {
+        double S[5] = {0, 0, 0, 0, 0}, T[3] = {0, 0, 0};
+        for (int k = 0; k <= 8; ++k) {
+            const double x = side * (1.0 + 0.25 * k);
+            const double y = sign * t.at(t.onto_surface(p + x * h * across));
+            if (!std::isfinite(y)) return false;
+            double xp = 1.0;
+            for (int e = 0; e < 5; ++e) S[e] += xp, xp *= x;
+            T[0] += y, T[1] += y * x, T[2] += y * x * x;
+        }
+        const glm::dmat3 m(S[0], S[1], S[2], S[1], S[2], S[3], S[2], S[3], S[4]);
+        if (std::abs(glm::determinant(m)) < 1e-12) return false;
+        const Vec3d c = glm::inverse(m) * Vec3d(T[0], T[1], T[2]);
+        out = Parabola{c.x, c.y, c.z};
+        return true;
+    };
+    Parabola left, right;
+    if (!fit(-1.0, left) || !fit(1.0, right)) return sign * best;
+    double ridge = -std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= 200; ++k) {
+        const double x = -1.0 + 0.01 * k;
+        ridge = std::max(ridge, std::min(left(x), right(x)));
+    }
+    if (ridge > best && ridge < best + 0.5 * h) best = ridge;
+    return sign * best;
+}
+
+// The indices of up to `count` vertices with the largest sign * thickness, at least two voxels
+// apart (so that one ridge does not take every candidate).
+std::vector<size_t> extreme_vertices(const std::vector<float>& thickness, const TriangleMesh& mesh, double sign, double min_value,
+                                     double spacing, size_t count) {
+    std::vector<size_t> order;
+    for (size_t i = 0; i < thickness.size(); ++i)
+        if (std::isfinite(thickness[i]) && sign * thickness[i] > min_value) order.push_back(i);
+    const size_t keep = std::min(order.size(), count * 64);
+    std::partial_sort(order.begin(), order.begin() + ptrdiff_t(keep), order.end(),
+                      [&](size_t a, size_t b) { return sign * thickness[a] > sign * thickness[b]; });
+    std::vector<size_t> chosen;
+    for (size_t k = 0; k < keep && chosen.size() < count; ++k) {
+        bool apart = true;
+        for (size_t c : chosen) apart = apart && glm::length(mesh.positions[order[k]] - mesh.positions[c]) > float(spacing);
+        if (apart) chosen.push_back(order[k]);
+    }
+    return chosen;
+}
+
+}  // namespace
+
 std::vector<float> thickness_at_vertices(const Stock& stock, const Stock::Sdf& initial, const Volume& part,
                                          const TriangleMesh& mesh) {
-    const GridGeometry& g = stock.geometry();
-    const double h = stock.voxel_size();
-    const Sampler<float> sampler(part);
-    const double max_mm = glm::length(Vec3d(g.dims - 1) * h);
-    // A gouge's depth is the distance from the design surface to the nearest remaining material:
-    // phi itself inside the narrow band (sub-voxel), beyond it the distance transform of the
-    // material voxels (to half a voxel) -- or the depth along the inward normal (sub-voxel) when
-    // that agrees with it within a voxel, as for a plunge or an overcut face. Along the normal
-    // alone it would be ill-posed: a side face whose slab was cut away reads the part's width.
-    std::vector<uint8_t> material(g.voxel_count());
-    for (int k = 0; k < g.dims.z; ++k)
-        for (int j = 0; j < g.dims.y; ++j)
-            for (int i = 0; i < g.dims.x; ++i) material[(size_t(k) * g.dims.y + j) * g.dims.x + i] = stock.sdf(i, j, k) < 0;
-    const std::vector<float> to_material = distance_to(material, g);
-    auto gouge_depth = [&](const Vec3d& p, double phi) {
-        if (phi < stock.band() - h) return phi;
-        const Vec3i v = glm::clamp(Vec3i(glm::round(g.index_from_world(p))), Vec3i(0), g.dims - 1);
-        return std::max(phi, double(to_material[(size_t(v.z) * g.dims.y + v.y) * g.dims.x + v.x]));
-    };
+    const SurfaceThickness thickness(stock, initial, part);
     std::vector<float> out(mesh.positions.size());
-    tbb::parallel_for(size_t(0), mesh.positions.size(), [&](size_t i) {
-        const Vec3d p(mesh.positions[i]);
-        const Vec3d q = g.index_from_world(p);
-        const bool in_grid = q.x >= 0 && q.y >= 0 && q.z >= 0 && q.x <= g.dims.x - 1 && q.y <= g.dims.y - 1 && q.z <= g.dims.z - 1;
-        const Vec3d grad = in_grid ? Vec3d(sampler.gradient(Vec3f(q))) : Vec3d(0.0);
-        const double len = glm::length(grad);
-        // Outside the raw stock (beyond 0.05 voxel: the surface's own extraction error) there is
-        // nothing to measure.
-        if (!(len > 0) || initial(p) > 0.05 * h) {
-            out[i] = std::numeric_limits<float>::quiet_NaN();
-            return;
-        }
-        const double phi = stock.sample(p);
-        const double along = thickness_along_normal(stock, p, grad / len, max_mm);
-        if (phi <= 0) {
-            out[i] = float(along);
-            return;
-        }
-        const double nearest = gouge_depth(p, phi);
-        out[i] = float(-(-along <= nearest + h ? -along : nearest));
-    });
+    tbb::parallel_for(size_t(0), mesh.positions.size(), [&](size_t i) { out[i] = float(thickness.at(Vec3d(mesh.positions[i]))); });
     return out;
+}
+
+ExtremeThickness refine_extremes(const Stock& stock, const Stock::Sdf& initial, const Volume& part, const TriangleMesh& mesh,
+                                 const std::vector<float>& vertex_thickness) {
+    const SurfaceThickness thickness(stock, initial, part);
+    ExtremeThickness e;
+    for (size_t i = 0; i < vertex_thickness.size(); ++i) {
+        if (!std::isfinite(vertex_thickness[i])) continue;
+        e.max_thickness = std::max(e.max_thickness, double(vertex_thickness[i]));
+        e.max_gouge_depth = std::max(e.max_gouge_depth, -double(vertex_thickness[i]));
+    }
+    const double h = stock.voxel_size();
+    for (double sign : {1.0, -1.0}) {
+        const std::vector<size_t> start = extreme_vertices(vertex_thickness, mesh, sign, 0.0, 2.0 * h, 8);
+        std::vector<double> found(start.size(), 0.0);
+        tbb::parallel_for(size_t(0), start.size(), [&](size_t k) {
+            found[k] = refine_extreme(thickness, Vec3d(mesh.positions[start[k]]), sign);
+        });
+        for (double f : found) {
+            if (!std::isfinite(f)) continue;
+            if (sign > 0) e.max_thickness = std::max(e.max_thickness, f);
+            else e.max_gouge_depth = std::max(e.max_gouge_depth, -f);
+        }
+    }
+    return e;
 }
 
 void attribute_gouges(std::vector<MillRegion>& regions, const GcodeProgram& program, const ToolTable& tools,

@@ -319,3 +319,47 @@ TEST(MillRun, WritesEveryFileAndAReportThatNamesTheFigures) {
     EXPECT_NE(page.find("excess 3"), std::string::npos);
     EXPECT_NE(page.find("data:image/png;base64,"), std::string::npos);
 }
+
+TEST(MillRun, TheLargestResidueIsTheScallopsCuspToATenthOfAVoxel) {
+    // A plate finished by a 6 mm ball in parallel passes 2 mm apart, tip on the floor: the
+    // scallop between passes is R - sqrt(R^2 - s^2 / 4) = 0.17157 mm high. The cusp lies between
+    // the part surface's vertices, and the stock's voxel field rounds its kink off; the report's
+    // maximum must still be the cusp's height within 0.1 voxel (the best vertex alone reads
+    // about 0.17 voxel short).
+    const char* scene = R"(
+[mill]
+gcode = "prog.nc"
+part = "plate"
+voxel = 0.05
+tolerance = 0.1
+[mill.stock]
+box = { min = [0, 0, -1], max = [6, 6, 0.5] }
+[[tool]]
+number = 1
+type = "ball"
+diameter = 6
+flute_length = 10
+shank_length = 30
+holder_diameter = 30
+holder_length = 40
+[[csg]]
+name = "plate"
+tree = { primitive = "box", min = [0, 0, -1], max = [6, 6, 0] }
+)";
+    std::string program = "G21 G90\nT1 M6\nG0 Z5\n";
+    for (int pass = 0; pass <= 3; ++pass)
+        program += "G0 X-4 Y" + std::to_string(2 * pass) + "\nG1 Z0 F800\nG1 X10\nG0 Z5\n";
+    program += "M30\n";
+    const auto j = job_with(program, {}, scene);
+    const MillRun run = quiet_run(j->job);
+    const double R = 3.0, s = 2.0, cusp = R - std::sqrt(R * R - s * s / 4), h = 0.05;
+    double vertex_max = 0.0;
+    for (float t : run.verify.vertex_thickness)
+        if (std::isfinite(t)) vertex_max = std::max(vertex_max, double(t));
+    std::printf("[ figure ] scallop cusp %.5f mm: reported maximum %.5f (%.3f voxel off), best vertex %.5f (%.3f voxel off)\n", cusp,
+                run.verify.max_thickness, (run.verify.max_thickness - cusp) / h, vertex_max, (vertex_max - cusp) / h);
+    EXPECT_NEAR(run.verify.max_thickness, cusp, 0.1 * h);
+    EXPECT_GT(cusp - vertex_max, 0.1 * h) << "the vertices alone should miss the cusp (else the test could not fail)";
+    EXPECT_EQ(run.verify.gouge_regions, 0u);
+    EXPECT_LT(run.verify.max_gouge_depth, 0.1 * h);
+}
