@@ -93,13 +93,20 @@ const char* name_of(RelevanceFunction f);
 // clamps to the grid there).
 template <class S>
 inline float laplacian_at(const S& sampler, const Vec3f& p, const Vec3f& inv_spacing2) {
-    // Spelled out per axis: a loop over e[a], inv_spacing2[a] gave 6 instead of 4.5 for the
-    // test's quadratic when built with -O3 -march=native (GCC 12); cause not pinned down.
+    // This was once spelled out per axis after a loop over the axes "gave 6 instead of 4.5 at
+    // -O3 -march=native". Re-examined (stop 26): the loop gives 4.5 under GCC 12.2 at -O0 to
+    // -Ofast, -march=native (znver3, AVX-512), haswell, skylake-avx512 and x86-64-v4, and clean
+    // under ASan + UBSan at -O3 -march=native; the uncommitted loop is gone, and 6 is exactly
+    // the x term weighted 1 instead of 1/4 -- a slip in that source, not the compiler.
+    // RelevanceFunctions.LaplacianWeighsEachAxisByItsOwnSpacing tells every axis and weight apart.
     const float c = 2.f * sampler.value(p);
-    const Vec3f ex(1.f, 0.f, 0.f), ey(0.f, 1.f, 0.f), ez(0.f, 0.f, 1.f);
-    return (sampler.value(p + ex) - c + sampler.value(p - ex)) * inv_spacing2.x +
-           (sampler.value(p + ey) - c + sampler.value(p - ey)) * inv_spacing2.y +
-           (sampler.value(p + ez) - c + sampler.value(p - ez)) * inv_spacing2.z;
+    float sum = 0.f;
+    for (int a = 0; a < 3; ++a) {
+        Vec3f e(0.f);
+        e[a] = 1.f;
+        sum += (sampler.value(p + e) - c + sampler.value(p - e)) * inv_spacing2[a];
+    }
+    return sum;
 }
 
 // A per-pixel map of relevance sums (row-major, y down like the film).

@@ -80,6 +80,29 @@ TEST(RelevanceFunctions, LaplacianOfAQuadraticIsExact) {
     }
 }
 
+TEST(RelevanceFunctions, LaplacianWeighsEachAxisByItsOwnSpacing) {
+    // Every axis its own curvature and weight, so any axis or weight mix-up reads a value of its
+    // own: f = i^2 + 2 j^2 + 3 k^2 at spacing (2, 1, 0.5) mm is x^2/4 + 2 y^2 + 12 z^2 in world
+    // terms, Laplacian 0.5 + 4 + 24 = 28.5; weights (1, 1, 1) give 12, x weighted 1 gives 30,
+    // the lanes reversed 13.5. The weights are read through volatile so the compiler cannot
+    // fold them (the test runs in the release build, -O3 -march=native).
+    GridGeometry g;
+    g.dims = Vec3i(12);
+    g.spacing = Vec3d(2.0, 1.0, 0.5);
+    Volume v(g, VoxelType::f32);
+    for (int k = 0; k < 12; ++k)
+        for (int j = 0; j < 12; ++j)
+            for (int i = 0; i < 12; ++i) v.set_value(i, j, k, double(i * i + 2 * j * j + 3 * k * k));
+    const Sampler<float> s(v);
+    volatile float w[3] = {0.25f, 1.f, 4.f};
+    const Vec3f inv2(w[0], w[1], w[2]);
+    for (const Vec3f p : {Vec3f(5.3f, 6.7f, 4.2f), Vec3f(2.f, 3.f, 4.f), Vec3f(8.9f, 1.1f, 9.5f)}) {
+        const float l = laplacian_at(s, p, inv2);
+        std::printf("Laplacian at (%.1f, %.1f, %.1f) = %.6f (hand 28.5)\n", p.x, p.y, p.z, l);
+        EXPECT_NEAR(l, 28.5f, 1e-2f);
+    }
+}
+
 TEST(RelevanceFunctions, GradientMagnitudeOfALinearRamp) {
     // f = x: |grad f| = 1 everywhere = the largest voxel gradient, so every sample has δ = 1.
     expect_sums(map_of(RelevanceFunction::gradient, field(ramp)), "gradient, ramp", 31.0, 31.0);
