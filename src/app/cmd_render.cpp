@@ -221,18 +221,26 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
 
     const std::string out = rs.cancelled ? partial_path(args.output) : args.output;
     const auto t_write = std::chrono::steady_clock::now();
-    if (progressive && exr) {
+    // Interrupted before its first pass ended, a path render has nothing to continue: its
+    // finished tiles are saved as an image alone (a state of no samples would not resume).
+    const bool resumable = progressive && (!rs.cancelled || state.passes > 0);
+    if (resumable && exr) {
         write_path_exr(film, out, state, fingerprint, rs.error_estimate, !rs.cancelled, oopts);
     } else {
         write_image(film, out, oopts);
         // An interrupted path render keeps its state beside the display image.
-        if (progressive && rs.cancelled) write_path_exr(film, state_file, state, fingerprint, rs.error_estimate, false, oopts);
+        if (resumable && rs.cancelled) write_path_exr(film, state_file, state, fingerprint, rs.error_estimate, false, oopts);
     }
     // A checkpoint this run wrote is superseded by the finished output.
     if (checkpointed && !rs.cancelled && state_file != out) std::filesystem::remove(state_file);
     const double write_s = since(t_write);
 
-    if (rs.cancelled && progressive)
+    if (rs.cancelled && progressive && !resumable)
+        std::fprintf(stderr,
+                     "voxray: interrupted before the first pass ended: its finished tiles saved to %s; nothing to "
+                     "continue (run the render again)\n",
+                     out.c_str());
+    else if (rs.cancelled && progressive)
         std::fprintf(stderr,
                      "voxray: interrupted after %d whole passes (%d spp), saved to %s%s%s\n"
                      "voxray: continue with: voxray render %s--resume %s -o %s\n",
@@ -251,7 +259,7 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
         j["output"] = out;
         j["complete"] = !rs.cancelled;
         if (!args.resume.empty()) j["resumed_from"] = args.resume;
-        if (progressive && rs.cancelled) j["state"] = exr ? out : state_file;
+        if (resumable && rs.cancelled) j["state"] = exr ? out : state_file;
         j["width"] = film.width();
         j["height"] = film.height();
         j["spp"] = desc.film.spp;

@@ -14,6 +14,20 @@ cd "$work"
 scene=$src/tests/data/path/heterogeneous.toml
 same() { idiff -q -a -fail 0 -failpercent 0 "$1" "$2"; }
 attr() { iinfo -v -a "$1" | sed -n "s/^ *$2: \"\\(.*\\)\"/\\1/p" | head -1; }
+# Signals are sent on events, not after fixed sleeps (a loaded machine or a sanitizer build can
+# take seconds to start): until_caught waits until process $1 has its SIGINT handler (Linux
+# /proc SigCgt, bit 2) -- a background job starts with SIGINT ignored, so an earlier Ctrl-C
+# would be lost -- and until_file until file $1 exists (a checkpoint: whole passes done).
+until_caught() {
+  for _ in $(seq 1 600); do
+    local mask
+    mask=$(sed -n 's/^SigCgt:\t*//p' "/proc/$1/status" 2>/dev/null) || return 1
+    [ -n "$mask" ] && (( (16#$mask >> 1) & 1 )) && return 0
+    sleep 0.1
+  done
+  return 1
+}
+until_file() { for _ in $(seq 1 1200); do [ -s "$1" ] && return 0; sleep 0.1; done; return 1; }
 
 check "one run to 48 spp" "$voxray" render "$scene" --spp 48 -o one.exr -q
 check "16 spp, continued to 48" bash -c "'$voxray' render '$scene' --spp 16 -o part.exr -q &&
@@ -23,10 +37,11 @@ check "the EXR header says 48 spp, complete" bash -c "[ \"\$(iinfo -v -a cont.ex
 check "without -o it continues into the file it resumes" bash -c "cp part.exr self.exr &&
   '$voxray' render '$scene' --resume self.exr --spp 48 -q && idiff -q -a -fail 0 -failpercent 0 one.exr self.exr"
 
-# Ctrl-C: a long render (64x64, up to 65536 spp) interrupted after a second.
-"$voxray" render "$scene" --set film.width=64 --set film.height=64 --spp 65536 -o big.exr -q &
+# Ctrl-C: a long render (64x64, up to 65536 spp) interrupted once a checkpoint shows whole passes.
+"$voxray" render "$scene" --set film.width=64 --set film.height=64 --spp 65536 --checkpoint 0.2 -o big.exr -q &
 pid=$!
-sleep 1.5
+until_caught $pid && until_file big.partial.exr
+sleep 0.3
 kill -INT $pid
 wait $pid
 rc=$?
@@ -41,13 +56,32 @@ check "resumed to $n spp equals one run to $n" bash -c "
   '$voxray' render '$scene' --set film.width=64 --set film.height=64 --spp $n -o big-one.exr -q && idiff -q -a -fail 0 -failpercent 0 big-one.exr big-cont.exr"
 
 # A display image: the state goes beside it.
-"$voxray" render "$scene" --set film.width=64 --set film.height=64 --spp 65536 -o shot.png -q &
+"$voxray" render "$scene" --set film.width=64 --set film.height=64 --spp 65536 --checkpoint 0.2 -o shot.png -q &
 pid=$!
-sleep 1.5
+until_caught $pid && until_file shot.partial.exr
+sleep 0.3
 kill -INT $pid
 wait $pid
 check "a PNG render interrupted: shot.partial.png and its state shot.partial.exr" bash -c "test -s shot.partial.png && test -s shot.partial.exr"
 check "the state continues into the PNG" "$voxray" render "$scene" --set film.width=64 --set film.height=64 --resume shot.partial.exr --spp $(( $(attr shot.partial.exr voxray:spp) + 4 )) -o shot.png -q
+
+# Ctrl-C before the first pass ends (a 1024 x 1024 first pass takes seconds): the finished
+# tiles are saved as an image alone, and nothing claims it can be continued. A Ctrl-C while
+# the scene is still being built writes nothing; then again, a little later.
+for delay in 0.5 1 2 4 8; do
+  "$voxray" render "$scene" --set film.width=1024 --set film.height=1024 --spp 65536 -o early.exr 2> early.txt &
+  pid=$!
+  until_caught $pid
+  sleep $delay
+  kill -INT $pid
+  wait $pid
+  rc=$?
+  grep -q 'before rendering' early.txt || break
+done
+check "SIGINT in the first pass exits 130" test "$rc" = 130
+check "... saving early.partial.exr without a resume state, saying there is nothing to continue" bash -c "
+  test -s early.partial.exr && ! iinfo -v early.partial.exr | grep -q 'oiio:subimages: 2' && grep -q 'nothing to continue' early.txt &&
+  ! grep -q 'continue with' early.txt"
 
 # Refusals leave the file as it was.
 cp part.exr keep.exr
@@ -67,7 +101,8 @@ check "the refused files are untouched" test "$(md5sum keep.exr)" = "$sum_before
 # Checkpoints: killed outright (SIGKILL, nothing saved at the end) after checkpoints were written.
 "$voxray" render "$scene" --set film.width=64 --set film.height=64 --spp 65536 --checkpoint 0.3 -o ck.exr -q &
 pid=$!
-sleep 2
+until_file ck.partial.exr
+sleep 0.5
 kill -KILL $pid
 wait $pid 2>/dev/null
 check "--checkpoint left ck.partial.exr" test -s ck.partial.exr
