@@ -4,7 +4,11 @@
 // is a layered raster pocket: layers 0.5 mm apart, rows 0.6 mm apart along x, each row cut in
 // 4 mm moves (about what CAM emits for a roughing pass), plus the plunges between rows.
 // Prints moves/s, seconds, voxels touched per move, stock memory and peak MiB per voxel size,
-// and the ratio between them. usage: mill [--moves N] [--voxels 0.1,0.05]
+// and the ratio between them. Then the ramp rates (issue 18): rows of 4 mm moves descending
+// 0.1 mm each (a ramp: the general minimiser for flat and bull-nose tools, a closed form for the
+// ball) against the same rows level, per tool, at the first voxel size: moves/s, swept-distance
+// evaluations per move and the ramp's cost over the level moves'.
+// usage: mill [--moves N] [--voxels 0.1,0.05] [--ramps N]
 #include <chrono>
 #include <cstdio>
 #include <sstream>
@@ -49,20 +53,62 @@ std::vector<Segment> raster(size_t count) {
     return moves;
 }
 
+// `count` moves in rows along x at y = 3 + 0.6 row, 4 mm each, 8 per row; each row starts at
+// z = 0 and descends `dz` per move (0: level, at the rows' mean depth instead).
+std::vector<Segment> rows(size_t count, double dz) {
+    std::vector<Segment> moves;
+    for (int row = 0; moves.size() < count; ++row) {
+        const double y = 3.0 + 0.6 * (row % 56);
+        double z = dz != 0.0 ? 0.0 : -0.4;
+        for (int k = 0; k < 8 && moves.size() < count; ++k) {
+            const double x0 = 3.0 + 4.0 * k;
+            moves.push_back({Vec3d(x0, y, z), Vec3d(x0 + 4.0, y, z - dz)});
+            z -= dz;
+        }
+    }
+    return moves;
+}
+
+void ramp_rates(size_t count, double h) {
+    std::printf("\nramp rates: %zu moves of 4 mm (ramps descending 0.1 mm each, or level), %.3f mm voxels\n", count, h);
+    std::printf("%-22s %12s %12s %14s %14s %8s\n", "tool", "level mv/s", "ramp mv/s", "level evals/mv", "ramp evals/mv", "ramp/level");
+    const std::pair<const char*, Tool> tools[] = {{"6 mm flat", flat_end_mill(6.0, 15.0)},
+                                                  {"6 mm bull-nose r 1", bull_nose_mill(6.0, 1.0, 15.0)},
+                                                  {"6 mm ball", ball_end_mill(6.0, 15.0)}};
+    for (const auto& [name, tool] : tools) {
+        double seconds[2], evals[2];
+        for (int ramp = 0; ramp < 2; ++ramp) {
+            Stock stock = Stock::box(Vec3d(0, 0, -10), Vec3d(40, 40, 0), h);
+            const std::vector<Segment> moves = rows(count, ramp ? 0.1 : 0.0);
+            CutStats total;
+            const auto t0 = std::chrono::steady_clock::now();
+            for (const Segment& m : moves) total.add(stock.cut(tool, m.a, m.b));
+            seconds[ramp] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            evals[ramp] = double(total.voxels_evaluated) / double(moves.size());
+        }
+        std::printf("%-22s %12.0f %12.0f %14.0f %14.0f %8.2f\n", name, double(count) / seconds[0], double(count) / seconds[1], evals[0],
+                    evals[1], seconds[1] / seconds[0]);
+        std::printf("{\"bench\":\"mill_ramps\",\"tool\":\"%s\",\"voxel_mm\":%.3f,\"moves\":%zu,\"level_moves_per_s\":%.1f,"
+                    "\"ramp_moves_per_s\":%.1f,\"ramp_over_level\":%.3f}\n",
+                    name, h, count, double(count) / seconds[0], double(count) / seconds[1], seconds[1] / seconds[0]);
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    size_t count = 10000;
+    size_t count = 10000, ramps = 2000;
     std::vector<double> voxels = {0.1, 0.05};
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string s = argv[i];
         if (s == "--moves") count = size_t(std::stoul(argv[i + 1]));
+        else if (s == "--ramps") ramps = size_t(std::stoul(argv[i + 1]));
         else if (s == "--voxels") {
             voxels.clear();
             std::istringstream in(argv[i + 1]);
             for (std::string v; std::getline(in, v, ',');) voxels.push_back(std::stod(v));
         } else {
-            std::fprintf(stderr, "usage: mill [--moves N] [--voxels 0.1,0.05]\n");
+            std::fprintf(stderr, "usage: mill [--moves N] [--voxels 0.1,0.05] [--ramps N]\n");
             return 2;
         }
     }
@@ -92,5 +138,6 @@ int main(int argc, char** argv) {
                     "\"stock_mib\":%.1f,\"peak_mib\":%.1f}\n",
                     h, moves.size(), s, double(moves.size()) / s, s / first, double(stock.memory_bytes()) / (1 << 20), peak_memory_mib());
     }
+    if (ramps > 0) ramp_rates(ramps, voxels.front());
     return 0;
 }
