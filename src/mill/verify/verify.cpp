@@ -64,112 +64,6 @@ std::vector<float> distance_to(const std::vector<uint8_t>& feature, const GridGe
 
 }  // namespace
 
-VerifyResult verify_part(const Stock& stock, const Stock::Sdf& initial, const Volume& part, const VerifyOptions& options) {
-    const GridGeometry& g = stock.geometry();
-    if (part.dims() != g.dims || part.type() != VoxelType::f32)
-        throw Error("mill: the part's signed distance must be f32 on the stock's grid");
-    const double h = stock.voxel_size(), voxel_mm3 = h * h * h;
-    const Vec3i d = g.dims;
-    const size_t n = g.voxel_count();
-    VerifyResult r;
-    r.labels = Volume(g, VoxelType::u8);
-    r.residue = Volume(g, VoxelType::f32);
-    r.thickness = Volume(g, VoxelType::f32);
-    uint8_t* label = r.labels.data<uint8_t>();
-    float* residue = r.residue.data<float>();
-    const float* ps = part.data<float>();
-    std::vector<float> phi(n);
-    tbb::parallel_for(0, d.z, [&](int k) {
-        for (int j = 0; j < d.y; ++j)
-            for (int i = 0; i < d.x; ++i) {
-                const size_t v = (size_t(k) * d.y + j) * d.x + i;
-                const double s = stock.sdf(i, j, k);
-                phi[v] = float(s);
-                const bool material = s < 0, in_part = ps[v] < 0;
-                uint8_t l = material ? (in_part ? kPart : kResidue) : (in_part ? kGouge : kAir);
-                // Part material the raw stock never held is not a gouge.
-                if (l == kGouge && initial(g.world_from_index(Vec3d(i, j, k))) >= 0.0) l = kNoStock;
-                // Never cut: phi still the stock's original distance (to int16 quantisation).
-                if (l == kResidue && std::abs(s) < stock.band() &&
-                    std::abs(s - std::clamp(initial(g.world_from_index(Vec3d(i, j, k))), -stock.band(), stock.band())) < 1e-3 * h)
-                    l = kUncutStock;
-                label[v] = l;
-                residue[v] = std::max(float(s), -ps[v]);
-            }
-    });
-    // Residue thickness through each residue voxel: distance to the part plus distance to air,
-    // both sub-voxel where the signed distances reach, by distance transforms beyond.
-    {
-        std::vector<uint8_t> part_voxels(n), air_voxels(n);
-        for (size_t v = 0; v < n; ++v) {
-            part_voxels[v] = ps[v] < 0;
-            air_voxels[v] = phi[v] >= 0;
-        }
-        const std::vector<float> to_part = distance_to(part_voxels, g), to_air = distance_to(air_voxels, g);
-        float* th = r.thickness.data<float>();
-        const float band = float(stock.band());
-        // Volumes by sub-voxel occupancy (thin residue such as scallops lies mostly between voxel
-        // centres). Along the surface normal through a voxel centre, residue is the interval
-        // from the part's surface (part below it) to the stock's (phi below it), gouge the
-        // interval from the stock's surface up to the part's; the voxel's share of it is exact
-        // for parallel faces and zero where the two faces coincide (a cut exactly to size),
-        // which max(phi, -part) as a signed distance would count as half a voxel.
-        auto share = [h](double from, double to) { return std::max(0.0, std::min(0.5 * h, to) - std::max(-0.5 * h, from)) / h; };
-        for (size_t v = 0; v < n; ++v) {
-            const bool res = label[v] == kResidue || label[v] == kUncutStock;
-            if (res) {
-                const float dp = ps[v] < band ? std::max(ps[v], 0.f) : to_part[v];
-                const float da = phi[v] > -band ? std::max(-phi[v], 0.f) : to_air[v];
-                th[v] = dp + da;
-            } else {
-                th[v] = 0.f;
-            }
-            r.residue_volume_mm3 += voxel_mm3 * share(-ps[v], -phi[v]);
-            if (label[v] == kNoStock) r.no_stock_volume_mm3 += voxel_mm3;
-            else r.gouge_volume_mm3 += voxel_mm3 * share(-phi[v], -ps[v]);
-            r.part_volume_mm3 += voxel_mm3 * std::clamp(0.5 - std::max(phi[v], ps[v]) / h, 0.0, 1.0);
-        }
-    }
-    // The part's surface (material = -part > 0) and the thickness at its vertices.
-    Volume inside = part;
-    for (size_t v = 0; v < n; ++v) inside.data<float>()[v] = -ps[v];
-    IsosurfaceOptions iso;
-    iso.iso = 0.f;
-    r.part_surface = extract_isosurface(inside, iso);
-    const Sampler<float> sampler(part);
-    r.vertex_thickness = thickness_at_vertices(stock, initial, part, r.part_surface);
-    std::vector<float> deviation(r.vertex_thickness.size());
-    for (size_t i = 0; i < deviation.size(); ++i)
-        deviation[i] = float(r.vertex_thickness[i] - options.allowance);  // NaN stays NaN: no data
-    const ExtremeThickness extremes = refine_extremes(stock, initial, part, r.part_surface, r.vertex_thickness);
-    r.max_thickness = extremes.max_thickness;
-    r.max_gouge_depth = extremes.max_gouge_depth;
-    // Zone areas by the triangles' mean deviation.
-    const auto& P = r.part_surface.positions;
-    for (const Triangle& t : r.part_surface.triangles) {
-        const double area = 0.5 * glm::length(glm::cross(Vec3d(P[t[1]] - P[t[0]]), Vec3d(P[t[2]] - P[t[0]])));
-        const double mean = (deviation[t[0]] + deviation[t[1]] + deviation[t[2]]) / 3.0;
-        r.surface_area_mm2 += area;
-        if (!std::isfinite(mean)) r.no_stock_area_mm2 += area;
-        else r.zone_area_mm2[zone_of(mean, options.tolerance) + 3] += area;
-    }
-    for (const DeviationRegion& patch : deviation_regions(r.part_surface, deviation, options.tolerance, options.max_regions)) {
-        MillRegion m;
-        m.patch = patch;
-        m.zone = zone_of(patch.extreme_mm, options.tolerance);
-        if (!patch.excess) {
-            const Vec3d grad = Vec3d(sampler.gradient(Vec3f(g.index_from_world(patch.extreme_at))));
-            const double len = glm::length(grad);
-            // extreme_mm = -depth (allowance aside): half of the air below the surface.
-            const double depth = std::max(0.0, -(patch.extreme_mm + options.allowance));
-            m.inside = len > 0 ? patch.extreme_at - (0.5 * depth / len) * grad : patch.extreme_at;
-        }
-        (patch.excess ? r.excess_regions : r.gouge_regions)++;
-        r.regions.push_back(std::move(m));
-    }
-    return r;
-}
-
 namespace {
 
 // The thickness at a point of the part's surface along its normal (the part's signed distance
@@ -340,26 +234,25 @@ std::vector<size_t> extreme_vertices(const std::vector<float>& thickness, const 
     return chosen;
 }
 
-}  // namespace
-
-std::vector<float> thickness_at_vertices(const Stock& stock, const Stock::Sdf& initial, const Volume& part,
-                                         const TriangleMesh& mesh) {
-    const SurfaceThickness thickness(stock, initial, part);
+std::vector<float> thickness_at_vertices(const SurfaceThickness& thickness, const TriangleMesh& mesh) {
     std::vector<float> out(mesh.positions.size());
     tbb::parallel_for(size_t(0), mesh.positions.size(), [&](size_t i) { out[i] = float(thickness.at(Vec3d(mesh.positions[i]))); });
     return out;
 }
 
-ExtremeThickness refine_extremes(const Stock& stock, const Stock::Sdf& initial, const Volume& part, const TriangleMesh& mesh,
+// The largest residue thickness and the deepest gouge over the part's surface, sub-voxel: the
+// vertices' extremes, refined around the best few vertices (refine_extreme).
+struct ExtremeThickness {
+    double max_thickness = 0.0, max_gouge_depth = 0.0;  // mm; 0 when there is none
+};
+ExtremeThickness refine_extremes(const SurfaceThickness& thickness, double h, const TriangleMesh& mesh,
                                  const std::vector<float>& vertex_thickness) {
-    const SurfaceThickness thickness(stock, initial, part);
     ExtremeThickness e;
     for (size_t i = 0; i < vertex_thickness.size(); ++i) {
         if (!std::isfinite(vertex_thickness[i])) continue;
         e.max_thickness = std::max(e.max_thickness, double(vertex_thickness[i]));
         e.max_gouge_depth = std::max(e.max_gouge_depth, -double(vertex_thickness[i]));
     }
-    const double h = stock.voxel_size();
     for (double sign : {1.0, -1.0}) {
         const std::vector<size_t> start = extreme_vertices(vertex_thickness, mesh, sign, 0.0, 2.0 * h, 8);
         std::vector<double> found(start.size(), 0.0);
@@ -373,6 +266,121 @@ ExtremeThickness refine_extremes(const Stock& stock, const Stock::Sdf& initial, 
         }
     }
     return e;
+}
+
+}  // namespace
+
+VerifyResult verify_part(const Stock& stock, const Stock::Sdf& initial, const Volume& part, const VerifyOptions& options) {
+    const GridGeometry& g = stock.geometry();
+    if (part.dims() != g.dims || part.type() != VoxelType::f32)
+        throw Error("mill: the part's signed distance must be f32 on the stock's grid");
+    const double h = stock.voxel_size(), voxel_mm3 = h * h * h;
+    const Vec3i d = g.dims;
+    const size_t n = g.voxel_count();
+    VerifyResult r;
+    r.labels = Volume(g, VoxelType::u8);
+    r.residue = Volume(g, VoxelType::f32);
+    r.thickness = Volume(g, VoxelType::f32);
+    uint8_t* label = r.labels.data<uint8_t>();
+    float* residue = r.residue.data<float>();
+    const float* ps = part.data<float>();
+    std::vector<float> phi(n);
+    tbb::parallel_for(0, d.z, [&](int k) {
+        for (int j = 0; j < d.y; ++j)
+            for (int i = 0; i < d.x; ++i) {
+                const size_t v = (size_t(k) * d.y + j) * d.x + i;
+                const double s = stock.sdf(i, j, k);
+                phi[v] = float(s);
+                const bool material = s < 0, in_part = ps[v] < 0;
+                uint8_t l = material ? (in_part ? kPart : kResidue) : (in_part ? kGouge : kAir);
+                // Part material the raw stock never held is not a gouge.
+                if (l == kGouge && initial(g.world_from_index(Vec3d(i, j, k))) >= 0.0) l = kNoStock;
+                // Never cut: phi still the stock's original distance (to int16 quantisation).
+                if (l == kResidue && std::abs(s) < stock.band() &&
+                    std::abs(s - std::clamp(initial(g.world_from_index(Vec3d(i, j, k))), -stock.band(), stock.band())) < 1e-3 * h)
+                    l = kUncutStock;
+                label[v] = l;
+                residue[v] = std::max(float(s), -ps[v]);
+            }
+    });
+    // Residue thickness through each residue voxel: distance to the part plus distance to air,
+    // both sub-voxel where the signed distances reach, by distance transforms beyond.
+    {
+        std::vector<uint8_t> part_voxels(n), air_voxels(n);
+        for (size_t v = 0; v < n; ++v) {
+            part_voxels[v] = ps[v] < 0;
+            air_voxels[v] = phi[v] >= 0;
+        }
+        const std::vector<float> to_part = distance_to(part_voxels, g), to_air = distance_to(air_voxels, g);
+        float* th = r.thickness.data<float>();
+        const float band = float(stock.band());
+        // Volumes by sub-voxel occupancy (thin residue such as scallops lies mostly between voxel
+        // centres). Along the surface normal through a voxel centre, residue is the interval
+        // from the part's surface (part below it) to the stock's (phi below it), gouge the
+        // interval from the stock's surface up to the part's; the voxel's share of it is exact
+        // for parallel faces and zero where the two faces coincide (a cut exactly to size),
+        // which max(phi, -part) as a signed distance would count as half a voxel.
+        auto share = [h](double from, double to) { return std::max(0.0, std::min(0.5 * h, to) - std::max(-0.5 * h, from)) / h; };
+        for (size_t v = 0; v < n; ++v) {
+            const bool res = label[v] == kResidue || label[v] == kUncutStock;
+            if (res) {
+                const float dp = ps[v] < band ? std::max(ps[v], 0.f) : to_part[v];
+                const float da = phi[v] > -band ? std::max(-phi[v], 0.f) : to_air[v];
+                th[v] = dp + da;
+            } else {
+                th[v] = 0.f;
+            }
+            r.residue_volume_mm3 += voxel_mm3 * share(-ps[v], -phi[v]);
+            if (label[v] == kNoStock) r.no_stock_volume_mm3 += voxel_mm3;
+            else r.gouge_volume_mm3 += voxel_mm3 * share(-phi[v], -ps[v]);
+            r.part_volume_mm3 += voxel_mm3 * std::clamp(0.5 - std::max(phi[v], ps[v]) / h, 0.0, 1.0);
+        }
+    }
+    // The part's surface (material = -part > 0) and the thickness at its vertices.
+    Volume inside = part;
+    for (size_t v = 0; v < n; ++v) inside.data<float>()[v] = -ps[v];
+    IsosurfaceOptions iso;
+    iso.iso = 0.f;
+    r.part_surface = extract_isosurface(inside, iso);
+    const Sampler<float> sampler(part);
+    // One thickness probe (its material distance transform) for the vertices and the extremes.
+    const SurfaceThickness thickness(stock, initial, part);
+    r.vertex_thickness = thickness_at_vertices(thickness, r.part_surface);
+    std::vector<float> deviation(r.vertex_thickness.size());
+    for (size_t i = 0; i < deviation.size(); ++i)
+        deviation[i] = float(r.vertex_thickness[i] - options.allowance);  // NaN stays NaN: no data
+    const ExtremeThickness extremes = refine_extremes(thickness, h, r.part_surface, r.vertex_thickness);
+    r.max_thickness = extremes.max_thickness;
+    r.max_gouge_depth = extremes.max_gouge_depth;
+    // Zone areas by the triangles' mean deviation.
+    const auto& P = r.part_surface.positions;
+    for (const Triangle& t : r.part_surface.triangles) {
+        const double area = 0.5 * glm::length(glm::cross(Vec3d(P[t[1]] - P[t[0]]), Vec3d(P[t[2]] - P[t[0]])));
+        const double mean = (deviation[t[0]] + deviation[t[1]] + deviation[t[2]]) / 3.0;
+        r.surface_area_mm2 += area;
+        if (!std::isfinite(mean)) r.no_stock_area_mm2 += area;
+        else r.zone_area_mm2[zone_of(mean, options.tolerance) + 3] += area;
+    }
+    for (const DeviationRegion& patch : deviation_regions(r.part_surface, deviation, options.tolerance, options.max_regions)) {
+        MillRegion m;
+        m.patch = patch;
+        m.zone = zone_of(patch.extreme_mm, options.tolerance);
+        if (!patch.excess) {
+            const Vec3d grad = Vec3d(sampler.gradient(Vec3f(g.index_from_world(patch.extreme_at))));
+            const double len = glm::length(grad);
+            // extreme_mm = -depth (allowance aside): half of the air below the surface.
+            const double depth = std::max(0.0, -(patch.extreme_mm + options.allowance));
+            m.inside = len > 0 ? patch.extreme_at - (0.5 * depth / len) * grad : patch.extreme_at;
+        }
+        (patch.excess ? r.excess_regions : r.gouge_regions)++;
+        r.regions.push_back(std::move(m));
+    }
+    return r;
+}
+
+std::vector<float> thickness_at_vertices(const Stock& stock, const Stock::Sdf& initial, const Volume& part,
+                                         const TriangleMesh& mesh) {
+    return thickness_at_vertices(SurfaceThickness(stock, initial, part), mesh);
 }
 
 void attribute_gouges(std::vector<MillRegion>& regions, const GcodeProgram& program, const ToolTable& tools,

@@ -102,16 +102,6 @@ double thickness_along_normal(const Stock& stock, const Vec3d& p, const Vec3d& n
 std::vector<float> thickness_at_vertices(const Stock& stock, const Stock::Sdf& initial, const Volume& part,
                                          const TriangleMesh& mesh);
 
-// The largest residue thickness and the deepest gouge over the part's surface, sub-voxel: the
-// vertices' extremes, refined by a search over the surface around the best few vertices
-// (a ridge between vertices -- a scallop's cusp -- otherwise reads up to half a voxel's worth
-// short).
-struct ExtremeThickness {
-    double max_thickness = 0.0, max_gouge_depth = 0.0;  // mm; 0 when there is none
-};
-ExtremeThickness refine_extremes(const Stock& stock, const Stock::Sdf& initial, const Volume& part, const TriangleMesh& mesh,
-                                 const std::vector<float>& vertex_thickness);
-
 // For each gouge region: the G-code lines whose cutter, swept along the move (arcs as chords),
 // contains the region's `inside` point.
 void attribute_gouges(std::vector<MillRegion>& regions, const GcodeProgram& program, const ToolTable& tools,
