@@ -9,4 +9,5 @@ target_sources(voxray_lib PRIVATE
   label_placement.cpp
   page_template.cpp
   html_report.cpp
-  report_render.cpp)
+  report_render.cpp
+  view_renders.cpp)

@@ -62,10 +62,14 @@ std::vector<uint8_t> encode_png(const Film& film, const OutputOptions& options) 
             std::filesystem::remove(path, ignored);
         }
     } remove_on_exit{temp};
-    write_image(film, temp.string(), options);
-    std::ifstream in(temp, std::ios::binary);
+    return write_png(film, temp.string(), options);
+}
+
+std::vector<uint8_t> write_png(const Film& film, const std::string& path, const OutputOptions& options) {
+    write_image(film, path, options);
+    std::ifstream in(path, std::ios::binary);
     std::vector<uint8_t> png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (!in.good() && !in.eof()) throw Error(temp.string() + ": cannot read back the encoded PNG");
+    if (!in.good() && !in.eof()) throw Error(path + ": cannot read back the encoded PNG");
     return png;
 }
 

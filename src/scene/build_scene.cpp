@@ -60,6 +60,14 @@ void frame_camera(const SceneDesc& desc, const Bounds3f& bounds, CameraDesc& cam
     cam.look_at = center;
 }
 
+// The camera a desc asks for, on the scene's bounds: framed from its view direction when it gives
+// no position; an orthographic view without a height sees the whole scene.
+void place_camera(const SceneDesc& desc, const Bounds3f& bounds, CameraDesc& cam) {
+    if (desc.camera_auto) frame_camera(desc, bounds, cam);
+    else if (cam.projection == Projection::orthographic && cam.view_height <= 0.0)
+        cam.view_height = 1.05 * double(glm::length(bounds.extent()));
+}
+
 // World bounds of the macrocells the classification leaves visible, so automatic framing fits
 // what will be seen rather than the whole grid; the whole grid when nothing is visible.
 Bounds3f visible_bounds(const VolumeObject& obj) {
@@ -416,9 +424,7 @@ RenderScene build_scene_from(const SceneDesc& desc, std::vector<Volume> volumes,
     }
     for (Light& l : scene.lights) l.color = to_film(l.color, l.spectrum != nullptr);
     scene.desc.film.background = to_film(desc.film.background, desc.film.background_spectrum != nullptr);
-    if (desc.camera_auto) frame_camera(desc, scene.bounds, scene.camera);
-    else if (scene.camera.projection == Projection::orthographic && scene.camera.view_height <= 0.0)
-        scene.camera.view_height = 1.05 * double(glm::length(scene.bounds.extent()));
+    place_camera(desc, scene.bounds, scene.camera);
     // Environment maps are read now, so a bad file fails before rendering and --stats sees them.
     scene.environment_maps = std::make_shared<EnvironmentMapCache>();
     if (desc.render.mode == RayMode::path) {
@@ -433,5 +439,13 @@ RenderScene build_scene_from(const SceneDesc& desc, std::vector<Volume> volumes,
 }
 
 }  // namespace
+
+void aim_camera(RenderScene& scene, const SceneDesc& view) {
+    scene.desc.camera = view.camera;
+    scene.desc.camera_auto = view.camera_auto;
+    scene.desc.auto_view_dir = view.auto_view_dir;
+    scene.camera = view.camera;
+    place_camera(scene.desc, scene.bounds, scene.camera);
+}
 
 }  // namespace voxray

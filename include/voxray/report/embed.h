@@ -22,6 +22,9 @@ std::string base64_encode(const std::vector<uint8_t>& bytes);
 // The film as a display-referred PNG, through write_image's OCIO display/view path, so the
 // report shows exactly what `voxray render -o x.png` writes. Throws voxray::Error.
 std::vector<uint8_t> encode_png(const Film& film, const OutputOptions& options = {});
+// The same for a figure the report also keeps beside the page: writes `path` (write_image,
+// atomically) and returns its bytes, so the image is encoded once rather than twice.
+std::vector<uint8_t> write_png(const Film& film, const std::string& path, const OutputOptions& options = {});
 
 // "data:image/png;base64,..."
 std::string png_data_uri(const std::vector<uint8_t>& png);

@@ -112,6 +112,13 @@ RenderScene build_scene(const SceneDesc& desc, const VolumeReadOptions& read_opt
 RenderScene build_scene(const SceneDesc& desc, std::vector<Volume> volumes, FieldCache* cache = nullptr,
                         const VolumeReadOptions& read_options = {});
 
+// Points a built scene's camera as `view` says (its [camera], framed on the scene's bounds
+// when it gives no position), so one scene -- its BVHs, macrocells, classification -- renders
+// from several views: the compare report's four views of a million-triangle mesh built its BVH
+// four times. The film size, lights and render settings stay the scene's (headlights follow
+// the camera: integrators resolve them when they are made).
+void aim_camera(RenderScene& scene, const SceneDesc& view);
+
 // The documented default classification for a volume whose scene gives none, placed on its
 // value range [lo, hi]: transparent below 30% of the range, rising to alpha 0.6 at the top;
 // a neutral bone-white material.

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -21,6 +22,7 @@
 #include "voxray/integrator/render.h"
 #include "voxray/mesh/write_mesh.h"
 #include "voxray/report/embed.h"
+#include "voxray/report/view_renders.h"
 #include "voxray/report/html_report.h"
 #include "voxray/report/svg_charts.h"
 #include "voxray/scene/render_scene.h"
@@ -168,14 +170,6 @@ MeshDesc deviation_mesh(const CompareResult& r, const ColorByDesc& colors) {
     return m;
 }
 
-Film render_desc(SceneDesc& desc, std::vector<Volume> volumes) {
-    RenderScene scene = build_scene(desc, std::move(volumes));
-    Film film(desc.film.width, desc.film.height, AovSet{});
-    RenderOptions o;
-    o.quiet = true;
-    render(scene, film, o);
-    return film;
-}
 
 
 // Appends a number in the shortest form that reads back exactly (std::to_chars): fast for the
@@ -307,15 +301,15 @@ CompareReportFiles write_compare_report(const CompareResult& r, Volume&& volume,
     Progress progress("report", 9, "files", in.quiet);  // four views, the hybrid, four files
     const MeshDesc mesh = deviation_mesh(r, colors);      // one copy of the mesh for every render
     std::vector<report::ReportImage> view_images;
+    auto renders = std::make_unique<report::ViewRenders>(std::vector<MeshDesc>{mesh});
     for (const View& v : views) {
-        SceneDesc desc = parse_scene(render_scene_text(in.render_width, in.render_height, v.dir, v.up, in.render), "<compare report>");
-        desc.meshes.push_back(mesh);
-        const Film film = render_desc(desc, {});
-        write_image(film, path(v.file), OutputOptions{});
+        const Film film =
+            renders->render(parse_scene(render_scene_text(in.render_width, in.render_height, v.dir, v.up, in.render), "<compare report>"));
+        view_images.push_back({report::write_png(film, path(v.file)), std::string("mesh coloured by signed deviation, ") + v.caption, v.caption});
         files.written.push_back(path(v.file));
-        view_images.push_back({report::encode_png(film), std::string("mesh coloured by signed deviation, ") + v.caption, v.caption});
         progress.advance();
     }
+    renders.reset();  // its BVH goes before the hybrid scene builds its own
     // The mesh over the semi-transparent volume, framed on the mesh.
     report::ReportImage hybrid_image;
     {
@@ -338,11 +332,10 @@ CompareReportFiles write_compare_report(const CompareResult& r, Volume&& volume,
         desc.meshes.push_back(mesh);
         std::vector<Volume> vols;
         vols.push_back(std::move(volume));
-        const Film film = render_desc(desc, std::move(vols));
-        write_image(film, path("hybrid.png"), OutputOptions{});
-        files.written.push_back(path("hybrid.png"));
-        hybrid_image = {report::encode_png(film), "the mesh coloured by deviation inside the semi-transparent scan",
+        const Film film = report::render_film(build_scene(desc, std::move(vols)));
+        hybrid_image = {report::write_png(film, path("hybrid.png")), "the mesh coloured by deviation inside the semi-transparent scan",
                         "mesh over the semi-transparent volume (oblique view)"};
+        files.written.push_back(path("hybrid.png"));
         progress.advance();
     }
     files.render_seconds = seconds_since(t0);

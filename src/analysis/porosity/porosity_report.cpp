@@ -19,6 +19,7 @@
 #include "voxray/core/progress.h"
 #include "voxray/integrator/render.h"
 #include "voxray/report/embed.h"
+#include "voxray/report/view_renders.h"
 #include "voxray/report/html_report.h"
 #include "voxray/report/svg_charts.h"
 #include "voxray/scene/render_scene.h"
@@ -165,15 +166,6 @@ std::string vec(const Vec3f& c) {
     return s.str();
 }
 
-Film render_desc(const SceneDesc& desc, std::vector<Volume> volumes) {
-    const RenderScene scene = build_scene(desc, std::move(volumes));
-    Film film(desc.film.width, desc.film.height, AovSet{});
-    RenderOptions o;
-    o.quiet = true;
-    render(scene, film, o);
-    return film;
-}
-
 }  // namespace
 
 std::string porosity_json(const PorosityResult& r, const PorosityReportInputs& in) {
@@ -264,10 +256,9 @@ PorosityReportFiles write_porosity_report(const PorosityResult& r, const Volume&
         SceneDesc desc = parse_scene(s.str(), "<porosity report>");
         std::vector<Volume> vols;
         vols.push_back(std::move(fields.occupancy));
-        const Film film = render_desc(desc, std::move(vols));
-        write_image(film, path("render.png"), OutputOptions{});
+        const Film film = report::render_film(build_scene(desc, std::move(vols)));
         files.written.push_back(path("render.png"));
-        render_image = {report::encode_png(film), "the pores coloured by size inside the translucent part",
+        render_image = {report::write_png(film, path("render.png")), "the pores coloured by size inside the translucent part",
                         "volume render: pores coloured by equivalent diameter (blue smallest, yellow, red largest)" +
                             std::string(r.inclusion_threshold ? ", inclusions magenta" : "") + ", inside the translucent part"};
         progress.advance();

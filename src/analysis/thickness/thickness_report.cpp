@@ -20,6 +20,7 @@
 #include "voxray/integrator/render.h"
 #include "voxray/mesh/write_mesh.h"
 #include "voxray/report/embed.h"
+#include "voxray/report/view_renders.h"
 #include "voxray/report/html_report.h"
 #include "voxray/report/svg_charts.h"
 #include "voxray/scene/render_scene.h"
@@ -115,15 +116,6 @@ std::string render_scene_text(int w, int h, const Vec3d& view_dir, const Vec3d& 
     return s.str();
 }
 
-Film render_desc(SceneDesc& desc) {
-    RenderScene scene = build_scene(desc, std::vector<Volume>{});
-    Film film(desc.film.width, desc.film.height, AovSet{});
-    RenderOptions o;
-    o.quiet = true;
-    render(scene, film, o);
-    return film;
-}
-
 template <class T>
 void put(std::string& line, T v) {
     char buf[32];
@@ -202,13 +194,12 @@ ThicknessReportFiles write_thickness_report(const ThicknessResult& r, const Thic
     mesh.material.specular = 0.15f;
     mesh.material.shininess = 30.f;
     std::vector<report::ReportImage> view_images;
+    report::ViewRenders renders({mesh});
     for (const View& v : views) {
-        SceneDesc desc = parse_scene(render_scene_text(in.render_width, in.render_height, v.dir, v.up, in.render), "<thickness report>");
-        desc.meshes.push_back(mesh);
-        const Film film = render_desc(desc);
-        write_image(film, path(v.file), OutputOptions{});
+        const Film film =
+            renders.render(parse_scene(render_scene_text(in.render_width, in.render_height, v.dir, v.up, in.render), "<thickness report>"));
+        view_images.push_back({report::write_png(film, path(v.file)), std::string("surface coloured by wall thickness, ") + v.caption, v.caption});
         files.written.push_back(path(v.file));
-        view_images.push_back({report::encode_png(film), std::string("surface coloured by wall thickness, ") + v.caption, v.caption});
         progress.advance();
     }
     files.render_seconds = seconds_since(t0);

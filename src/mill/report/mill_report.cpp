@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <limits>
 #include <map>
+#include <memory>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,7 @@
 #include "voxray/integrator/render.h"
 #include "voxray/mesh/write_mesh.h"
 #include "voxray/report/embed.h"
+#include "voxray/report/view_renders.h"
 #include "voxray/report/html_report.h"
 #include "voxray/report/svg_charts.h"
 #include "voxray/scene/render_scene.h"
@@ -52,14 +54,6 @@ std::string render_settings(int w, int h, const Vec3d& view_dir, const report::R
     return s.str();
 }
 
-Film render_desc(const SceneDesc& desc, std::vector<Volume> volumes) {
-    const RenderScene scene = build_scene(desc, std::move(volumes));
-    Film film(desc.film.width, desc.film.height, AovSet{});
-    RenderOptions o;
-    o.quiet = true;
-    render(scene, film, o);
-    return film;
-}
 
 // The categories of colour_by = tool | operation: 1..n along viridis, NaN (grey) for uncut.
 ColorByDesc category_colors(const MillRun& run, const std::string& by) {
@@ -160,16 +154,16 @@ void write_mill_outputs(const MillJob& job, const MillRun& run, const std::strin
     std::vector<report::ReportImage> images;
     report::ReportImage volume_image;
     if (options.renders) {
+        auto renders = std::make_unique<report::ViewRenders>(std::vector<MeshDesc>{part});
         for (const View& view : views) {
-            SceneDesc desc =
-                parse_scene(render_settings(options.render_width, options.render_height, view.dir, options.render), "<mill report>");
-            desc.meshes.push_back(part);
-            const Film film = render_desc(desc, {});
-            if (&view == &views[0]) write_image(film, path("part.png"), OutputOptions{});
-            images.push_back({report::encode_png(film), "the part coloured by " + job.colour_by + ", " + std::string(view.caption),
-                              view.caption});
+            const Film film = renders->render(
+                parse_scene(render_settings(options.render_width, options.render_height, view.dir, options.render), "<mill report>"));
+            // The first view is also kept as part.png.
+            images.push_back({&view == &views[0] ? report::write_png(film, path("part.png")) : report::encode_png(film),
+                              "the part coloured by " + job.colour_by + ", " + std::string(view.caption), view.caption});
             progress.advance();
         }
+        renders.reset();  // its BVH goes before the residue scene builds its own
         // The residue as true volume: opacity from its signed distance, colour from the thickness
         // field (multifield classification), over the part in grey.
         const double h = job.voxel, t = job.tolerance;
@@ -189,9 +183,8 @@ void write_mill_outputs(const MillJob& job, const MillRun& run, const std::strin
         desc.meshes.push_back(grey);
         std::vector<Volume> vols;
         vols.push_back(v.residue);
-        const Film film = render_desc(desc, std::move(vols));
-        write_image(film, path("residue.png"), OutputOptions{});
-        volume_image = {report::encode_png(film), "the residue as a volume coloured by its thickness over the grey part",
+        const Film film = report::render_film(build_scene(desc, std::move(vols)));
+        volume_image = {report::write_png(film, path("residue.png")), "the residue as a volume coloured by its thickness over the grey part",
                         "residue drawn as volume, coloured by thickness (blue thin, green = tolerance, yellow 5x, red 20x)"};
         progress.advance();
     }

@@ -1,1 +1,1 @@
-target_sources(voxray_tests PRIVATE parse_scene_test.cpp malformed_scenes_test.cpp stage_wiring_test.cpp voxelize_source_test.cpp csg_operand_warning_test.cpp auto_scene_test.cpp auto_scene_formats_test.cpp)
+target_sources(voxray_tests PRIVATE parse_scene_test.cpp malformed_scenes_test.cpp stage_wiring_test.cpp voxelize_source_test.cpp csg_operand_warning_test.cpp auto_scene_test.cpp auto_scene_formats_test.cpp aim_camera_test.cpp)
