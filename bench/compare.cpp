@@ -145,9 +145,11 @@ int main(int argc, char** argv) {
         in.volume_path = path;
         in.mesh_path = "<400^3 iso-surface with a bump>";
         in.options = o;
-        write_compare_report(r, std::move(volume), in, (tmp / "report512").string());
+        const CompareReportFiles files = write_compare_report(r, std::move(volume), in, (tmp / "report512").string());
         const double report = since(t0);
         print_phases("512^3 u16 vs 1M-triangle mesh", load, r, report, since(t_all));
+        std::printf("    report: renders %.2f s (four views of the mesh, one over the volume), files %.2f s\n", files.render_seconds,
+                    files.write_seconds);
         std::printf("    verdict %s, Hausdorff %.3f mm, worst region %+.3f mm (the bump is +0.300)\n", r.pass ? "pass" : "fail",
                     r.hausdorff_mm, r.regions.empty() ? 0.0 : r.regions[0].extreme_mm);
         bench_registration("512^3 sphere with a bump vs 1M triangles", read_volume(path), mesh, o);

@@ -207,12 +207,9 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
     r.samples_per_mm2 = o.samples_per_mm2 > 0 ? o.samples_per_mm2 : 1.0 / (h * h);
     r.mesh_samples = sample_surface(r.mesh, r.samples_per_mm2, 1);
     r.iso_samples = sample_surface(r.iso_surface, r.samples_per_mm2, 2);
-    // Iso samples on the boundary caps stand for no surface of the scan.
-    std::vector<SurfaceSample> on_scan;
-    on_scan.reserve(r.iso_samples.size());
-    for (const SurfaceSample& s : r.iso_samples)
-        if (field.inside_grid(s.point)) on_scan.push_back(s);
-    r.iso_samples.swap(on_scan);
+    // Iso samples on the boundary caps stand for no surface of the scan (removed in place: a
+    // copy of a million samples cost more than the test).
+    std::erase_if(r.iso_samples, [&](const SurfaceSample& s) { return !field.inside_grid(s.point); });
     r.seconds.sampling = seconds_since(t0);
 
     DeviationOptions dopt;

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
 #include "voxray/voxelize/voxelize.h"
 
 namespace voxray {
@@ -40,22 +43,38 @@ VolumeOverlap volume_overlap(const Volume& volume, double iso, const MeshBvh& me
         vo.grid = sub;
         inside = voxelize_mesh(mesh, vo);
     }
-    uint64_t both = 0, mesh_only = 0, volume_only = 0;
-    visit_voxel_type(volume.type(), [&](auto tag) {
+    // Counted slab by slab in parallel (a 512^3 scan is 134 M voxels); within a row the mesh's
+    // voxels are one contiguous run of the sub-grid, outside the box there are none.
+    struct Counts {
+        uint64_t both = 0, mesh_only = 0, volume_only = 0;
+    };
+    const Counts c = visit_voxel_type(volume.type(), [&](auto tag) {
         using T = decltype(tag);
         const T* d = volume.data<T>();
-        size_t idx = 0;
-        for (int k = 0; k < g.dims.z; ++k)
-            for (int j = 0; j < g.dims.y; ++j)
-                for (int i = 0; i < g.dims.x; ++i, ++idx) {
-                    const bool material = material_below ? double(d[idx]) < iso : double(d[idx]) > iso;
-                    const bool in_box = any && i >= lo.x && i <= hi.x && j >= lo.y && j <= hi.y && k >= lo.z && k <= hi.z;
-                    const bool in_mesh = in_box && inside.data<uint8_t>()[inside.index(i - lo.x, j - lo.y, k - lo.z)] != 0;
-                    both += material && in_mesh;
-                    mesh_only += !material && in_mesh;
-                    volume_only += material && !in_mesh;
-                }
+        return tbb::parallel_reduce(
+            tbb::blocked_range<int>(0, g.dims.z), Counts{},
+            [&](const tbb::blocked_range<int>& r, Counts n) {
+                for (int k = r.begin(); k != r.end(); ++k)
+                    for (int j = 0; j < g.dims.y; ++j) {
+                        const T* row = d + volume.index(0, j, k);
+                        const bool row_in_box = any && j >= lo.y && j <= hi.y && k >= lo.z && k <= hi.z;
+                        const uint8_t* in_row = row_in_box ? inside.data<uint8_t>() + inside.index(0, j - lo.y, k - lo.z) : nullptr;
+                        for (int i = 0; i < g.dims.x; ++i) {
+                            const bool material = material_below ? double(row[i]) < iso : double(row[i]) > iso;
+                            const bool in_mesh = in_row && i >= lo.x && i <= hi.x && in_row[i - lo.x] != 0;
+                            n.both += material && in_mesh;
+                            n.mesh_only += !material && in_mesh;
+                            n.volume_only += material && !in_mesh;
+                        }
+                    }
+                return n;
+            },
+            [](Counts a, const Counts& b) {
+                a.both += b.both, a.mesh_only += b.mesh_only, a.volume_only += b.volume_only;
+                return a;
+            });
     });
+    const uint64_t both = c.both, mesh_only = c.mesh_only, volume_only = c.volume_only;
     o.mesh_mm3 = double(both + mesh_only) * o.voxel_mm3;
     o.volume_mm3 = double(both + volume_only) * o.voxel_mm3;
     o.excess_mm3 = double(mesh_only) * o.voxel_mm3;
