@@ -5,8 +5,8 @@
 // 4 mm moves (about what CAM emits for a roughing pass), plus the plunges between rows.
 // Prints moves/s, seconds, voxels touched per move, stock memory and peak MiB per voxel size,
 // and the ratio between them. Then the ramp rates (issue 18): rows of 4 mm moves descending
-// 0.1 mm each (a ramp: the general minimiser for flat and bull-nose tools, a closed form for the
-// ball) against the same rows level, per tool, at the first voxel size: moves/s, swept-distance
+// 0.1 mm each (a ramp: certified closed forms for every tool, see swept_volume.h, with the
+// general minimiser behind them) against the same rows level, per tool, at the first voxel size: moves/s, swept-distance
 // evaluations per move and the ramp's cost over the level moves'.
 // usage: mill [--moves N] [--voxels 0.1,0.05] [--ramps N]
 #include <chrono>

@@ -53,6 +53,121 @@ double ramp_min(const Ramp& ramp, double length) {
     return best;
 }
 
+// Flat and bull-nose ramps: the minimiser's likely places, each taken only with a certificate
+// that it is the minimum; none certified, the caller takes ramp_min. In the move's frame the point
+// relative to the tip at t is (s, b, hz): s = qx - t E along the move (E = |d.xy|), b across it,
+// hz = h - t dz, so rho = sqrt(s^2 + b^2). f is convex, so t0 is the minimum on [0, 1] when a
+// subgradient there is 0, or >= 0 at t0 = 0, or <= 0 at t0 = 1. The places, cheapest first:
+//   the lower end, when the bottom face is nearest there: f = h0 - hz, slope dz, pointing on.
+//   the side: s = 0 (the axis's nearest approach), when the straight side is the nearest face
+//     there (rho - R has slope 0; inside, the other faces' slopes do not matter where it is the
+//     largest).
+//   the kink (flat, inside): where the side's rho - R meets the bottom's h0 - hz, a quadratic in
+//     t. Both are lower bounds of f (the cutter lies inside the cylinder and above the tip); where
+//     they meet with slopes of opposite signs their max is at least the smaller of the two, so
+//     that is a bound on min f, and f there is their max when the point is inside.
+//   the corner: in the zone rho > rc = R - r, hz < hc = h0 + r, f is the distance to the corner
+//     circle (radius rc at height hc) less r, and its minimum over t that of the line the point
+//     traces in the tool's frame to the circle: G(s) = (sqrt(s^2 + b^2) - rc)^2 + (w + k s)^2,
+//     k = dz / E, w + k s = hz - hc. Newton on G' from where the line crosses the cylinder rho =
+//     rc (a flat end mill's floor behind a ramp is its rim swept: the common case), or from s = 0
+//     beside it. With f'(t) = -E G'(s) / (2 sqrt(G)) the tangent bound f >= f(t0) + f'(t0) (t - t0)
+//     certifies t0 once |f'(t0)| (t0 or 1 - t0, the way f falls) <= kSweptTolerance.
+//   the ends by evaluation, with the same tangent bound.
+bool ramp_closed(const Ramp& ramp, double& out) {
+    const Profile& pr = ramp.pr;
+    const double R = pr.radius, r = pr.corner_radius, rc = R - r, hc = pr.h0 + r;
+    const double E = glm::length(ramp.e);
+    const Vec2d ex = ramp.e / E;
+    const double qx = glm::dot(ramp.q, ex), b = ex.x * ramp.q.y - ex.y * ramp.q.x, b2 = b * b;
+    const double h = ramp.h, dz = ramp.dz;
+    // The lower end (t = 1 descending, 0 ascending) on the bottom face.
+    const double t_low = dz < 0.0 ? 1.0 : 0.0, k = dz / E, w = h - hc - k * qx;
+    // An end in the corner zone: f = sqrt(G) - r with f' = -E G'(s) / (2 sqrt(G)) pointing on.
+    auto corner_end = [&](double t, double s, double rho, double& value) {
+        const double v = w + k * s;
+        if (!(rho > rc && v < 0.0)) return false;
+        const double g1 = (rho - rc) * s / rho + k * v;
+        if (t == 0.0 ? g1 > 0.0 : g1 < 0.0) return false;
+        value = std::sqrt((rho - rc) * (rho - rc) + v * v) - r;
+        return true;
+    };
+    {
+        const double s = qx - t_low * E, rho = std::sqrt(s * s + b2), hz = h - t_low * dz, bottom = pr.h0 - hz;
+        if ((rho <= rc || hz >= hc) && bottom >= rho - R && bottom >= hz - pr.h1) return out = bottom, true;
+        if (corner_end(t_low, s, rho, out)) return true;
+    }
+    // The side.
+    if (const double t = qx / E; t >= 0.0 && t <= 1.0) {
+        const double hz = h - t * dz, side = std::abs(b) - R;
+        if (hz >= hc && hz <= pr.h1 && (side > 0.0 || side >= std::max(pr.h0 - hz, hz - pr.h1))) return out = side, true;
+    }
+    // The kink: (qx - t E)^2 + b^2 = (al + dz t)^2, al = R - h + h0, al + dz t >= 0.
+    if (r == 0.0) {
+        const double al = R - h + pr.h0;
+        const double A = E * E - dz * dz, B = qx * E + al * dz, C = qx * qx + b2 - al * al;
+        const double disc = B * B - A * C;
+        if (A > 0.0 && disc >= 0.0) {
+            const double sq = std::sqrt(disc);
+            for (const double t : {(B - sq) / A, (B + sq) / A}) {
+                if (!(t >= 0.0 && t <= 1.0) || al + dz * t < 0.0) continue;
+                const double s = qx - t * E, rho = std::sqrt(s * s + b2), hz = h - t * dz;
+                const double f1 = rho - R, f2 = pr.h0 - hz, top = hz - pr.h1;
+                // Slopes: d rho/dt = -s E / rho, d(h0 - hz)/dt = dz.
+                if (-s * E * dz > 0.0 || f1 > 0.0 || f2 > 0.0 || top > std::min(f1, f2)) continue;
+                if (std::abs(f1 - f2) <= kSweptTolerance) return out = std::max(f1, f2), true;
+            }
+        }
+    }
+    // The corner: Newton on G'(s) / 2 = (rho - rc) s / rho + k (w + k s), with G''(s) / 2 =
+    // s^2 / rho^2 + (rho - rc) b^2 / rho^3 + k^2. From the crossing rho = rc the first step is
+    // -k v / (s^2 / rc^2 + k^2).
+    double s = 0.0;
+    if (b2 < rc * rc) {
+        const double s0 = std::sqrt(rc * rc - b2), v0 = std::abs(w + k * s0) < std::abs(w - k * s0) ? w + k * s0 : w - k * s0;
+        s = (v0 - w) / k;
+        s -= k * v0 / (s * s / (rc * rc) + k * k);
+    } else {
+        // Beside the cylinder G'(s) / 2 ~ k w + (1 - rc / |b| + k^2) s + s^3 / (2 b^2): the linear
+        // and the cubic term alone each put the root further out than both, so the nearer of the
+        // two (for |b| just above rc the linear one alone would step far past it).
+        const double linear = -k * w / (1.0 - rc / std::abs(b) + k * k), cubic = std::cbrt(-2.0 * k * w * b2);
+        s = std::abs(linear) < std::abs(cubic) ? linear : cubic;
+    }
+    for (int it = 0; it < 4; ++it) {
+        const double rho = std::sqrt(s * s + b2);
+        if (rho == 0.0) break;
+        const double v = w + k * s, inv = 1.0 / rho, g1 = (rho - rc) * s * inv + k * v;
+        const double t = (qx - s) / E;
+        if (it > 0 && !(t >= 0.0 && t <= 1.0)) {
+            // Heading past an end: the minimum is there if the corner's slope there points on.
+            const double te = t < 0.0 ? 0.0 : 1.0, se = qx - te * E;
+            if (corner_end(te, se, std::sqrt(se * se + b2), out)) return true;
+            break;
+        }
+        if (t >= 0.0 && t <= 1.0) {
+            const double G = (rho - rc) * (rho - rc) + v * v, span = g1 < 0.0 ? t : 1.0 - t;
+            if (E * E * g1 * g1 * span * span <= kSweptTolerance * kSweptTolerance * G) {
+                if (!(rho > rc && v < 0.0)) break;  // out of the zone: not the corner's minimum
+                out = std::sqrt(G) - r;
+                return true;
+            }
+        }
+        const double g2 = s * s * inv * inv + (rho - rc) * b2 * inv * inv * inv + k * k;
+        if (!(g2 > 0.0)) break;
+        s -= g1 / g2;
+    }
+    // The ends by evaluation.
+    auto end = [&](double t) {
+        double f, g;
+        ramp.eval(t, f, g);
+        if (t == 0.0 ? g < 0.0 : g > 0.0) return false;
+        out = f;
+        return true;
+    };
+    return end(t_low) || end(1.0 - t_low);
+}
+
 double segment_distance(const Vec3d& p, const Vec3d& a, const Vec3d& b, double& t) {
     const Vec3d d = b - a;
     const double dd = glm::dot(d, d);
@@ -116,7 +231,10 @@ double swept_profile_sdf(const Profile& pr, const Vec3d& a, const Vec3d& b, cons
     }
     double ball;
     if (pr.corner_radius == pr.radius && ball_ramp(pr, a, d, x, ball)) return ball;
-    return ramp_min(Ramp{pr, q, p.z, e, d.z}, glm::length(d));
+    const Ramp ramp{pr, q, p.z, e, d.z};
+    double closed;
+    if (ramp_closed(ramp, closed)) return closed;
+    return ramp_min(ramp, glm::length(d));
 }
 
 double swept_body_sdf(const Tool& tool, const Vec3d& a, const Vec3d& b, const Vec3d& x) {

@@ -12,20 +12,25 @@ using namespace voxray::mill;
 
 namespace {
 
-// min over t of the part's distance, by sampling t densely and refining around the best sample.
-double brute_swept(const Profile& pr, const Vec3d& a, const Vec3d& b, const Vec3d& x) {
+// min over t of the part's distance, by sampling t densely (n + 1 samples), then golden-section
+// search on the bracket of the best sample (f is convex, so the minimum lies there) to ~1e-12 mm.
+double brute_swept(const Profile& pr, const Vec3d& a, const Vec3d& b, const Vec3d& x, int n = 4000) {
     auto f = [&](double t) {
         const Vec3d p = x - a - t * (b - a);
         return profile_sdf(pr, std::hypot(p.x, p.y), p.z);
     };
-    const int n = 4000;
     int best = 0;
     double fb = f(0.0);
     for (int i = 1; i <= n; ++i)
         if (double v = f(double(i) / n); v < fb) fb = v, best = i;
     double lo = std::max(0.0, double(best - 1) / n), hi = std::min(1.0, double(best + 1) / n);
-    for (int i = 0; i <= 4000; ++i) fb = std::min(fb, f(lo + (hi - lo) * i / 4000.0));
-    return fb;
+    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+    double t1 = hi - g * (hi - lo), t2 = lo + g * (hi - lo), f1 = f(t1), f2 = f(t2);
+    for (int it = 0; it < 80; ++it) {
+        if (f1 < f2) hi = t2, t2 = t1, f2 = f1, t1 = hi - g * (hi - lo), f1 = f(t1);
+        else lo = t1, t1 = t2, f1 = f2, t2 = lo + g * (hi - lo), f2 = f(t2);
+    }
+    return std::min({fb, f1, f2});
 }
 
 double segment_distance(const Vec3d& p, const Vec3d& a, const Vec3d& b) {
@@ -154,4 +159,61 @@ TEST(MillSweep, BodyIsTheShankAndHolder) {
     EXPECT_NEAR(swept_body_sdf(t, a, b, Vec3d(5, 0, 35)), 5.0, 1e-12);
     t.holder_diameter = 30, t.holder_length = 10;
     EXPECT_NEAR(swept_body_sdf(t, a, b, Vec3d(5, 0, 35)), -5.0, 1e-12);  // now inside the holder
+}
+
+TEST(MillSweep, FlatAndBullNoseRampsMatchADenseMinimum) {
+    // The ramp closed forms (lower end, side, flat's side/bottom kink, corner circle) and their
+    // certificates, against brute force: never below the minimum, at most kSweptTolerance above.
+    // Points around the tool at a random t: anywhere near it, near the bottom rim or corner arc,
+    // near the top of the flutes, on the axis.
+    struct Case {
+        const char* name;
+        Profile pr;
+    };
+    const Case cases[] = {{"flat 6", flat_end_mill(6, 10).cutter()},
+                          {"bull 6 r1", bull_nose_mill(6, 1, 10).cutter()},
+                          {"bull 8 r1.5", bull_nose_mill(8, 1.5, 12).cutter()},
+                          {"shank 6 at 10", flat_end_mill(6, 10).shank()}};
+    struct Move {
+        const char* name;
+        Vec3d d;
+    };
+    const Move moves[] = {{"shallow 0.1 over 4", Vec3d(4, 0, -0.1)},   {"shallow diagonal up", Vec3d(2.5, -3, 0.1)},
+                          {"45 deg down", Vec3d(2, 2, -2.8284)},       {"45 deg up", Vec3d(-3, 1, 3.1623)},
+                          {"nearly vertical", Vec3d(0.01, 0.005, -3)}, {"steep up", Vec3d(-0.3, 0.4, 5)}};
+    std::mt19937 rng(1818);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int inside = 0, outside = 0;
+    double worst = 0.0;
+    for (const Case& c : cases)
+        for (const Move& m : moves)
+            for (int n = 0; n < 400; ++n) {
+                const Profile& pr = c.pr;
+                const Vec3d a(u(rng) * 4 - 2, u(rng) * 4 - 2, u(rng) * 2 - 1), b = a + m.d;
+                double rho, hz;
+                switch (n % 5) {
+                    case 0: rho = u(rng) * (pr.radius + 1.5), hz = pr.h0 - 1.5 + u(rng) * (pr.h1 - pr.h0 + 3); break;
+                    case 1: {  // within 0.4 of the corner arc (a flat end's rim)
+                        const double ang = u(rng) * 1.5707963, dist = pr.corner_radius + 0.8 * u(rng) - 0.4;
+                        rho = pr.radius - pr.corner_radius + dist * std::cos(ang);
+                        hz = pr.h0 + pr.corner_radius - dist * std::sin(ang);
+                        break;
+                    }
+                    case 2: rho = u(rng) * (pr.radius + 0.5), hz = pr.h1 + 0.6 * u(rng) - 0.3; break;
+                    case 3: rho = 0.0, hz = pr.h0 - 1 + u(rng) * (pr.h1 - pr.h0 + 2); break;
+                    default: rho = u(rng) * pr.radius, hz = pr.h0 + u(rng) * (pr.h1 - pr.h0); break;  // inside
+                }
+                const double ang = u(rng) * 6.2831853, t = u(rng);
+                const Vec3d x = a + t * m.d + Vec3d(rho * std::cos(ang), rho * std::sin(ang), hz);
+                const double s = swept_profile_sdf(pr, a, b, x), ref = brute_swept(pr, a, b, x, 20000);
+                ASSERT_GE(s, ref - 1e-9) << c.name << ", " << m.name << ": below the minimum at x=(" << x.x << "," << x.y << ","
+                                         << x.z << ") a=(" << a.x << "," << a.y << "," << a.z << ")";
+                ASSERT_LE(s, ref + kSweptTolerance + 1e-9) << c.name << ", " << m.name << " at x=(" << x.x << "," << x.y << ","
+                                                           << x.z << ") a=(" << a.x << "," << a.y << "," << a.z << ")";
+                worst = std::max(worst, s - ref);
+                ++(ref < 0.0 ? inside : outside);
+            }
+    EXPECT_GT(inside, 5000);
+    EXPECT_GT(outside, 1500);
+    std::printf("[ figure ] flat/bull ramps: worst excess over the dense minimum %.2e mm\n", worst);
 }

@@ -15,7 +15,16 @@
 //     centres; C swept along d is the set within R of a parallelogram, so min_t f >= dist(x,
 //     parallelogram) - R, attained at the parallelogram's closest t* whenever f(t*) equals it
 //     (everywhere but near the flat top of the flutes). That certificate is checked; else:
-//   ramps: f'(t) = g . (-d) with g the 3-D gradient of the part's distance (profile_distance)
+//   flat and bull-nose ramps: in the move's frame the point traces a line past the tool, and the
+//     minimiser is at one of few places, each found in closed form and taken only with a
+//     certificate (f convex: a subgradient 0 there, or pointing on at an end): the lower end on
+//     the bottom face; the axis's nearest approach on the straight side; for a flat end inside,
+//     the kink where the side meets the bottom (a quadratic; both faces bound f from below); in
+//     the corner zone the distance between that line and the corner circle (radius R - r at
+//     height r; a flat end's rim), by Newton from where the line crosses its cylinder, certified
+//     by the tangent bound f >= f(t0) + f'(t0) (t - t0) to kSweptTolerance. Else (a few per cent
+//     of the voxels, near the top of the flutes, or where Newton does not settle in 4 steps):
+//   ramps, the general minimiser: f'(t) = g . (-d) with g the 3-D gradient of the part's distance (profile_distance)
 //     is nondecreasing. Once f'(0) < 0 < f'(1), the tangents at the ends of the bracket bound
 //     f from below where they cross (convexity); the next point is that crossing (a
 //     cutting-plane step, with bisection when the bracket shrinks too little), until the best
