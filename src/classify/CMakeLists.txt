@@ -1,1 +1,1 @@
-target_sources(voxray_lib PRIVATE linear_classification.cpp levoy_classification.cpp transfer_functions.cpp parse_classifiers.cpp parse_medium.cpp object_map.cpp)
+target_sources(voxray_lib PRIVATE linear_classification.cpp levoy_classification.cpp transfer_functions.cpp parse_classifiers.cpp parse_medium.cpp object_map.cpp opacity_table.cpp)

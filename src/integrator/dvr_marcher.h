@@ -10,6 +10,7 @@
 
 #include "field_probe.h"
 #include "ray_march.h"
+#include "voxray/classify/opacity_table.h"
 #include "voxray/integrator/depth_cue.h"
 #include "voxray/integrator/integrator.h"
 #include "voxray/integrator/opacity_correction.h"
@@ -51,6 +52,9 @@ public:
             m_zero_gradient = f.zero_gradient;
         }
         if (obj.material_field >= 0) m_material_probe.emplace(scene.fields.at(size_t(obj.material_field)), obj.volume.geometry());
+        // The volume's own values span its range (a field's may not: those stay exact).
+        if (!m_classifier_needs_gradient && !m_opacity_probe)
+            m_table = OpacityTable(obj.opacity, m_step_ratio, float(obj.volume.min_value()), float(obj.volume.max_value()));
     }
 
     const ResolvedLights& lights() const { return m_lights; }
@@ -77,25 +81,25 @@ public:
 
         auto visit = [&](size_t cell, float, float) { return m_obj.occupied[cell] != 0; };
         auto sample = [&](float t, const Vec3f& p) {
-            const float f = opacity_value(p);
+            const Located at = m_sampler.locate(p);
+            const float f = opacity_value(at);
             ++samples;
             // Gradient-dependent classifiers need |grad f| first; the others get it only when
             // the sample turns out visible.
             Vec3f gradient(0.f);
             bool have_gradient = false;
-            float a;
+            float a;  // step-corrected
             if (m_classifier_needs_gradient) {
-                gradient = opacity_gradient(p);
+                gradient = opacity_gradient(at);
                 have_gradient = true;
-                a = m_obj.opacity(f, glm::length(gradient) * m_gradient_normalisation);
+                a = correct_opacity(m_obj.opacity(f, glm::length(gradient) * m_gradient_normalisation), m_step_ratio);
             } else {
-                a = m_obj.opacity(f, 0.f);
+                a = value_opacity(f);
             }
             if (a <= 0.f) return true;
-            a = correct_opacity(a, m_step_ratio);
-            const Material m = m_material(material_value(p, f));
+            const Material m = m_material(material_value(at, f));
             const bool need_gradient = m_obj.shading || (!st.aov_set && st.alpha + (1.f - st.alpha) * a >= m_aov_threshold);
-            if (need_gradient && !have_gradient) gradient = opacity_gradient(p);
+            if (need_gradient && !have_gradient) gradient = opacity_gradient(at);
             Vec3f c;
             if (m_obj.shading) {
                 ++shaded;
@@ -135,12 +139,14 @@ public:
         uint64_t samples = 0;
         auto visit = [&](size_t cell, float, float) { return m_obj.occupied[cell] != 0; };
         auto sample = [&](float, const Vec3f& p) {
-            const float f = opacity_value(p);
+            const Located at = m_sampler.locate(p);
+            const float f = opacity_value(at);
             ++samples;
-            float a = m_classifier_needs_gradient ? m_obj.opacity(f, glm::length(opacity_gradient(p)) * m_gradient_normalisation)
-                                                  : m_obj.opacity(f, 0.f);
+            const float a = m_classifier_needs_gradient
+                                ? correct_opacity(m_obj.opacity(f, glm::length(opacity_gradient(at)) * m_gradient_normalisation), m_step_ratio)
+                                : value_opacity(f);
             if (a <= 0.f) return true;
-            transmitted *= 1.f - correct_opacity(a, m_step_ratio);
+            transmitted *= 1.f - a;
             return transmitted > 0.01f;
         };
         counters.skipped_cells += march_ray(m_obj.macrocells, part, m_frame.dt, 0.f, visit, sample);
@@ -149,15 +155,25 @@ public:
     }
 
 private:
+    // A value-only classifier's step-corrected alpha: from the table where it covers f.
+    [[gnu::always_inline]] float value_opacity(float f) const {
+        float a;
+        if (m_table.lookup(f, a)) return a;
+        return correct_opacity(m_obj.opacity(f, 0.f), m_step_ratio);
+    }
+
     // The value the opacity classifier reads, its world gradient, and the value the material
     // reads (`own` is the opacity's value, reused when both read the volume itself).
-    float opacity_value(const Vec3f& p) const { return m_opacity_probe ? m_opacity_probe->value(p) : m_sampler.value(p); }
-    Vec3f opacity_gradient(const Vec3f& p) const {
-        return m_opacity_probe ? m_opacity_probe->gradient(p) : m_frame.gradient_to_world * m_sampler.gradient(p);
+    using Located = typename Sampler<T>::Located;
+    [[gnu::always_inline]] float opacity_value(const Located& at) const {
+        return m_opacity_probe ? m_opacity_probe->value(at.p) : m_sampler.value(at);
     }
-    float material_value(const Vec3f& p, float own) const {
-        if (m_material_probe) return m_material_probe->value(p);
-        return m_opacity_probe ? m_sampler.value(p) : own;
+    Vec3f opacity_gradient(const Located& at) const {
+        return m_opacity_probe ? m_opacity_probe->gradient(at.p) : m_frame.gradient_to_world * m_sampler.gradient(at);
+    }
+    float material_value(const Located& at, float own) const {
+        if (m_material_probe) return m_material_probe->value(at.p);
+        return m_opacity_probe ? m_sampler.value(at) : own;
     }
 
     const VolumeObject& m_obj;
@@ -174,6 +190,7 @@ private:
     float m_zero_gradient;
     float m_step_ratio;  // step / opacity unit distance: the exponent of the opacity correction
     std::optional<FieldProbe> m_opacity_probe, m_material_probe;
+    OpacityTable m_table;  // empty: every sample asks the classifier
 };
 
 }  // namespace voxray

@@ -6,6 +6,7 @@
 // grad f = 0, pinned in tests/unit/render_core/shading_test.cpp.
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "voxray/classify/material.h"
@@ -21,6 +22,18 @@ struct ShadingContext {
     const float* visibility = nullptr;  // per light: transmittance to the point (shadows), or null
     Vec3f white{1.f};         // unit white light (ScenePalette::white): what lights a zero-gradient sample
 };
+
+// x^s for the specular lobe: by squaring when s is a whole number up to 128 (the shininess
+// scenes give; powf was 7 % of a shaded ray-cast frame), std::pow otherwise. Squaring rounds
+// differently from powf by a few ulps.
+inline float specular_power(float x, float s) {
+    const int n = int(s);
+    if (float(n) != s || n < 0 || n > 128) return std::pow(x, s);
+    float r = 1.f, b = x;
+    for (int e = n; e != 0; e >>= 1, b *= b)
+        if (e & 1) r *= b;
+    return r;
+}
 
 inline Vec3f shade_blinn_phong(const Material& m, const Vec3f& gradient_world, float zero_gradient,
                                const Vec3f& position, const ShadingContext& ctx) {
@@ -49,7 +62,7 @@ inline Vec3f shade_blinn_phong(const Material& m, const Vec3f& gradient_world, f
         diffuse += ndl * radiance;
         const Vec3f h = glm::normalize(to_light + ctx.to_viewer);
         const float ndh = std::max(0.f, glm::dot(n, h));
-        if (m.specular > 0.f) specular += std::pow(ndh, m.shininess) * radiance;
+        if (m.specular > 0.f) specular += specular_power(ndh, m.shininess) * radiance;
     }
     return m.color * (m.ambient * ctx.ambient_light + m.diffuse * diffuse) + m.specular * specular;
 }

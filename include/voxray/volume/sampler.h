@@ -134,17 +134,37 @@ public:
                      span_z > 0.f ? g.z / (26.f * span_z) : 0.f);
     }
 
-private:
+    // The cell a point lies in: what trilinear reconstruction and the blended voxel gradients
+    // read. Located once per sample, it serves the value and then, for a visible sample, the
+    // gradient (the ray caster computed it twice before).
     struct Corner {
         int i, j, k;
         size_t base, dx, dy, dz;  // offsets to the +1 neighbours (0 on a one-voxel axis)
         Vec3f f;                  // fractional position in the cell
     };
+    struct Located {
+        Vec3f p;
+        Corner c;
+    };
+    [[gnu::always_inline]] Located locate(const Vec3f& p) const { return {p, corner(p)}; }
+    [[gnu::always_inline]] float value(const Located& l) const {
+        if (m_reconstruction == Reconstruction::trilinear) [[likely]]
+            return trilinear_value(l.c);
+        return value(l.p);
+    }
+    [[gnu::always_inline]] Vec3f gradient(const Located& l) const {
+        if (m_gradients) return blend(l.c, [&](int i, int j, int k) { return m_gradients[index(i, j, k)]; });
+        if (m_estimator == GradientEstimator::central) [[likely]]
+            return central_blended(l.c);
+        return gradient(l.p);
+    }
+
+private:
 
     size_t index(int i, int j, int k) const { return size_t(k) * m_sz + size_t(j) * m_sy + size_t(i); }
 
-    float trilinear_value(const Vec3f& p) const {
-        Corner c = corner(p);
+    float trilinear_value(const Vec3f& p) const { return trilinear_value(corner(p)); }
+    [[gnu::always_inline]] float trilinear_value(const Corner& c) const {
         const T* d = m_data + c.base;
         auto at = [&](size_t o) { return float(d[o]); };
         float c00 = lerp(at(0), at(c.dx), c.f.x);
@@ -259,8 +279,8 @@ private:
         return glm::mix(a, b, c.f.z);
     }
 
-    Vec3f central_blended(const Vec3f& p) const {
-        Corner c = corner(p);
+    Vec3f central_blended(const Vec3f& p) const { return central_blended(corner(p)); }
+    [[gnu::always_inline]] Vec3f central_blended(const Corner& c) const {
         // Away from the faces every central difference has both neighbours: no branches.
         if (c.i >= 1 && c.i + 2 < m_nx && c.j >= 1 && c.j + 2 < m_ny && c.k >= 1 && c.k + 2 < m_nz)
             return interior_gradient(c);
@@ -270,7 +290,7 @@ private:
     // Central differences of the 2x2x2 cell's voxels along one axis (stride `along`), blended
     // along that axis by `f_along` and bilinearly over the other two (offsets o1, o2, weights
     // f1, f2). 4 loads per row, 4 rows.
-    float axis_gradient(const T* d, ptrdiff_t along, float f_along, ptrdiff_t o1, float f1, ptrdiff_t o2, float f2) const {
+    [[gnu::always_inline]] float axis_gradient(const T* d, ptrdiff_t along, float f_along, ptrdiff_t o1, float f1, ptrdiff_t o2, float f2) const {
         float g[2][2];
         for (int b = 0; b < 2; ++b)
             for (int a = 0; a < 2; ++a) {
@@ -282,7 +302,7 @@ private:
         return lerp(lerp(g[0][0], g[0][1], f1), lerp(g[1][0], g[1][1], f1), f2);
     }
 
-    Vec3f interior_gradient(const Corner& c) const {
+    [[gnu::always_inline]] Vec3f interior_gradient(const Corner& c) const {
         const T* d = m_data + c.base;
         const ptrdiff_t sx = 1, sy = ptrdiff_t(m_sy), sz = ptrdiff_t(m_sz);
         return Vec3f(axis_gradient(d, sx, c.f.x, sy, c.f.y, sz, c.f.z),
@@ -308,7 +328,7 @@ private:
         return f(a + 1) - f(a);
     }
 
-    Corner corner(const Vec3f& p) const {
+    [[gnu::always_inline]] Corner corner(const Vec3f& p) const {
         Corner c;
         axis(p.x, m_nx, c.i, c.f.x);
         axis(p.y, m_ny, c.j, c.f.y);
@@ -321,7 +341,7 @@ private:
     }
 
     // Cell index in [0, n-2] and fraction in [0, 1]; a one-voxel axis has cell 0, fraction 0.
-    static void axis(float x, int n, int& cell, float& frac) {
+    [[gnu::always_inline]] static void axis(float x, int n, int& cell, float& frac) {
         if (n < 2) { cell = 0; frac = 0.f; return; }
         x = std::clamp(x, 0.f, float(n - 1));
         cell = std::min(int(x), n - 2);
