@@ -8,7 +8,9 @@
 //      ratio to `povray +Icsg50.pov +W1024 +H1024 -A +WT2 -D` run here; RMSE between the images.
 //   3. hybrid: a 256^3 Shepp-Logan volume with the 1M-triangle mesh inside it, shaded DVR with
 //      shadows, 1024x1024: seconds per frame.
-// usage: surfaces [--frames N] [--shared DIR] [--json]   (DIR defaults to ../shared)
+// usage: surfaces [--frames N] [--shared DIR] [--json] [--only mesh|csg|hybrid] [--images OUT]
+//   (DIR defaults to ../shared; --only runs one part, for profiling; --images writes the three
+//   frames to OUT as EXR, to compare two builds' images)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -39,6 +41,8 @@ struct Args {
     int frames = 5;
     std::string shared = std::string(VOXRAY_SOURCE_DIR) + "/../shared";
     bool json = false;
+    std::string only;    // "mesh", "csg" or "hybrid": that part alone (for profiling)
+    std::string images;  // a folder for the frames as EXR (linear float), to compare two builds
 };
 
 // embree_peak's sphere: 2 n^2 triangles over a (theta, phi) grid, unit radius.
@@ -133,45 +137,67 @@ int main(int argc, char** argv) {
         if (s == "--frames" && i + 1 < argc) a.frames = std::max(1, std::atoi(argv[++i]));
         else if (s == "--shared" && i + 1 < argc) a.shared = argv[++i];
         else if (s == "--json") a.json = true;
-        else { std::fprintf(stderr, "usage: surfaces [--frames N] [--shared DIR] [--json]\n"); return 2; }
+        else if (s == "--only" && i + 1 < argc) a.only = argv[++i];
+        else if (s == "--images" && i + 1 < argc) a.images = argv[++i];
+        else {
+            std::fprintf(stderr, "usage: surfaces [--frames N] [--shared DIR] [--json] [--only mesh|csg|hybrid] [--images DIR]\n");
+            return 2;
+        }
     }
     const fs::path tmp = fs::temp_directory_path() / ("voxray-bench-surfaces-" + std::to_string(::getpid()));
     fs::create_directories(tmp);
     const std::string stl = (tmp / "sphere.stl").string();
     write_sphere_stl(stl, 700);
 
+    auto part = [&](const char* name) { return a.only.empty() || a.only == name; };
+    if (!a.images.empty()) fs::create_directories(a.images);
+    auto keep = [&](const Film& film, const char* name) {
+        OutputOptions full;
+        full.exr_half = false;
+        if (!a.images.empty()) write_image(film, (fs::path(a.images) / (std::string(name) + ".exr")).string(), full);
+    };
+
     // 1. mesh primary rays
     const std::string tool = a.shared + "/tools/embree_peak";
-    const double peak16 = peak_mrays(tool, "rtcIntersect16"), peak1 = peak_mrays(tool, "rtcIntersect1:");
-    SceneDesc md = parse_scene(mesh_scene(stl), "<bench/surfaces mesh>");
-    const auto tb = std::chrono::steady_clock::now();
-    RenderScene ms = build_scene(md);
-    const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
-    Film mf(1024, 1024, AovSet{});
-    const double mesh_s = best_of(a.frames, ms, mf);
-    const double mrays = 1024.0 * 1024.0 / mesh_s / 1e6;
+    double peak16 = 0.0, peak1 = 0.0, build_s = 0.0, mesh_s = 0.0, mrays = 0.0;
+    if (part("mesh")) {
+        peak16 = peak_mrays(tool, "rtcIntersect16"), peak1 = peak_mrays(tool, "rtcIntersect1:");
+        SceneDesc md = parse_scene(mesh_scene(stl), "<bench/surfaces mesh>");
+        const auto tb = std::chrono::steady_clock::now();
+        RenderScene ms = build_scene(md);
+        build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tb).count();
+        Film mf(1024, 1024, AovSet{});
+        mesh_s = best_of(a.frames, ms, mf);
+        mrays = 1024.0 * 1024.0 / mesh_s / 1e6;
+        keep(mf, "mesh");
+    }
 
     // 2. CSG plate vs POV-Ray
-    SceneDesc pd = load_scene_file(std::string(VOXRAY_SOURCE_DIR) + "/scenes/csg-plate.toml", {"film.width=1024", "film.height=1024"});
-    RenderScene ps = build_scene(pd);
-    Film pf(1024, 1024, AovSet{});
-    const double plate_s = best_of(a.frames, ps, pf);
-    const std::string ours = (tmp / "plate.png").string(), theirs = (tmp / "pov.png").string();
-    write_image(pf, ours, OutputOptions{});
     const std::string pov = a.shared + "/tools/csg50.pov";
-    double pov_s = 0.0, rmse = -1.0;
-    if (fs::exists(pov) && std::system("command -v povray >/dev/null 2>&1") == 0) {
-        const std::string cmd = "povray +I" + pov + " +W1024 +H1024 -A +WT2 -D +O" + theirs + " >/dev/null 2>&1";
-        seconds_of(cmd);  // warm-up (file cache)
-        pov_s = 1e30;
-        for (int i = 0; i < std::min(a.frames, 3); ++i) pov_s = std::min(pov_s, seconds_of(cmd));
-        OIIO::ImageBuf x(ours), y(theirs);
-        const auto cmp = OIIO::ImageBufAlgo::compare(OIIO::ImageBufAlgo::channels(x, 3, {}), y, 2.0f / 255.0f, 1.0f);
-        rmse = cmp.rms_error * 255.0;
+    double plate_s = 0.0, pov_s = 0.0, rmse = -1.0;
+    if (part("csg")) {
+        SceneDesc pd = load_scene_file(std::string(VOXRAY_SOURCE_DIR) + "/scenes/csg-plate.toml", {"film.width=1024", "film.height=1024"});
+        RenderScene ps = build_scene(pd);
+        Film pf(1024, 1024, AovSet{});
+        plate_s = best_of(a.frames, ps, pf);
+        const std::string ours = (tmp / "plate.png").string(), theirs = (tmp / "pov.png").string();
+        write_image(pf, ours, OutputOptions{});
+        keep(pf, "plate");
+        if (a.only.empty() && fs::exists(pov) && std::system("command -v povray >/dev/null 2>&1") == 0) {
+            const std::string cmd = "povray +I" + pov + " +W1024 +H1024 -A +WT2 -D +O" + theirs + " >/dev/null 2>&1";
+            seconds_of(cmd);  // warm-up (file cache)
+            pov_s = 1e30;
+            for (int i = 0; i < std::min(a.frames, 3); ++i) pov_s = std::min(pov_s, seconds_of(cmd));
+            OIIO::ImageBuf x(ours), y(theirs);
+            const auto cmp = OIIO::ImageBufAlgo::compare(OIIO::ImageBufAlgo::channels(x, 3, {}), y, 2.0f / 255.0f, 1.0f);
+            rmse = cmp.rms_error * 255.0;
+        }
     }
 
     // 3. hybrid: the sphere (scaled to 60 mm radius) inside a 256^3 phantom
-    std::string hybrid = R"([film]
+    double hybrid_s = 0.0;
+    if (part("hybrid")) {
+        std::string hybrid = R"([film]
 width = 1024
 height = 1024
 [[volume]]
@@ -193,11 +219,13 @@ direction = [-0.4, 0.6, -1]
 type = "ambient"
 intensity = 0.3
 )";
-    SceneDesc hd = parse_scene(hybrid, "<bench/surfaces hybrid>");
-    RenderScene hs = build_scene(hd);
-    Film hf(1024, 1024, AovSet{});
-    const double hybrid_s = best_of(std::min(a.frames, 3), hs, hf);
-    write_image(hf, (tmp / "hybrid.png").string(), OutputOptions{});
+        SceneDesc hd = parse_scene(hybrid, "<bench/surfaces hybrid>");
+        RenderScene hs = build_scene(hd);
+        Film hf(1024, 1024, AovSet{});
+        hybrid_s = best_of(std::min(a.frames, 3), hs, hf);
+        write_image(hf, (tmp / "hybrid.png").string(), OutputOptions{});
+        keep(hf, "hybrid");
+    }
 
     if (a.json) {
         std::printf("{\"bench\":\"surfaces\",\"mesh_triangles\":980000,\"mesh_mrays\":%.2f,\"embree_peak16_mrays\":%.2f,"
