@@ -49,7 +49,28 @@ struct Query {
     Ray ray;
     Vec3d o, d;
     float eps;
+    Vec3f inv_dir;        // 1 / ray.dir, for the box tests (as intersect() computes it)
+    bool normals = true;  // false: the boundaries' t only (occlusion); normals are left 0
 };
+
+Query make_query(const Ray& ray, float eps, bool normals) {
+    return Query{ray, Vec3d(ray.origin), Vec3d(ray.dir), eps, Vec3f(1.f) / ray.dir, normals};
+}
+
+// intersect(b, q.ray, tmin, tmax) with the reciprocal direction computed once per query: the
+// same arithmetic, so the same interval.
+Interval box_overlap(const Bounds3f& b, const Query& q, float tmin, float tmax) {
+    Interval out{tmin, tmax};
+    for (int a = 0; a < 3; ++a) {
+        float tn = (b.lo[a] - q.ray.origin[a]) * q.inv_dir[a];
+        float tf = (b.hi[a] - q.ray.origin[a]) * q.inv_dir[a];
+        if (tn > tf) std::swap(tn, tf);
+        if (tn > out.t0) out.t0 = tn;
+        if (tf < out.t1) out.t1 = tf;
+        if (out.t0 > out.t1) return Interval{};
+    }
+    return out;
+}
 
 const char* kind_of(const CsgPrimitive& p) {
     static const char* names[] = {"sphere", "box", "cylinder", "cone", "torus", "half-space", "mesh"};
@@ -102,10 +123,13 @@ struct CsgSolid::Impl {
 
     bool hits(uint32_t node, const Query& q, float t0, float t1) const {
         const FlatNode& n = nodes[node];
-        return !n.bounded || !intersect(n.bounds, q.ray, t0, t1).empty();
+        return !n.bounded || !box_overlap(n.bounds, q, t0, t1).empty();
     }
     void leaf_spans(const Leaf& leaf, uint32_t index, const Query& q, float t0, float t1, SpanList& out) const;
     void eval(uint32_t node, const Query& q, float t0, float t1, SpanList& out) const;
+    void query_spans(const Query& q, float tmin, float tmax, SpanList& out) const;
+    // The first end of a span in (tmin, tmax], or null.
+    static const BoundaryHit* first_in(const SpanList& s, float tmin, float tmax);
 };
 
 BoxD CsgSolid::Impl::leaf_box(const Leaf& leaf, const Mat4d& world_from_object, const SourceLoc& loc) const {
@@ -262,8 +286,12 @@ void CsgSolid::Impl::leaf_spans(const Leaf& leaf, uint32_t index, const Query& q
         line.d = Mat3d(leaf.object_from_world) * q.d;  // not normalised: t stays the world t
     }
     auto to_world = [&](const Vec3d& n) -> Vec3f {
+        if (!q.normals) return Vec3f(0.f);
         const Vec3d w = leaf.has_transform ? leaf.normal_to_world * n : n;
-        const double len = glm::length(w);
+        // Already unit (box faces, most caps): dividing by sqrt(1) would change nothing.
+        const double len2 = glm::dot(w, w);
+        if (len2 == 1.0) return Vec3f(w);
+        const double len = std::sqrt(len2);
         return len > 0.0 ? Vec3f(w / len) : Vec3f(0.f);
     };
     if (const auto* m = std::get_if<CsgMeshRef>(&leaf.primitive)) {
@@ -272,7 +300,7 @@ void CsgSolid::Impl::leaf_spans(const Leaf& leaf, uint32_t index, const Query& q
         for (size_t i = 0; i < out.size(); ++i) {
             Span& s = out[i];
             s.enter.operand = s.exit.operand = index;
-            if (leaf.has_transform) {
+            if (leaf.has_transform && q.normals) {
                 s.enter.normal = to_world(Vec3d(s.enter.normal));
                 s.exit.normal = to_world(Vec3d(s.exit.normal));
             }
@@ -346,7 +374,7 @@ void CsgSolid::Impl::eval(uint32_t node, const Query& q, float t0, float t1, Spa
                 w0 = std::max(t0, (*acc)[0].enter.t - q.eps);
                 w1 = std::min(t1, acc->back().exit.t + q.eps);
             }
-            if (intersect(b.bounds, q.ray, w0, w1).empty()) continue;
+            if (box_overlap(b.bounds, q, w0, w1).empty()) continue;
             if (b.count == 0) {
                 stack[top++] = b.right;
                 stack[top++] = b.left;
@@ -381,31 +409,40 @@ float CsgSolid::epsilon(const Ray& ray) const {
     return kRelEpsilon * (std::max({a.x, a.y, a.z}) + m_impl->scale);
 }
 
-void CsgSolid::spans(const Ray& ray, float tmin, float tmax, SpanList& out) const {
+void CsgSolid::Impl::query_spans(const Query& q, float tmin, float tmax, SpanList& out) const {
     out.clear();
-    const Query q{ray, Vec3d(ray.origin), Vec3d(ray.dir), epsilon(ray)};
-    if (!m_impl->hits(0, q, tmin, tmax)) return;
-    m_impl->eval(0, q, tmin, tmax, out);
+    if (!hits(0, q, tmin, tmax)) return;
+    eval(0, q, tmin, tmax, out);
     size_t m = 0;  // keep what overlaps [tmin, tmax]
     for (size_t i = 0; i < out.size(); ++i)
         if (out[i].exit.t >= tmin && out[i].enter.t <= tmax) out[m++] = out[i];
     while (out.size() > m) out.pop_back();
 }
 
+const BoundaryHit* CsgSolid::Impl::first_in(const SpanList& s, float tmin, float tmax) {
+    for (size_t i = 0; i < s.size(); ++i) {
+        if (s[i].enter.t > tmin && s[i].enter.t <= tmax) return &s[i].enter;
+        if (s[i].exit.t > tmin && s[i].exit.t <= tmax) return &s[i].exit;
+    }
+    return nullptr;
+}
+
+void CsgSolid::spans(const Ray& ray, float tmin, float tmax, SpanList& out) const {
+    m_impl->query_spans(make_query(ray, epsilon(ray), true), tmin, tmax, out);
+}
+
 bool CsgSolid::first_boundary(const Ray& ray, float tmin, float tmax, BoundaryHit& hit) const {
     SpanList s;
-    spans(ray, tmin, tmax, s);
-    for (size_t i = 0; i < s.size(); ++i) {
-        if (s[i].enter.t > tmin && s[i].enter.t <= tmax) {
-            hit = s[i].enter;
-            return true;
-        }
-        if (s[i].exit.t > tmin && s[i].exit.t <= tmax) {
-            hit = s[i].exit;
-            return true;
-        }
-    }
-    return false;
+    m_impl->query_spans(make_query(ray, epsilon(ray), true), tmin, tmax, s);
+    const BoundaryHit* first = Impl::first_in(s, tmin, tmax);
+    if (first) hit = *first;
+    return first != nullptr;
+}
+
+bool CsgSolid::any_boundary(const Ray& ray, float tmin, float tmax) const {
+    SpanList s;
+    m_impl->query_spans(make_query(ray, epsilon(ray), false), tmin, tmax, s);
+    return Impl::first_in(s, tmin, tmax) != nullptr;
 }
 
 bool CsgSolid::contains(const Vec3f& p) const {

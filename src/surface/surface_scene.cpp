@@ -58,12 +58,12 @@ void csg_query(const Args* args) {
                       Vec3f(RTCRayN_dir_x(rays, N, i), RTCRayN_dir_y(rays, N, i), RTCRayN_dir_z(rays, N, i))};
         float& tfar = RTCRayN_tfar(rays, N, i);
         // Embree's tnear is inclusive; first_boundary's tmin is exclusive, so step just below it.
-        const float tnear = RTCRayN_tnear(rays, N, i);
-        BoundaryHit b;
-        if (!data->solid->first_boundary(ray, std::nextafter(tnear, -kInfinity), tfar, b)) continue;
+        const float tmin = next_below(RTCRayN_tnear(rays, N, i));
         if constexpr (Occlusion) {
-            tfar = -kInfinity;
+            if (data->solid->any_boundary(ray, tmin, tfar)) tfar = -kInfinity;
         } else {
+            BoundaryHit b;
+            if (!data->solid->first_boundary(ray, tmin, tfar, b)) continue;
             tfar = b.t;
             RTCHitN_Ng_x(hits, N, i) = b.normal.x;
             RTCHitN_Ng_y(hits, N, i) = b.normal.y;
@@ -126,6 +126,7 @@ SurfaceScene::SurfaceScene(std::vector<SurfaceObject> objects, std::vector<ClipD
     for (size_t i = 0; i < m_objects.size(); ++i) {
         SurfaceObject& o = m_objects[i];
         m_any_unclipped |= !o.clip;
+        m_all_opaque &= o.material.opacity >= 1.f;
         RTCGeometry g;
         if (o.mesh) {
             g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
@@ -169,6 +170,7 @@ SurfaceScene& SurfaceScene::operator=(SurfaceScene&& o) noexcept {
         m_objects = std::move(o.m_objects);
         m_surface_clips = std::move(o.m_surface_clips);
         m_any_unclipped = o.m_any_unclipped;
+        m_all_opaque = o.m_all_opaque;
         m_scene = o.m_scene;
         m_bounds = o.m_bounds;
         o.m_scene = nullptr;
@@ -276,7 +278,36 @@ bool SurfaceScene::next_hit(const Ray& ray, float tmin, float tmax, SurfaceHit& 
     return found;
 }
 
+bool SurfaceScene::occluded(const Ray& ray, float tmin, float tmax, unsigned mask) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    RTCRay r;
+    r.org_x = ray.origin.x; r.org_y = ray.origin.y; r.org_z = ray.origin.z;
+    r.dir_x = ray.dir.x; r.dir_y = ray.dir.y; r.dir_z = ray.dir.z;
+    r.tnear = std::max(tmin, 0.f);
+    r.tfar = tmax;
+    r.mask = mask;
+    r.flags = 0;
+    r.time = 0.f;
+    if (r.tnear > r.tfar) return false;
+    rtcOccluded1(m_scene, &ctx, &r);
+    return r.tfar < 0.f;  // Embree sets -inf on a hit
+}
+
+// Whether next_hit(ray, tmin, tmax) would find a hit: the same intervals and masks, any hit.
+bool SurfaceScene::blocked(const Ray& ray, float tmin, float tmax) const {
+    if (!m_scene) return false;
+    if (m_surface_clips.empty()) return occluded(ray, tmin, tmax, kMaskClipped | kMaskUnclipped);
+    if (m_any_unclipped && occluded(ray, tmin, tmax, kMaskUnclipped)) return true;
+    const ClipIntervals kept = kept_intervals(m_surface_clips, ray, tmin, tmax, true);
+    for (int i = 0; i < kept.count; ++i)
+        if (occluded(ray, kept.kept[i].t0, kept.kept[i].t1, kMaskClipped)) return true;
+    return false;
+}
+
 float SurfaceScene::transmittance(const Ray& ray, float tmin, float tmax) const {
+    // Opaque surfaces only: any hit stops the light, and an occlusion query finds one sooner.
+    if (m_all_opaque) return blocked(ray, tmin, tmax) ? 0.f : 1.f;
     float transmitted = 1.f;
     float t = tmin;
     SurfaceHit hit;

@@ -54,6 +54,9 @@ public:
     // The first boundary with tmin < t <= tmax (entering or leaving); false when there is none.
     // hit.normal is the solid's outward normal there (flipped on subtracted surfaces).
     bool first_boundary(const Ray& ray, float tmin, float tmax, BoundaryHit& hit) const;
+    // first_boundary's answer without the hit: the same spans, their normals not computed (for
+    // shadow rays).
+    bool any_boundary(const Ray& ray, float tmin, float tmax) const;
 
     // Whether p is in the (closed) solid, by the spans of a line through p: consistent with
     // spans(), mesh operands included.

@@ -4,6 +4,8 @@
 // surface is skipped without re-tracing.
 #pragma once
 
+#include <bit>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -55,6 +57,15 @@ struct ClipIntervals {
 // ones with surfaces = true; volumes = true ones for volumes).
 ClipIntervals kept_intervals(const std::vector<ClipDesc>& clips, const Ray& ray, float tmin, float tmax, bool surfaces);
 
+// std::nextafter(x, -inf) without libm's call (8 % of the CSG plate's frame): the CSG
+// intersector turns Embree's inclusive tnear into an exclusive tmin with it.
+inline float next_below(float x) {
+    if (!(x > -kInfinity)) return x;  // -inf, NaN
+    if (x == 0.f) return -std::numeric_limits<float>::denorm_min();
+    const uint32_t bits = std::bit_cast<uint32_t>(x);
+    return std::bit_cast<float>(x > 0.f ? bits - 1u : bits + 1u);
+}
+
 class SurfaceScene {
 public:
     SurfaceScene() = default;
@@ -75,17 +86,22 @@ public:
     // Light transmitted by the surfaces between origin and origin + tmax * dir: 0 behind an
     // opaque surface, the product of (1 - opacity) through translucent ones.
     float transmittance(const Ray& ray, float tmin, float tmax) const;
+    // Every surface has opacity 1: transmittance is 0 or 1, found by occlusion queries.
+    bool all_opaque() const { return m_all_opaque; }
 
     RTCScene embree_scene() const { return m_scene; }
 
 private:
     bool trace(const Ray& ray, float tmin, float tmax, unsigned mask, SurfaceHit& hit) const;
+    bool occluded(const Ray& ray, float tmin, float tmax, unsigned mask) const;
+    bool blocked(const Ray& ray, float tmin, float tmax) const;
     void decode(const Ray& ray, float t, unsigned geom, unsigned inst, unsigned prim, const Vec3f& ng, float u, float v,
                 SurfaceHit& hit) const;
 
     std::vector<SurfaceObject> m_objects;
     std::vector<ClipDesc> m_surface_clips;
     bool m_any_unclipped = false;  // objects with clip = false exist (traced in clipped parts too)
+    bool m_all_opaque = true;
     RTCScene m_scene = nullptr;
     Bounds3f m_bounds;
 };

@@ -1,1 +1,1 @@
-target_sources(voxray_tests PRIVATE mesh_bvh_test.cpp)
+target_sources(voxray_tests PRIVATE mesh_bvh_test.cpp surface_occlusion_test.cpp)
