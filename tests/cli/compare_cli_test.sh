@@ -37,6 +37,11 @@ check "own iso-surface passes, every file written" bash -c "
   grep -q PASS err.txt &&
   for f in report.html report.json deviation.ply deviation_front.png deviation_side.png deviation_top.png hybrid.png; do
     test -s same/\$f || { echo missing \$f; exit 1; }; done && test ! -e same/samples.csv.gz"
+# An iso value within 15 % of the range's low end: the hybrid view's opacity ramp would start
+# below the range, which the report's scene text once wrote as two equal points (exit 1).
+"$voxray" mesh sphere.nrrd --iso 100 -q -o low.stl
+check "an iso value near the range's end still gets the hybrid view" bash -c "
+  '$voxray' compare sphere.nrrd low.stl --iso 100 -q -o low; rc=\$?; test \$rc -eq 0 -o \$rc -eq 3 && test -s low/hybrid.png"
 check "report.json carries the figures" python3 -c "
 import json
 j = json.load(open('same/report.json'))

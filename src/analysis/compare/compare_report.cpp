@@ -318,14 +318,27 @@ CompareReportFiles write_compare_report(const CompareResult& r, Volume&& volume,
         std::ostringstream s;
         s << render_scene_text(in.render_width * 4 / 3, in.render_height * 4 / 3, {-0.6, 0.8, -0.45}, {0, 0, 1}, in.render)
           << "[[volume]]\nname = \"scan\"\nfile = \"<memory>\"\nstep = 0.5\n";
-        if (r.polarity.material_below)  // the material is the low side: the ramp runs down
-            s << "[volume.opacity]\npoints = [{ value = " << std::min(lo, iso - 1e-6 * (hi - lo)) << ", alpha = 0.12 }, { value = "
-              << iso << ", alpha = 0.06 }, { value = " << std::min(hi, iso + w) << ", alpha = 0 }, { value = "
-              << std::max(hi, std::min(hi, iso + w) + 1e-6 * (hi - lo)) << ", alpha = 0 }]\n";
-        else
-            s << "[volume.opacity]\npoints = [{ value = " << lo << ", alpha = 0 }, { value = " << std::max(lo, iso - w)
-              << ", alpha = 0 }, { value = " << iso << ", alpha = 0.06 }, { value = " << std::max(iso + 1e-6 * (hi - lo), hi)
-              << ", alpha = 0.12 }]\n";
+        // The points must increase strictly: one that would not (an iso value within w of an
+        // end of the range) is left out, and the ramp starts at the range's end instead.
+        std::vector<std::pair<double, double>> points;  // (value, alpha)
+        auto add = [&](double value, double alpha) {
+            if (points.empty() || value > points.back().first) points.emplace_back(value, alpha);
+        };
+        if (r.polarity.material_below) {  // the material is the low side: the ramp runs down
+            add(std::min(lo, iso - 1e-6 * (hi - lo)), 0.12);
+            add(iso, 0.06);
+            add(std::min(hi, iso + w), 0);
+            add(std::max(hi, std::min(hi, iso + w) + 1e-6 * (hi - lo)), 0);
+        } else {
+            add(lo, 0);
+            add(std::max(lo, iso - w), 0);
+            add(iso, 0.06);
+            add(std::max(iso + 1e-6 * (hi - lo), hi), 0.12);
+        }
+        s << "[volume.opacity]\npoints = [";
+        for (size_t i = 0; i < points.size(); ++i)
+            s << (i ? ", " : "") << "{ value = " << points[i].first << ", alpha = " << points[i].second << " }";
+        s << "]\n";
         s << "[volume.material]\npoints = [{ value = " << lo << ", color = [0.9, 0.85, 0.75] }, { value = " << hi
           << ", color = [0.9, 0.85, 0.75] }]\n";
         SceneDesc desc = parse_scene(s.str(), "<compare report>");
