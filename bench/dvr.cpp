@@ -1,4 +1,5 @@
-// bench/dvr: DVR ray casting speed on a 256^3 CT-like phantom (u8 and u16) at 512x512,
+// bench/dvr: DVR ray casting speed on a 256^3 CT-like phantom (u8 and u16), and on a real scan
+// with --volume (the cranium CT of ../shared in bench/dvr_vs_vtk.sh), at 512x512,
 // composite + Blinn-Phong shading and unshaded, step 0.5 voxel. Prints seconds per frame
 // (median of --frames), samples/s, rays/s and peak memory, as a table and as JSON lines; then
 // one row per ray-processing mode (mip, minip, sum, average, isosurface) as a ratio to DVR.
@@ -16,6 +17,7 @@
 #include "voxray/film/image_output.h"
 #include "voxray/integrator/render.h"
 #include "voxray/scene/render_scene.h"
+#include "voxray/volume/io/read_volume.h"
 
 using namespace voxray;
 
@@ -25,6 +27,8 @@ struct Args {
     int size = 512, dims = 256, frames = 5, threads = 0;
     std::string write_raw;  // folder: write the phantoms as raw files for the VTK peer
     std::string images;     // folder: save the last frame of each configuration as PNG
+    std::string volume;     // a scan to bench after the phantoms (e.g. the cranium CT of ../shared)
+    bool dvr_only = false;  // skip the ray-mode and stage tables
     bool json = false;
 };
 
@@ -43,7 +47,9 @@ Args parse_args(int argc, char** argv) {
         else if (s == "--write-raw") a.write_raw = next();
         else if (s == "--images") a.images = next();
         else if (s == "--json") a.json = true;
-        else { std::fprintf(stderr, "usage: dvr [--size N] [--dims N] [--frames N] [--threads N] [--write-raw DIR] [--images DIR] [--json]\n"); std::exit(2); }
+        else if (s == "--volume") a.volume = next();
+        else if (s == "--dvr-only") a.dvr_only = true;
+        else { std::fprintf(stderr, "usage: dvr [--size N] [--dims N] [--frames N] [--threads N] [--write-raw DIR] [--images DIR] [--volume SCAN] [--dvr-only] [--json]\n"); std::exit(2); }
     }
     return a;
 }
@@ -168,14 +174,59 @@ void bench_stages(const Args& a, const Volume& vol) {
     }
 }
 
+// The shaded and unshaded DVR rows of one volume (`label`: u8, u16 or ct), its raw voxels
+// written first for the VTK peer when asked.
+bool bench_volume(const Args& a, const Volume& vol, const std::string& label) {
+    if (!a.write_raw.empty()) {
+        const std::string path = a.write_raw + "/" + (label == "ct" ? std::string("ct") : "phantom_" + label) + ".raw";
+        std::ofstream out(path, std::ios::binary);
+        out.write(reinterpret_cast<const char*>(vol.bytes().data()), std::streamsize(vol.size_bytes()));
+        if (!out) { std::fprintf(stderr, "dvr: cannot write %s\n", path.c_str()); return false; }
+    }
+    const Vec3i n = vol.dims();
+    const Vec3d sp = vol.geometry().spacing;
+    for (bool shading : {true, false}) {
+        SceneDesc d = bench_scene(a, vol);
+        d.volumes[0].shading = shading;
+        std::vector<Volume> vols;
+        vols.push_back(vol);
+        RenderScene scene = build_scene(d, std::move(vols));
+        RenderStats last;
+        Film film(a.size, a.size, AovSet{});
+        const double t = median_frame_seconds(scene, a, film, last);
+        if (!a.images.empty()) write_image(film, a.images + "/voxray_" + label + (shading ? "_shaded" : "") + ".png", {});
+        const double sps = double(last.counters.volume_samples) / t;
+        const double rps = double(last.counters.rays) / t;
+        const double per_ray = double(last.counters.volume_samples) / double(std::max<uint64_t>(1, last.counters.rays));
+        const double visible = 100.0 * double(last.counters.shaded_samples) / double(std::max<uint64_t>(1, last.counters.volume_samples));
+        if (a.json)
+            std::printf("{\"bench\":\"dvr\",\"type\":\"%s\",\"voxel_type\":\"%s\",\"shading\":%s,\"dims\":[%d,%d,%d],"
+                        "\"spacing\":[%.7g,%.7g,%.7g],\"size\":%d,\"step_voxels\":0.5,\"threads\":%d,\"frame_s\":%.4f,"
+                        "\"samples_per_s\":%.0f,\"samples_per_s_per_core\":%.0f,\"rays_per_s\":%.0f,\"samples\":%llu,"
+                        "\"shaded_samples\":%llu,\"skipped_cells\":%llu,\"peak_mib\":%.1f}\n",
+                        label.c_str(), voxel_type_name(vol.type()), shading ? "true" : "false", n.x, n.y, n.z, sp.x, sp.y,
+                        sp.z, a.size, last.threads, t, sps, sps / double(std::max(1, last.threads)), rps,
+                        (unsigned long long)last.counters.volume_samples, (unsigned long long)last.counters.shaded_samples,
+                        (unsigned long long)last.counters.skipped_cells, peak_memory_mib());
+        else
+            std::printf("%-5s %-8s %10.4f %12.1f %12.1f %12.2f %10.1f %10.1f %10.1f\n", label.c_str(), shading ? "on" : "off",
+                        t, sps * 1e-6, sps * 1e-6 / double(std::max(1, last.threads)), rps * 1e-6, per_ray,
+                        shading ? visible : 0.0, peak_memory_mib());
+        std::fflush(stdout);
+    }
+    return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     const Args a = parse_args(argc, argv);
     if (!a.json)
-        std::printf("bench/dvr: %d^3 Shepp-Logan phantom, %dx%d, step 0.5 voxel, median of %d frames\n", a.dims, a.size,
-                    a.size, a.frames);
-    if (!a.json) std::printf("%-5s %-8s %10s %12s %12s %10s\n", "type", "shading", "s/frame", "Msamples/s", "Mrays/s", "peak MiB");
+        std::printf("bench/dvr: %d^3 Shepp-Logan phantom%s, %dx%d, step 0.5 voxel, median of %d frames\n", a.dims,
+                    a.volume.empty() ? "" : (" and " + a.volume).c_str(), a.size, a.size, a.frames);
+    if (!a.json)
+        std::printf("%-5s %-8s %10s %12s %12s %12s %10s %10s %10s\n", "type", "shading", "s/frame", "Msamples/s",
+                    "Msamp/s/core", "Mrays/s", "samp/ray", "visible %", "peak MiB");
     Volume modes_volume;
     for (VoxelType type : {VoxelType::u8, VoxelType::u16}) {
         PhantomSpec spec;
@@ -186,38 +237,20 @@ int main(int argc, char** argv) {
         spec.material = type == VoxelType::u8 ? 255 : 4000;
         Volume vol = make_phantom(spec);
         vol.update_range();
-        if (!a.write_raw.empty()) {
-            const std::string path = a.write_raw + "/phantom_" + voxel_type_name(type) + ".raw";
-            std::ofstream out(path, std::ios::binary);
-            out.write(reinterpret_cast<const char*>(vol.bytes().data()), std::streamsize(vol.size_bytes()));
-            if (!out) { std::fprintf(stderr, "dvr: cannot write %s\n", path.c_str()); return 1; }
-        }
-        for (bool shading : {true, false}) {
-            SceneDesc d = bench_scene(a, vol);
-            d.volumes[0].shading = shading;
-            std::vector<Volume> vols;
-            vols.push_back(vol);
-            RenderScene scene = build_scene(d, std::move(vols));
-            RenderStats last;
-            Film film(a.size, a.size, AovSet{});
-            const double t = median_frame_seconds(scene, a, film, last);
-            if (!a.images.empty())
-                write_image(film, a.images + "/voxray_" + voxel_type_name(type) + (shading ? "_shaded" : "") + ".png", {});
-            const double msps = double(last.counters.volume_samples) / t * 1e-6;
-            const double mrps = double(last.counters.rays) / t * 1e-6;
-            if (a.json)
-                std::printf("{\"bench\":\"dvr\",\"type\":\"%s\",\"shading\":%s,\"dims\":%d,\"size\":%d,\"step_voxels\":0.5,"
-                            "\"threads\":%d,\"frame_s\":%.4f,\"samples_per_s\":%.0f,\"rays_per_s\":%.0f,\"samples\":%llu,"
-                            "\"peak_mib\":%.1f}\n",
-                            voxel_type_name(type), shading ? "true" : "false", a.dims, a.size, last.threads, t, msps * 1e6,
-                            mrps * 1e6, (unsigned long long)last.counters.volume_samples, peak_memory_mib());
-            else
-                std::printf("%-5s %-8s %10.4f %12.1f %12.2f %10.1f\n", voxel_type_name(type), shading ? "on" : "off", t,
-                            msps, mrps, peak_memory_mib());
-            std::fflush(stdout);
-        }
+        if (!bench_volume(a, vol, voxel_type_name(type))) return 1;
         if (type == VoxelType::u8) modes_volume = vol;
     }
+    if (!a.volume.empty()) {
+        try {
+            Volume ct = read_volume(a.volume);
+            ct.update_range();
+            if (!bench_volume(a, ct, "ct")) return 1;
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "dvr: %s\n", e.what());
+            return 1;
+        }
+    }
+    if (a.dvr_only) return 0;
     bench_modes(a, modes_volume);
     bench_stages(a, modes_volume);
     return 0;
