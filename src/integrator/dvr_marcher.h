@@ -53,6 +53,7 @@ public:
         }
         if (obj.material_field >= 0) m_material_probe.emplace(scene.fields.at(size_t(obj.material_field)), obj.volume.geometry());
         // The volume's own values span its range (a field's may not: those stay exact).
+        if (!obj.fine_occupied.empty()) m_fine = FineCells{&obj.fine_cells, obj.fine_occupied.data()};
         if (!m_classifier_needs_gradient && !m_opacity_probe)
             m_table = OpacityTable(obj.opacity, m_step_ratio, float(obj.volume.min_value()), float(obj.volume.max_value()));
     }
@@ -122,7 +123,7 @@ public:
             alive = st.alpha < m_obj.termination;
             return alive;
         };
-        counters.skipped_cells += march_ray(m_obj.macrocells, part, m_frame.dt, jitter, visit, sample);
+        counters.skipped_cells += march_ray(m_obj.macrocells, part, m_frame.dt, jitter, visit, sample, m_fine);
         counters.volume_samples += samples;
         counters.shaded_samples += shaded;
         return alive;
@@ -149,7 +150,7 @@ public:
             transmitted *= 1.f - a;
             return transmitted > 0.01f;
         };
-        counters.skipped_cells += march_ray(m_obj.macrocells, part, m_frame.dt, 0.f, visit, sample);
+        counters.skipped_cells += march_ray(m_obj.macrocells, part, m_frame.dt, 0.f, visit, sample, m_fine);
         counters.volume_samples += samples;
         return transmitted > 0.01f ? transmitted : 0.f;
     }
@@ -191,6 +192,7 @@ private:
     float m_step_ratio;  // step / opacity unit distance: the exponent of the opacity correction
     std::optional<FieldProbe> m_opacity_probe, m_material_probe;
     OpacityTable m_table;  // empty: every sample asks the classifier
+    FineCells m_fine;      // the second level of empty-space skipping, when the scene built one
 };
 
 }  // namespace voxray

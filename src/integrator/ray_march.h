@@ -80,12 +80,82 @@ inline ResolvedLights resolve_lights(const std::vector<Light>& lights, const Vec
     return out;
 }
 
+// The finer level of two-level empty-space skipping: cells of MacrocellGrid::kFineCellSize voxels (each inside
+// one macrocell) with their own occupancy under the classification. Inside an occupied
+// macrocell the walk descends to these, so a ray samples only the fine cells that can
+// contribute: near a surface, most of a macrocell is air the classifier leaves transparent.
+struct FineCells {
+    const MacrocellGrid* grid = nullptr;
+    const uint8_t* occupied = nullptr;
+};
+
+namespace detail {
+
+// The samples t_k = (k + jitter) dt of [t0, t1] from k_next on, t1 itself only when `closed`
+// (the last span of the ray: otherwise a sample on a boundary belongs to the next span).
+// Returns false when `sample` stops the ray.
+template <class Sample>
+[[gnu::always_inline]] inline bool sample_span(const Vec3f& o, const Vec3f& d, float dt, float jitter, float t0, float t1,
+                                               bool closed, long long& k_next, Sample& sample) {
+    long long k = std::max(k_next, (long long)std::ceil(t0 / dt - jitter));
+    for (;; ++k) {
+        const float t = (float(k) + jitter) * dt;
+        if (t > t1 || (!closed && t == t1)) break;
+        k_next = k + 1;
+        if (!sample(t, o + t * d)) return false;
+    }
+    return true;
+}
+
+// The fine cells of macrocell `cell` along [t_enter, t_exit], front to back; samples those the
+// fine occupancy marks. The walk stays inside the macrocell: its outermost fine cells run to
+// t_exit, so rounding can never end it early or leave part of the span unsampled.
+template <class Sample>
+inline bool sample_fine_cells(const FineCells& fine, const Vec3i& cell, const Vec3i& step, const Vec3f& inv_d,
+                              const Vec3f& o, const Vec3f& d, float dt, float jitter, float t_enter, float t_exit,
+                              bool last, long long& k_next, Sample& sample, uint64_t& skipped) {
+    constexpr int R = MacrocellGrid::kCellSize / MacrocellGrid::kFineCellSize;
+    const float Cf = float(MacrocellGrid::kFineCellSize);
+    const Vec3i cells = fine.grid->cells();
+    const Vec3f pe = o + t_enter * d;
+    Vec3i fc, lo, hi;
+    Vec3f t_max, t_delta;
+    for (int a = 0; a < 3; ++a) {
+        lo[a] = cell[a] * R;
+        hi[a] = std::min(lo[a] + R - 1, cells[a] - 1);
+        fc[a] = std::clamp(int(std::floor(pe[a] / Cf)), lo[a], hi[a]);
+        t_delta[a] = Cf * std::abs(inv_d[a]);
+        if (step[a] > 0 && fc[a] < hi[a]) t_max[a] = (float(fc[a] + 1) * Cf - o[a]) * inv_d[a];
+        else if (step[a] < 0 && fc[a] > lo[a]) t_max[a] = (float(fc[a]) * Cf - o[a]) * inv_d[a];
+        else t_max[a] = kInfinity;
+    }
+    float t0 = t_enter;
+    for (;;) {
+        const int axis = t_max.x < t_max.y ? (t_max.x < t_max.z ? 0 : 2) : (t_max.y < t_max.z ? 1 : 2);
+        const bool fine_last = t_max[axis] >= t_exit;
+        const float t1 = fine_last ? t_exit : t_max[axis];
+        if (fine.occupied[fine.grid->cell_index(fc.x, fc.y, fc.z)]) {
+            if (!sample_span(o, d, dt, jitter, t0, t1, fine_last && last, k_next, sample)) return false;
+        } else {
+            ++skipped;
+        }
+        if (fine_last) return true;
+        fc[axis] += step[axis];
+        t_max[axis] = fc[axis] == (step[axis] > 0 ? hi[axis] : lo[axis]) ? kInfinity : t_max[axis] + t_delta[axis];
+        t0 = t1;
+    }
+}
+
+}  // namespace detail
+
 // Walks the macrocells the ray crosses in iv, front to back. For each cell `visit(cell, t_enter,
 // t_exit)` says whether to sample it; if so `sample(t, p)` runs at every grid point in the
-// cell, p = o + t d, and returns false to stop the ray. Returns the number of cells skipped.
+// cell, p = o + t d, and returns false to stop the ray. With `fine` levels the walk descends
+// into each visited macrocell and samples only its occupied fine cells. Returns the number of
+// cells skipped (macrocells and fine cells).
 template <class Visit, class Sample>
 inline uint64_t march_ray(const MacrocellGrid& macrocells, const IndexRay& r, float dt, float jitter,
-                          Visit&& visit, Sample&& sample) {
+                          Visit&& visit, Sample&& sample, const FineCells& fine = {}) {
     uint64_t skipped = 0;
     const Vec3f& o = r.o;
     const Vec3f& d = r.d;
@@ -94,9 +164,10 @@ inline uint64_t march_ray(const MacrocellGrid& macrocells, const IndexRay& r, fl
     const Vec3i cells = macrocells.cells();
     const Vec3f p0 = o + iv.t0 * d;
     Vec3i cell, step;
-    Vec3f t_max, t_delta;
+    Vec3f t_max, t_delta, inv_d;
     for (int a = 0; a < 3; ++a) {
         cell[a] = std::clamp(int(std::floor(p0[a] / C)), 0, cells[a] - 1);
+        inv_d[a] = d[a] != 0.f ? 1.f / d[a] : 0.f;
         if (d[a] > 0.f) {
             step[a] = 1; t_max[a] = (float(cell[a] + 1) * C - o[a]) / d[a]; t_delta[a] = C / d[a];
         } else if (d[a] < 0.f) {
@@ -112,13 +183,11 @@ inline uint64_t march_ray(const MacrocellGrid& macrocells, const IndexRay& r, fl
         const float t_exit = std::min(t_max[axis], iv.t1);
         const bool last = t_max[axis] >= iv.t1;
         if (visit(macrocells.cell_index(cell.x, cell.y, cell.z), t_enter, t_exit)) {
-            long long k = std::max(k_next, (long long)std::ceil(t_enter / dt - jitter));
-            for (;; ++k) {
-                const float t = (float(k) + jitter) * dt;
-                if (t > t_exit || (!last && t == t_exit)) break;
-                k_next = k + 1;
-                if (!sample(t, o + t * d)) return skipped;
-            }
+            const bool alive =
+                fine.grid ? detail::sample_fine_cells(fine, cell, step, inv_d, o, d, dt, jitter, t_enter, t_exit, last,
+                                                      k_next, sample, skipped)
+                          : detail::sample_span(o, d, dt, jitter, t_enter, t_exit, last, k_next, sample);
+            if (!alive) return skipped;
         } else {
             ++skipped;
         }

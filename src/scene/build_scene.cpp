@@ -345,6 +345,10 @@ RenderScene build_scene_from(const SceneDesc& desc, std::vector<Volume> volumes,
         obj.occupied = obj.opacity_field >= 0
                            ? field_occupancy(obj, scene.fields[size_t(obj.opacity_field)], obj.opacity)
                            : obj.macrocells.occupancy([&](float a, float b) { return obj.opacity.max_alpha(a, b); });
+        if (desc.render.mode == RayMode::dvr && obj.opacity_field < 0 && d.objects.empty()) {
+            obj.fine_cells = MacrocellGrid(obj.volume, obj.sampling, obj.sampling_data.get(), MacrocellGrid::kFineCellSize);
+            obj.fine_occupied = obj.fine_cells.occupancy([&](float a, float b) { return obj.opacity.max_alpha(a, b); });
+        }
         if (desc.render.mode == RayMode::path) {
             // Surface-like scattering weighs the gradient normalised as the classifiers see it.
             if (d.medium.surface_scattering > 0.f && obj.gradient_normalisation == 0.f && obj.opacity_field < 0) {
@@ -397,7 +401,8 @@ RenderScene build_scene_from(const SceneDesc& desc, std::vector<Volume> volumes,
         scene.bounds.expand(b.lo);
         scene.bounds.expand(b.hi);
         scene.stats.volume_bytes += obj.volume.size_bytes();
-        scene.stats.acceleration_bytes += obj.macrocells.size_bytes() + obj.occupied.size();
+        scene.stats.acceleration_bytes +=
+            obj.macrocells.size_bytes() + obj.occupied.size() + obj.fine_cells.size_bytes() + obj.fine_occupied.size();
     }
 
     if (desc.has_surfaces()) {

@@ -51,6 +51,10 @@ struct VolumeObject {
     std::shared_ptr<const SamplingData> sampling_data;  // what prepare_sampling precomputed
     MacrocellGrid macrocells;
     std::vector<uint8_t> occupied;  // per macrocell: any opacity under this classification?
+    // The DVR marcher's second level of empty-space skipping: kFineCellSize cells and their
+    // occupancy. Built for DVR on the volume's own values; empty otherwise (one level).
+    MacrocellGrid fine_cells;
+    std::vector<uint8_t> fine_occupied;
     float step_voxels = 0.5f;
     // The length (mm) over which a classifier's alpha is the opacity (opacity_unit_distance;
     // the smallest spacing by default). A ray-caster step of dt mm sees 1 - (1 - alpha)^(dt/l),

@@ -27,6 +27,9 @@ struct SamplingData;
 class MacrocellGrid {
 public:
     static constexpr int kCellSize = 8;  // the ray caster's cells; the path tracer's majorants choose their own
+    // The DVR marcher's second level inside each macrocell (integrator/ray_march.h FineCells).
+    static constexpr int kFineCellSize = 4;
+    static_assert(kCellSize % kFineCellSize == 0, "fine cells tile a macrocell");
     // The negative weight a Catmull-Rom tensor filter can carry: per axis |w0| + |w3| <= 1/8,
     // so sum |w| <= 1.25^3 and the negative part is at most (1.25^3 - 1) / 2.
     static constexpr float kCatmullRomOvershoot = 0.4765625f;

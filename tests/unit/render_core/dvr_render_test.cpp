@@ -96,6 +96,9 @@ TEST(DvrRender, SphereShadingFollowsLambertsCosine) {
     EXPECT_EQ(film.object_id[0], 0u);
 }
 
+// Skipping never changes a pixel: the image with both levels of empty-space skipping (8^3
+// macrocells, then 4^3 cells inside them), with the macrocells alone, and with no skipping at
+// all are bit-identical, and each level saves samples.
 TEST(DvrRender, EmptySpaceSkippingChangesNothing) {
     std::vector<Volume> vols;
     vols.push_back(test_fields::sphere_volume(48, 1.0, 15.0, 3.0, VoxelType::u8));
@@ -105,13 +108,37 @@ TEST(DvrRender, EmptySpaceSkippingChangesNothing) {
     d.camera.position = Vec3d(30, -60, 40);
     d.camera.up = Vec3d(0, 0, 1);
     RenderScene scene = build_scene(d, std::move(vols));
-    Film skipped = render_film(scene);
-    size_t empty = 0;
-    for (uint8_t o : scene.volumes[0].occupied) empty += o == 0;
-    ASSERT_GT(empty, 0u) << "the test needs empty cells to skip";
-    std::fill(scene.volumes[0].occupied.begin(), scene.volumes[0].occupied.end(), 1);
-    Film full = render_film(scene);
-    for (size_t i = 0; i < full.rgba.size(); ++i) ASSERT_EQ(skipped.rgba[i], full.rgba[i]) << "pixel " << i;
+    VolumeObject& obj = scene.volumes[0];
+    auto render_counting = [&](uint64_t& samples) {
+        Film film(scene.desc.film.width, scene.desc.film.height, AovSet{true, true, true});
+        RenderOptions o;
+        o.quiet = true;
+        samples = render(scene, film, o).counters.volume_samples;
+        return film;
+    };
+    uint64_t two_level_samples = 0, one_level_samples = 0, all_samples = 0;
+    const Film two_level = render_counting(two_level_samples);
+    ASSERT_FALSE(obj.fine_occupied.empty()) << "a DVR scene builds the fine level";
+    size_t empty = 0, fine_empty_in_occupied = 0;
+    for (uint8_t o : obj.occupied) empty += o == 0;
+    for (int z = 0; z < obj.fine_cells.cells().z; ++z)
+        for (int y = 0; y < obj.fine_cells.cells().y; ++y)
+            for (int x = 0; x < obj.fine_cells.cells().x; ++x)
+                fine_empty_in_occupied += obj.fine_occupied[obj.fine_cells.cell_index(x, y, z)] == 0 &&
+                                          obj.occupied[obj.macrocells.cell_index(x / 2, y / 2, z / 2)] != 0;
+    ASSERT_GT(empty, 0u) << "the test needs empty macrocells to skip";
+    ASSERT_GT(fine_empty_in_occupied, 0u) << "the test needs empty fine cells inside occupied macrocells";
+    obj.fine_occupied.clear();  // the macrocells alone
+    const Film one_level = render_counting(one_level_samples);
+    std::fill(obj.occupied.begin(), obj.occupied.end(), 1);  // no skipping
+    const Film full = render_counting(all_samples);
+    EXPECT_LT(two_level_samples, one_level_samples);
+    EXPECT_LT(one_level_samples, all_samples);
+    for (size_t i = 0; i < full.rgba.size(); ++i) {
+        ASSERT_EQ(two_level.rgba[i], full.rgba[i]) << "pixel " << i << ": two levels against no skipping";
+        ASSERT_EQ(one_level.rgba[i], full.rgba[i]) << "pixel " << i << ": macrocells against no skipping";
+        ASSERT_EQ(two_level.depth[i], full.depth[i]) << "pixel " << i;
+    }
 }
 
 TEST(DvrRender, SameImageWhateverTheThreadCount) {
