@@ -52,7 +52,7 @@ target_compile_definitions(voxray_lib PUBLIC VOXRAY_VERSION="${PROJECT_VERSION}"
 target_link_libraries(voxray_lib PUBLIC voxray_flags glm::glm TBB::tbb ZLIB::ZLIB
                       OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO
                       tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
-                      embree tinyobjloader::tinyobjloader voxray_lib3mf voxray_gdcm voxray_openvdb)
+                      embree tinyobjloader::tinyobjloader hwy::hwy voxray_lib3mf voxray_gdcm voxray_openvdb)
 add_subdirectory(src)
 
 add_executable(voxray src/app/main.cpp)

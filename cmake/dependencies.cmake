@@ -20,6 +20,9 @@ voxray_require(nlohmann_json nlohmann-json3-dev)
 voxray_require(CLI11 libcli11-dev)
 voxray_require(embree libembree-dev 3)
 voxray_require(tinyobjloader libtinyobjloader-dev)
+# Google Highway: portable SIMD with dispatch at run time to the CPU's widest instruction set
+# (the ray caster's sample batches, docs/performance.md).
+voxray_require(hwy libhwy-dev)
 # lib3mf ships only a pkg-config file, and that names -lzip, which only libzip-dev provides
 # (lib3MF.so links libzip itself): find the library and header folder directly.
 find_library(LIB3MF_LIBRARY NAMES 3MF)

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkg-config ccache
   libembree-dev libopenimageio-dev python3-imath libopencolorio-dev openimageio-tools
-  libglm-dev libtbb-dev libtinyobjloader-dev libtomlplusplus-dev libcli11-dev
+  libglm-dev libtbb-dev libtinyobjloader-dev libhwy-dev libtomlplusplus-dev libcli11-dev
   nlohmann-json3-dev zlib1g-dev libnifti2-dev lib3mf-dev libgdcm-dev libgdcm-tools
   libopenvdb-dev libboost-dev python3-openvdb
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -14,6 +14,7 @@ constexpr size_t kHugePage = size_t(2) << 20;
 
 std::byte* allocate(size_t bytes) {
     if (bytes == 0) return nullptr;
+    bytes += VoxelBuffer::kReadPadding;
     const size_t align = bytes >= kHugePage ? kHugePage : 64;
     const size_t rounded = (bytes + align - 1) / align * align;  // aligned_alloc wants a multiple
     void* p = std::aligned_alloc(align, rounded);
@@ -24,11 +25,11 @@ std::byte* allocate(size_t bytes) {
 }  // namespace
 
 VoxelBuffer::VoxelBuffer(size_t bytes) : m_data(allocate(bytes)), m_size(bytes) {
-    if (m_data) std::memset(m_data, 0, bytes);
+    if (m_data) std::memset(m_data, 0, bytes + kReadPadding);
 }
 
 VoxelBuffer::VoxelBuffer(const VoxelBuffer& other) : m_data(allocate(other.m_size)), m_size(other.m_size) {
-    if (m_data) std::memcpy(m_data, other.m_data, m_size);
+    if (m_data) std::memcpy(m_data, other.m_data, m_size + kReadPadding);
 }
 
 VoxelBuffer& VoxelBuffer::operator=(const VoxelBuffer& other) {

@@ -11,6 +11,11 @@ namespace voxray {
 
 class VoxelBuffer {
 public:
+    // Zeroed bytes past the end that may be read (never written): SIMD code fetches a voxel and
+    // its neighbour as one 32-bit word (volume/trilinear_batch.h), which reads up to 3 bytes
+    // beyond the last voxel of a u8 volume.
+    static constexpr size_t kReadPadding = 16;
+
     VoxelBuffer() = default;
     explicit VoxelBuffer(size_t bytes);  // throws std::bad_alloc
     VoxelBuffer(const VoxelBuffer& other);
