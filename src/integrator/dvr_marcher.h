@@ -17,6 +17,7 @@
 #include "voxray/scene/scene_palette.h"
 #include "voxray/shading/blinn_phong.h"
 #include "voxray/volume/sampler.h"
+#include "voxray/volume/trilinear_batch.h"
 
 namespace voxray {
 
@@ -53,6 +54,9 @@ public:
         }
         if (obj.material_field >= 0) m_material_probe.emplace(scene.fields.at(size_t(obj.material_field)), obj.volume.geometry());
         // The volume's own values span its range (a field's may not: those stay exact).
+        // SIMD batches reconstruct what the sampler would: trilinear values of the volume itself.
+        if (obj.sampling.reconstruction == Reconstruction::trilinear && !m_opacity_probe) m_values = TrilinearBatch(obj.volume);
+        m_occupied_box = occupied_box(obj);
         if (!obj.fine_occupied.empty()) m_fine = FineCells{&obj.fine_cells, obj.fine_occupied.data()};
         if (!m_classifier_needs_gradient && !m_opacity_probe)
             m_table = OpacityTable(obj.opacity, m_step_ratio, float(obj.volume.min_value()), float(obj.volume.max_value()));
@@ -67,63 +71,56 @@ public:
 
     // Composites the samples with t in [seg.t0, seg.t1] (and inside r.iv) into `st`. Returns
     // false once the ray is terminated (accumulated opacity reached the termination threshold).
+    // With trilinear reconstruction of the volume's own values, samples are reconstructed in
+    // SIMD batches (volume/trilinear_batch.h) and then composited one by one, in order; a batch's
+    // samples beyond the termination are reconstructed and dropped.
     template <class Visibility>
     bool integrate(const Ray& ray, const IndexRay& r, Interval seg, float jitter, CompositeState& st, PixelSample& out,
                    SampleCounters& counters, const Visibility& visibility) const {
         IndexRay part = r;
         part.iv.t0 = std::max(r.iv.t0, seg.t0);
         part.iv.t1 = std::min(r.iv.t1, seg.t1);
+        part.iv = clip_to_occupied(part);
         if (part.iv.empty()) return st.alpha < m_obj.termination;
         uint64_t samples = 0, shaded = 0;
         ShadingContext ctx{-ray.dir, m_lights.lights.data(), int(m_lights.lights.size()), m_lights.ambient};
         ctx.white = m_white;
-        const bool cue = m_cue.mode != DepthCueMode::none;
         bool alive = true;
-
         auto visit = [&](size_t cell, float, float) { return m_obj.occupied[cell] != 0; };
-        auto sample = [&](float t, const Vec3f& p) {
-            const Located at = m_sampler.locate(p);
-            const float f = opacity_value(at);
-            ++samples;
-            // Gradient-dependent classifiers need |grad f| first; the others get it only when
-            // the sample turns out visible.
-            Vec3f gradient(0.f);
-            bool have_gradient = false;
-            float a;  // step-corrected
-            if (m_classifier_needs_gradient) {
-                gradient = opacity_gradient(at);
-                have_gradient = true;
-                a = correct_opacity(m_obj.opacity(f, glm::length(gradient) * m_gradient_normalisation), m_step_ratio);
-            } else {
-                a = value_opacity(f);
-            }
-            if (a <= 0.f) return true;
-            const Material m = m_material(material_value(at, f));
-            const bool need_gradient = m_obj.shading || (!st.aov_set && st.alpha + (1.f - st.alpha) * a >= m_aov_threshold);
-            if (need_gradient && !have_gradient) gradient = opacity_gradient(at);
-            Vec3f c;
-            if (m_obj.shading) {
-                ++shaded;
-                const Vec3f world = ray.at(t);
-                ctx.visibility = visibility(world);
-                c = shade_blinn_phong(m, gradient, m_zero_gradient, world, ctx);
-            } else {
-                c = m.color * m_white;  // unshaded: the colour as seen in unit white light
-            }
-            if (cue) c = apply_depth_cue(m_cue, m_background, c, t);
-            st.color += (1.f - st.alpha) * a * c;
-            st.alpha += (1.f - st.alpha) * a;
-            if (!st.aov_set && st.alpha >= m_aov_threshold) {
-                st.aov_set = true;
-                out.depth = t;
-                const float g = glm::length(gradient);
-                out.normal = g > m_zero_gradient ? -gradient / g : Vec3f(0.f);
-                out.object_id = m_obj.object_id;
-            }
-            alive = st.alpha < m_obj.termination;
-            return alive;
-        };
-        counters.skipped_cells += march_ray(m_obj.macrocells, part, m_frame.dt, jitter, visit, sample, m_fine);
+        if (m_values.supported()) {
+            SampleBatch b;
+            auto flush = [&] {
+                for (int i = b.n; i < TrilinearBatch::kCapacity; ++i) {  // the kernel reads whole vectors
+                    b.x[i] = b.x[b.n - 1];
+                    b.y[i] = b.y[b.n - 1];
+                    b.z[i] = b.z[b.n - 1];
+                }
+                m_values(b.x, b.y, b.z, b.n, b.f);
+                for (int i = 0; i < b.n && alive; ++i) {
+                    const Vec3f p(b.x[i], b.y[i], b.z[i]);
+                    alive = take_sample(ray, b.t[i], b.f[i], [&] { return m_sampler.locate(p); }, ctx, st, out, samples, shaded,
+                                        visibility);
+                }
+                b.n = 0;
+                return alive;
+            };
+            auto sample = [&](float t, const Vec3f& p) {
+                b.t[b.n] = t;
+                b.x[b.n] = p.x;
+                b.y[b.n] = p.y;
+                b.z[b.n] = p.z;
+                return ++b.n < TrilinearBatch::kCapacity || flush();
+            };
+            counters.skipped_cells += march_ray(m_obj.macrocells, part, m_frame.dt, jitter, visit, sample, m_fine);
+            if (alive && b.n > 0) flush();
+        } else {
+            auto sample = [&](float t, const Vec3f& p) {
+                const Located at = m_sampler.locate(p);
+                alive = take_sample(ray, t, opacity_value(at), [&]() -> const Located& { return at; }, ctx, st, out, samples, shaded, visibility);
+                return alive;
+            };
+            counters.skipped_cells += march_ray(m_obj.macrocells, part, m_frame.dt, jitter, visit, sample, m_fine);
+        }
         counters.volume_samples += samples;
         counters.shaded_samples += shaded;
         return alive;
@@ -135,6 +132,7 @@ public:
         IndexRay part = r;
         part.iv.t0 = std::max(r.iv.t0, seg.t0);
         part.iv.t1 = std::min(r.iv.t1, seg.t1);
+        part.iv = clip_to_occupied(part);
         if (part.iv.empty()) return 1.f;
         float transmitted = 1.f;
         uint64_t samples = 0;
@@ -156,6 +154,88 @@ public:
     }
 
 private:
+    using Located = typename Sampler<T>::Located;
+
+    // The index-space box of the macrocells the classification can make visible (empty when
+    // none can). Rays are clipped to it, so the walk never steps through the empty margin
+    // around the data: the samples there are transparent, and the grid keeps the others in place.
+    static Bounds3f occupied_box(const VolumeObject& obj) {
+        const MacrocellGrid& g = obj.macrocells;
+        const float C = float(MacrocellGrid::kCellSize);
+        Bounds3f box{Vec3f(kInfinity), Vec3f(-kInfinity)};
+        for (int z = 0; z < g.cells().z; ++z)
+            for (int y = 0; y < g.cells().y; ++y)
+                for (int x = 0; x < g.cells().x; ++x)
+                    if (obj.occupied[g.cell_index(x, y, z)]) {
+                        box.lo = glm::min(box.lo, Vec3f(float(x), float(y), float(z)) * C);
+                        box.hi = glm::max(box.hi, Vec3f(float(x + 1), float(y + 1), float(z + 1)) * C);
+                    }
+        const Vec3f top(obj.volume.dims() - 1);
+        box.hi = glm::min(box.hi, top);
+        return box;
+    }
+    Interval clip_to_occupied(const IndexRay& r) const {
+        if (!(m_occupied_box.lo.x <= m_occupied_box.hi.x)) return Interval{};
+        return intersect(m_occupied_box, Ray{r.o, r.d}, r.iv.t0, r.iv.t1);
+    }
+
+    // Points of one ray waiting for the SIMD reconstruction, in ray order.
+    struct SampleBatch {
+        alignas(64) float t[TrilinearBatch::kCapacity];
+        alignas(64) float x[TrilinearBatch::kCapacity];
+        alignas(64) float y[TrilinearBatch::kCapacity];
+        alignas(64) float z[TrilinearBatch::kCapacity];
+        alignas(64) float f[TrilinearBatch::kCapacity];
+        int n = 0;
+    };
+
+    // Everything a sample does after its opacity value f is known: classification, material,
+    // shading, compositing, the AOV. `at()` gives the located sample, asked for only when the
+    // sample needs it (a gradient classifier, or a visible sample). False once terminated.
+    template <class Visibility, class At>
+    [[gnu::always_inline]] bool take_sample(const Ray& ray, float t, float f, At&& at, ShadingContext& ctx, CompositeState& st,
+                                            PixelSample& out, uint64_t& samples, uint64_t& shaded,
+                                            const Visibility& visibility) const {
+        ++samples;
+        // Gradient-dependent classifiers need |grad f| first; the others get it only when the
+        // sample turns out visible.
+        Vec3f gradient(0.f);
+        bool have_gradient = false;
+        float a;  // step-corrected
+        if (m_classifier_needs_gradient) {
+            gradient = opacity_gradient(at());
+            have_gradient = true;
+            a = correct_opacity(m_obj.opacity(f, glm::length(gradient) * m_gradient_normalisation), m_step_ratio);
+        } else {
+            a = value_opacity(f);
+        }
+        if (a <= 0.f) return true;
+        decltype(auto) l = at();  // a reference where the caller located the sample already
+        const Material m = m_material(material_value(l, f));
+        const bool need_gradient = m_obj.shading || (!st.aov_set && st.alpha + (1.f - st.alpha) * a >= m_aov_threshold);
+        if (need_gradient && !have_gradient) gradient = opacity_gradient(l);
+        Vec3f c;
+        if (m_obj.shading) {
+            ++shaded;
+            const Vec3f world = ray.at(t);
+            ctx.visibility = visibility(world);
+            c = shade_blinn_phong(m, gradient, m_zero_gradient, world, ctx);
+        } else {
+            c = m.color * m_white;  // unshaded: the colour as seen in unit white light
+        }
+        if (m_cue.mode != DepthCueMode::none) c = apply_depth_cue(m_cue, m_background, c, t);
+        st.color += (1.f - st.alpha) * a * c;
+        st.alpha += (1.f - st.alpha) * a;
+        if (!st.aov_set && st.alpha >= m_aov_threshold) {
+            st.aov_set = true;
+            out.depth = t;
+            const float g = glm::length(gradient);
+            out.normal = g > m_zero_gradient ? -gradient / g : Vec3f(0.f);
+            out.object_id = m_obj.object_id;
+        }
+        return st.alpha < m_obj.termination;
+    }
+
     // A value-only classifier's step-corrected alpha: from the table where it covers f.
     [[gnu::always_inline]] float value_opacity(float f) const {
         float a;
@@ -165,7 +245,6 @@ private:
 
     // The value the opacity classifier reads, its world gradient, and the value the material
     // reads (`own` is the opacity's value, reused when both read the volume itself).
-    using Located = typename Sampler<T>::Located;
     [[gnu::always_inline]] float opacity_value(const Located& at) const {
         return m_opacity_probe ? m_opacity_probe->value(at.p) : m_sampler.value(at);
     }
@@ -192,7 +271,9 @@ private:
     float m_step_ratio;  // step / opacity unit distance: the exponent of the opacity correction
     std::optional<FieldProbe> m_opacity_probe, m_material_probe;
     OpacityTable m_table;  // empty: every sample asks the classifier
+    Bounds3f m_occupied_box;  // rays are clipped to it
     FineCells m_fine;      // the second level of empty-space skipping, when the scene built one
+    TrilinearBatch m_values;  // unsupported: samples are reconstructed one by one
 };
 
 }  // namespace voxray
