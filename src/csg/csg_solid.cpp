@@ -126,9 +126,13 @@ struct CsgSolid::Impl {
         return !n.bounded || !box_overlap(n.bounds, q, t0, t1).empty();
     }
     void leaf_spans(const Leaf& leaf, uint32_t index, const Query& q, float t0, float t1, SpanList& out) const;
+    // Called only where hits(node, q, t0, t1) holds.
     void eval(uint32_t node, const Query& q, float t0, float t1, SpanList& out) const;
+    // The root's spans, some of which may lie outside [tmin, tmax]; query_spans drops those.
+    void root_spans(const Query& q, float tmin, float tmax, SpanList& out) const;
     void query_spans(const Query& q, float tmin, float tmax, SpanList& out) const;
-    // The first end of a span in (tmin, tmax], or null.
+    // The first end of a span in (tmin, tmax], or null. The spans outside [tmin, tmax] have no
+    // such end, so root_spans' list gives the same answer as query_spans'.
     static const BoundaryHit* first_in(const SpanList& s, float tmin, float tmax);
 };
 
@@ -357,7 +361,8 @@ void CsgSolid::Impl::eval(uint32_t node, const Query& q, float t0, float t1, Spa
     };
     uint32_t i = n.child_begin;
     if (n.op != CsgOp::union_) {
-        if (!hits(children[i], q, t0, t1)) return;
+        // A difference's box is its first operand's, which the caller has just tested.
+        if (n.op == CsgOp::intersection && !hits(children[i], q, t0, t1)) return;
         eval(children[i++], q, t0, t1, *acc);
         done = acc->empty();
     }
@@ -409,10 +414,13 @@ float CsgSolid::epsilon(const Ray& ray) const {
     return kRelEpsilon * (std::max({a.x, a.y, a.z}) + m_impl->scale);
 }
 
-void CsgSolid::Impl::query_spans(const Query& q, float tmin, float tmax, SpanList& out) const {
+void CsgSolid::Impl::root_spans(const Query& q, float tmin, float tmax, SpanList& out) const {
     out.clear();
-    if (!hits(0, q, tmin, tmax)) return;
-    eval(0, q, tmin, tmax, out);
+    if (hits(0, q, tmin, tmax)) eval(0, q, tmin, tmax, out);
+}
+
+void CsgSolid::Impl::query_spans(const Query& q, float tmin, float tmax, SpanList& out) const {
+    root_spans(q, tmin, tmax, out);
     size_t m = 0;  // keep what overlaps [tmin, tmax]
     for (size_t i = 0; i < out.size(); ++i)
         if (out[i].exit.t >= tmin && out[i].enter.t <= tmax) out[m++] = out[i];
@@ -433,7 +441,7 @@ void CsgSolid::spans(const Ray& ray, float tmin, float tmax, SpanList& out) cons
 
 bool CsgSolid::first_boundary(const Ray& ray, float tmin, float tmax, BoundaryHit& hit) const {
     SpanList s;
-    m_impl->query_spans(make_query(ray, epsilon(ray), true), tmin, tmax, s);
+    m_impl->root_spans(make_query(ray, epsilon(ray), true), tmin, tmax, s);
     const BoundaryHit* first = Impl::first_in(s, tmin, tmax);
     if (first) hit = *first;
     return first != nullptr;
@@ -441,7 +449,7 @@ bool CsgSolid::first_boundary(const Ray& ray, float tmin, float tmax, BoundaryHi
 
 bool CsgSolid::any_boundary(const Ray& ray, float tmin, float tmax) const {
     SpanList s;
-    m_impl->query_spans(make_query(ray, epsilon(ray), false), tmin, tmax, s);
+    m_impl->root_spans(make_query(ray, epsilon(ray), false), tmin, tmax, s);
     return Impl::first_in(s, tmin, tmax) != nullptr;
 }
 

@@ -53,19 +53,24 @@ void combine(CsgOp op, const SpanList& a, const SpanList& b, SpanList& out) {
     }
 }
 
+// Spans are only moved when an earlier one was merged or dropped: most lists are already clean,
+// and copying a span just written (piecewise) onto itself stalls on store forwarding.
 void clean(SpanList& s, float eps) {
     size_t n = 0;
     for (size_t i = 0; i < s.size(); ++i) {
-        const Span cur = s[i];
-        if (n > 0 && cur.enter.t - s[n - 1].exit.t <= eps) {
-            if (cur.exit.t > s[n - 1].exit.t) s[n - 1].exit = cur.exit;
+        if (n > 0 && s[i].enter.t - s[n - 1].exit.t <= eps) {
+            if (s[i].exit.t > s[n - 1].exit.t) s[n - 1].exit = s[i].exit;
         } else {
-            s[n++] = cur;
+            if (n != i) s[n] = s[i];
+            ++n;
         }
     }
     size_t m = 0;
-    for (size_t i = 0; i < n; ++i)
-        if (s[i].exit.t - s[i].enter.t > eps) s[m++] = s[i];
+    for (size_t i = 0; i < n; ++i) {
+        if (!(s[i].exit.t - s[i].enter.t > eps)) continue;
+        if (m != i) s[m] = s[i];
+        ++m;
+    }
     while (s.size() > m) s.pop_back();
 }
 
