@@ -57,19 +57,18 @@ Query make_query(const Ray& ray, float eps, bool normals) {
     return Query{ray, Vec3d(ray.origin), Vec3d(ray.dir), eps, Vec3f(1.f) / ray.dir, normals};
 }
 
-// intersect(b, q.ray, tmin, tmax) with the reciprocal direction computed once per query: the
-// same arithmetic, so the same interval.
-Interval box_overlap(const Bounds3f& b, const Query& q, float tmin, float tmax) {
-    Interval out{tmin, tmax};
+// Whether box b meets the query's line within [t0, t1]: intersect(b, q.ray, t0, t1) with the
+// reciprocal direction computed once per query, the same arithmetic and so the same answer.
+// Without intersect's early exit: the interval only narrows, so once empty it stays empty.
+inline bool overlaps(const Bounds3f& b, const Query& q, float t0, float t1) {
     for (int a = 0; a < 3; ++a) {
         float tn = (b.lo[a] - q.ray.origin[a]) * q.inv_dir[a];
         float tf = (b.hi[a] - q.ray.origin[a]) * q.inv_dir[a];
         if (tn > tf) std::swap(tn, tf);
-        if (tn > out.t0) out.t0 = tn;
-        if (tf < out.t1) out.t1 = tf;
-        if (out.t0 > out.t1) return Interval{};
+        if (tn > t0) t0 = tn;  // a NaN (origin on a slab plane, dir 0 on that axis) compares false
+        if (tf < t1) t1 = tf;
     }
-    return out;
+    return t0 <= t1;
 }
 
 const char* kind_of(const CsgPrimitive& p) {
@@ -123,11 +122,13 @@ struct CsgSolid::Impl {
 
     bool hits(uint32_t node, const Query& q, float t0, float t1) const {
         const FlatNode& n = nodes[node];
-        return !n.bounded || !box_overlap(n.bounds, q, t0, t1).empty();
+        return !n.bounded || overlaps(n.bounds, q, t0, t1);
     }
+    struct Fold;
     void leaf_spans(const Leaf& leaf, uint32_t index, const Query& q, float t0, float t1, SpanList& out) const;
     // Called only where hits(node, q, t0, t1) holds.
     void eval(uint32_t node, const Query& q, float t0, float t1, SpanList& out) const;
+    void fold_bvh(uint32_t bvh, Fold& f) const;
     // The root's spans, some of which may lie outside [tmin, tmax]; query_spans drops those.
     void root_spans(const Query& q, float tmin, float tmax, SpanList& out) const;
     void query_spans(const Query& q, float tmin, float tmax, SpanList& out) const;
@@ -325,6 +326,52 @@ void CsgSolid::Impl::leaf_spans(const Leaf& leaf, uint32_t index, const Query& q
     csg::clean(out, q.eps);
 }
 
+// An inner node's children combined one at a time into the result so far.
+struct CsgSolid::Impl::Fold {
+    const Impl& impl;
+    const FlatNode& n;
+    const Query& q;
+    float t0, t1;
+    SpanList* acc;          // the result so far: the caller's list, or `spare` after an odd number of combines
+    SpanList* next;         // where the next combine writes
+    SpanList child, spare;
+    float w0, w1;           // where a child can still change acc
+    bool done = false;      // an intersection or difference with nothing left
+
+    Fold(const Impl& impl, const FlatNode& n, const Query& q, float t0, float t1, SpanList& out)
+        : impl(impl), n(n), q(q), t0(t0), t1(t1), acc(&out), next(&spare), w0(t0), w1(t1) {}
+
+    // Only where the result so far is can an intersected or subtracted child change it.
+    void narrow() {
+        if (n.op == CsgOp::union_) return;
+        done = acc->empty();
+        if (done) return;
+        w0 = std::max(t0, (*acc)[0].enter.t - q.eps);
+        w1 = std::min(t1, acc->back().exit.t + q.eps);
+    }
+
+    void add(uint32_t c) {
+        if (n.op == CsgOp::union_ && acc->empty()) {
+            if (impl.hits(c, q, t0, t1)) impl.eval(c, q, t0, t1, *acc);
+            return;
+        }
+        if (impl.hits(c, q, w0, w1)) impl.eval(c, q, w0, w1, child);
+        else child.clear();
+        if (child.empty()) {
+            if (n.op == CsgOp::intersection) acc->clear();
+        } else {
+            csg::combine(n.op, *acc, child, *next);
+            csg::clean(*next, q.eps);
+            std::swap(acc, next);
+        }
+        narrow();
+    }
+
+    void finish(SpanList& out) const {
+        if (acc != &out) out = *acc;
+    }
+};
+
 void CsgSolid::Impl::eval(uint32_t node, const Query& q, float t0, float t1, SpanList& out) const {
     const FlatNode& n = nodes[node];
     if (n.is_leaf) {
@@ -332,63 +379,38 @@ void CsgSolid::Impl::eval(uint32_t node, const Query& q, float t0, float t1, Spa
         return;
     }
     out.clear();
-    SpanList tmp, spare;
-    SpanList* acc = &out;
-    SpanList* next = &spare;
-    bool done = false;  // an intersection or difference with nothing left
-    // Combines child c into the result so far.
-    auto process = [&](uint32_t c) {
-        if (n.op == CsgOp::union_ && acc->empty()) {
-            if (hits(c, q, t0, t1)) eval(c, q, t0, t1, *acc);
-            return;
-        }
-        // Only where the result so far is can an intersected or subtracted child matter.
-        float w0 = t0, w1 = t1;
-        if (n.op != CsgOp::union_) {
-            w0 = std::max(t0, (*acc)[0].enter.t - q.eps);
-            w1 = std::min(t1, acc->back().exit.t + q.eps);
-        }
-        if (hits(c, q, w0, w1)) eval(c, q, w0, w1, tmp);
-        else tmp.clear();
-        if (tmp.empty()) {
-            if (n.op == CsgOp::intersection) acc->clear();
-        } else {
-            csg::combine(n.op, *acc, tmp, *next);
-            csg::clean(*next, q.eps);
-            std::swap(acc, next);
-        }
-        done = n.op != CsgOp::union_ && acc->empty();
-    };
+    Fold f(*this, n, q, t0, t1, out);
     uint32_t i = n.child_begin;
     if (n.op != CsgOp::union_) {
         // A difference's box is its first operand's, which the caller has just tested.
         if (n.op == CsgOp::intersection && !hits(children[i], q, t0, t1)) return;
-        eval(children[i++], q, t0, t1, *acc);
-        done = acc->empty();
+        eval(children[i++], q, t0, t1, out);
+        f.narrow();
     }
     if (n.bvh == FlatNode::kNone) {
-        for (; i < n.child_end && !done; ++i) process(children[i]);
+        for (; i < n.child_end && !f.done; ++i) f.add(children[i]);
     } else {
-        uint32_t stack[64];
-        int top = 0;
-        stack[top++] = n.bvh;
-        while (top > 0 && !done) {
-            const BvhNode& b = bvh_nodes[stack[--top]];
-            float w0 = t0, w1 = t1;
-            if (n.op == CsgOp::difference) {
-                w0 = std::max(t0, (*acc)[0].enter.t - q.eps);
-                w1 = std::min(t1, acc->back().exit.t + q.eps);
-            }
-            if (box_overlap(b.bounds, q, w0, w1).empty()) continue;
-            if (b.count == 0) {
-                stack[top++] = b.right;
-                stack[top++] = b.left;
-            } else {
-                for (uint32_t k = 0; k < b.count && !done; ++k) process(bvh_items[b.left + k]);
-            }
+        fold_bvh(n.bvh, f);
+    }
+    f.finish(out);
+}
+
+// The BVH's children that the ray meets within the fold's window, in the BVH's order (which is
+// the order they are combined in, so it does not depend on the ray).
+void CsgSolid::Impl::fold_bvh(uint32_t bvh, Fold& f) const {
+    uint32_t stack[64];
+    int top = 0;
+    stack[top++] = bvh;
+    while (top > 0 && !f.done) {
+        const BvhNode& b = bvh_nodes[stack[--top]];
+        if (!overlaps(b.bounds, f.q, f.w0, f.w1)) continue;
+        if (b.count == 0) {
+            stack[top++] = b.right;
+            stack[top++] = b.left;
+        } else {
+            for (uint32_t k = 0; k < b.count && !f.done; ++k) f.add(bvh_items[b.left + k]);
         }
     }
-    if (acc != &out) out = *acc;
 }
 
 CsgSolid::CsgSolid(const CsgNode& root, const MeshSpanTracer* meshes) {

@@ -1,8 +1,9 @@
 // A short list of spans with inline storage: most rays see a few spans per operand, and a ray
-// query must not allocate.
+// query must not allocate. A longer list moves to the heap (and stays there until destroyed).
 #pragma once
 
-#include <vector>
+#include <cstddef>
+#include <memory>
 
 #include "voxray/csg/span.h"
 
@@ -10,42 +11,51 @@ namespace voxray {
 
 class SpanList {
 public:
-    static constexpr int kInline = 8;
+    static constexpr size_t kInline = 8;
 
     SpanList() {}  // the inline storage is left uninitialised: a query makes a few lists per node
-    SpanList(const SpanList& o) { *this = o; }
+    SpanList(const SpanList& o) { assign(o); }
     SpanList& operator=(const SpanList& o) {
-        if (this == &o) return *this;
-        m_size = o.m_size;
-        for (size_t i = 0; i < m_size && i < kInline; ++i) m_store.inline_[i] = o.m_store.inline_[i];
-        m_overflow = o.m_overflow;
+        if (this != &o) assign(o);
         return *this;
     }
 
-    void clear() { m_size = 0; m_overflow.clear(); }
+    void clear() { m_size = 0; }
     size_t size() const { return m_size; }
     bool empty() const { return m_size == 0; }
     void push_back(const Span& s) {
-        if (m_size < kInline) m_store.inline_[m_size] = s;
-        else m_overflow.push_back(s);
-        ++m_size;
+        if (m_size == m_capacity) grow(2 * m_capacity);
+        m_data[m_size++] = s;
     }
-    Span& operator[](size_t i) { return i < kInline ? m_store.inline_[i] : m_overflow[i - kInline]; }
-    const Span& operator[](size_t i) const { return i < kInline ? m_store.inline_[i] : m_overflow[i - kInline]; }
-    Span& back() { return (*this)[m_size - 1]; }
-    const Span& back() const { return (*this)[m_size - 1]; }
-    void pop_back() {
-        if (m_size > kInline) m_overflow.pop_back();
-        --m_size;
-    }
+    // m_data points at the inline storage or the heap's, so indexing does not ask which.
+    Span& operator[](size_t i) { return m_data[i]; }
+    const Span& operator[](size_t i) const { return m_data[i]; }
+    Span& back() { return m_data[m_size - 1]; }
+    const Span& back() const { return m_data[m_size - 1]; }
+    void pop_back() { --m_size; }
 
 private:
+    void assign(const SpanList& o) {
+        if (o.m_size > m_capacity) grow(o.m_capacity);
+        for (size_t i = 0; i < o.m_size; ++i) m_data[i] = o.m_data[i];
+        m_size = o.m_size;
+    }
+    void grow(size_t capacity) {
+        std::unique_ptr<Span[]> heap(new Span[capacity]);
+        for (size_t i = 0; i < m_size; ++i) heap[i] = m_data[i];
+        m_heap = std::move(heap);
+        m_data = m_heap.get();
+        m_capacity = capacity;
+    }
+
     union Store {
         Store() {}
         Span inline_[kInline];
     } m_store;
-    std::vector<Span> m_overflow;
+    Span* m_data = m_store.inline_;
     size_t m_size = 0;
+    size_t m_capacity = kInline;
+    std::unique_ptr<Span[]> m_heap;
 };
 
 }  // namespace voxray
