@@ -396,20 +396,24 @@ void CsgSolid::Impl::eval(uint32_t node, const Query& q, float t0, float t1, Spa
 }
 
 // The BVH's children that the ray meets within the fold's window, in the BVH's order (which is
-// the order they are combined in, so it does not depend on the ray).
+// the order they are combined in, so it does not depend on the ray). An inner node tests both
+// its children at once, two independent tests rather than one after the other. The window may
+// narrow before a child is visited; its items are tested again with the window of their turn.
 void CsgSolid::Impl::fold_bvh(uint32_t bvh, Fold& f) const {
+    if (!overlaps(bvh_nodes[bvh].bounds, f.q, f.w0, f.w1)) return;
     uint32_t stack[64];
     int top = 0;
     stack[top++] = bvh;
     while (top > 0 && !f.done) {
         const BvhNode& b = bvh_nodes[stack[--top]];
-        if (!overlaps(b.bounds, f.q, f.w0, f.w1)) continue;
-        if (b.count == 0) {
-            stack[top++] = b.right;
-            stack[top++] = b.left;
-        } else {
+        if (b.count > 0) {
             for (uint32_t k = 0; k < b.count && !f.done; ++k) f.add(bvh_items[b.left + k]);
+            continue;
         }
+        const bool left = overlaps(bvh_nodes[b.left].bounds, f.q, f.w0, f.w1);
+        const bool right = overlaps(bvh_nodes[b.right].bounds, f.q, f.w0, f.w1);
+        if (right) stack[top++] = b.right;
+        if (left) stack[top++] = b.left;
     }
 }
 
