@@ -97,7 +97,10 @@ namespace detail {
 template <class Sample>
 [[gnu::always_inline]] inline bool sample_span(const Vec3f& o, const Vec3f& d, float dt, float jitter, float t0, float t1,
                                                bool closed, long long& k_next, Sample& sample) {
-    long long k = std::max(k_next, (long long)std::ceil(t0 / dt - jitter));
+    // The next sample is the first of this span unless skipped cells lie between: then the
+    // first index at or after t0 (a division, spared for spans that continue the last one).
+    long long k = k_next;
+    if ((float(k) + jitter) * dt < t0) k = std::max(k_next, (long long)std::ceil(t0 / dt - jitter));
     for (;; ++k) {
         const float t = (float(k) + jitter) * dt;
         if (t > t1 || (!closed && t == t1)) break;
