@@ -4,5 +4,8 @@ add_subdirectory(io)
 add_subdirectory(phantom)
 add_subdirectory(filters)
 add_subdirectory(fields)
-# Highway's foreach_target re-includes a SIMD source by its path under src/.
-set_source_files_properties(simd/trilinear_batch.cpp PROPERTIES INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/src)
+# Highway's foreach_target re-includes a SIMD source by its path under src/ once per instruction
+# set (a -march=native build compiles only the machine's own, so only a portable build needs it).
+# The property must be set in the scope of the target's directory, not this one.
+set_source_files_properties(simd/trilinear_batch.cpp TARGET_DIRECTORY voxray_lib
+                            PROPERTIES INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/src)
