@@ -16,6 +16,7 @@
 #include "voxray/integrator/opacity_correction.h"
 #include "voxray/scene/scene_palette.h"
 #include "voxray/shading/blinn_phong.h"
+#include "voxray/volume/central_gradient_batch.h"
 #include "voxray/volume/sampler.h"
 #include "voxray/volume/trilinear_batch.h"
 
@@ -56,6 +57,13 @@ public:
         // The volume's own values span its range (a field's may not: those stay exact).
         // SIMD batches reconstruct what the sampler would: trilinear values of the volume itself.
         if (obj.sampling.reconstruction == Reconstruction::trilinear && !m_opacity_probe) m_values = TrilinearBatch(obj.volume);
+        // Shaded batches take their gradients from SIMD too when the gradient is the central
+        // difference computed on the fly and everything reads the volume's own values.
+        if (m_values.supported() && obj.shading && !m_classifier_needs_gradient && !m_material_probe &&
+            obj.sampling.gradient == GradientEstimator::central && !obj.sampling.gradient_cache) {
+            m_gradients_batch = CentralGradientBatch(obj.volume);
+            m_shaded_batches = m_gradients_batch.supported();
+        }
         m_occupied_box = occupied_box(obj);
         if (!obj.fine_occupied.empty()) m_fine = FineCells{&obj.fine_cells, obj.fine_occupied.data()};
         if (!m_classifier_needs_gradient && !m_opacity_probe)
@@ -96,6 +104,11 @@ public:
                     b.z[i] = b.z[b.n - 1];
                 }
                 m_values(b.x, b.y, b.z, b.n, b.f);
+                if (m_shaded_batches) {
+                    alive = composite_shaded_batch(ray, b, ctx, st, out, samples, shaded, visibility);
+                    b.n = 0;
+                    return alive;
+                }
                 for (int i = 0; i < b.n && alive; ++i) {
                     const Vec3f p(b.x[i], b.y[i], b.z[i]);
                     alive = take_sample(ray, b.t[i], b.f[i], [&] { return m_sampler.locate(p); }, ctx, st, out, samples, shaded,
@@ -211,9 +224,20 @@ private:
         }
         if (a <= 0.f) return true;
         decltype(auto) l = at();  // a reference where the caller located the sample already
-        const Material m = m_material(material_value(l, f));
+        return composite(ray, t, material_value(l, f), a, gradient, have_gradient, [&] { return opacity_gradient(l); }, ctx,
+                         st, out, shaded, visibility);
+    }
+
+    // A visible sample of step-corrected opacity a: its material (of value mv), shading,
+    // compositing and the AOV. `gradient_of()` gives the world gradient when it is needed and
+    // not `have_gradient` already. False once terminated.
+    template <class Visibility, class GradientOf>
+    [[gnu::always_inline]] bool composite(const Ray& ray, float t, float mv, float a, Vec3f gradient, bool have_gradient,
+                                          GradientOf&& gradient_of, ShadingContext& ctx, CompositeState& st,
+                                          PixelSample& out, uint64_t& shaded, const Visibility& visibility) const {
+        const Material m = m_material(mv);
         const bool need_gradient = m_obj.shading || (!st.aov_set && st.alpha + (1.f - st.alpha) * a >= m_aov_threshold);
-        if (need_gradient && !have_gradient) gradient = opacity_gradient(l);
+        if (need_gradient && !have_gradient) gradient = gradient_of();
         Vec3f c;
         if (m_obj.shading) {
             ++shaded;
@@ -234,6 +258,43 @@ private:
             out.object_id = m_obj.object_id;
         }
         return st.alpha < m_obj.termination;
+    }
+
+    // A shaded batch whose gradients come from the SIMD kernel too (shaded_batches()): the
+    // samples' opacities first, up to the termination (the compositing's alpha needs nothing
+    // else), then the visible samples' gradients at once, then their shading and compositing in
+    // order. The same samples, values and order as take_sample; gradients to float rounding.
+    template <class Visibility>
+    bool composite_shaded_batch(const Ray& ray, const SampleBatch& b, ShadingContext& ctx, CompositeState& st,
+                                PixelSample& out, uint64_t& samples, uint64_t& shaded, const Visibility& visibility) const {
+        constexpr int N = TrilinearBatch::kCapacity;
+        int visible[N];
+        alignas(64) float a[N], x[N], y[N], z[N], gx[N], gy[N], gz[N];
+        alignas(64) int32_t inside[N];
+        int nv = 0;
+        float alpha = st.alpha;
+        for (int i = 0; i < b.n; ++i) {
+            ++samples;
+            const float ai = value_opacity(b.f[i]);
+            if (ai <= 0.f) continue;
+            visible[nv] = i;
+            a[nv] = ai;
+            x[nv] = b.x[i], y[nv] = b.y[i], z[nv] = b.z[i];
+            ++nv;
+            alpha += (1.f - alpha) * ai;
+            if (!(alpha < m_obj.termination)) break;
+        }
+        if (nv == 0) return true;
+        for (int m = nv; m < N; ++m) x[m] = x[nv - 1], y[m] = y[nv - 1], z[m] = z[nv - 1];
+        m_gradients_batch(x, y, z, nv, gx, gy, gz, inside);
+        bool alive = true;
+        for (int m = 0; m < nv; ++m) {
+            const int i = visible[m];
+            const Vec3f g = inside[m] ? m_frame.gradient_to_world * Vec3f(gx[m], gy[m], gz[m])
+                                      : opacity_gradient(m_sampler.locate(Vec3f(x[m], y[m], z[m])));
+            alive = composite(ray, b.t[i], b.f[i], a[m], g, true, [] { return Vec3f(0.f); }, ctx, st, out, shaded, visibility);
+        }
+        return alive;
     }
 
     // A value-only classifier's step-corrected alpha: from the table where it covers f.
@@ -274,6 +335,8 @@ private:
     Bounds3f m_occupied_box;  // rays are clipped to it
     FineCells m_fine;      // the second level of empty-space skipping, when the scene built one
     TrilinearBatch m_values;  // unsupported: samples are reconstructed one by one
+    CentralGradientBatch m_gradients_batch;
+    bool m_shaded_batches = false;  // composite_shaded_batch for every batch
 };
 
 }  // namespace voxray

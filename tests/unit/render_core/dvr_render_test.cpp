@@ -168,3 +168,38 @@ TEST(DvrRender, CameraInsideTheVolumeStillComposites) {
     const float a = film.rgba[film.pixel_index(kImage / 2, kImage / 2)].a;
     EXPECT_NEAR(a, 1.0 - std::pow(0.9, 7.5), 0.02);
 }
+
+// Shaded batches take their gradients from the SIMD kernel (volume/central_gradient_batch.h);
+// with the gradient cache the same blended central differences come point by point from the
+// precomputed voxel gradients. Both are the same sum in another order, so the images agree to
+// float rounding: max |difference| 1e-5 in every channel, the AOV depth exactly (the same
+// sample crosses the threshold) and the normals to 1e-5.
+TEST(DvrRender, ShadedBatchesMatchThePointByPointPath) {
+    for (VoxelType type : {VoxelType::u8, VoxelType::u16}) {
+        auto render_with = [&](bool cache) {
+            std::vector<Volume> vols;
+            vols.push_back(test_fields::sphere_volume(48, 1.0, 15.0, 3.0, type));
+            SceneDesc d = sphere_scene();
+            d.volumes[0].opacity = LinearOpacity({{0.f, 0.f, 0.f}, {30.f, 0.f, 0.f}, {100.f, 0.3f, 0.f}});
+            d.volumes[0].sampling.gradient_cache = cache;
+            d.camera.projection = Projection::perspective;
+            d.camera.position = Vec3d(30, -60, 40);
+            d.camera.up = Vec3d(0, 0, 1);
+            RenderScene scene = build_scene(d, std::move(vols));
+            return render_film(scene);
+        };
+        const Film batched = render_with(false), cached = render_with(true);
+        double worst = 0.0, worst_normal = 0.0;
+        size_t covered = 0;
+        for (size_t i = 0; i < batched.rgba.size(); ++i) {
+            for (int c = 0; c < 4; ++c) worst = std::max(worst, double(std::abs(batched.rgba[i][c] - cached.rgba[i][c])));
+            covered += batched.rgba[i].a > 0.f;
+            ASSERT_EQ(batched.depth[i], cached.depth[i]) << "pixel " << i;
+            for (int c = 0; c < 3; ++c)
+                worst_normal = std::max(worst_normal, double(std::abs(batched.normal[i][c] - cached.normal[i][c])));
+        }
+        EXPECT_GT(covered, 2000u) << "the sphere covers the image's centre";
+        EXPECT_LE(worst, 1e-5) << voxel_type_name(type) << ": max |rgba difference|";
+        EXPECT_LE(worst_normal, 1e-5) << voxel_type_name(type) << ": max |normal difference|";
+    }
+}
