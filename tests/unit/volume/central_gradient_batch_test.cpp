@@ -10,6 +10,7 @@
 
 #include <cmath>
 
+#include "sampling_test_util.h"
 #include "voxray/core/rng.h"
 #include "voxray/volume/central_gradient_batch.h"
 #include "voxray/volume/sampler.h"
@@ -18,23 +19,6 @@ using namespace voxray;
 
 namespace {
 
-Volume random_volume(VoxelType type, Vec3i dims, uint64_t seed) {
-    GridGeometry g;
-    g.dims = dims;
-    Volume v(g, type);
-    Rng rng(seed, 0, 0);
-    for (int k = 0; k < dims.z; ++k)
-        for (int j = 0; j < dims.y; ++j)
-            for (int i = 0; i < dims.x; ++i) {
-                const double u = rng.uniform();
-                v.set_value(i, j, k,
-                            type == VoxelType::u8    ? std::floor(u * 256.0)
-                            : type == VoxelType::u16 ? std::floor(u * 65536.0)
-                                                     : std::floor(u * 65536.0) - 32768.0);
-            }
-    v.update_range();
-    return v;
-}
 
 // Sampler::central_blended's interior test, from the point's cell.
 bool interior_cell(const Vec3f& p, const Vec3i& n) {
@@ -48,7 +32,7 @@ bool interior_cell(const Vec3f& p, const Vec3i& n) {
 
 template <class T>
 void check(VoxelType type, uint64_t seed) {
-    const Volume v = random_volume(type, Vec3i(11, 9, 7), seed);
+    const Volume v = test::random_voxels(type, Vec3i(11, 9, 7), seed);
     const Sampler<T> sampler(v);
     const CentralGradientBatch batch(v);
     ASSERT_TRUE(batch.supported());

@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "sampling_test_util.h"
 #include "voxray/core/rng.h"
 #include "voxray/volume/sampler.h"
 #include "voxray/volume/trilinear_batch.h"
@@ -16,29 +17,6 @@ using namespace voxray;
 
 namespace {
 
-// Odd dims, so rows do not end on a vector or cache-line boundary and the last voxel's word
-// reaches into the buffer's padding.
-Volume random_volume(VoxelType type, Vec3i dims, uint64_t seed) {
-    GridGeometry g;
-    g.dims = dims;
-    Volume v(g, type);
-    Rng rng(seed, 0, 0);
-    for (int k = 0; k < dims.z; ++k)
-        for (int j = 0; j < dims.y; ++j)
-            for (int i = 0; i < dims.x; ++i) {
-                const double u = rng.uniform();
-                double value = 0.0;
-                switch (type) {
-                case VoxelType::u8: value = std::floor(u * 256.0); break;
-                case VoxelType::u16: value = std::floor(u * 65536.0); break;
-                case VoxelType::i16: value = std::floor(u * 65536.0) - 32768.0; break;
-                default: value = (u - 0.5) * 1e4; break;
-                }
-                v.set_value(i, j, k, value);
-            }
-    v.update_range();
-    return v;
-}
 
 template <class T>
 double worst_relative_difference(const Volume& v, uint64_t seed) {
@@ -81,12 +59,14 @@ double worst_relative_difference(const Volume& v, uint64_t seed) {
 }  // namespace
 
 TEST(TrilinearBatch, MatchesTheSamplerForEveryTypeItTakes) {
+    // Odd dims: rows do not end on a vector boundary, and the last voxel's word reaches into
+    // the buffer's padding.
     const Vec3i dims(13, 7, 5);
     const double tolerance = std::ldexp(1.0, -20);
-    const double u8 = worst_relative_difference<uint8_t>(random_volume(VoxelType::u8, dims, 1), 11);
-    const double u16 = worst_relative_difference<uint16_t>(random_volume(VoxelType::u16, dims, 2), 12);
-    const double i16 = worst_relative_difference<int16_t>(random_volume(VoxelType::i16, dims, 3), 13);
-    const double f32 = worst_relative_difference<float>(random_volume(VoxelType::f32, dims, 4), 14);
+    const double u8 = worst_relative_difference<uint8_t>(test::random_voxels(VoxelType::u8, dims, 1), 11);
+    const double u16 = worst_relative_difference<uint16_t>(test::random_voxels(VoxelType::u16, dims, 2), 12);
+    const double i16 = worst_relative_difference<int16_t>(test::random_voxels(VoxelType::i16, dims, 3), 13);
+    const double f32 = worst_relative_difference<float>(test::random_voxels(VoxelType::f32, dims, 4), 14);
     std::printf("SIMD target %s; worst relative difference to the sampler: u8 %.3g, u16 %.3g, i16 %.3g, f32 %.3g\n",
                 TrilinearBatch::target_name(), u8, u16, i16, f32);
     EXPECT_LE(u8, tolerance);
