@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <optional>
+#include <vector>
 
 #include "field_probe.h"
 #include "ray_march.h"
@@ -65,10 +66,17 @@ public:
             m_shaded_batches = m_gradients_batch.supported();
         }
         m_occupied_box = occupied_box(obj);
-        if (!obj.fine_occupied.empty()) m_fine = FineCells{&obj.fine_cells, obj.fine_occupied.data()};
+        if (!obj.fine_occupied.empty()) {
+            m_fine_full = fully_occupied(obj);
+            m_fine = FineCells{&obj.fine_cells, obj.fine_occupied.data(), m_fine_full.data()};
+        }
         if (!m_classifier_needs_gradient && !m_opacity_probe)
             m_table = OpacityTable(obj.opacity, m_step_ratio, float(obj.volume.min_value()), float(obj.volume.max_value()));
     }
+
+    // m_fine points into m_fine_full: the marcher stays where it was built.
+    DvrMarcher(const DvrMarcher&) = delete;
+    DvrMarcher& operator=(const DvrMarcher&) = delete;
 
     const ResolvedLights& lights() const { return m_lights; }
     const VolumeObject& object() const { return m_obj; }
@@ -186,6 +194,25 @@ private:
         const Vec3f top(obj.volume.dims() - 1);
         box.hi = glm::min(box.hi, top);
         return box;
+    }
+    // Per macrocell: are all its fine cells occupied (FineCells::full)?
+    static std::vector<uint8_t> fully_occupied(const VolumeObject& obj) {
+        constexpr int R = MacrocellGrid::kCellSize / MacrocellGrid::kFineCellSize;
+        const MacrocellGrid& g = obj.macrocells;
+        const Vec3i fine = obj.fine_cells.cells();
+        std::vector<uint8_t> full(g.cell_count(), 0);
+        for (int z = 0; z < g.cells().z; ++z)
+            for (int y = 0; y < g.cells().y; ++y)
+                for (int x = 0; x < g.cells().x; ++x) {
+                    bool all = obj.occupied[g.cell_index(x, y, z)] != 0;
+                    for (int c = 0; all && c < R * R * R; ++c) {
+                        const int fx = std::min(x * R + c % R, fine.x - 1), fy = std::min(y * R + c / R % R, fine.y - 1),
+                                  fz = std::min(z * R + c / (R * R), fine.z - 1);
+                        all = obj.fine_occupied[obj.fine_cells.cell_index(fx, fy, fz)] != 0;
+                    }
+                    full[g.cell_index(x, y, z)] = all ? 1 : 0;
+                }
+        return full;
     }
     Interval clip_to_occupied(const IndexRay& r) const {
         if (!(m_occupied_box.lo.x <= m_occupied_box.hi.x)) return Interval{};
@@ -333,6 +360,7 @@ private:
     std::optional<FieldProbe> m_opacity_probe, m_material_probe;
     OpacityTable m_table;  // empty: every sample asks the classifier
     Bounds3f m_occupied_box;  // rays are clipped to it
+    std::vector<uint8_t> m_fine_full;  // FineCells::full
     FineCells m_fine;      // the second level of empty-space skipping, when the scene built one
     TrilinearBatch m_values;  // unsupported: samples are reconstructed one by one
     CentralGradientBatch m_gradients_batch;

@@ -87,6 +87,9 @@ inline ResolvedLights resolve_lights(const std::vector<Light>& lights, const Vec
 struct FineCells {
     const MacrocellGrid* grid = nullptr;
     const uint8_t* occupied = nullptr;
+    // Per macrocell: 1 when all its fine cells are occupied. Such a cell is sampled whole, as
+    // without the fine level: descending would find the same samples at a higher cost.
+    const uint8_t* full = nullptr;
 };
 
 namespace detail {
@@ -187,7 +190,8 @@ inline uint64_t march_ray(const MacrocellGrid& macrocells, const IndexRay& r, fl
         const bool last = t_max[axis] >= iv.t1;
         if (visit(macrocells.cell_index(cell.x, cell.y, cell.z), t_enter, t_exit)) {
             const bool alive =
-                fine.grid ? detail::sample_fine_cells(fine, cell, step, inv_d, o, d, dt, jitter, t_enter, t_exit, last,
+                fine.grid && !fine.full[macrocells.cell_index(cell.x, cell.y, cell.z)]
+                    ? detail::sample_fine_cells(fine, cell, step, inv_d, o, d, dt, jitter, t_enter, t_exit, last,
                                                       k_next, sample, skipped)
                           : detail::sample_span(o, d, dt, jitter, t_enter, t_exit, last, k_next, sample);
             if (!alive) return skipped;
