@@ -9,6 +9,8 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include "volume/simd/cell_axis-inl.h"
+
 #include <cstdint>
 
 #include "voxray/volume/central_gradient_batch.h"
@@ -49,11 +51,6 @@ HWY_INLINE void Row(DF df, const std::byte* data, VI first, VF v[4]) {
     }
 }
 
-template <class DF, class VF = hn::Vec<DF>>
-HWY_INLINE VF Lerp(VF a, VF b, VF t) {
-    return hn::MulAdd(t, b - a, a);  // a + t (b - a), as Sampler's lerp
-}
-
 // Sampler::axis_gradient for one pair (a, b): central differences of the two voxels around
 // the cell along the axis (m1 = -1, p0 = 0, p1 = +1, p2 = +2), blended along it by f.
 template <class DF, class VF = hn::Vec<DF>>
@@ -62,14 +59,6 @@ HWY_INLINE VF Blend(DF df, VF m1, VF p0, VF p1, VF p2, VF f) {
     const auto g0 = half * (p1 - m1);
     const auto g1 = half * (p2 - p0);
     return hn::MulAdd(f, g1 - g0, g0);
-}
-
-template <class DF>
-HWY_INLINE void Axis(DF df, hn::Vec<DF> x, int n, hn::Vec<hn::RebindToSigned<DF>>& cell, hn::Vec<DF>& frac) {
-    const hn::RebindToSigned<DF> di;
-    x = hn::Min(hn::Max(x, hn::Zero(df)), hn::Set(df, float(n - 1)));
-    cell = hn::Min(hn::ConvertTo(di, x), hn::Set(di, n - 2));
-    frac = x - hn::ConvertTo(df, cell);
 }
 
 template <class T>

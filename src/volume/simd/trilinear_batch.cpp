@@ -10,6 +10,8 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include "volume/simd/cell_axis-inl.h"
+
 #include <cstdint>
 
 #include "voxray/volume/trilinear_batch.h"
@@ -18,20 +20,6 @@ HWY_BEFORE_NAMESPACE();
 namespace voxray {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
-
-// One axis of Sampler::axis(): x clamped to [0, n-1], the cell min(int(x), n-2), the fraction.
-template <class DF, class VF = hn::Vec<DF>, class VI = hn::Vec<hn::RebindToSigned<DF>>>
-HWY_INLINE void Axis(DF df, VF x, int n, VI& cell, VF& frac) {
-    const hn::RebindToSigned<DF> di;
-    x = hn::Min(hn::Max(x, hn::Zero(df)), hn::Set(df, float(n - 1)));
-    cell = hn::Min(hn::ConvertTo(di, x), hn::Set(di, n - 2));
-    frac = x - hn::ConvertTo(df, cell);
-}
-
-template <class DF, class VF = hn::Vec<DF>>
-HWY_INLINE VF Lerp(VF a, VF b, VF t) {
-    return hn::MulAdd(t, b - a, a);  // a + t (b - a), as Sampler's lerp
-}
 
 // The voxel at `index` and its +x neighbour, as floats. Integer types come from one 32-bit word
 // per lane: its low bytes hold the voxel, the next ones the neighbour (little-endian).
