@@ -17,6 +17,7 @@
 #include "voxray/integrator/opacity_correction.h"
 #include "voxray/scene/scene_palette.h"
 #include "voxray/shading/blinn_phong.h"
+#include "voxray/shading/blinn_phong_batch.h"
 #include "voxray/volume/central_gradient_batch.h"
 #include "voxray/volume/sampler.h"
 #include "voxray/volume/trilinear_batch.h"
@@ -63,7 +64,7 @@ public:
         if (m_values.supported() && obj.shading && !m_classifier_needs_gradient && !m_material_probe &&
             obj.sampling.gradient == GradientEstimator::central && !obj.sampling.gradient_cache) {
             m_gradients_batch = CentralGradientBatch(obj.volume);
-            m_shaded_batches = m_gradients_batch.supported();
+            m_shaded_batches = m_gradients_batch.supported() && m_lights.lights.size() <= size_t(BlinnPhongBatch::kMaxLights);
         }
         m_occupied_box = occupied_box(obj);
         if (!obj.fine_occupied.empty()) {
@@ -89,7 +90,8 @@ public:
     // false once the ray is terminated (accumulated opacity reached the termination threshold).
     // With trilinear reconstruction of the volume's own values, samples are reconstructed in
     // SIMD batches (volume/trilinear_batch.h) and then composited one by one, in order; a batch's
-    // samples beyond the termination are reconstructed and dropped.
+    // samples beyond the termination are reconstructed and dropped. Shaded batches go further:
+    // the visible samples queue up across value batches for SIMD gradients and shading.
     template <class Visibility>
     bool integrate(const Ray& ray, const IndexRay& r, Interval seg, float jitter, CompositeState& st, PixelSample& out,
                    SampleCounters& counters, const Visibility& visibility) const {
@@ -105,6 +107,8 @@ public:
         auto visit = [&](size_t cell, float, float) { return m_obj.occupied[cell] != 0; };
         if (m_values.supported()) {
             SampleBatch b;
+            VisibleQueue q;
+            q.alpha = st.alpha;
             auto flush = [&] {
                 for (int i = b.n; i < TrilinearBatch::kCapacity; ++i) {  // the kernel reads whole vectors
                     b.x[i] = b.x[b.n - 1];
@@ -113,7 +117,7 @@ public:
                 }
                 m_values(b.x, b.y, b.z, b.n, b.f);
                 if (m_shaded_batches) {
-                    alive = composite_shaded_batch(ray, b, ctx, st, out, samples, shaded, visibility);
+                    alive = queue_visible(ray, b, q, ctx, st, out, samples, shaded, visibility);
                     b.n = 0;
                     return alive;
                 }
@@ -134,6 +138,7 @@ public:
             };
             counters.skipped_cells += march_ray(m_obj.macrocells, part, m_frame.dt, jitter, visit, sample, m_fine);
             if (alive && b.n > 0) flush();
+            if (alive) shade_visible(ray, q, ctx, st, out, shaded, visibility);
         } else {
             auto sample = [&](float t, const Vec3f& p) {
                 const Located at = m_sampler.locate(p);
@@ -274,6 +279,12 @@ private:
         } else {
             c = m.color * m_white;  // unshaded: the colour as seen in unit white light
         }
+        return accumulate(t, a, c, gradient, st, out);
+    }
+
+    // A visible sample's shaded colour c into the ray: depth cue, compositing, the AOV.
+    [[gnu::always_inline]] bool accumulate(float t, float a, Vec3f c, const Vec3f& gradient, CompositeState& st,
+                                           PixelSample& out) const {
         if (m_cue.mode != DepthCueMode::none) c = apply_depth_cue(m_cue, m_background, c, t);
         st.color += (1.f - st.alpha) * a * c;
         st.alpha += (1.f - st.alpha) * a;
@@ -287,41 +298,70 @@ private:
         return st.alpha < m_obj.termination;
     }
 
-    // A shaded batch whose gradients come from the SIMD kernel too (shaded_batches()): the
-    // samples' opacities first, up to the termination (the compositing's alpha needs nothing
-    // else), then the visible samples' gradients at once, then their shading and compositing in
-    // order. The same samples, values and order as take_sample; gradients to float rounding.
+    // Visible samples of one ray waiting for their gradients and shading (shaded batches), in
+    // ray order. `alpha` is the ray's opacity once they are composited: the compositing's alpha
+    // needs nothing but the samples' opacities, so the termination is known before they are.
+    struct VisibleQueue {
+        alignas(64) float x[CentralGradientBatch::kCapacity], y[CentralGradientBatch::kCapacity], z[CentralGradientBatch::kCapacity];
+        float t[CentralGradientBatch::kCapacity], f[CentralGradientBatch::kCapacity], a[CentralGradientBatch::kCapacity];
+        int n = 0;
+        float alpha = 0.f;
+    };
+
+    // Shaded batches (m_shaded_batches): the opacities of a value batch's samples, up to the
+    // termination; the visible ones join the queue, which is shaded whenever it is full, so the
+    // gradient and shading kernels run on full vectors across value batches. False once
+    // terminated (the queue is then shaded already).
     template <class Visibility>
-    bool composite_shaded_batch(const Ray& ray, const SampleBatch& b, ShadingContext& ctx, CompositeState& st,
-                                PixelSample& out, uint64_t& samples, uint64_t& shaded, const Visibility& visibility) const {
-        constexpr int N = TrilinearBatch::kCapacity;
-        int visible[N];
-        alignas(64) float a[N], x[N], y[N], z[N], gx[N], gy[N], gz[N];
-        alignas(64) int32_t inside[N];
-        int nv = 0;
-        float alpha = st.alpha;
+    bool queue_visible(const Ray& ray, const SampleBatch& b, VisibleQueue& q, ShadingContext& ctx, CompositeState& st,
+                       PixelSample& out, uint64_t& samples, uint64_t& shaded, const Visibility& visibility) const {
         for (int i = 0; i < b.n; ++i) {
             ++samples;
-            const float ai = value_opacity(b.f[i]);
-            if (ai <= 0.f) continue;
-            visible[nv] = i;
-            a[nv] = ai;
-            x[nv] = b.x[i], y[nv] = b.y[i], z[nv] = b.z[i];
-            ++nv;
-            alpha += (1.f - alpha) * ai;
-            if (!(alpha < m_obj.termination)) break;
+            const float a = value_opacity(b.f[i]);
+            if (a <= 0.f) continue;
+            q.x[q.n] = b.x[i], q.y[q.n] = b.y[i], q.z[q.n] = b.z[i];
+            q.t[q.n] = b.t[i], q.f[q.n] = b.f[i], q.a[q.n] = a;
+            ++q.n;
+            q.alpha += (1.f - q.alpha) * a;
+            const bool terminated = !(q.alpha < m_obj.termination);
+            if (terminated || q.n == CentralGradientBatch::kCapacity) shade_visible(ray, q, ctx, st, out, shaded, visibility);
+            if (terminated) return false;
         }
-        if (nv == 0) return true;
-        for (int m = nv; m < N; ++m) x[m] = x[nv - 1], y[m] = y[nv - 1], z[m] = z[nv - 1];
-        m_gradients_batch(x, y, z, nv, gx, gy, gz, inside);
-        bool alive = true;
+        return true;
+    }
+
+    // The queued samples' gradients at once (SIMD), their Blinn-Phong colours at once
+    // (shading/blinn_phong_batch.h), and their compositing in order: the samples, values and
+    // order of take_sample, gradients and colours to float rounding.
+    template <class Visibility>
+    void shade_visible(const Ray& ray, VisibleQueue& q, ShadingContext& ctx, CompositeState& st, PixelSample& out,
+                       uint64_t& shaded, const Visibility& visibility) const {
+        constexpr int N = CentralGradientBatch::kCapacity;
+        const int nv = q.n;
+        if (nv == 0) return;
+        alignas(64) float gx[N], gy[N], gz[N];
+        alignas(64) int32_t inside[N];
+        for (int m = nv; m < N; ++m) q.x[m] = q.x[nv - 1], q.y[m] = q.y[nv - 1], q.z[m] = q.z[nv - 1];
+        m_gradients_batch(q.x, q.y, q.z, nv, gx, gy, gz, inside);
+        BlinnPhongBatch sb;
         for (int m = 0; m < nv; ++m) {
-            const int i = visible[m];
             const Vec3f g = inside[m] ? m_frame.gradient_to_world * Vec3f(gx[m], gy[m], gz[m])
-                                      : opacity_gradient(m_sampler.locate(Vec3f(x[m], y[m], z[m])));
-            alive = composite(ray, b.t[i], b.f[i], a[m], g, true, [] { return Vec3f(0.f); }, ctx, st, out, shaded, visibility);
+                                      : opacity_gradient(m_sampler.locate(Vec3f(q.x[m], q.y[m], q.z[m])));
+            sb.gx[m] = g.x, sb.gy[m] = g.y, sb.gz[m] = g.z;
+            const Vec3f world = ray.at(q.t[m]);
+            sb.px[m] = world.x, sb.py[m] = world.y, sb.pz[m] = world.z;
+            sb.set_material(m, m_material(q.f[m]));
+            if (const float* v = visibility(world)) {
+                sb.has_visibility = true;
+                for (int l = 0; l < ctx.light_count; ++l) sb.visibility[l][m] = v[l];
+            } else if (sb.has_visibility) {
+                for (int l = 0; l < ctx.light_count; ++l) sb.visibility[l][m] = 1.f;
+            }
         }
-        return alive;
+        shade_blinn_phong_batch(sb, nv, m_zero_gradient, ctx);
+        shaded += uint64_t(nv);
+        for (int m = 0; m < nv; ++m) accumulate(q.t[m], q.a[m], sb.color(m), Vec3f(sb.gx[m], sb.gy[m], sb.gz[m]), st, out);
+        q.n = 0;
     }
 
     // A value-only classifier's step-corrected alpha: from the table where it covers f.
@@ -364,7 +404,7 @@ private:
     FineCells m_fine;      // the second level of empty-space skipping, when the scene built one
     TrilinearBatch m_values;  // unsupported: samples are reconstructed one by one
     CentralGradientBatch m_gradients_batch;
-    bool m_shaded_batches = false;  // composite_shaded_batch for every batch
+    bool m_shaded_batches = false;  // queue_visible and shade_visible for every batch
 };
 
 }  // namespace voxray
