@@ -7,10 +7,12 @@
 
 #include <cmath>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 #include "field_probe.h"
 #include "ray_march.h"
+#include "voxray/classify/linear_material_batch.h"
 #include "voxray/classify/opacity_table.h"
 #include "voxray/integrator/depth_cue.h"
 #include "voxray/integrator/integrator.h"
@@ -65,6 +67,7 @@ public:
             obj.sampling.gradient == GradientEstimator::central && !obj.sampling.gradient_cache) {
             m_gradients_batch = CentralGradientBatch(obj.volume);
             m_shaded_batches = m_gradients_batch.supported() && m_lights.lights.size() <= size_t(BlinnPhongBatch::kMaxLights);
+            if (m_shaded_batches) m_materials_batch = LinearMaterialBatch(m_material);
         }
         m_occupied_box = occupied_box(obj);
         if (!obj.fine_occupied.empty()) {
@@ -344,23 +347,44 @@ private:
         for (int m = nv; m < N; ++m) q.x[m] = q.x[nv - 1], q.y[m] = q.y[nv - 1], q.z[m] = q.z[nv - 1];
         m_gradients_batch(q.x, q.y, q.z, nv, gx, gy, gz, inside);
         BlinnPhongBatch sb;
+        // World gradients and positions lane by lane (loops the compiler vectorises); a face
+        // cell's gradient from the Sampler.
+        const glm::mat3& w = m_frame.gradient_to_world;
         for (int m = 0; m < nv; ++m) {
-            const Vec3f g = inside[m] ? m_frame.gradient_to_world * Vec3f(gx[m], gy[m], gz[m])
-                                      : opacity_gradient(m_sampler.locate(Vec3f(q.x[m], q.y[m], q.z[m])));
-            sb.gx[m] = g.x, sb.gy[m] = g.y, sb.gz[m] = g.z;
-            const Vec3f world = ray.at(q.t[m]);
-            sb.px[m] = world.x, sb.py[m] = world.y, sb.pz[m] = world.z;
-            sb.set_material(m, m_material(q.f[m]));
-            if (const float* v = visibility(world)) {
-                sb.has_visibility = true;
-                for (int l = 0; l < ctx.light_count; ++l) sb.visibility[l][m] = v[l];
-            } else if (sb.has_visibility) {
-                for (int l = 0; l < ctx.light_count; ++l) sb.visibility[l][m] = 1.f;
+            sb.gx[m] = w[0][0] * gx[m] + w[1][0] * gy[m] + w[2][0] * gz[m];
+            sb.gy[m] = w[0][1] * gx[m] + w[1][1] * gy[m] + w[2][1] * gz[m];
+            sb.gz[m] = w[0][2] * gx[m] + w[1][2] * gy[m] + w[2][2] * gz[m];
+            sb.px[m] = ray.origin.x + q.t[m] * ray.dir.x;
+            sb.py[m] = ray.origin.y + q.t[m] * ray.dir.y;
+            sb.pz[m] = ray.origin.z + q.t[m] * ray.dir.z;
+        }
+        for (int m = 0; m < nv; ++m)
+            if (!inside[m]) {
+                const Vec3f g = opacity_gradient(m_sampler.locate(Vec3f(q.x[m], q.y[m], q.z[m])));
+                sb.gx[m] = g.x, sb.gy[m] = g.y, sb.gz[m] = g.z;
+            }
+        if (m_materials_batch.supported()) {
+            m_materials_batch(q.f, nv, sb.material);
+        } else {
+            for (int m = 0; m < nv; ++m) sb.material.set(m, m_material(q.f[m]));
+        }
+        if constexpr (!std::is_same_v<Visibility, NoShadows>) {
+            for (int m = 0; m < nv; ++m) {
+                if (const float* v = visibility(Vec3f(sb.px[m], sb.py[m], sb.pz[m]))) {
+                    sb.has_visibility = true;
+                    for (int l = 0; l < ctx.light_count; ++l) sb.visibility[l][m] = v[l];
+                } else if (sb.has_visibility) {
+                    for (int l = 0; l < ctx.light_count; ++l) sb.visibility[l][m] = 1.f;
+                }
             }
         }
         shade_blinn_phong_batch(sb, nv, m_zero_gradient, ctx);
         shaded += uint64_t(nv);
-        for (int m = 0; m < nv; ++m) accumulate(q.t[m], q.a[m], sb.color(m), Vec3f(sb.gx[m], sb.gy[m], sb.gz[m]), st, out);
+        // On a local copy: stored through the reference, every sample's sums would wait on the
+        // last one's store.
+        CompositeState local = st;
+        for (int m = 0; m < nv; ++m) accumulate(q.t[m], q.a[m], sb.color(m), Vec3f(sb.gx[m], sb.gy[m], sb.gz[m]), local, out);
+        st = local;
         q.n = 0;
     }
 
@@ -404,6 +428,7 @@ private:
     FineCells m_fine;      // the second level of empty-space skipping, when the scene built one
     TrilinearBatch m_values;  // unsupported: samples are reconstructed one by one
     CentralGradientBatch m_gradients_batch;
+    LinearMaterialBatch m_materials_batch;  // unsupported: shaded batches classify lane by lane
     bool m_shaded_batches = false;  // queue_visible and shade_visible for every batch
 };
 

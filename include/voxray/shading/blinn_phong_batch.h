@@ -10,30 +10,26 @@
 // lane asks specular_power.
 #pragma once
 
+#include "voxray/classify/material_lanes.h"
 #include "voxray/shading/blinn_phong.h"
 
 namespace voxray {
 
 struct BlinnPhongBatch {
-    static constexpr int kCapacity = 16;  // samples per call
+    static constexpr int kCapacity = MaterialLanes::kCapacity;  // samples per call
     static constexpr int kMaxLights = 16; // lights per call (ShadingContext::light_count)
 
     // Per sample: the world gradient, the world position (read for point lights only), the
     // material, and the transmittance to each light when `has_visibility` (shadows).
     alignas(64) float gx[kCapacity], gy[kCapacity], gz[kCapacity];
     alignas(64) float px[kCapacity], py[kCapacity], pz[kCapacity];
-    alignas(64) float red[kCapacity], green[kCapacity], blue[kCapacity];
-    alignas(64) float ambient[kCapacity], diffuse[kCapacity], specular[kCapacity], shininess[kCapacity];
+    MaterialLanes material;
     alignas(64) float visibility[kMaxLights][kCapacity];
     bool has_visibility = false;
 
     // The shaded colours.
     alignas(64) float out_red[kCapacity], out_green[kCapacity], out_blue[kCapacity];
 
-    void set_material(int i, const Material& m) {
-        red[i] = m.color.r, green[i] = m.color.g, blue[i] = m.color.b;
-        ambient[i] = m.ambient, diffuse[i] = m.diffuse, specular[i] = m.specular, shininess[i] = m.shininess;
-    }
     Vec3f color(int i) const { return Vec3f(out_red[i], out_green[i], out_blue[i]); }
 };
 

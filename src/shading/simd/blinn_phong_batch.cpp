@@ -31,9 +31,9 @@ void ShadeBlinnPhong(BlinnPhongBatch& s, int n, float zero_gradient, const Shadi
     const int lanes = int(hn::Lanes(df));
     // specular_power squares when the shininess is a whole number up to 128: uniformly here
     // when every sample has the same one, otherwise lane by lane.
-    int whole = int(s.shininess[0]);
-    bool uniform = float(whole) == s.shininess[0] && whole >= 0 && whole <= 128;
-    for (int i = 1; uniform && i < n; ++i) uniform = s.shininess[i] == s.shininess[0];
+    int whole = int(s.material.shininess[0]);
+    bool uniform = float(whole) == s.material.shininess[0] && whole >= 0 && whole <= 128;
+    for (int i = 1; uniform && i < n; ++i) uniform = s.material.shininess[i] == s.material.shininess[0];
     const VF zero = hn::Zero(df);
     const VF vx = hn::Set(df, ctx.to_viewer.x), vy = hn::Set(df, ctx.to_viewer.y), vz = hn::Set(df, ctx.to_viewer.z);
     for (int i = 0; i < n; i += lanes) {
@@ -46,7 +46,7 @@ void ShadeBlinnPhong(BlinnPhongBatch& s, int n, float zero_gradient, const Shadi
         nx = hn::IfThenElse(away, hn::Neg(nx), nx);
         ny = hn::IfThenElse(away, hn::Neg(ny), ny);
         nz = hn::IfThenElse(away, hn::Neg(nz), nz);
-        const VF specular = hn::Load(df, s.specular + i);
+        const VF specular = hn::Load(df, s.material.specular + i);
         const auto has_specular = hn::Gt(specular, zero);
         VF dr = zero, dg = zero, db = zero, sr = zero, sg = zero, sb = zero;
         for (int l = 0; l < ctx.light_count; ++l) {
@@ -88,7 +88,7 @@ void ShadeBlinnPhong(BlinnPhongBatch& s, int n, float zero_gradient, const Shadi
             } else {
                 alignas(64) float x[BlinnPhongBatch::kCapacity];
                 hn::Store(ndh, df, x);
-                for (int k = 0; k < lanes && i + k < n; ++k) x[k] = specular_power(x[k], s.shininess[i + k]);
+                for (int k = 0; k < lanes && i + k < n; ++k) x[k] = specular_power(x[k], s.material.shininess[i + k]);
                 p = hn::Load(df, x);
             }
             const auto spec = hn::And(lit, has_specular);
@@ -97,7 +97,7 @@ void ShadeBlinnPhong(BlinnPhongBatch& s, int n, float zero_gradient, const Shadi
             sb = hn::IfThenElse(spec, hn::MulAdd(p, rb, sb), sb);
         }
         // colour (ambient L_a + diffuse D) + specular S; a flat sample: colour (ambient L_a + diffuse white)
-        const VF ambient = hn::Load(df, s.ambient + i), diffuse = hn::Load(df, s.diffuse + i);
+        const VF ambient = hn::Load(df, s.material.ambient + i), diffuse = hn::Load(df, s.material.diffuse + i);
         dr = hn::IfThenElse(flat, hn::Set(df, ctx.white.r), dr);
         dg = hn::IfThenElse(flat, hn::Set(df, ctx.white.g), dg);
         db = hn::IfThenElse(flat, hn::Set(df, ctx.white.b), db);
@@ -105,9 +105,9 @@ void ShadeBlinnPhong(BlinnPhongBatch& s, int n, float zero_gradient, const Shadi
             const VF lit_colour = hn::Load(df, colour + i) * hn::MulAdd(ambient, hn::Set(df, ambient_light), diffuse * d);
             hn::Store(hn::MulAdd(specular, hn::IfThenZeroElse(flat, sp), lit_colour), df, out + i);
         };
-        shade(s.red, ctx.ambient_light.r, dr, sr, s.out_red);
-        shade(s.green, ctx.ambient_light.g, dg, sg, s.out_green);
-        shade(s.blue, ctx.ambient_light.b, db, sb, s.out_blue);
+        shade(s.material.red, ctx.ambient_light.r, dr, sr, s.out_red);
+        shade(s.material.green, ctx.ambient_light.g, dg, sg, s.out_green);
+        shade(s.material.blue, ctx.ambient_light.b, db, sb, s.out_blue);
     }
 }
 

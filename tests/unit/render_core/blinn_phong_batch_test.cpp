@@ -84,7 +84,7 @@ TEST(BlinnPhongBatch, MatchesTheScalarShadingSampleBySample) {
                             positions[i] = Vec3f(rng.uniform(), rng.uniform(), rng.uniform()) * 2.f - 1.f;
                             b.gx[i] = gradients[i].x, b.gy[i] = gradients[i].y, b.gz[i] = gradients[i].z;
                             b.px[i] = positions[i].x, b.py[i] = positions[i].y, b.pz[i] = positions[i].z;
-                            b.set_material(i, materials[i]);
+                            b.material.set(i, materials[i]);
                             for (size_t l = 0; l < set.lights.size(); ++l) {
                                 const float u = rng.uniform();
                                 b.visibility[l][i] = u < 0.25f ? 0.f : u < 0.5f ? 1.f : rng.uniform();
