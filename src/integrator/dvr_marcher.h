@@ -67,8 +67,11 @@ public:
             obj.sampling.gradient == GradientEstimator::central && !obj.sampling.gradient_cache) {
             m_gradients_batch = CentralGradientBatch(obj.volume);
             m_shaded_batches = m_gradients_batch.supported() && m_lights.lights.size() <= size_t(BlinnPhongBatch::kMaxLights);
-            if (m_shaded_batches) m_materials_batch = LinearMaterialBatch(m_material);
         }
+        // Unshaded batches queue the visible samples too: the material of a whole queue at once,
+        // and a gradient only where the AOV needs one.
+        m_unshaded_batches = m_values.supported() && !obj.shading && !m_classifier_needs_gradient && !m_material_probe;
+        if (m_shaded_batches || m_unshaded_batches) m_materials_batch = LinearMaterialBatch(m_material);
         m_occupied_box = occupied_box(obj);
         if (!obj.fine_occupied.empty()) {
             m_fine_full = fully_occupied(obj);
@@ -119,7 +122,7 @@ public:
                     b.z[i] = b.z[b.n - 1];
                 }
                 m_values(b.x, b.y, b.z, b.n, b.f);
-                if (m_shaded_batches) {
+                if (m_shaded_batches || m_unshaded_batches) {
                     alive = queue_visible(ray, b, q, ctx, st, out, samples, shaded, visibility);
                     b.n = 0;
                     return alive;
@@ -141,7 +144,7 @@ public:
             };
             counters.skipped_cells += march_ray(m_obj.macrocells, part, m_frame.dt, jitter, visit, sample, m_fine);
             if (alive && b.n > 0) flush();
-            if (alive) shade_visible(ray, q, ctx, st, out, shaded, visibility);
+            if (alive && q.n > 0) shade_visible(ray, q, ctx, st, out, shaded, visibility);
         } else {
             auto sample = [&](float t, const Vec3f& p) {
                 const Located at = m_sampler.locate(p);
@@ -342,6 +345,7 @@ private:
         constexpr int N = CentralGradientBatch::kCapacity;
         const int nv = q.n;
         if (nv == 0) return;
+        if (!m_obj.shading) return composite_unshaded(q, st, out);
         alignas(64) float gx[N], gy[N], gz[N];
         alignas(64) int32_t inside[N];
         for (int m = nv; m < N; ++m) q.x[m] = q.x[nv - 1], q.y[m] = q.y[nv - 1], q.z[m] = q.z[nv - 1];
@@ -388,6 +392,28 @@ private:
         q.n = 0;
     }
 
+    // The queued samples unshaded: their colours as seen in unit white light (composite), the
+    // gradient only at the sample that sets the AOV.
+    void composite_unshaded(VisibleQueue& q, CompositeState& st, PixelSample& out) const {
+        const int nv = q.n;
+        MaterialLanes materials;
+        if (m_materials_batch.supported()) {
+            m_materials_batch(q.f, nv, materials);
+        } else {
+            for (int m = 0; m < nv; ++m) materials.set(m, m_material(q.f[m]));
+        }
+        CompositeState local = st;
+        for (int m = 0; m < nv; ++m) {
+            Vec3f gradient(0.f);
+            if (!local.aov_set && local.alpha + (1.f - local.alpha) * q.a[m] >= m_aov_threshold)
+                gradient = opacity_gradient(m_sampler.locate(Vec3f(q.x[m], q.y[m], q.z[m])));
+            const Vec3f c = Vec3f(materials.red[m], materials.green[m], materials.blue[m]) * m_white;
+            accumulate(q.t[m], q.a[m], c, gradient, local, out);
+        }
+        st = local;
+        q.n = 0;
+    }
+
     // A value-only classifier's step-corrected alpha: from the table where it covers f.
     [[gnu::always_inline]] float value_opacity(float f) const {
         float a;
@@ -429,7 +455,8 @@ private:
     TrilinearBatch m_values;  // unsupported: samples are reconstructed one by one
     CentralGradientBatch m_gradients_batch;
     LinearMaterialBatch m_materials_batch;  // unsupported: shaded batches classify lane by lane
-    bool m_shaded_batches = false;  // queue_visible and shade_visible for every batch
+    bool m_shaded_batches = false;    // queue_visible and shade_visible for every batch
+    bool m_unshaded_batches = false;  // queue_visible and composite_unshaded for every batch
 };
 
 }  // namespace voxray

@@ -174,6 +174,40 @@ TEST(DvrRender, CameraInsideTheVolumeStillComposites) {
 // precomputed voxel gradients. Both are the same sum in another order, so the images agree to
 // float rounding: max |difference| 1e-5 in every channel, the AOV depth exactly (the same
 // sample crosses the threshold) and the normals to 1e-5.
+// Unshaded batches (queued visible samples, SIMD materials) against the point-by-point path:
+// the same values stored as u32, which the SIMD kernels do not take. rgba within 1e-5, the AOV
+// depth exact.
+TEST(DvrRender, UnshadedBatchesMatchThePointByPointPath) {
+    auto render_as = [&](VoxelType type) {
+        std::vector<Volume> vols;
+        vols.push_back(test_fields::sphere_volume(48, 1.0, 15.0, 3.0, type));
+        SceneDesc d = sphere_scene();
+        d.volumes[0].shading = false;
+        d.volumes[0].opacity = LinearOpacity({{0.f, 0.f, 0.f}, {30.f, 0.f, 0.f}, {100.f, 0.3f, 0.f}});
+        MaterialPoint dark, bright;
+        dark.material.color = Vec3f(0.2f, 0.3f, 0.9f);
+        bright.value = 100.f;
+        bright.material.color = Vec3f(1.f, 0.8f, 0.1f);
+        bright.p = 0.3f;
+        d.volumes[0].material = LinearMaterial({dark, bright});
+        d.camera.projection = Projection::perspective;
+        d.camera.position = Vec3d(30, -60, 40);
+        d.camera.up = Vec3d(0, 0, 1);
+        RenderScene scene = build_scene(d, std::move(vols));
+        return render_film(scene);
+    };
+    const Film batched = render_as(VoxelType::u8), pointwise = render_as(VoxelType::u32);
+    double worst = 0.0;
+    size_t covered = 0;
+    for (size_t i = 0; i < batched.rgba.size(); ++i) {
+        for (int c = 0; c < 4; ++c) worst = std::max(worst, double(std::abs(batched.rgba[i][c] - pointwise.rgba[i][c])));
+        covered += batched.rgba[i].a > 0.f;
+        ASSERT_EQ(batched.depth[i], pointwise.depth[i]) << "pixel " << i;
+    }
+    EXPECT_GT(covered, 2000u) << "the sphere covers the image's centre";
+    EXPECT_LE(worst, 1e-5) << "max |rgba difference|";
+}
+
 TEST(DvrRender, ShadedBatchesMatchThePointByPointPath) {
     for (VoxelType type : {VoxelType::u8, VoxelType::u16}) {
         auto render_with = [&](bool cache) {
