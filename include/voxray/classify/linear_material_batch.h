@@ -1,7 +1,7 @@
 // LinearMaterial for many values at once with SIMD (Highway dispatches to the CPU's widest
 // instruction set), for the visible samples of a ray caster's batch. A lane finds its segment
-// by counting the control points at or below its value, then reads both ends' materials by
-// gather, so the cost does not branch on the value.
+// by counting the control points at or below its value, then reads both ends' materials (by
+// select among up to four points, by gather beyond), so the cost does not branch on the value.
 //
 // The arithmetic is LinearMaterial's (the segment's transition t = f_i + p (f_i+1 - f_i), the
 // weight (f - t) / (f_i+1 - t), Material::mix), so the results agree with it to float rounding:

@@ -16,6 +16,18 @@ namespace voxray {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
+// values[index] per lane: by selects among a few control points (cheaper than a gather, and
+// the common transfer functions have 2 to 4), by gather otherwise.
+template <class DF, class VI>
+HWY_INLINE hn::Vec<DF> Pick(DF df, const std::vector<float>& values, VI index) {
+    const hn::RebindToSigned<DF> di;
+    const int count = int(values.size());
+    if (count > 4) return hn::GatherIndex(df, values.data(), index);
+    auto v = hn::Set(df, values[0]);
+    for (int k = 1; k < count; ++k) v = hn::IfThenElse(hn::RebindMask(df, hn::Eq(index, hn::Set(di, k))), hn::Set(df, values[size_t(k)]), v);
+    return v;
+}
+
 void ClassifyMaterials(const LinearMaterialBatch::Points& p, int count, const float* HWY_RESTRICT f, int n,
                        MaterialLanes& out) {
     const hn::CappedTag<float, MaterialLanes::kCapacity> df;
@@ -31,13 +43,13 @@ void ClassifyMaterials(const LinearMaterialBatch::Points& p, int count, const fl
         auto i = hn::Zero(di);
         for (int k = 1; k < count; ++k) i = hn::Sub(i, hn::VecFromMask(di, hn::RebindMask(di, hn::Ge(v, hn::Set(df, p.value[size_t(k)])))));
         const auto a = hn::Min(i, last), b = hn::Min(i + hn::Set(di, 1), last);
-        const auto t = hn::GatherIndex(df, p.transition.data(), a);
-        const auto next = hn::GatherIndex(df, p.value.data(), b);
+        const auto t = Pick(df, p.transition, a);
+        const auto next = Pick(df, p.value, b);
         // The last point's own material, or the segment's first below its transition.
         const auto hold = hn::Or(hn::RebindMask(df, hn::Eq(a, last)), hn::Or(hn::Lt(v, t), hn::Le(next, t)));
-        const auto w = (v - t) / hn::GatherIndex(df, p.span.data(), a);
+        const auto w = (v - t) / Pick(df, p.span, a);
         auto field = [&](const std::vector<float>& values, float outside, float* dst) {
-            const auto A = hn::GatherIndex(df, values.data(), a), B = hn::GatherIndex(df, values.data(), b);
+            const auto A = Pick(df, values, a), B = Pick(df, values, b);
             const auto mixed = hn::IfThenElse(hold, A, hn::MulAdd(w, B - A, A));
             hn::StoreU(hn::IfThenElse(in, mixed, hn::Set(df, outside)), df, dst + s);
         };
