@@ -60,6 +60,17 @@ void print_phases(const char* name, double load, const CompareResult& r, double 
     std::printf("    %-12s %6.2f s  %5.1f %%\n", "other", total - sum, 100.0 * (total - sum) / total);
 }
 
+// The figures a faster measurement must keep (to float rounding): compare them between builds.
+void print_statistics(const CompareResult& r) {
+    const std::pair<const char*, const DeviationStats*> directions[] = {{"mesh -> iso", &r.mesh_stats},
+                                                                        {"iso -> mesh", &r.iso_stats_dev}};
+    for (const auto& [name, s] : directions)
+        std::printf("    %s: mean %.6f, |mean| %.6f, rms %.6f, p1 %.6f, p50 %.6f, p99 %.6f, min %.6f, max %.6f mm, "
+                    "within %.6f, no data %zu\n",
+                    name, s->mean, s->mean_abs, s->rms, s->p1, s->p50, s->p99, s->min, s->max, s->within_tolerance,
+                    s->outside_volume + s->no_surface);
+}
+
 // The bench's known motion: about the mesh's centre, so the shift is what the numbers say.
 Mat4d known_motion(const TriangleMesh& mesh) {
     const Vec3d c(mesh.bounds().center());
@@ -148,6 +159,7 @@ int main(int argc, char** argv) {
         const CompareReportFiles files = write_compare_report(r, std::move(volume), in, (tmp / "report512").string());
         const double report = since(t0);
         print_phases("512^3 u16 vs 1M-triangle mesh", load, r, report, since(t_all));
+        print_statistics(r);
         std::printf("    report: renders %.2f s (four views of the mesh, one over the volume), files %.2f s\n", files.render_seconds,
                     files.write_seconds);
         std::printf("    verdict %s, Hausdorff %.3f mm, worst region %+.3f mm (the bump is +0.300)\n", r.pass ? "pass" : "fail",
@@ -179,6 +191,7 @@ int main(int argc, char** argv) {
         const CompareResult r = run_compare(volume, mf.mesh, o);
         const double measure = since(t0);
         print_phases("InVesalius cranium: bone STL vs CT at 226 HU (measurement, no report)", load, r, 0.0, load + measure);
+        print_statistics(r);
         // VTK's flying edges on the same CT, in the same run.
         const std::string raw = shared + "/data/volumes/invesalius_cranium_ct_256x256x108_int16le.raw.gz";
         const std::string py = "/usr/bin/python3 - <<'PY'\n"
