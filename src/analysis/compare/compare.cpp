@@ -4,7 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
+
+#include <tbb/parallel_invoke.h>
 
 #include "voxray/core/seconds_since.h"
 #include "voxray/analysis/compare/global_alignment.h"
@@ -177,10 +180,10 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
         for (const SpaceHint& hint : space_hints(r.mesh.bounds(), ib))
             r.notes.push_back(hint.message);  // the message names the flag that fixes it
 
-    t0 = std::chrono::steady_clock::now();
-    const MeshBvh iso_bvh(borrowed(r.iso_surface), BvhQuality::medium);
-    r.seconds.bvh = seconds_since(t0);
     if (o.align != Alignment::none) {
+        t0 = std::chrono::steady_clock::now();
+        const MeshBvh iso_bvh(borrowed(r.iso_surface), BvhQuality::medium);  // ICP reads its mesh too
+        r.seconds.bvh = seconds_since(t0);
         t0 = std::chrono::steady_clock::now();
         align_mesh(r, *field_holder, iso_bvh, h, o);
         r.seconds.align = seconds_since(t0);
@@ -216,14 +219,16 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
     dopt.search_mm = o.search_mm > 0 ? o.search_mm : 10.0 * h;
     dopt.quiet = o.quiet;
     t0 = std::chrono::steady_clock::now();
-    const MeshBvh mesh_bvh(borrowed(r.mesh), BvhQuality::medium);
+    // Together: each index lists its triangles serially (so ties break the same on every run).
+    std::optional<ClosestPointIndex> iso_points, mesh_points;
+    tbb::parallel_invoke([&] { iso_points.emplace(borrowed(r.iso_surface)); }, [&] { mesh_points.emplace(borrowed(r.mesh)); });
     r.seconds.bvh += seconds_since(t0);
 
     t0 = std::chrono::steady_clock::now();
-    r.mesh_to_iso = mesh_to_iso(r.mesh_samples, field, iso_bvh, dopt);
+    r.mesh_to_iso = mesh_to_iso(r.mesh_samples, field, *iso_points, dopt);
     r.seconds.mesh_to_iso = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
-    r.iso_to_mesh = iso_to_mesh(r.iso_samples, field, mesh_bvh, dopt);
+    r.iso_to_mesh = iso_to_mesh(r.iso_samples, field, *mesh_points, dopt);
     r.seconds.iso_to_mesh = seconds_since(t0);
 
     t0 = std::chrono::steady_clock::now();
@@ -240,6 +245,7 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
     r.seconds.regions = seconds_since(t0);
     if (o.overlap) {
         t0 = std::chrono::steady_clock::now();
+        const MeshBvh mesh_bvh(borrowed(r.mesh), BvhQuality::medium);  // ray parity: triangles, not clusters
         r.overlap = volume_overlap(volume, r.iso, mesh_bvh, r.polarity.material_below);
         r.seconds.overlap = seconds_since(t0);
     }

@@ -49,7 +49,7 @@ const char* no_data_name(NoData r) {
 }
 
 std::vector<SampleDeviation> mesh_to_iso(const std::vector<SurfaceSample>& mesh_samples, const IsoField& field,
-                                         const MeshBvh& iso_mesh, const DeviationOptions& options) {
+                                         const ClosestPointIndex& iso_mesh, const DeviationOptions& options) {
     const double h = field.geometry().min_spacing();  // "a voxel", for the Newton step limit
     return for_each_sample(mesh_samples, "mesh -> iso-surface", options.quiet, [&](const SurfaceSample& s) {
         const Vec3d p = s.point;
@@ -76,7 +76,7 @@ std::vector<SampleDeviation> mesh_to_iso(const std::vector<SurfaceSample>& mesh_
 }
 
 std::vector<SampleDeviation> iso_to_mesh(const std::vector<SurfaceSample>& iso_samples, const IsoField& field,
-                                         const MeshBvh& mesh, const DeviationOptions& options) {
+                                         const ClosestPointIndex& mesh, const DeviationOptions& options) {
     return for_each_sample(iso_samples, "iso-surface -> mesh", options.quiet, [&](const SurfaceSample& s) {
         ClosestPoint c;
         if (!mesh.closest_point(Vec3f(s.point), float(options.search_mm), c)) return no_data(NoData::no_surface_in_range);

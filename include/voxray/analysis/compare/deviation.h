@@ -1,9 +1,9 @@
 // Signed distances between a mesh and the sub-voxel iso-surface of the reconstructed field, in
 // both directions (Metro, Cignoni et al. 1998):
 //   mesh -> iso: every mesh sample to the iso-surface: the closest point of the extracted
-//     iso-mesh (Embree rtcPointQuery), moved onto the field's true iso-surface by Newton steps,
+//     iso-mesh (ClosestPointIndex), moved onto the field's true iso-surface by Newton steps,
 //     then the crossing along the surface normal through the sample;
-//   iso -> mesh: every sample of the iso-surface to the mesh (rtcPointQuery).
+//   iso -> mesh: every sample of the iso-surface to the mesh (ClosestPointIndex).
 // Sign: positive where the mesh lies outside the material (excess), negative inside (missing),
 // taken from the field value (at the mesh sample, or at the mesh's closest point), so it does not
 // depend on how the mesh is oriented. A sample outside the volume's grid or with no surface
@@ -15,7 +15,7 @@
 
 #include "voxray/analysis/compare/surface_samples.h"
 #include "voxray/analysis/iso_field.h"
-#include "voxray/surface/mesh_bvh.h"
+#include "voxray/analysis/compare/closest_points.h"
 
 namespace voxray {
 
@@ -36,10 +36,10 @@ struct DeviationOptions {
 
 // mesh -> iso-surface. `iso_mesh` is the extracted iso-surface of `field` (projected onto it).
 std::vector<SampleDeviation> mesh_to_iso(const std::vector<SurfaceSample>& mesh_samples, const IsoField& field,
-                                         const MeshBvh& iso_mesh, const DeviationOptions& options);
+                                         const ClosestPointIndex& iso_mesh, const DeviationOptions& options);
 
 // iso-surface -> mesh. `iso_samples` are samples of the extracted iso-surface.
 std::vector<SampleDeviation> iso_to_mesh(const std::vector<SurfaceSample>& iso_samples, const IsoField& field,
-                                         const MeshBvh& mesh, const DeviationOptions& options);
+                                         const ClosestPointIndex& mesh, const DeviationOptions& options);
 
 }  // namespace voxray
