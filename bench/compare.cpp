@@ -58,6 +58,8 @@ void print_phases(const char* name, double load, const CompareResult& r, double 
         sum += sec;
     }
     std::printf("    %-12s %6.2f s  %5.1f %%\n", "other", total - sum, 100.0 * (total - sum) / total);
+    std::printf("    (iso-surface: marching cubes %.2f s, Newton projection %.2f s)\n", r.iso_stats.seconds_extract,
+                r.iso_stats.seconds_project);
 }
 
 // The figures a faster measurement must keep (to float rounding): compare them between builds.

@@ -13,10 +13,10 @@ namespace voxray {
 namespace {
 
 // Cell edge over the triangles' mean bounding-box edge: bigger cells answer more queries from
-// one cell, smaller ones list fewer triangles each. On the InVesalius pair 2 made the queries
-// 15 % slower than 1; at 0.5 and 1 the cap on cells decides the iso-surface's cell anyway.
+// one cell, smaller ones list fewer triangles each and cost more to build. Measured (bench/compare):
+// 0.7 and 1.4 were both slower than 1 on the InVesalius pair and on the 512^3 sphere.
 constexpr float kCellOverTriangle = 1.f;
-constexpr size_t kMaxCells = size_t(1) << 22;  // 16 MB of cell offsets at most
+constexpr size_t kMaxBlocks = size_t(1) << 21;  // 8 MB of block numbers at most
 // Rings of cells a query searches before it asks the BVH: enough for the default search range
 // (ten voxels) when cells are a voxel or two; after kLongSearchBudget queries that went beyond
 // kShortRings, only kShortRings.
@@ -109,7 +109,7 @@ ClosestPointIndex::ClosestPointIndex(std::shared_ptr<const TriangleMesh> mesh_in
         if (finite(v)) bounds.expand(v);
     if (nt == 0 || bounds.empty()) return;
     // The cell: from the triangles' size (every k-th triangle is enough), then grown if the grid
-    // would hold more than kMaxCells.
+    // would hold more than kMaxBlocks blocks.
     const size_t stride = std::max<size_t>(1, nt / 65536);
     double extent_sum = 0;
     size_t counted = 0;
@@ -126,39 +126,68 @@ ClosestPointIndex::ClosestPointIndex(std::shared_ptr<const TriangleMesh> mesh_in
     m_cell = std::max(counted && extent_sum > 0 ? kCellOverTriangle * float(extent_sum / double(counted)) : largest, largest / 4096.f);
     for (;;) {
         m_dims = glm::ivec3(glm::floor(ext / m_cell)) + 3;  // a cell of margin around the mesh
-        if (size_t(m_dims.x) * size_t(m_dims.y) * size_t(m_dims.z) <= kMaxCells) break;
+        m_block_dims = (m_dims + (kBlock - 1)) / kBlock;
+        if (size_t(m_block_dims.x) * size_t(m_block_dims.y) * size_t(m_block_dims.z) <= kMaxBlocks) break;
         m_cell *= 1.1f;
     }
     m_origin = bounds.lo - Vec3f(m_cell);
-    const size_t cells = size_t(m_dims.x) * size_t(m_dims.y) * size_t(m_dims.z);
+    const size_t blocks = size_t(m_block_dims.x) * size_t(m_block_dims.y) * size_t(m_block_dims.z);
 
     // Every triangle in every cell its bounding box meets (widened a little, so rounding at a
-    // cell wall never leaves a triangle out of a cell it touches): count, offsets, fill.
+    // cell wall never leaves a triangle out of a cell it touches).
     const float pad = 1e-4f * m_cell;
-    auto for_each_cell = [&](size_t t, auto&& f) {
+    auto cell_range = [&](size_t t, glm::ivec3& lo, glm::ivec3& hi) {
         const Triangle& tri = mesh.triangles[t];
         const Vec3f &a = mesh.positions[tri.x], &b = mesh.positions[tri.y], &c = mesh.positions[tri.z];
-        if (!finite(a) || !finite(b) || !finite(c)) return;  // in no cell; MeshBvh ignores it too
+        if (!finite(a) || !finite(b) || !finite(c)) return false;  // in no cell; MeshBvh ignores it too
         const Vec3f bl = glm::min(a, glm::min(b, c)) - pad, bh = glm::max(a, glm::max(b, c)) + pad;
-        const glm::ivec3 lo = glm::clamp(glm::ivec3(glm::floor((bl - m_origin) / m_cell)), glm::ivec3(0), m_dims - 1);
-        const glm::ivec3 hi = glm::clamp(glm::ivec3(glm::floor((bh - m_origin) / m_cell)), glm::ivec3(0), m_dims - 1);
+        lo = glm::clamp(glm::ivec3(glm::floor((bl - m_origin) / m_cell)), glm::ivec3(0), m_dims - 1);
+        hi = glm::clamp(glm::ivec3(glm::floor((bh - m_origin) / m_cell)), glm::ivec3(0), m_dims - 1);
+        return true;
+    };
+    auto for_each_slot = [&](size_t t, auto&& f) {
+        glm::ivec3 lo, hi;
+        if (!cell_range(t, lo, hi)) return;
         for (int z = lo.z; z <= hi.z; ++z)
             for (int y = lo.y; y <= hi.y; ++y)
-                for (int x = lo.x; x <= hi.x; ++x) f((size_t(z) * m_dims.y + y) * m_dims.x + x);
+                for (int x = lo.x; x <= hi.x; ++x) f(slot(glm::ivec3(x, y, z)));
     };
-    // Counted in parallel (the counts do not depend on the order), listed in mesh order so a
-    // tie between triangles is broken the same way on every run.
-    m_first.assign(cells + 1, 0);
+    // The blocks any triangle meets, numbered in block order.
+    m_block.assign(blocks, 0);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, nt, 16384), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t t = r.begin(); t != r.end(); ++t) {
+            glm::ivec3 lo, hi;
+            if (!cell_range(t, lo, hi)) continue;
+            lo /= kBlock, hi /= kBlock;
+            for (int z = lo.z; z <= hi.z; ++z)
+                for (int y = lo.y; y <= hi.y; ++y)
+                    for (int x = lo.x; x <= hi.x; ++x)
+                        std::atomic_ref<uint32_t>(m_block[(size_t(z) * m_block_dims.y + y) * m_block_dims.x + x]).store(1, std::memory_order_relaxed);
+        }
+    });
+    uint32_t used = 0;
+    for (uint32_t& b : m_block) b = b ? used++ : kNoBlock;
+    // Per cell of those blocks: counted in parallel (counts do not depend on the order), then
+    // listed in mesh order, so a tie between triangles is broken the same way on every run.
+    const size_t slots = size_t(used) * kBlockCells;
+    m_first.assign(slots + 1, 0);
     tbb::parallel_for(tbb::blocked_range<size_t>(0, nt, 16384), [&](const tbb::blocked_range<size_t>& r) {
         for (size_t t = r.begin(); t != r.end(); ++t)
-            for_each_cell(t, [&](size_t i) { std::atomic_ref<uint32_t>(m_first[i + 1]).fetch_add(1, std::memory_order_relaxed); });
+            for_each_slot(t, [&](size_t i) { std::atomic_ref<uint32_t>(m_first[i + 1]).fetch_add(1, std::memory_order_relaxed); });
     });
-    for (size_t i = 0; i < cells; ++i) m_first[i + 1] += m_first[i];
-    m_listed.resize(m_first[cells]);
-    // m_first[i] is cell i's cursor while filling, which leaves it at the start of cell i + 1.
-    for (size_t t = 0; t < nt; ++t) for_each_cell(t, [&](size_t i) { m_listed[m_first[i]++] = uint32_t(t); });
-    std::copy_backward(m_first.begin(), m_first.begin() + (cells - 1), m_first.begin() + cells);
+    for (size_t i = 0; i < slots; ++i) m_first[i + 1] += m_first[i];
+    m_listed.resize(m_first[slots]);
+    // m_first[i] is slot i's cursor while filling, which leaves it at the start of slot i + 1.
+    for (size_t t = 0; t < nt; ++t) for_each_slot(t, [&](size_t i) { m_listed[m_first[i]++] = uint32_t(t); });
+    std::copy_backward(m_first.begin(), m_first.begin() + ptrdiff_t(slots - 1), m_first.begin() + ptrdiff_t(slots));
     m_first[0] = 0;
+}
+
+size_t ClosestPointIndex::slot(const glm::ivec3& c) const {
+    const glm::ivec3 b = c / kBlock, in = c - b * kBlock;
+    const uint32_t block = m_block[(size_t(b.z) * m_block_dims.y + b.y) * m_block_dims.x + b.x];
+    if (block == kNoBlock) return kNoSlot;
+    return size_t(block) * kBlockCells + size_t((in.z * kBlock + in.y) * kBlock + in.x);
 }
 
 ClosestPointIndex::~ClosestPointIndex() = default;
@@ -205,8 +234,8 @@ bool ClosestPointIndex::closest_point(const Vec3f& p, float max_distance, Closes
                         };
                         const Vec3f g(gap(dx, to_lo.x, to_hi.x), gap(dy, to_lo.y, to_hi.y), gap(dz, to_lo.z, to_hi.z));
                         if (k > 0 && !(glm::dot(g, g) <= limit2)) continue;
-                        const size_t i = (size_t(n.z) * m_dims.y + n.y) * m_dims.x + n.x;
-                        test_triangles(*m_mesh, m_listed.data() + m_first[i], m_first[i + 1] - m_first[i], p, best);
+                        const size_t i = slot(n);
+                        if (i != kNoSlot) test_triangles(*m_mesh, m_listed.data() + m_first[i], m_first[i + 1] - m_first[i], p, best);
                     }
             const float reach = wall + float(k) * m_cell;
             exact = (best.found && best.distance2 <= reach * reach) || reach >= max_distance;

@@ -3,11 +3,12 @@
 // MeshBvh answers the same question with an Embree point query that calls back once per
 // triangle (~8 per query, each reading an index triple and three scattered vertices); with the
 // two BVH builds that was most of compare's time. Here a uniform grid lists the triangles whose
-// bounding box meets each cell. A query tests the triangles of its own cell; when the distance
-// found is less than the distance to the cell's walls, nothing outside the cell can be closer
-// and the answer is exact. Otherwise rings of neighbours follow (exact once the ball stays inside
-// the block searched, or the block covers the search range); only a query beyond the grid or
-// the rings falls back to MeshBvh, which is built on the first such query.
+// bounding box meets each cell (cells in blocks, stored only where the mesh is). A query tests
+// the triangles of its own cell; when the distance found is less than the distance to the
+// cell's walls, nothing outside the cell can be closer and the answer is exact. Otherwise rings
+// of neighbours follow (exact once the ball stays inside the block searched, or the block covers
+// the search range); only a query beyond the grid or the rings falls back to MeshBvh, which is
+// built on the first such query.
 #pragma once
 
 #include <atomic>
@@ -59,17 +60,25 @@ public:
     bool closest_point(const Vec3f& p, float max_distance, ClosestPoint& out) const;
 
     float cell_mm() const { return m_cell; }
-    size_t memory_bytes() const { return (m_first.size() + m_listed.size()) * sizeof(uint32_t); }
+    size_t memory_bytes() const { return (m_block.size() + m_first.size() + m_listed.size()) * sizeof(uint32_t); }
     uint64_t fallbacks() const { return m_fallbacks.load(); }  // queries MeshBvh answered
 
 private:
+    // Cells come in blocks of kBlock^3; only blocks that some triangle meets have cells stored,
+    // so the cells can be small (a triangle or so) without a table for all of the bounding box.
+    static constexpr int kBlock = 4, kBlockCells = kBlock * kBlock * kBlock;
+    static constexpr uint32_t kNoBlock = ~0u;
+    static constexpr size_t kNoSlot = ~size_t(0);
+    size_t slot(const glm::ivec3& cell) const;  // where the cell is in m_first, or kNoSlot
+
     const MeshBvh& bvh() const;
 
     std::shared_ptr<const TriangleMesh> m_mesh;
     Vec3f m_origin{0.f};
     float m_cell = 1.f;
-    glm::ivec3 m_dims{0};
-    std::vector<uint32_t> m_first;   // per cell (x fastest), where its triangles start in m_listed
+    glm::ivec3 m_dims{0}, m_block_dims{0};
+    std::vector<uint32_t> m_block;   // per block (x fastest): its number among used blocks, or kNoBlock
+    std::vector<uint32_t> m_first;   // per cell of the used blocks: where its triangles start in m_listed
     std::vector<uint32_t> m_listed;  // triangle indices, cell after cell, each cell in mesh order
     mutable std::once_flag m_bvh_built;
     mutable std::unique_ptr<MeshBvh> m_bvh;
