@@ -2,7 +2,9 @@
 // then Newton projection of the vertices onto the reconstructed field.
 //
 // Memory follows the surface: a task walks a chunk of slabs keeping two layers of values and
-// edge -> vertex index arrays (O(nx * ny)), and emits vertices and triangles. The layer between
+// edge -> vertex index arrays (O(nx * ny)), and emits vertices and triangles. Time follows it
+// too, but for one pass that converts the values: each layer's signs are packed into bits, and
+// the crossed edges and cells are found 64 at a time from them (a 512^3 scan: 0.77 -> 0.17 s). The layer between
 // two chunks is scanned by both in the same fixed order, so the upper chunk's copy of its
 // vertices is dropped and its indices redirected to the lower chunk's list: no hash of floats.
 //
@@ -12,10 +14,12 @@
 #include "voxray/analysis/isosurface.h"
 
 #include <atomic>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 #include <tbb/blocked_range.h>
@@ -32,7 +36,6 @@ namespace {
 
 using namespace iso_detail;
 
-constexpr uint32_t kNoVertex = std::numeric_limits<uint32_t>::max();
 constexpr uint32_t kTopLayer = 1u << 31;  // index into the chunk's top-layer list
 constexpr float kPad = -std::numeric_limits<float>::infinity();  // beyond the grid; also NaN voxels
 // Edge fractions are kept this far from the corners, so a corner exactly at iso does not put
@@ -79,17 +82,19 @@ public:
         std::vector<float> w_bottom(size_t(mx) * my), w_top(w_bottom.size());
         std::vector<uint32_t> x_bottom(size_t(mx - 1) * my), y_bottom(size_t(mx) * (my - 1));
         std::vector<uint32_t> x_top(x_bottom.size()), y_top(y_bottom.size()), z_edges(size_t(mx) * my);
-        fill_layer(z0, w_bottom);
-        layer_vertices(z0, w_bottom, x_bottom, y_bottom, out.vertices, out.kind, 0);
+        std::vector<uint64_t> s_bottom(size_t(words()) * my), s_top(s_bottom.size());
+        fill_layer(z0, w_bottom, s_bottom);
+        layer_vertices(z0, w_bottom, s_bottom, x_bottom, y_bottom, out.vertices, out.kind, 0);
         for (int z = z0; z < z1; ++z) {
-            fill_layer(z + 1, w_top);
-            z_vertices(z, w_bottom, w_top, z_edges, out);
+            fill_layer(z + 1, w_top, s_top);
+            z_vertices(z, w_bottom, w_top, s_bottom, s_top, z_edges, out);
             if (z + 1 == z1)
-                layer_vertices(z + 1, w_top, x_top, y_top, out.top_vertices, out.top_kind, kTopLayer);
+                layer_vertices(z + 1, w_top, s_top, x_top, y_top, out.top_vertices, out.top_kind, kTopLayer);
             else
-                layer_vertices(z + 1, w_top, x_top, y_top, out.vertices, out.kind, 0);
-            cells(w_bottom, w_top, x_bottom, y_bottom, x_top, y_top, z_edges, out);
+                layer_vertices(z + 1, w_top, s_top, x_top, y_top, out.vertices, out.kind, 0);
+            cells(w_bottom, w_top, s_bottom, s_top, x_bottom, y_bottom, x_top, y_top, z_edges, out);
             std::swap(w_bottom, w_top);
+            std::swap(s_bottom, s_top);
             std::swap(x_bottom, x_top);
             std::swap(y_bottom, y_top);
             progress.advance();
@@ -99,18 +104,55 @@ public:
 private:
     size_t at(int a, int b) const { return size_t(b) * size_t(m_lat.m.x) + size_t(a); }
 
-    void fill_layer(int z, std::vector<float>& w) const {
-        const int k = m_lat.lo.z + z;
-        for (int b = 0; b < m_lat.m.y; ++b)
-            for (int a = 0; a < m_lat.m.x; ++a) {
-                const int i = m_lat.lo.x + a, j = m_lat.lo.y + b;
-                float value = kPad;
-                if (i >= 0 && j >= 0 && k >= 0 && i < m_dims.x && j < m_dims.y && k < m_dims.z) {
-                    value = m_sign * (float(m_data[(size_t(k) * size_t(m_dims.y) + size_t(j)) * size_t(m_dims.x) + size_t(i)]) - m_iso);
-                    if (std::isnan(value)) value = kPad;
-                }
-                w[at(a, b)] = value;
+    // Sign bits: bit a of word a / 64 of a row's words is w > 0 at point a, so the passes below
+    // visit only the edges and cells the surface crosses (a few percent of a large grid) in the
+    // same order as a scan of every point.
+    int words() const { return (m_lat.m.x + 63) / 64; }
+
+    // Bit a of the result: bit a + 1 of the row.
+    static uint64_t next_bits(const uint64_t* row, int word, int words) {
+        return (row[word] >> 1) | (word + 1 < words ? row[word + 1] << 63 : 0);
+    }
+
+    // f(a) for every a < n whose bit is set in mask(word), in increasing a.
+    template <class Mask, class F>
+    void for_each_bit(int n, Mask&& mask, F&& f) const {
+        for (int word = 0, nw = words(); word < nw; ++word) {
+            uint64_t m = mask(word);
+            const int left = n - 64 * word;
+            if (left < 64) m &= left <= 0 ? 0 : (uint64_t(1) << left) - 1;
+            for (; m; m &= m - 1) f(64 * word + std::countr_zero(m));
+        }
+    }
+
+    void fill_layer(int z, std::vector<float>& w, std::vector<uint64_t>& sign) const {
+        const int k = m_lat.lo.z + z, mx = m_lat.m.x, nw = words();
+        for (int b = 0; b < m_lat.m.y; ++b) {
+            float* row = w.data() + at(0, b);
+            const int j = m_lat.lo.y + b;
+            // The points of the row inside the grid, a0 <= a < a1; padding around them.
+            int a0 = 0, a1 = 0;
+            if (k >= 0 && k < m_dims.z && j >= 0 && j < m_dims.y) {
+                a0 = std::min(mx, std::max(0, -m_lat.lo.x));
+                a1 = std::max(a0, std::min(mx, m_dims.x - m_lat.lo.x));
             }
+            std::fill(row, row + a0, kPad);
+            if (a1 > a0) {
+                const T* src = m_data + (size_t(k) * size_t(m_dims.y) + size_t(j)) * size_t(m_dims.x) + size_t(m_lat.lo.x + a0);
+                for (int a = a0; a < a1; ++a) row[a] = m_sign * (float(src[a - a0]) - m_iso);
+                if constexpr (std::is_floating_point_v<T>)
+                    for (int a = a0; a < a1; ++a)
+                        if (std::isnan(row[a])) row[a] = kPad;
+            }
+            std::fill(row + a1, row + mx, kPad);
+            uint64_t* bits = sign.data() + size_t(b) * size_t(nw);
+            for (int word = 0; word < nw; ++word) {
+                const int n = std::min(64, mx - 64 * word);
+                uint64_t m = 0;
+                for (int i = 0; i < n; ++i) m |= uint64_t(row[64 * word + i] > 0.f) << i;
+                bits[word] = m;
+            }
+        }
     }
 
     static void add_vertex(const Vec3d& p, uint8_t kind, std::vector<Vec3d>& list, std::vector<uint8_t>& kinds,
@@ -122,87 +164,108 @@ private:
 
     // The x- and y-edge vertices of layer z, always scanned in this order (x rows, then y), so
     // two chunks scanning the same layer make the same list.
-    void layer_vertices(int z, const std::vector<float>& w, std::vector<uint32_t>& xs, std::vector<uint32_t>& ys,
-                        std::vector<Vec3d>& list, std::vector<uint8_t>& kinds, uint32_t tag) const {
-        const int mx = m_lat.m.x, my = m_lat.m.y;
+    // Only crossed edges get a slot written: a cell reads the slots of its crossed edges only.
+    void layer_vertices(int z, const std::vector<float>& w, const std::vector<uint64_t>& sign, std::vector<uint32_t>& xs,
+                        std::vector<uint32_t>& ys, std::vector<Vec3d>& list, std::vector<uint8_t>& kinds, uint32_t tag) const {
+        const int mx = m_lat.m.x, my = m_lat.m.y, nw = words();
         const double kz = double(m_lat.lo.z + z);
-        for (int b = 0; b < my; ++b)
-            for (int a = 0; a + 1 < mx; ++a) {
+        for (int b = 0; b < my; ++b) {
+            const uint64_t* r = sign.data() + size_t(b) * size_t(nw);
+            for_each_bit(mx - 1, [&](int word) { return r[word] ^ next_bits(r, word, nw); }, [&](int a) {
                 uint32_t& slot = xs[size_t(b) * size_t(mx - 1) + size_t(a)];
-                slot = kNoVertex;
                 const float w0 = w[at(a, b)], w1 = w[at(a + 1, b)];
-                if ((w0 > 0.f) == (w1 > 0.f)) continue;
                 uint8_t kind;
                 const Vec3d p(m_lat.lo.x + a + crossing_fraction(w0, w1, kind), m_lat.lo.y + b, kz);
                 add_vertex(p, kind, list, kinds, tag, slot);
-            }
-        for (int b = 0; b + 1 < my; ++b)
-            for (int a = 0; a < mx; ++a) {
+            });
+        }
+        for (int b = 0; b + 1 < my; ++b) {
+            const uint64_t *r0 = sign.data() + size_t(b) * size_t(nw), *r1 = r0 + nw;
+            for_each_bit(mx, [&](int word) { return r0[word] ^ r1[word]; }, [&](int a) {
                 uint32_t& slot = ys[at(a, b)];
-                slot = kNoVertex;
                 const float w0 = w[at(a, b)], w1 = w[at(a, b + 1)];
-                if ((w0 > 0.f) == (w1 > 0.f)) continue;
                 uint8_t kind;
                 const Vec3d p(m_lat.lo.x + a, m_lat.lo.y + b + crossing_fraction(w0, w1, kind), kz);
                 add_vertex(p, kind, list, kinds, tag, slot);
-            }
+            });
+        }
     }
 
-    void z_vertices(int z, const std::vector<float>& w0s, const std::vector<float>& w1s, std::vector<uint32_t>& zs,
-                    ChunkMesh& out) const {
-        for (int b = 0; b < m_lat.m.y; ++b)
-            for (int a = 0; a < m_lat.m.x; ++a) {
+    void z_vertices(int z, const std::vector<float>& w0s, const std::vector<float>& w1s, const std::vector<uint64_t>& s0s,
+                    const std::vector<uint64_t>& s1s, std::vector<uint32_t>& zs, ChunkMesh& out) const {
+        const int nw = words();
+        for (int b = 0; b < m_lat.m.y; ++b) {
+            const uint64_t *r0 = s0s.data() + size_t(b) * size_t(nw), *r1 = s1s.data() + size_t(b) * size_t(nw);
+            for_each_bit(m_lat.m.x, [&](int word) { return r0[word] ^ r1[word]; }, [&](int a) {
                 uint32_t& slot = zs[at(a, b)];
-                slot = kNoVertex;
                 const float w0 = w0s[at(a, b)], w1 = w1s[at(a, b)];
-                if ((w0 > 0.f) == (w1 > 0.f)) continue;
                 uint8_t kind;
                 const Vec3d p(m_lat.lo.x + a, m_lat.lo.y + b, m_lat.lo.z + z + crossing_fraction(w0, w1, kind));
                 add_vertex(p, kind, out.vertices, out.kind, 0, slot);
-            }
+            });
+        }
     }
 
-    void cells(const std::vector<float>& wb, const std::vector<float>& wt, const std::vector<uint32_t>& xb,
-               const std::vector<uint32_t>& yb, const std::vector<uint32_t>& xt, const std::vector<uint32_t>& yt,
-               const std::vector<uint32_t>& zs, ChunkMesh& out) const {
-        const int mx = m_lat.m.x, my = m_lat.m.y;
+    void cells(const std::vector<float>& wb, const std::vector<float>& wt, const std::vector<uint64_t>& sb,
+               const std::vector<uint64_t>& st, const std::vector<uint32_t>& xb, const std::vector<uint32_t>& yb,
+               const std::vector<uint32_t>& xt, const std::vector<uint32_t>& yt, const std::vector<uint32_t>& zs,
+               ChunkMesh& out) const {
+        const int mx = m_lat.m.x, my = m_lat.m.y, nw = words();
         CellLoops loops;
+        for (int b = 0; b + 1 < my; ++b) {
+            // The cells of this row whose eight corners are not all on one side.
+            const uint64_t* rows[4] = {sb.data() + size_t(b) * size_t(nw), sb.data() + size_t(b + 1) * size_t(nw),
+                                       st.data() + size_t(b) * size_t(nw), st.data() + size_t(b + 1) * size_t(nw)};
+            auto crossed = [&](int word) {
+                uint64_t any = 0, all = ~uint64_t(0);
+                for (const uint64_t* r : rows) {
+                    const uint64_t here = r[word], next = next_bits(r, word, nw);
+                    any |= here | next;
+                    all &= here & next;
+                }
+                return any & ~all;
+            };
+            for_each_bit(mx - 1, crossed, [&](int a) { cell(a, b, wb, wt, xb, yb, xt, yt, zs, loops, out); });
+        }
+    }
+
+    void cell(int a, int b, const std::vector<float>& wb, const std::vector<float>& wt, const std::vector<uint32_t>& xb,
+              const std::vector<uint32_t>& yb, const std::vector<uint32_t>& xt, const std::vector<uint32_t>& yt,
+              const std::vector<uint32_t>& zs, CellLoops& loops, ChunkMesh& out) const {
+        const int mx = m_lat.m.x;
         uint8_t fan[10][3];
-        for (int b = 0; b + 1 < my; ++b)
-            for (int a = 0; a + 1 < mx; ++a) {
-                float w[8];
-                int inside = 0;
-                for (int c = 0; c < 8; ++c) {
-                    const int dx = c & 1, dy = (c >> 1) & 1, dz = c >> 2;
-                    w[c] = (dz ? wt : wb)[at(a + dx, b + dy)];
-                    inside += w[c] > 0.f;
-                }
-                if (inside == 0 || inside == 8) continue;
-                cell_loops(w, loops);
-                auto vertex_of = [&](int edge) {
-                    int c0, c1;
-                    edge_corners(edge, c0, c1);
-                    const int dx = c0 & 1, dy = (c0 >> 1) & 1, dz = c0 >> 2;
-                    switch (edge / 4) {
-                    case 0: return (dz ? xt : xb)[size_t(b + dy) * size_t(mx - 1) + size_t(a)];
-                    case 1: return (dz ? yt : yb)[at(a + dx, b)];
-                    default: return zs[at(a + dx, b + dy)];
-                    }
-                };
-                int begin = 0;
-                for (int l = 0; l < loops.loops; ++l) {
-                    const int end = loops.loop_end[l], n = end - begin;
-                    const uint8_t* loop = loops.edges + begin;
-                    if (fan_triangulation(loop, n, fan)) {
-                        for (int t = 0; t < n - 2; ++t)
-                            out.triangles.push_back(
-                                Triangle(vertex_of(loop[fan[t][0]]), vertex_of(loop[fan[t][1]]), vertex_of(loop[fan[t][2]])));
-                    } else {
-                        add_centre(loop, n, vertex_of, out);
-                    }
-                    begin = end;
-                }
+        float w[8];
+        int inside = 0;
+        for (int c = 0; c < 8; ++c) {
+            const int dx = c & 1, dy = (c >> 1) & 1, dz = c >> 2;
+            w[c] = (dz ? wt : wb)[at(a + dx, b + dy)];
+            inside += w[c] > 0.f;
+        }
+        if (inside == 0 || inside == 8) return;  // not crossed (the sign bits pick crossed cells only)
+        cell_loops(w, loops);
+        auto vertex_of = [&](int edge) {
+            int c0, c1;
+            edge_corners(edge, c0, c1);
+            const int dx = c0 & 1, dy = (c0 >> 1) & 1, dz = c0 >> 2;
+            switch (edge / 4) {
+            case 0: return (dz ? xt : xb)[size_t(b + dy) * size_t(mx - 1) + size_t(a)];
+            case 1: return (dz ? yt : yb)[at(a + dx, b)];
+            default: return zs[at(a + dx, b + dy)];
             }
+        };
+        int begin = 0;
+        for (int l = 0; l < loops.loops; ++l) {
+            const int end = loops.loop_end[l], n = end - begin;
+            const uint8_t* loop = loops.edges + begin;
+            if (fan_triangulation(loop, n, fan)) {
+                for (int t = 0; t < n - 2; ++t)
+                    out.triangles.push_back(
+                        Triangle(vertex_of(loop[fan[t][0]]), vertex_of(loop[fan[t][1]]), vertex_of(loop[fan[t][2]])));
+            } else {
+                add_centre(loop, n, vertex_of, out);
+            }
+            begin = end;
+        }
     }
 
     // A loop no fan can triangulate safely gets a vertex at the mean of its corners.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <random>
 
@@ -118,10 +119,11 @@ TEST(Isosurface, NoProjectionKeepsEdgeCrossings) {
 // This is the test that catches inconsistent topology: deciding a face differently from its
 // two cells (tried: flipping the decider for faces on the low side of a cell) leaves boundary
 // and non-manifold edges here, while the sphere tests still pass.
-Volume noise_volume(VoxelType type, int n, uint32_t seed) {
+// Values uniform in 0..100.
+Volume noise_volume(VoxelType type, const Vec3i& dims, const Vec3d& spacing, uint32_t seed) {
     GridGeometry g;
-    g.dims = Vec3i(n, n + 3, n - 2);
-    g.spacing = Vec3d(1.0, 0.7, 1.3);
+    g.dims = dims;
+    g.spacing = spacing;
     Volume v(g, type);
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(0.0, 100.0);
@@ -130,6 +132,10 @@ Volume noise_volume(VoxelType type, int n, uint32_t seed) {
             for (int i = 0; i < g.dims.x; ++i) v.set_value(i, j, k, u(rng));
     v.update_range();
     return v;
+}
+
+Volume noise_volume(VoxelType type, int n, uint32_t seed) {
+    return noise_volume(type, Vec3i(n, n + 3, n - 2), Vec3d(1.0, 0.7, 1.3), seed);
 }
 
 TEST(Isosurface, RandomNoiseIsWatertightAndManifold) {
@@ -144,6 +150,42 @@ TEST(Isosurface, RandomNoiseIsWatertightAndManifold) {
         EXPECT_GT(open.boundary_edges, 0u);  // the surface leaves the grid
         EXPECT_EQ(open.non_manifold_edges, 0u);
         EXPECT_EQ(open.misoriented_edges, 0u);
+    }
+}
+
+// The walker visits only the edges and cells the surface crosses, found from sign bits 64
+// points to a word: rows of 2..130 points (inside one word, at a word's end, across words).
+// Truth counted here by brute force over the grid: every edge whose ends lie on different sides
+// of the iso value has exactly one vertex on it (open surface, unprojected, unit spacing, so a
+// vertex on an edge has two integral coordinates; centre vertices of unfannable loops do not).
+TEST(Isosurface, OneVertexOnEveryCrossedEdgeAtAnyRowWidth) {
+    for (int nx : {2, 3, 63, 64, 65, 66, 127, 130}) {
+        const Volume v = noise_volume(VoxelType::f32, Vec3i(nx, 7, 5), Vec3d(1.0), uint32_t(nx));
+        const Vec3i dims = v.dims();
+        IsosurfaceOptions o;
+        o.iso = 50.0f;
+        o.project = false;
+        o.close_at_grid_boundary = false;
+        const TriangleMesh mesh = extract_isosurface(v, o);
+        size_t crossed = 0;
+        const float* d = v.data<float>();
+        auto at = [&](int i, int j, int k) { return d[(size_t(k) * dims.y + j) * dims.x + i] > 50.f; };
+        for (int k = 0; k < dims.z; ++k)
+            for (int j = 0; j < dims.y; ++j)
+                for (int i = 0; i < dims.x; ++i) {
+                    crossed += i + 1 < dims.x && at(i, j, k) != at(i + 1, j, k);
+                    crossed += j + 1 < dims.y && at(i, j, k) != at(i, j + 1, k);
+                    crossed += k + 1 < dims.z && at(i, j, k) != at(i, j, k + 1);
+                }
+        size_t on_edges = 0;
+        for (const Vec3f& p : mesh.positions) {
+            const int integral = (p.x == std::round(p.x)) + (p.y == std::round(p.y)) + (p.z == std::round(p.z));
+            on_edges += integral >= 2;
+        }
+        EXPECT_EQ(on_edges, crossed) << nx << " points per row";
+        const MeshDiagnostics diag = diagnose_mesh(mesh);
+        EXPECT_EQ(diag.non_manifold_edges, 0u) << nx << " points per row";
+        EXPECT_GT(crossed, 0u);
     }
 }
 
