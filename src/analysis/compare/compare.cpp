@@ -151,80 +151,99 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
     const double h = volume.geometry().min_spacing();  // "a voxel"
     // The BVHs below are local to this function and borrow r's meshes rather than copy them.
     const auto borrowed = [](const TriangleMesh& m) { return std::shared_ptr<const TriangleMesh>(std::shared_ptr<void>(), &m); };
-    auto t0 = std::chrono::steady_clock::now();
-    // In an unknown pose the mesh's vertices say nothing about which peaks it lies between.
-    const bool hint = !o.iso && o.align != Alignment::global;
-    const IsoThreshold t = given_or_auto_iso(o.iso, volume, hint ? values_at(volume, r.mesh) : std::vector<float>{});
-    r.iso = t.iso;
-    r.iso_how = t.how;
-    // The material's side; in an unknown pose the mesh cannot tell yet (the grid's border does),
-    // so a detected side is checked again once the mesh is aligned.
-    r.polarity = material_polarity(volume, r.mesh, r.iso, o.material);
+    // The mesh's side of the measurement (its samples and its closest-point index) needs nothing
+    // from the scan while the mesh stays where it is: without alignment it is made alongside the
+    // scan's side, whose polarity test, extraction and index have serial stretches. Phases that
+    // run together are each timed on their own, so they add up to more than the wall time.
+    r.samples_per_mm2 = o.samples_per_mm2 > 0 ? o.samples_per_mm2 : 1.0 / (h * h);
     std::optional<IsoField> field_holder;
-    field_holder.emplace(volume, o.sampling, float(r.iso), r.polarity.material_below);
-    IsosurfaceOptions io;
-    io.iso = float(r.iso);
-    io.sampling = o.sampling;
-    io.material_below = r.polarity.material_below;
-    io.quiet = o.quiet;
-    // Closed at the grid boundary so the overlap and signs are well defined; the caps are not
-    // the scan's surface, so iso samples on them are left out below.
-    r.iso_surface = extract_isosurface(volume, io, &r.iso_stats);
-    r.seconds.iso = seconds_since(t0);
-    if (r.iso_surface.triangles.empty())
-        throw Error("compare: the volume has no iso-surface at " + std::to_string(r.iso) + " (value range " +
-                    std::to_string(volume.min_value()) + " .. " + std::to_string(volume.max_value()) + ")");
-    const Bounds3f ib = r.iso_surface.bounds();
-    r.bbox_diagonal_mm = glm::length(Vec3d(ib.extent()));
-    if (o.align != Alignment::global)  // a pose that is unknown anyway needs no hint about it
-        for (const SpaceHint& hint : space_hints(r.mesh.bounds(), ib))
-            r.notes.push_back(hint.message);  // the message names the flag that fixes it
+    std::optional<ClosestPointIndex> iso_points, mesh_points;
+    double iso_sampling_s = 0, iso_index_s = 0, mesh_sampling_s = 0, mesh_index_s = 0;
+    auto mesh_side = [&] {
+        auto t0 = std::chrono::steady_clock::now();
+        r.mesh_samples = sample_surface(r.mesh, r.samples_per_mm2, 1);
+        mesh_sampling_s = seconds_since(t0);
+        t0 = std::chrono::steady_clock::now();
+        mesh_points.emplace(borrowed(r.mesh));
+        mesh_index_s = seconds_since(t0);
+    };
+    auto scan_side = [&] {
+        auto t0 = std::chrono::steady_clock::now();
+        // In an unknown pose the mesh's vertices say nothing about which peaks it lies between.
+        const bool hint = !o.iso && o.align != Alignment::global;
+        const IsoThreshold t = given_or_auto_iso(o.iso, volume, hint ? values_at(volume, r.mesh) : std::vector<float>{});
+        r.iso = t.iso;
+        r.iso_how = t.how;
+        // The material's side; in an unknown pose the mesh cannot tell yet (the grid's border does),
+        // so a detected side is checked again once the mesh is aligned.
+        r.polarity = material_polarity(volume, r.mesh, r.iso, o.material);
+        field_holder.emplace(volume, o.sampling, float(r.iso), r.polarity.material_below);
+        IsosurfaceOptions io;
+        io.iso = float(r.iso);
+        io.sampling = o.sampling;
+        io.material_below = r.polarity.material_below;
+        io.quiet = o.quiet;
+        // Closed at the grid boundary so the overlap and signs are well defined; the caps are not
+        // the scan's surface, so iso samples on them are left out below.
+        r.iso_surface = extract_isosurface(volume, io, &r.iso_stats);
+        r.seconds.iso = seconds_since(t0);
+        if (r.iso_surface.triangles.empty())
+            throw Error("compare: the volume has no iso-surface at " + std::to_string(r.iso) + " (value range " +
+                        std::to_string(volume.min_value()) + " .. " + std::to_string(volume.max_value()) + ")");
+        const Bounds3f ib = r.iso_surface.bounds();
+        r.bbox_diagonal_mm = glm::length(Vec3d(ib.extent()));
+        if (o.align != Alignment::global)  // a pose that is unknown anyway needs no hint about it
+            for (const SpaceHint& hint : space_hints(r.mesh.bounds(), ib))
+                r.notes.push_back(hint.message);  // the message names the flag that fixes it
 
-    if (o.align != Alignment::none) {
-        t0 = std::chrono::steady_clock::now();
-        const MeshBvh iso_bvh(borrowed(r.iso_surface), BvhQuality::medium);  // ICP reads its mesh too
-        r.seconds.bvh = seconds_since(t0);
-        t0 = std::chrono::steady_clock::now();
-        align_mesh(r, *field_holder, iso_bvh, h, o);
-        r.seconds.align = seconds_since(t0);
-        if (r.polarity.detected) {
-            const Polarity again = material_polarity(volume, r.mesh, r.iso, MaterialSide::detect);
-            if (again.material_below != r.polarity.material_below) {
-                // The aligned mesh tells the other side: the iso-surface turns round, the field's sign too.
-                r.polarity = again;
-                field_holder.emplace(volume, o.sampling, float(r.iso), r.polarity.material_below);
-                for (Triangle& t : r.iso_surface.triangles) std::swap(t.y, t.z);
-            } else if (again.votes_above + again.votes_below > r.polarity.votes_above + r.polarity.votes_below) {
-                r.polarity = again;  // the same side, on better evidence
+        if (o.align != Alignment::none) {
+            t0 = std::chrono::steady_clock::now();
+            const MeshBvh iso_bvh(borrowed(r.iso_surface), BvhQuality::medium);  // ICP reads its mesh too
+            r.seconds.bvh = seconds_since(t0);
+            t0 = std::chrono::steady_clock::now();
+            align_mesh(r, *field_holder, iso_bvh, h, o);
+            r.seconds.align = seconds_since(t0);
+            if (r.polarity.detected) {
+                const Polarity again = material_polarity(volume, r.mesh, r.iso, MaterialSide::detect);
+                if (again.material_below != r.polarity.material_below) {
+                    // The aligned mesh tells the other side: the iso-surface turns round, the field's sign too.
+                    r.polarity = again;
+                    field_holder.emplace(volume, o.sampling, float(r.iso), r.polarity.material_below);
+                    for (Triangle& t : r.iso_surface.triangles) std::swap(t.y, t.z);
+                } else if (again.votes_above + again.votes_below > r.polarity.votes_above + r.polarity.votes_below) {
+                    r.polarity = again;  // the same side, on better evidence
+                }
             }
         }
+        if (r.polarity.material_below)
+            r.notes.push_back(std::string("the material lies below the iso value (") + r.polarity.how +
+                              "): the field is read negated, so excess and missing keep their meaning");
+        else if (!r.polarity.detected && r.polarity.how.find("; but") != std::string::npos)
+            r.notes.push_back("material " + r.polarity.how);
+        t0 = std::chrono::steady_clock::now();
+        r.iso_samples = sample_surface(r.iso_surface, r.samples_per_mm2, 2);
+        // Iso samples on the boundary caps stand for no surface of the scan (removed in place: a
+        // copy of a million samples cost more than the test).
+        std::erase_if(r.iso_samples, [&](const SurfaceSample& s) { return !field_holder->inside_grid(s.point); });
+        iso_sampling_s = seconds_since(t0);
+        t0 = std::chrono::steady_clock::now();
+        iso_points.emplace(borrowed(r.iso_surface));
+        iso_index_s = seconds_since(t0);
+    };
+    if (o.align == Alignment::none) {
+        tbb::parallel_invoke(scan_side, mesh_side);
+    } else {
+        scan_side();  // moves the mesh
+        mesh_side();
     }
+    r.seconds.sampling = iso_sampling_s + mesh_sampling_s;
+    r.seconds.bvh += iso_index_s + mesh_index_s;
     const IsoField& field = *field_holder;
-    if (r.polarity.material_below)
-        r.notes.push_back(std::string("the material lies below the iso value (") + r.polarity.how +
-                          "): the field is read negated, so excess and missing keep their meaning");
-    else if (!r.polarity.detected && r.polarity.how.find("; but") != std::string::npos)
-        r.notes.push_back("material " + r.polarity.how);
-
-    t0 = std::chrono::steady_clock::now();
-    r.samples_per_mm2 = o.samples_per_mm2 > 0 ? o.samples_per_mm2 : 1.0 / (h * h);
-    r.mesh_samples = sample_surface(r.mesh, r.samples_per_mm2, 1);
-    r.iso_samples = sample_surface(r.iso_surface, r.samples_per_mm2, 2);
-    // Iso samples on the boundary caps stand for no surface of the scan (removed in place: a
-    // copy of a million samples cost more than the test).
-    std::erase_if(r.iso_samples, [&](const SurfaceSample& s) { return !field.inside_grid(s.point); });
-    r.seconds.sampling = seconds_since(t0);
 
     DeviationOptions dopt;
     dopt.search_mm = o.search_mm > 0 ? o.search_mm : 10.0 * h;
     dopt.quiet = o.quiet;
-    t0 = std::chrono::steady_clock::now();
-    // Together: each index lists its triangles serially (so ties break the same on every run).
-    std::optional<ClosestPointIndex> iso_points, mesh_points;
-    tbb::parallel_invoke([&] { iso_points.emplace(borrowed(r.iso_surface)); }, [&] { mesh_points.emplace(borrowed(r.mesh)); });
-    r.seconds.bvh += seconds_since(t0);
-
-    t0 = std::chrono::steady_clock::now();
+    auto t0 = std::chrono::steady_clock::now();
     r.mesh_to_iso = mesh_to_iso(r.mesh_samples, field, *iso_points, dopt);
     r.seconds.mesh_to_iso = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
