@@ -153,6 +153,7 @@ int main(int argc, char** argv) {
         CompareOptions o;
         o.iso = 500.0;
         const CompareResult r = run_compare(volume, mesh, o);
+        const double peak_measured = peak_memory_mib();
         t0 = std::chrono::steady_clock::now();
         CompareReportInputs in;
         in.volume_path = path;
@@ -164,6 +165,8 @@ int main(int argc, char** argv) {
         print_statistics(r);
         std::printf("    report: renders %.2f s (four views of the mesh, one over the volume), files %.2f s\n", files.render_seconds,
                     files.write_seconds);
+        std::printf("    peak memory: %.0f MiB by the end of the measurement and overlap, %.0f MiB with the report\n", peak_measured,
+                    peak_memory_mib());
         std::printf("    verdict %s, Hausdorff %.3f mm, worst region %+.3f mm (the bump is +0.300)\n", r.pass ? "pass" : "fail",
                     r.hausdorff_mm, r.regions.empty() ? 0.0 : r.regions[0].extreme_mm);
         bench_registration("512^3 sphere with a bump vs 1M triangles", read_volume(path), mesh, o);
