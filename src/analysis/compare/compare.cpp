@@ -251,12 +251,16 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
     r.seconds.iso_to_mesh = seconds_since(t0);
 
     t0 = std::chrono::steady_clock::now();
-    r.mesh_stats = deviation_stats(r.mesh_samples, r.mesh_to_iso, o.tolerance_mm);
-    r.iso_stats_dev = deviation_stats(r.iso_samples, r.iso_to_mesh, o.tolerance_mm);
+    // The two directions at once: each is a serial pass over its samples and a sort.
+    tbb::parallel_invoke(
+        [&] {
+            r.mesh_stats = deviation_stats(r.mesh_samples, r.mesh_to_iso, o.tolerance_mm);
+            r.vertex_deviation.assign(r.mesh.positions.size(), std::numeric_limits<float>::quiet_NaN());
+            for (size_t i = 0; i < r.mesh_samples.size(); ++i)
+                if (r.mesh_samples[i].vertex >= 0) r.vertex_deviation[size_t(r.mesh_samples[i].vertex)] = r.mesh_to_iso[i].distance;
+        },
+        [&] { r.iso_stats_dev = deviation_stats(r.iso_samples, r.iso_to_mesh, o.tolerance_mm); });
     r.hausdorff_mm = std::max(r.mesh_stats.hausdorff, r.iso_stats_dev.hausdorff);
-    r.vertex_deviation.assign(r.mesh.positions.size(), std::numeric_limits<float>::quiet_NaN());
-    for (size_t i = 0; i < r.mesh_samples.size(); ++i)
-        if (r.mesh_samples[i].vertex >= 0) r.vertex_deviation[size_t(r.mesh_samples[i].vertex)] = r.mesh_to_iso[i].distance;
     r.seconds.statistics = seconds_since(t0);
 
     t0 = std::chrono::steady_clock::now();
