@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 #include <tbb/task_arena.h>
 
 namespace voxray {
@@ -17,6 +19,8 @@ namespace {
 // 0.7 and 1.4 were both slower than 1 on the InVesalius pair and on the 512^3 sphere.
 constexpr float kCellOverTriangle = 1.f;
 constexpr size_t kMaxBlocks = size_t(1) << 21;  // 8 MB of block numbers at most
+// Cells listed per triangle at most (the meshes of bench/compare list about 4).
+constexpr double kMaxListedPerTriangle = 16;
 // Rings of cells a query searches before it asks the BVH: enough for the default search range
 // (ten voxels) when cells are a voxel or two; after kLongSearchBudget queries that went beyond
 // kShortRings, only kShortRings.
@@ -108,8 +112,10 @@ ClosestPointIndex::ClosestPointIndex(std::shared_ptr<const TriangleMesh> mesh_in
     for (const Vec3f& v : mesh.positions)
         if (finite(v)) bounds.expand(v);
     if (nt == 0 || bounds.empty()) return;
-    // The cell: from the triangles' size (every k-th triangle is enough), then grown if the grid
-    // would hold more than kMaxBlocks blocks.
+    // The cell: from the triangles' size (every k-th triangle is enough), then grown while the
+    // grid would hold more than kMaxBlocks blocks or list more than kMaxListedPerTriangle cells
+    // per triangle. A few large triangles among many small ones (a CAD part's flat faces beside
+    // its fillets) would otherwise be listed in millions of cells each.
     const size_t stride = std::max<size_t>(1, nt / 65536);
     double extent_sum = 0;
     size_t counted = 0;
@@ -124,27 +130,41 @@ ClosestPointIndex::ClosestPointIndex(std::shared_ptr<const TriangleMesh> mesh_in
     const Vec3f ext = bounds.extent();
     const float largest = std::max({ext.x, ext.y, ext.z, 1e-6f});
     m_cell = std::max(counted && extent_sum > 0 ? kCellOverTriangle * float(extent_sum / double(counted)) : largest, largest / 4096.f);
-    for (;;) {
-        m_dims = glm::ivec3(glm::floor(ext / m_cell)) + 3;  // a cell of margin around the mesh
-        m_block_dims = (m_dims + (kBlock - 1)) / kBlock;
-        if (size_t(m_block_dims.x) * size_t(m_block_dims.y) * size_t(m_block_dims.z) <= kMaxBlocks) break;
-        m_cell *= 1.1f;
-    }
-    m_origin = bounds.lo - Vec3f(m_cell);
-    const size_t blocks = size_t(m_block_dims.x) * size_t(m_block_dims.y) * size_t(m_block_dims.z);
-
-    // Every triangle in every cell its bounding box meets (widened a little, so rounding at a
-    // cell wall never leaves a triangle out of a cell it touches).
-    const float pad = 1e-4f * m_cell;
+    // Every triangle goes in every cell its bounding box meets (widened a little, so rounding at
+    // a cell wall never leaves a triangle out of a cell it touches).
     auto cell_range = [&](size_t t, glm::ivec3& lo, glm::ivec3& hi) {
         const Triangle& tri = mesh.triangles[t];
         const Vec3f &a = mesh.positions[tri.x], &b = mesh.positions[tri.y], &c = mesh.positions[tri.z];
         if (!finite(a) || !finite(b) || !finite(c)) return false;  // in no cell; MeshBvh ignores it too
+        const float pad = 1e-4f * m_cell;
         const Vec3f bl = glm::min(a, glm::min(b, c)) - pad, bh = glm::max(a, glm::max(b, c)) + pad;
         lo = glm::clamp(glm::ivec3(glm::floor((bl - m_origin) / m_cell)), glm::ivec3(0), m_dims - 1);
         hi = glm::clamp(glm::ivec3(glm::floor((bh - m_origin) / m_cell)), glm::ivec3(0), m_dims - 1);
         return true;
     };
+    for (;;) {
+        m_dims = glm::ivec3(glm::floor(ext / m_cell)) + 3;  // a cell of margin around the mesh
+        m_block_dims = (m_dims + (kBlock - 1)) / kBlock;
+        if (size_t(m_block_dims.x) * size_t(m_block_dims.y) * size_t(m_block_dims.z) > kMaxBlocks) {
+            m_cell *= 1.1f;
+            continue;
+        }
+        m_origin = bounds.lo - Vec3f(m_cell);
+        const double listed = tbb::parallel_reduce(
+            tbb::blocked_range<size_t>(0, nt, 16384), 0.0,
+            [&](const tbb::blocked_range<size_t>& r, double n) {
+                glm::ivec3 lo, hi;
+                for (size_t t = r.begin(); t != r.end(); ++t)
+                    if (cell_range(t, lo, hi)) n += double(hi.x - lo.x + 1) * double(hi.y - lo.y + 1) * double(hi.z - lo.z + 1);
+                return n;
+            },
+            std::plus<double>());
+        const double allowed = kMaxListedPerTriangle * double(nt);
+        if (listed <= allowed) break;
+        // A large triangle's cells go as the inverse square of the cell size.
+        m_cell *= std::max(1.1f, float(std::sqrt(listed / allowed)));
+    }
+    const size_t blocks = size_t(m_block_dims.x) * size_t(m_block_dims.y) * size_t(m_block_dims.z);
     auto for_each_slot = [&](size_t t, auto&& f) {
         glm::ivec3 lo, hi;
         if (!cell_range(t, lo, hi)) return;

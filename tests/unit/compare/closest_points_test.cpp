@@ -161,6 +161,30 @@ TEST_F(ClosestPointIndexTest, AgreesWithMeshBvh) {
     }
 }
 
+// A CAD-like mesh: two triangles make a 100 mm square, 20 000 tiny ones (0.01 mm) a patch on a
+// rod above it. Cells from the mean triangle size would list each big triangle in ~10^8 cells;
+// the index grows its cells instead, and stays exact.
+TEST(ClosestPointIndex, FewLargeTrianglesAmongManySmallStayBounded) {
+    auto mesh = std::make_shared<TriangleMesh>();
+    mesh->positions = {{0, 0, 0}, {100, 0, 0}, {100, 100, 0}, {0, 100, 0}};
+    mesh->triangles = {{0, 1, 2}, {0, 2, 3}};
+    Rng rng(15, 0, 0);
+    for (int i = 0; i < 20000; ++i) {
+        const Vec3f c(50.f + 5.f * rng.uniform(), 50.f + 5.f * rng.uniform(), 3.f + 5.f * rng.uniform());
+        const uint32_t base = uint32_t(mesh->positions.size());
+        mesh->positions.insert(mesh->positions.end(), {c, c + Vec3f(0.01f, 0, 0), c + Vec3f(0, 0.01f, 0.005f)});
+        mesh->triangles.push_back(Triangle(base, base + 1, base + 2));
+    }
+    const ClosestPointIndex index(mesh);
+    EXPECT_LT(index.memory_bytes(), size_t(64) * mesh->triangles.size() + (size_t(9) << 20)) << "cell " << index.cell_mm() << " mm";
+    for (int i = 0; i < 300; ++i) {
+        const Vec3f p = Vec3f(100.f * rng.uniform(), 100.f * rng.uniform(), -5.f + 15.f * rng.uniform());
+        ClosestPoint c;
+        ASSERT_TRUE(index.closest_point(p, kInfinity, c));
+        EXPECT_NEAR(c.distance, reference_to_mesh(*mesh, Vec3d(p)), 1e-4) << "query " << i;
+    }
+}
+
 TEST(ClosestPointIndex, AnEmptyMeshHasNoClosestPoint) {
     const ClosestPointIndex index(std::make_shared<TriangleMesh>());
     ClosestPoint c;
