@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <tbb/parallel_for.h>
+
 #include "../surface/test_meshes.h"
 #include "voxray/analysis/compare/closest_points.h"
 #include "voxray/core/rng.h"
@@ -183,6 +185,28 @@ TEST(ClosestPointIndex, FewLargeTrianglesAmongManySmallStayBounded) {
         ASSERT_TRUE(index.closest_point(p, kInfinity, c));
         EXPECT_NEAR(c.distance, reference_to_mesh(*mesh, Vec3d(p)), 1e-4) << "query " << i;
     }
+}
+
+// Queries far beyond the grid from many tasks at once: the first to need the BVH builds it while
+// the others wait (the build runs isolated, so a waiting thread cannot steal a query that would
+// wait on the same build).
+TEST_F(ClosestPointIndexTest, TheFallbackIsBuiltOnceUnderParallelQueries) {
+    const ClosestPointIndex index(mesh);
+    const MeshBvh bvh(mesh, BvhQuality::medium);
+    std::vector<Vec3f> far(2000);
+    Rng rng(16, 0, 0);
+    for (Vec3f& p : far) p = random_point(rng, -1, 1) * 200.f + Vec3f(300.f, 0.f, 0.f);
+    std::vector<float> got(far.size()), want(far.size());
+    tbb::parallel_for(size_t(0), far.size(), [&](size_t i) {
+        ClosestPoint c;
+        got[i] = index.closest_point(far[i], kInfinity, c) ? c.distance : -1.f;
+    });
+    for (size_t i = 0; i < far.size(); ++i) {
+        ClosestPoint c;
+        want[i] = bvh.closest_point(far[i], kInfinity, c) ? c.distance : -1.f;
+        EXPECT_NEAR(got[i], want[i], 1e-4) << "query " << i;
+    }
+    EXPECT_EQ(index.fallbacks(), far.size());
 }
 
 TEST(ClosestPointIndex, AnEmptyMeshHasNoClosestPoint) {
