@@ -48,7 +48,7 @@ void print_phases(const char* name, double load, const CompareResult& r, double 
                 total, peak_memory_mib(), r.mesh.triangles.size(), r.iso_surface.triangles.size(), r.mesh_samples.size(),
                 r.iso_samples.size());
     const std::pair<const char*, double> phases[] = {
-        {"load", load},         {"iso-surface", s.iso},          {"BVHs", s.bvh},
+        {"load", load},         {"iso-surface", s.iso},          {"indices", s.bvh},
         {"sampling", s.sampling}, {"mesh -> iso", s.mesh_to_iso}, {"iso -> mesh", s.iso_to_mesh},
         {"statistics", s.statistics}, {"overlap", s.overlap},     {"regions", s.regions},
         {"report", report}};
