@@ -1,11 +1,14 @@
 // The SIMD trilinear batch against the scalar Sampler, for every voxel type it takes: random
 // voxels over the type's whole range (negative int16 included, so a lost sign extension shows),
 // random points inside, on the faces, on the last voxel and outside the grid (clamped), and every
-// batch length from 1 to the capacity. The tolerance is 2^-20 of the value's magnitude (a build
-// that does not contract a + t (b - a) into a fused multiply-add rounds the scalar side
-// differently); with -march=native both agree to the bit.
+// batch length from 1 to the capacity. The tolerance is 2^-20 of the data's magnitude, the
+// largest |voxel| (a build that does not contract a + t (b - a) into a fused multiply-add rounds
+// the scalar side differently, by an ulp of the corners: relative to the value itself that is
+// unbounded where corners of opposite sign cancel, as the portable ASan build showed for i16 and
+// f32); with -march=native both agree to the bit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sampling_test_util.h"
@@ -25,6 +28,7 @@ double worst_relative_difference(const Volume& v, uint64_t seed) {
     EXPECT_TRUE(batch.supported());
     Rng rng(seed, 1, 0);
     const Vec3f top(v.dims() - 1);
+    const double scale = std::max({1.0, std::abs(v.min_value()), std::abs(v.max_value())});
     double worst = 0.0;
     for (int round = 0; round < 400; ++round) {
         const int n = 1 + round % TrilinearBatch::kCapacity;
@@ -49,7 +53,7 @@ double worst_relative_difference(const Volume& v, uint64_t seed) {
         batch(x, y, z, n, out);
         for (int i = 0; i < n; ++i) {
             const float expected = sampler.value(Vec3f(x[i], y[i], z[i]));
-            const double d = std::abs(double(out[i]) - double(expected)) / std::max(1.0, std::abs(double(expected)));
+            const double d = std::abs(double(out[i]) - double(expected)) / scale;
             worst = std::max(worst, d);
         }
     }
@@ -67,7 +71,7 @@ TEST(TrilinearBatch, MatchesTheSamplerForEveryTypeItTakes) {
     const double u16 = worst_relative_difference<uint16_t>(test::random_voxels(VoxelType::u16, dims, 2), 12);
     const double i16 = worst_relative_difference<int16_t>(test::random_voxels(VoxelType::i16, dims, 3), 13);
     const double f32 = worst_relative_difference<float>(test::random_voxels(VoxelType::f32, dims, 4), 14);
-    std::printf("SIMD target %s; worst relative difference to the sampler: u8 %.3g, u16 %.3g, i16 %.3g, f32 %.3g\n",
+    std::printf("SIMD target %s; worst difference to the sampler over the largest |voxel|: u8 %.3g, u16 %.3g, i16 %.3g, f32 %.3g\n",
                 TrilinearBatch::target_name(), u8, u16, i16, f32);
     EXPECT_LE(u8, tolerance);
     EXPECT_LE(u16, tolerance);
