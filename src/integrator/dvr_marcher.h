@@ -372,7 +372,11 @@ private:
         } else {
             for (int m = 0; m < nv; ++m) sb.material.set(m, m_material(q.f[m]));
         }
-        if constexpr (!std::is_same_v<Visibility, NoShadows>) {
+        if constexpr (requires { visibility.batch(sb.px, sb.py, sb.pz, nv, sb.visibility); }) {
+            // A packet of shadow rays per light from the queued samples (coherent: they lie on one ray).
+            visibility.batch(sb.px, sb.py, sb.pz, nv, sb.visibility);
+            sb.has_visibility = true;
+        } else if constexpr (!std::is_same_v<Visibility, NoShadows>) {
             for (int m = 0; m < nv; ++m) {
                 if (const float* v = visibility(Vec3f(sb.px[m], sb.py[m], sb.pz[m]))) {
                     sb.has_visibility = true;

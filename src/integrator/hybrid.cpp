@@ -65,6 +65,24 @@ struct SurfaceShadows {
         }
         return vis.data();
     }
+
+    // The same for n <= 16 points at once (the ray caster's queue of visible samples): per
+    // light, one packet of shadow rays (SurfaceScene::transmittances). vis_out[l][m] is light
+    // l's transmittance at point m.
+    template <int Capacity>
+    void batch(const float* px, const float* py, const float* pz, int n, float (*vis_out)[Capacity]) const {
+        static_assert(Capacity <= SurfaceScene::kMaxPacket);
+        const int lights_n = std::min(int(lights.lights.size()), kMaxShadowLights);
+        Ray rays[Capacity];
+        float distance[Capacity];
+        for (int l = 0; l < lights_n; ++l) {
+            for (int m = 0; m < n; ++m) {
+                const Vec3f p(px[m], py[m], pz[m]);
+                rays[m] = Ray{p, to_light(lights.lights[size_t(l)], p, distance[m])};
+            }
+            surfaces.transmittances(rays, 0.f, distance, n, vis_out[l]);
+        }
+    }
 };
 
 template <class T>

@@ -322,4 +322,38 @@ float SurfaceScene::transmittance(const Ray& ray, float tmin, float tmax) const 
     return transmitted;
 }
 
+void SurfaceScene::transmittances(const Ray* rays, float tmin, const float* tmax, int count, float* out) const {
+    if (!m_scene) {
+        for (int i = 0; i < count; ++i) out[i] = 1.f;
+        return;
+    }
+    if (!m_all_opaque || !m_surface_clips.empty() || count < 4) {
+        for (int i = 0; i < count; ++i) out[i] = transmittance(rays[i], tmin, tmax[i]);
+        return;
+    }
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    // Not RTC_INTERSECT_CONTEXT_FLAG_COHERENT, though the rays are: with it, Embree 3.13's
+    // occlusion packets never return on scenes/cranium-hybrid.toml (finite data in every lane,
+    // finite tfar too); without it they do (the cause of the earlier attempt's hang).
+    alignas(64) RTCRay16 r;
+    alignas(64) int valid[16];
+    for (int i = 0; i < 16; ++i) {
+        // Unused lanes carry a copy of lane 0 (finite data), masked off.
+        const int src = i < count ? i : 0;
+        const Ray& ray = rays[src];
+        r.org_x[i] = ray.origin.x; r.org_y[i] = ray.origin.y; r.org_z[i] = ray.origin.z;
+        r.dir_x[i] = ray.dir.x; r.dir_y[i] = ray.dir.y; r.dir_z[i] = ray.dir.z;
+        r.tnear[i] = std::max(tmin, 0.f);
+        r.tfar[i] = tmax[src];
+        r.mask[i] = kMaskClipped | kMaskUnclipped;
+        r.flags[i] = 0;
+        r.time[i] = 0.f;
+        r.id[i] = unsigned(i);
+        valid[i] = i < count && r.tnear[i] <= r.tfar[i] ? -1 : 0;
+    }
+    rtcOccluded16(valid, m_scene, &ctx, &r);
+    for (int i = 0; i < count; ++i) out[i] = valid[i] && r.tfar[i] < 0.f ? 0.f : 1.f;  // Embree sets -inf on a hit
+}
+
 }  // namespace voxray

@@ -86,6 +86,11 @@ public:
     // Light transmitted by the surfaces between origin and origin + tmax * dir: 0 behind an
     // opaque surface, the product of (1 - opacity) through translucent ones.
     float transmittance(const Ray& ray, float tmin, float tmax) const;
+    // transmittance(rays[i], tmin, tmax[i]) for up to 16 rays at once: one Embree occlusion
+    // packet when every surface is opaque and no clip cuts surfaces (the hybrid's shadow rays
+    // from a ray's queued volume samples, which are coherent), one by one otherwise.
+    static constexpr int kMaxPacket = 16;
+    void transmittances(const Ray* rays, float tmin, const float* tmax, int count, float* out) const;
     // Every surface has opacity 1: transmittance is 0 or 1, found by occlusion queries.
     bool all_opaque() const { return m_all_opaque; }
 

@@ -125,3 +125,33 @@ TEST(SurfaceShadows, OpaqueTransmittanceIsWhetherNextHitFindsOne) {
         EXPECT_LT(blocked, 18000);
     }
 }
+
+TEST(SurfaceShadows, PacketTransmittancesAreTheOneByOneOnes) {
+    // Packets of every size from 1 to 16 over opaque scenes (one occlusion packet, CSG and mesh
+    // in it), a clipped one and a translucent one (both one by one), against transmittance().
+    ClipDesc clip;
+    clip.point = Vec3f(0.5f, 0.f, 0.f);
+    clip.normal = Vec3f(1.f, 0.f, 0.f);
+    clip.surfaces = true;
+    for (const int variant : {0, 1, 2}) {
+        std::vector<SurfaceObject> objects;
+        objects.push_back(csg_object(plate_tree(), variant == 2 ? 0.5f : 1.f));
+        objects.push_back(mesh_object(test::icosphere_mesh(Vec3f(0.f, 4.f, 2.f), 1.5f, 3)));
+        const SurfaceScene s(std::move(objects), variant == 1 ? std::vector<ClipDesc>{clip} : std::vector<ClipDesc>{});
+        const ShadowRays r(16 * 600, 13);
+        int blocked = 0;
+        size_t next = 0;
+        for (int packet = 0; next + SurfaceScene::kMaxPacket <= r.rays.size(); ++packet) {
+            const int n = 1 + packet % SurfaceScene::kMaxPacket;
+            float got[SurfaceScene::kMaxPacket];
+            s.transmittances(&r.rays[next], 0.f, &r.tmax[next], n, got);
+            for (int i = 0; i < n; ++i) {
+                const float want = s.transmittance(r.rays[next + size_t(i)], 0.f, r.tmax[next + size_t(i)]);
+                ASSERT_EQ(got[i], want) << "variant " << variant << ", packet of " << n << ", ray " << next + size_t(i);
+                blocked += want < 1.f;
+            }
+            next += size_t(n);
+        }
+        EXPECT_GT(blocked, 800) << "variant " << variant;  // the rays do meet the surfaces
+    }
+}
