@@ -116,10 +116,13 @@ public:
             VisibleQueue q;
             q.alpha = st.alpha;
             auto flush = [&] {
-                for (int i = b.n; i < TrilinearBatch::kCapacity; ++i) {  // the kernel reads whole vectors
-                    b.x[i] = b.x[b.n - 1];
-                    b.y[i] = b.y[b.n - 1];
-                    b.z[i] = b.z[b.n - 1];
+                // The points of the batch's t at once (a loop the compiler vectorises; the walk
+                // stores t alone), the lanes past n repeating the last: the kernel reads whole vectors.
+                for (int i = b.n; i < TrilinearBatch::kCapacity; ++i) b.t[i] = b.t[b.n - 1];
+                for (int i = 0; i < TrilinearBatch::kCapacity; ++i) {
+                    b.x[i] = part.o.x + b.t[i] * part.d.x;
+                    b.y[i] = part.o.y + b.t[i] * part.d.y;
+                    b.z[i] = part.o.z + b.t[i] * part.d.z;
                 }
                 m_values(b.x, b.y, b.z, b.n, b.f);
                 if (m_shaded_batches || m_unshaded_batches) {
@@ -135,11 +138,8 @@ public:
                 b.n = 0;
                 return alive;
             };
-            auto sample = [&](float t, const Vec3f& p) {
+            auto sample = [&](float t, const Vec3f&) {
                 b.t[b.n] = t;
-                b.x[b.n] = p.x;
-                b.y[b.n] = p.y;
-                b.z[b.n] = p.z;
                 return ++b.n < TrilinearBatch::kCapacity || flush();
             };
             counters.skipped_cells += march_ray(m_obj.macrocells, part, m_frame.dt, jitter, visit, sample, m_fine);
