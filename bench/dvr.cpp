@@ -26,6 +26,7 @@ namespace {
 struct Args {
     int size = 512, dims = 256, frames = 5, threads = 0;
     std::string write_raw;  // folder: write the phantoms as raw files for the VTK peer
+    std::string only;       // u8, u16 or ct: that volume alone (for profiling); implies --dvr-only
     std::string images;     // folder: save the last frame of each configuration as PNG
     std::string volume;     // a scan to bench after the phantoms (e.g. the cranium CT of ../shared)
     bool dvr_only = false;  // skip the ray-mode and stage tables
@@ -49,7 +50,8 @@ Args parse_args(int argc, char** argv) {
         else if (s == "--json") a.json = true;
         else if (s == "--volume") a.volume = next();
         else if (s == "--dvr-only") a.dvr_only = true;
-        else { std::fprintf(stderr, "usage: dvr [--size N] [--dims N] [--frames N] [--threads N] [--write-raw DIR] [--images DIR] [--volume SCAN] [--dvr-only] [--json]\n"); std::exit(2); }
+        else if (s == "--only") a.only = next();
+        else { std::fprintf(stderr, "usage: dvr [--size N] [--dims N] [--frames N] [--threads N] [--write-raw DIR] [--images DIR] [--volume SCAN] [--dvr-only] [--only u8|u16|ct] [--json]\n"); std::exit(2); }
     }
     return a;
 }
@@ -230,6 +232,7 @@ int main(int argc, char** argv) {
     Volume modes_volume;
     for (VoxelType type : {VoxelType::u8, VoxelType::u16}) {
         PhantomSpec spec;
+        if (!a.only.empty() && a.only != voxel_type_name(type)) continue;
         spec.kind = PhantomKind::shepp_logan;
         spec.dims = Vec3i(a.dims);
         spec.type = type;
@@ -240,7 +243,7 @@ int main(int argc, char** argv) {
         if (!bench_volume(a, vol, voxel_type_name(type))) return 1;
         if (type == VoxelType::u8) modes_volume = vol;
     }
-    if (!a.volume.empty()) {
+    if (!a.volume.empty() && (a.only.empty() || a.only == "ct")) {
         try {
             Volume ct = read_volume(a.volume);
             ct.update_range();
@@ -250,7 +253,7 @@ int main(int argc, char** argv) {
             return 1;
         }
     }
-    if (a.dvr_only) return 0;
+    if (a.dvr_only || !a.only.empty()) return 0;
     bench_modes(a, modes_volume);
     bench_stages(a, modes_volume);
     return 0;
