@@ -9,3 +9,5 @@ add_subdirectory(fields)
 # The property must be set in the scope of the target's directory, not this one.
 set_source_files_properties(simd/trilinear_batch.cpp simd/central_gradient_batch.cpp TARGET_DIRECTORY voxray_lib
                             PROPERTIES INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/src)
+target_sources(voxray_lib PRIVATE simd/voxel_gradient_batch.cpp)
+set_source_files_properties(simd/voxel_gradient_batch.cpp TARGET_DIRECTORY voxray_lib PROPERTIES INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/src)
