@@ -23,10 +23,13 @@ public:
     static constexpr int kCapacity = 16;  // points per call; arrays hold this many
 
     CentralGradientBatch() = default;
-    // Supported: u8, u16 and i16 voxels, at least 4 along every axis, fewer than 2^31 voxels.
+    // Supported: u8, u16 and i16 voxels, at least 4 along every axis, fewer than 2^31 bytes
+    // (32-bit gather offsets: a u16 volume of 2^30 voxels and more takes the scalar path).
     explicit CentralGradientBatch(const Volume& volume);
 
     bool supported() const { return m_data != nullptr; }
+    // Whether a volume of these dims and type is supported (what the constructor checks).
+    static bool takes(const Vec3i& dims, VoxelType type);
 
     // (gx, gy, gz)[i] = the gradient at (x[i], y[i], z[i]) in index space, value per voxel, for
     // i < n; interior[i] = 1 where that holds, 0 for a point in a face cell (its gradient

@@ -22,12 +22,15 @@ public:
     static constexpr int kCapacity = 16;
 
     TrilinearBatch() = default;
-    // Supported: u8, u16, i16 and f32 voxels, at least two voxels along every axis, fewer than
-    // 2^31 voxels (32-bit gather offsets). Otherwise supported() is false and the caller samples
-    // point by point.
+    // Supported: u8, u16, i16 and f32 voxels, at least two voxels along every axis, and 32-bit
+    // gather offsets: fewer than 2^31 voxels for f32, 2^31 bytes for the others (a u16 volume
+    // of 2^30 voxels and more would overflow them). Otherwise supported() is false and the caller
+    // samples point by point.
     explicit TrilinearBatch(const Volume& volume);
 
     bool supported() const { return m_data != nullptr; }
+    // Whether a volume of these dims and type is supported (what the constructor checks).
+    static bool takes(const Vec3i& dims, VoxelType type);
 
     // values[i] = trilinear value at (x[i], y[i], z[i]) in index space, clamped to the grid, for
     // i < n <= kCapacity. Entries from n up to the vector width are read as points and written:

@@ -137,11 +137,20 @@ HWY_EXPORT(GradientU8);
 HWY_EXPORT(GradientU16);
 HWY_EXPORT(GradientI16);
 
+bool CentralGradientBatch::takes(const Vec3i& d, VoxelType t) {
+    const bool type_ok = t == VoxelType::u8 || t == VoxelType::u16 || t == VoxelType::i16;
+    if (!type_ok || d.x < 4 || d.y < 4 || d.z < 4) return false;
+    // Gathers address voxels by 32-bit offsets: in voxels for f32, in bytes (plus the word
+    // read past a row's start) for the 8- and 16-bit types.
+    const double count = double(d.x) * d.y * d.z;
+    const double units = t == VoxelType::f32 ? count : count * double(voxel_size(t)) + 8.0;
+    return units < 2147483647.0;
+}
+
 CentralGradientBatch::CentralGradientBatch(const Volume& volume) {
     const Vec3i d = volume.dims();
     const VoxelType t = volume.type();
-    const bool type_ok = t == VoxelType::u8 || t == VoxelType::u16 || t == VoxelType::i16;
-    if (!type_ok || d.x < 4 || d.y < 4 || d.z < 4 || double(d.x) * d.y * d.z >= 2147483647.0) return;
+    if (!takes(d, t)) return;
     m_data = volume.bytes().data();
     m_type = t;
     m_nx = d.x;

@@ -104,11 +104,20 @@ HWY_EXPORT(TrilinearI16);
 HWY_EXPORT(TrilinearF32);
 HWY_EXPORT(TargetName);
 
+bool TrilinearBatch::takes(const Vec3i& d, VoxelType t) {
+    const bool type_ok = t == VoxelType::u8 || t == VoxelType::u16 || t == VoxelType::i16 || t == VoxelType::f32;
+    if (!type_ok || d.x < 2 || d.y < 2 || d.z < 2) return false;
+    // Gathers address voxels by 32-bit offsets: in voxels for f32, in bytes (plus the word
+    // read past a row's start) for the 8- and 16-bit types.
+    const double count = double(d.x) * d.y * d.z;
+    const double units = t == VoxelType::f32 ? count : count * double(voxel_size(t)) + 8.0;
+    return units < 2147483647.0;
+}
+
 TrilinearBatch::TrilinearBatch(const Volume& volume) {
     const Vec3i d = volume.dims();
     const VoxelType t = volume.type();
-    const bool type_ok = t == VoxelType::u8 || t == VoxelType::u16 || t == VoxelType::i16 || t == VoxelType::f32;
-    if (!type_ok || d.x < 2 || d.y < 2 || d.z < 2 || double(d.x) * d.y * d.z >= 2147483647.0) return;
+    if (!takes(d, t)) return;
     m_data = volume.bytes().data();
     m_type = t;
     m_nx = d.x;
