@@ -20,9 +20,9 @@
 #include "voxray/scene/scene_palette.h"
 #include "voxray/shading/blinn_phong.h"
 #include "voxray/shading/blinn_phong_batch.h"
-#include "voxray/volume/central_gradient_batch.h"
+#include "voxray/volume/gradient_batch.h"
 #include "voxray/volume/sampler.h"
-#include "voxray/volume/trilinear_batch.h"
+#include "voxray/volume/value_batch.h"
 
 namespace voxray {
 
@@ -59,13 +59,13 @@ public:
         }
         if (obj.material_field >= 0) m_material_probe.emplace(scene.fields.at(size_t(obj.material_field)), obj.volume.geometry());
         // The volume's own values span its range (a field's may not: those stay exact).
-        // SIMD batches reconstruct what the sampler would: trilinear values of the volume itself.
-        if (obj.sampling.reconstruction == Reconstruction::trilinear && !m_opacity_probe) m_values = TrilinearBatch(obj.volume);
-        // Shaded batches take their gradients from SIMD too when the gradient is the central
-        // difference computed on the fly and everything reads the volume's own values.
-        if (m_values.supported() && obj.shading && !m_classifier_needs_gradient && !m_material_probe &&
-            obj.sampling.gradient == GradientEstimator::central && !obj.sampling.gradient_cache) {
-            m_gradients_batch = CentralGradientBatch(obj.volume);
+        // SIMD batches reconstruct what the sampler would, values of the volume itself, with
+        // whichever filter has a kernel (volume/value_batch.h).
+        if (!m_opacity_probe) m_values = ValueBatch(obj.volume, obj.sampling, obj.sampling_data.get());
+        // Shaded batches take their gradients from SIMD too when a kernel computes the
+        // estimator on the fly (volume/gradient_batch.h) and everything reads the volume's own values.
+        if (m_values.supported() && obj.shading && !m_classifier_needs_gradient && !m_material_probe) {
+            m_gradients_batch = GradientBatch(obj.volume, obj.sampling);
             m_shaded_batches = m_gradients_batch.supported() && m_lights.lights.size() <= size_t(BlinnPhongBatch::kMaxLights);
         }
         // Unshaded batches queue the visible samples too: the material of a whole queue at once,
@@ -94,10 +94,11 @@ public:
 
     // Composites the samples with t in [seg.t0, seg.t1] (and inside r.iv) into `st`. Returns
     // false once the ray is terminated (accumulated opacity reached the termination threshold).
-    // With trilinear reconstruction of the volume's own values, samples are reconstructed in
-    // SIMD batches (volume/trilinear_batch.h) and then composited one by one, in order; a batch's
-    // samples beyond the termination are reconstructed and dropped. Shaded batches go further:
-    // the visible samples queue up across value batches for SIMD gradients and shading.
+    // With a reconstruction a SIMD kernel takes (trilinear, the cubic filters) of the volume's own
+    // values, samples are reconstructed in batches (volume/value_batch.h) and then composited
+    // one by one, in order; a batch's samples beyond the termination are reconstructed and
+    // dropped. Shaded batches go further: the visible samples queue up across value batches for
+    // SIMD gradients (volume/gradient_batch.h) and shading.
     template <class Visibility>
     bool integrate(const Ray& ray, const IndexRay& r, Interval seg, float jitter, CompositeState& st, PixelSample& out,
                    SampleCounters& counters, const Visibility& visibility) const {
@@ -118,8 +119,8 @@ public:
             auto flush = [&] {
                 // The points of the batch's t at once (a loop the compiler vectorises; the walk
                 // stores t alone), the lanes past n repeating the last: the kernel reads whole vectors.
-                for (int i = b.n; i < TrilinearBatch::kCapacity; ++i) b.t[i] = b.t[b.n - 1];
-                for (int i = 0; i < TrilinearBatch::kCapacity; ++i) {
+                for (int i = b.n; i < ValueBatch::kCapacity; ++i) b.t[i] = b.t[b.n - 1];
+                for (int i = 0; i < ValueBatch::kCapacity; ++i) {
                     b.x[i] = part.o.x + b.t[i] * part.d.x;
                     b.y[i] = part.o.y + b.t[i] * part.d.y;
                     b.z[i] = part.o.z + b.t[i] * part.d.z;
@@ -140,7 +141,7 @@ public:
             };
             auto sample = [&](float t, const Vec3f&) {
                 b.t[b.n] = t;
-                return ++b.n < TrilinearBatch::kCapacity || flush();
+                return ++b.n < ValueBatch::kCapacity || flush();
             };
             counters.skipped_cells += march_ray(m_obj.macrocells, part, m_frame.dt, jitter, visit, sample, m_fine);
             if (alive && b.n > 0) flush();
@@ -232,11 +233,11 @@ private:
 
     // Points of one ray waiting for the SIMD reconstruction, in ray order.
     struct SampleBatch {
-        alignas(64) float t[TrilinearBatch::kCapacity];
-        alignas(64) float x[TrilinearBatch::kCapacity];
-        alignas(64) float y[TrilinearBatch::kCapacity];
-        alignas(64) float z[TrilinearBatch::kCapacity];
-        alignas(64) float f[TrilinearBatch::kCapacity];
+        alignas(64) float t[ValueBatch::kCapacity];
+        alignas(64) float x[ValueBatch::kCapacity];
+        alignas(64) float y[ValueBatch::kCapacity];
+        alignas(64) float z[ValueBatch::kCapacity];
+        alignas(64) float f[ValueBatch::kCapacity];
         int n = 0;
     };
 
@@ -308,8 +309,8 @@ private:
     // ray order. `alpha` is the ray's opacity once they are composited: the compositing's alpha
     // needs nothing but the samples' opacities, so the termination is known before they are.
     struct VisibleQueue {
-        alignas(64) float x[CentralGradientBatch::kCapacity], y[CentralGradientBatch::kCapacity], z[CentralGradientBatch::kCapacity];
-        float t[CentralGradientBatch::kCapacity], f[CentralGradientBatch::kCapacity], a[CentralGradientBatch::kCapacity];
+        alignas(64) float x[GradientBatch::kCapacity], y[GradientBatch::kCapacity], z[GradientBatch::kCapacity];
+        float t[GradientBatch::kCapacity], f[GradientBatch::kCapacity], a[GradientBatch::kCapacity];
         int n = 0;
         float alpha = 0.f;
     };
@@ -330,7 +331,7 @@ private:
             ++q.n;
             q.alpha += (1.f - q.alpha) * a;
             const bool terminated = !(q.alpha < m_obj.termination);
-            if (terminated || q.n == CentralGradientBatch::kCapacity) shade_visible(ray, q, ctx, st, out, shaded, visibility);
+            if (terminated || q.n == GradientBatch::kCapacity) shade_visible(ray, q, ctx, st, out, shaded, visibility);
             if (terminated) return false;
         }
         return true;
@@ -342,7 +343,7 @@ private:
     template <class Visibility>
     void shade_visible(const Ray& ray, VisibleQueue& q, ShadingContext& ctx, CompositeState& st, PixelSample& out,
                        uint64_t& shaded, const Visibility& visibility) const {
-        constexpr int N = CentralGradientBatch::kCapacity;
+        constexpr int N = GradientBatch::kCapacity;
         const int nv = q.n;
         if (nv == 0) return;
         if (!m_obj.shading) return composite_unshaded(q, st, out);
@@ -456,8 +457,8 @@ private:
     Bounds3f m_occupied_box;  // rays are clipped to it
     std::vector<uint8_t> m_fine_full;  // FineCells::full
     FineCells m_fine;      // the second level of empty-space skipping, when the scene built one
-    TrilinearBatch m_values;  // unsupported: samples are reconstructed one by one
-    CentralGradientBatch m_gradients_batch;
+    ValueBatch m_values;  // unsupported: samples are reconstructed one by one
+    GradientBatch m_gradients_batch;
     LinearMaterialBatch m_materials_batch;  // unsupported: shaded batches classify lane by lane
     bool m_shaded_batches = false;    // queue_visible and shade_visible for every batch
     bool m_unshaded_batches = false;  // queue_visible and composite_unshaded for every batch

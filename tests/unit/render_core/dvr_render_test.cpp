@@ -169,11 +169,11 @@ TEST(DvrRender, CameraInsideTheVolumeStillComposites) {
     EXPECT_NEAR(a, 1.0 - std::pow(0.9, 7.5), 0.02);
 }
 
-// Shaded batches take their gradients from the SIMD kernel (volume/central_gradient_batch.h);
-// with the gradient cache the same blended central differences come point by point from the
-// precomputed voxel gradients. Both are the same sum in another order, so the images agree to
-// float rounding: max |difference| 1e-5 in every channel, the AOV depth exactly (the same
-// sample crosses the threshold) and the normals to 1e-5.
+// Shaded batches take their gradients from the SIMD kernels (volume/gradient_batch.h: central,
+// Sobel and intermediate differences); with the gradient cache the same blended voxel gradients
+// come point by point from the precomputed ones. Both are the same sum in another order, so the
+// images agree to float rounding: max |difference| 1e-5 in every channel, the AOV depth exactly
+// (the same sample crosses the threshold) and the normals to 1e-5.
 // Unshaded batches (queued visible samples, SIMD materials) against the point-by-point path:
 // the same values stored as u32, which the SIMD kernels do not take. rgba within 1e-5, the AOV
 // depth exact.
@@ -209,13 +209,16 @@ TEST(DvrRender, UnshadedBatchesMatchThePointByPointPath) {
 }
 
 TEST(DvrRender, ShadedBatchesMatchThePointByPointPath) {
+    for (GradientEstimator estimator : {GradientEstimator::central, GradientEstimator::sobel, GradientEstimator::intermediate})
     for (VoxelType type : {VoxelType::u8, VoxelType::u16}) {
+        const std::string what = std::string(voxel_type_name(type)) + ", estimator " + std::to_string(int(estimator));
         auto render_with = [&](bool cache) {
             std::vector<Volume> vols;
             vols.push_back(test_fields::sphere_volume(48, 1.0, 15.0, 3.0, type));
             SceneDesc d = sphere_scene();
             d.volumes[0].opacity = LinearOpacity({{0.f, 0.f, 0.f}, {30.f, 0.f, 0.f}, {100.f, 0.3f, 0.f}});
             d.volumes[0].sampling.gradient_cache = cache;
+            d.volumes[0].sampling.gradient = estimator;
             d.camera.projection = Projection::perspective;
             d.camera.position = Vec3d(30, -60, 40);
             d.camera.up = Vec3d(0, 0, 1);
@@ -228,12 +231,51 @@ TEST(DvrRender, ShadedBatchesMatchThePointByPointPath) {
         for (size_t i = 0; i < batched.rgba.size(); ++i) {
             for (int c = 0; c < 4; ++c) worst = std::max(worst, double(std::abs(batched.rgba[i][c] - cached.rgba[i][c])));
             covered += batched.rgba[i].a > 0.f;
-            ASSERT_EQ(batched.depth[i], cached.depth[i]) << "pixel " << i;
+            ASSERT_EQ(batched.depth[i], cached.depth[i]) << what << ", pixel " << i;
             for (int c = 0; c < 3; ++c)
                 worst_normal = std::max(worst_normal, double(std::abs(batched.normal[i][c] - cached.normal[i][c])));
         }
         EXPECT_GT(covered, 2000u) << "the sphere covers the image's centre";
-        EXPECT_LE(worst, 1e-5) << voxel_type_name(type) << ": max |rgba difference|";
-        EXPECT_LE(worst_normal, 1e-5) << voxel_type_name(type) << ": max |normal difference|";
+        EXPECT_LE(worst, 1e-5) << what << ": max |rgba difference|";
+        EXPECT_LE(worst_normal, 1e-5) << what << ": max |normal difference|";
+    }
+}
+
+// The cubic filters' value batches (volume/value_batch.h: TricubicBatch) against the
+// point-by-point path: the same values stored as u32, which no kernel takes. Shaded, so the
+// queue's SIMD gradients run on the cubic values' samples too. rgba within 1e-5, the AOV depth
+// exact (the same sample crosses the threshold).
+TEST(DvrRender, CubicValueBatchesMatchThePointByPointPath) {
+    struct Case {
+        Reconstruction filter;
+        bool prefilter;
+    };
+    for (const Case c : {Case{Reconstruction::tricubic_bspline, false}, Case{Reconstruction::tricubic_bspline, true},
+                         Case{Reconstruction::catmull_rom, false}}) {
+        const std::string what = std::string(name_of(c.filter)) + (c.prefilter ? " prefiltered" : "");
+        auto render_as = [&](VoxelType type) {
+            std::vector<Volume> vols;
+            vols.push_back(test_fields::sphere_volume(48, 1.0, 15.0, 3.0, type));
+            SceneDesc d = sphere_scene();
+            d.volumes[0].opacity = LinearOpacity({{0.f, 0.f, 0.f}, {30.f, 0.f, 0.f}, {100.f, 0.3f, 0.f}});
+            d.volumes[0].sampling.reconstruction = c.filter;
+            d.volumes[0].sampling.prefilter = c.prefilter;
+            d.camera.projection = Projection::perspective;
+            d.camera.position = Vec3d(30, -60, 40);
+            d.camera.up = Vec3d(0, 0, 1);
+            RenderScene scene = build_scene(d, std::move(vols));
+            return render_film(scene);
+        };
+        const Film batched = render_as(VoxelType::u8), pointwise = render_as(VoxelType::u32);
+        double worst = 0.0;
+        size_t covered = 0;
+        for (size_t i = 0; i < batched.rgba.size(); ++i) {
+            for (int ch = 0; ch < 4; ++ch)
+                worst = std::max(worst, double(std::abs(batched.rgba[i][ch] - pointwise.rgba[i][ch])));
+            covered += batched.rgba[i].a > 0.f;
+            ASSERT_EQ(batched.depth[i], pointwise.depth[i]) << what << ", pixel " << i;
+        }
+        EXPECT_GT(covered, 2000u) << what << ": the sphere covers the image's centre";
+        EXPECT_LE(worst, 1e-5) << what << ": max |rgba difference|";
     }
 }
