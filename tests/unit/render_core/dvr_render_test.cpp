@@ -241,17 +241,17 @@ TEST(DvrRender, ShadedBatchesMatchThePointByPointPath) {
     }
 }
 
-// The cubic filters' value batches (volume/value_batch.h: TricubicBatch) against the
-// point-by-point path: the same values stored as u32, which no kernel takes. Shaded, so the
+// The cubic filters' value batches (volume/value_batch.h: TricubicBatch) and nearest's (the
+// Sampler lane by lane) against the point-by-point path: the same values stored as u32, which no kernel takes. Shaded, so the
 // queue's SIMD gradients run on the cubic values' samples too. rgba within 1e-5, the AOV depth
 // exact (the same sample crosses the threshold).
-TEST(DvrRender, CubicValueBatchesMatchThePointByPointPath) {
+TEST(DvrRender, CubicAndNearestValueBatchesMatchThePointByPointPath) {
     struct Case {
         Reconstruction filter;
         bool prefilter;
     };
     for (const Case c : {Case{Reconstruction::tricubic_bspline, false}, Case{Reconstruction::tricubic_bspline, true},
-                         Case{Reconstruction::catmull_rom, false}}) {
+                         Case{Reconstruction::catmull_rom, false}, Case{Reconstruction::nearest, false}}) {
         const std::string what = std::string(name_of(c.filter)) + (c.prefilter ? " prefiltered" : "");
         auto render_as = [&](VoxelType type) {
             std::vector<Volume> vols;
