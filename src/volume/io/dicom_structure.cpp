@@ -196,6 +196,10 @@ public:
             pos = h.value + h.length;
         }
         if (syntax.empty()) fail(132, "TransferSyntaxUID (0002,0010) is missing from the meta group");
+        // A UID is digits and dots; GDCM asserts on some other values (a fuzzer's
+        // "1.NRR2.8D0004\ntype40" aborted inside FileMetaInformation::Read).
+        if (syntax.find_first_not_of("0123456789.") != std::string::npos)
+            fail(132, "TransferSyntaxUID (0002,0010) is not a UID (only digits and dots): \"" + syntax + "\"");
         if (syntax == "1.2.840.10008.1.2.2")
             fail(132, "the retired Explicit VR Big Endian transfer syntax is not supported (convert with gdcmconv --raw)");
         if (syntax == "1.2.840.10008.1.2.1.99")
