@@ -30,6 +30,7 @@ struct Args {
     std::string images;     // folder: save the last frame of each configuration as PNG
     std::string volume;     // a scan to bench after the phantoms (e.g. the cranium CT of ../shared)
     bool dvr_only = false;  // skip the ray-mode and stage tables
+    bool layout = false;    // the memory-layout table alone (see bench_layout)
     bool json = false;
 };
 
@@ -51,7 +52,8 @@ Args parse_args(int argc, char** argv) {
         else if (s == "--volume") a.volume = next();
         else if (s == "--dvr-only") a.dvr_only = true;
         else if (s == "--only") a.only = next();
-        else { std::fprintf(stderr, "usage: dvr [--size N] [--dims N] [--frames N] [--threads N] [--write-raw DIR] [--images DIR] [--volume SCAN] [--dvr-only] [--only u8|u16|ct] [--json]\n"); std::exit(2); }
+        else if (s == "--layout") a.layout = true;
+        else { std::fprintf(stderr, "usage: dvr [--size N] [--dims N] [--frames N] [--threads N] [--write-raw DIR] [--images DIR] [--volume SCAN] [--dvr-only] [--only u8|u16|ct] [--layout] [--json]\n"); std::exit(2); }
     }
     return a;
 }
@@ -219,6 +221,68 @@ bool bench_volume(const Args& a, const Volume& vol, const std::string& label) {
     return true;
 }
 
+
+// The cost of a sample as the volume outgrows the caches, apart from how much of the data a
+// scene skips or terminates early (which the phantom rows mix in: at 512^3 its rays stop after
+// fewer samples than at 128^3, so their per-ray work is smaller and samples/s says little about
+// memory). A volume of hashed noise where every voxel is translucent, no early termination,
+// orthographic rays along x, y, z and one oblique direction, one ray per 2x2 voxel columns at
+// every N: each ray takes 2N samples, all shaded, and only the size and the direction change.
+void bench_layout(const Args& a) {
+    if (!a.json)
+        std::printf("\nlayout: translucent noise, every sample shaded, orthographic, one ray per 2x2 voxels, step 0.5\n"
+                    "%-5s %-4s %-9s %10s %12s %12s %14s\n", "dims", "type", "rays", "s/frame", "Msamples/s", "ns/sample",
+                    "vs 128^3 rate");
+    for (VoxelType type : {VoxelType::u8, VoxelType::u16}) {
+        if (!a.only.empty() && a.only != voxel_type_name(type)) continue;
+        double base_rate[4] = {0, 0, 0, 0};
+        for (int n : {128, 256, 512}) {
+            Volume vol(GridGeometry{Vec3i(n), Vec3d(1.0), Vec3d(0.0)}, type);
+            const int hi = type == VoxelType::u8 ? 255 : 4000;
+            uint32_t h = 2463534242u;
+            for (uint64_t v = 0; v < vol.voxel_count(); ++v) {
+                h ^= h << 13, h ^= h >> 17, h ^= h << 5;  // xorshift32: any values in the upper half do
+                const uint32_t value = uint32_t(hi / 2) + h % uint32_t(hi / 2);
+                if (type == VoxelType::u8) vol.data<uint8_t>()[v] = uint8_t(value);
+                else vol.data<uint16_t>()[v] = uint16_t(value);
+            }
+            vol.update_range();
+            const char* dirs[] = {"x", "y", "z", "oblique"};
+            const Vec3d to_eye[] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, glm::normalize(Vec3d(0.5, 0.6, 0.62))};
+            for (int d = 0; d < 4; ++d) {
+                Args sized = a;
+                sized.size = n / 2;
+                SceneDesc desc = bench_scene(sized, vol);
+                desc.camera.projection = Projection::orthographic;
+                desc.camera.view_height = double(n) * (d == 3 ? 0.7 : 1.0);  // the oblique view: inside the data
+                desc.camera.position = desc.camera.look_at + to_eye[d] * double(2 * n);
+                desc.camera.up = d == 1 ? Vec3d(0, 0, 1) : Vec3d(0, 1, 0);
+                desc.volumes[0].opacity = LinearOpacity({{0.f, 0.002f, 0.f}, {float(hi), 0.002f, 0.f}});
+                desc.volumes[0].termination = 1.0f;
+                std::vector<Volume> vols;
+                vols.push_back(vol);
+                RenderScene scene = build_scene(desc, std::move(vols));
+                Film film(sized.size, sized.size, AovSet{});
+                RenderStats last;
+                Args timed = a;
+                timed.frames = std::max(1, std::min(a.frames, 3));
+                const double t = median_frame_seconds(scene, timed, film, last);
+                const double rate = double(last.counters.volume_samples) / t;
+                if (n == 128) base_rate[d] = rate;
+                const double threads = double(std::max(1, last.threads));
+                if (a.json)
+                    std::printf("{\"bench\":\"dvr_layout\",\"voxel_type\":\"%s\",\"dims\":%d,\"rays\":\"%s\",\"frame_s\":%.4f,"
+                                "\"samples_per_s\":%.0f,\"ns_per_sample_per_core\":%.2f,\"rate_vs_128\":%.3f}\n",
+                                voxel_type_name(type), n, dirs[d], t, rate, 1e9 * threads / rate, rate / base_rate[d]);
+                else
+                    std::printf("%-5d %-4s %-9s %10.4f %12.1f %12.2f %14.2f\n", n, voxel_type_name(type), dirs[d], t,
+                                rate * 1e-6, 1e9 * threads / rate, rate / base_rate[d]);
+                std::fflush(stdout);
+            }
+        }
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -229,6 +293,10 @@ int main(int argc, char** argv) {
     if (!a.json)
         std::printf("%-5s %-8s %10s %12s %12s %12s %10s %10s %10s\n", "type", "shading", "s/frame", "Msamples/s",
                     "Msamp/s/core", "Mrays/s", "samp/ray", "visible %", "peak MiB");
+    if (a.layout) {
+        bench_layout(a);
+        return 0;
+    }
     Volume modes_volume;
     for (VoxelType type : {VoxelType::u8, VoxelType::u16}) {
         PhantomSpec spec;
