@@ -20,6 +20,7 @@
 #include "voxray/scene/scene_palette.h"
 #include "voxray/shading/blinn_phong.h"
 #include "voxray/shading/blinn_phong_batch.h"
+#include "voxray/volume/cell_prefetch.h"
 #include "voxray/volume/gradient_batch.h"
 #include "voxray/volume/sampler.h"
 #include "voxray/volume/value_batch.h"
@@ -62,6 +63,8 @@ public:
         // SIMD batches reconstruct what the sampler would, values of the volume itself, with
         // whichever filter has a kernel (volume/value_batch.h).
         if (!m_opacity_probe) m_values = ValueBatch(obj.volume, obj.sampling, obj.sampling_data.get());
+        // Hints for the voxels themselves (the prefiltered B-spline reads its coefficients instead).
+        if (m_values.supported() && !obj.sampling.prefilter) m_prefetch = CellPrefetch(obj.volume);
         // Shaded batches take their gradients from SIMD too when a kernel computes the
         // estimator on the fly (volume/gradient_batch.h) and everything reads the volume's own values.
         if (m_values.supported() && obj.shading && !m_classifier_needs_gradient && !m_material_probe) {
@@ -124,6 +127,13 @@ public:
                     b.x[i] = part.o.x + b.t[i] * part.d.x;
                     b.y[i] = part.o.y + b.t[i] * part.d.y;
                     b.z[i] = part.o.z + b.t[i] * part.d.z;
+                }
+                if (m_prefetch.enabled()) {
+                    // The cells of the next batch if the ray goes on through occupied cells,
+                    // fetched while this one is classified and shaded. Every other sample: at
+                    // half a voxel apart, neighbours mostly share a cell.
+                    const float ahead = float(ValueBatch::kCapacity) * m_frame.dt;
+                    for (int i = 0; i < ValueBatch::kCapacity; i += 2) m_prefetch(part.at(b.t[i] + ahead));
                 }
                 m_values(b.x, b.y, b.z, b.n, b.f);
                 if (m_shaded_batches || m_unshaded_batches) {
@@ -456,6 +466,7 @@ private:
     OpacityTable m_table;  // empty: every sample asks the classifier
     Bounds3f m_occupied_box;  // rays are clipped to it
     std::vector<uint8_t> m_fine_full;  // FineCells::full
+    CellPrefetch m_prefetch;           // hints for volumes larger than the caches
     FineCells m_fine;      // the second level of empty-space skipping, when the scene built one
     ValueBatch m_values;  // unsupported: samples are reconstructed one by one
     GradientBatch m_gradients_batch;
