@@ -26,11 +26,11 @@ def us(v):
     return struct.pack("<H", v)
 
 
-def meta():
+def meta(transfer_syntax="1.2.840.10008.1.2.1"):
     body = (element(0x0002, 0x0001, b"OB", b"\0\1")
             + element(0x0002, 0x0002, b"UI", "1.2.840.10008.5.1.4.1.1.2")
             + element(0x0002, 0x0003, b"UI", "1.2.826.0.1.3680043.2.1125.77.1")
-            + element(0x0002, 0x0010, b"UI", "1.2.840.10008.1.2.1"))
+            + element(0x0002, 0x0010, b"UI", transfer_syntax))
     return b"\0" * 128 + b"DICM" + element(0x0002, 0x0000, b"UL", struct.pack("<I", len(body))) + body
 
 
@@ -110,6 +110,8 @@ def main():
     put("zero-slope.dcm", with_element(0x0028, 0x1053, b"DS", "0"), "RescaleSlope (0028,1053) must be one non-zero")
     put("frames-without-spacing.dcm", with_element(0x0028, 0x0008, b"IS", "2"), "SpacingBetweenSlices (0018,0088)")
     put("frames-absurd.dcm", with_element(0x0028, 0x0008, b"IS", "99999999"), "NumberOfFrames (0028,0008) must be")
+    # Found by fuzz_dicom: GDCM asserts inside FileMetaInformation::Read on this UID.
+    put("transfer-syntax-not-a-uid.dcm", meta(transfer_syntax="1.NRR2.8D0004\ntype40"), "is not a UID")
 
     with open(os.path.join(HERE, "EXPECTED.tsv"), "w") as f:
         f.write("# file<TAB>substring of the voxray::Error message (written by make_corpus.py)\n")
