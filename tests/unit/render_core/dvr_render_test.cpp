@@ -52,6 +52,46 @@ Film render_film(const RenderScene& scene, int threads = 0) {
     return film;
 }
 
+// The scene the batched-against-point-by-point tests render: the sphere of `type` voxels seen in
+// perspective through a translucent shell, with `adjust` applied to its volume.
+template <class Adjust>
+Film render_translucent_sphere(VoxelType type, Adjust&& adjust) {
+    std::vector<Volume> vols;
+    vols.push_back(test_fields::sphere_volume(48, 1.0, 15.0, 3.0, type));
+    SceneDesc d = sphere_scene();
+    d.volumes[0].opacity = LinearOpacity({{0.f, 0.f, 0.f}, {30.f, 0.f, 0.f}, {100.f, 0.3f, 0.f}});
+    adjust(d.volumes[0]);
+    d.camera.projection = Projection::perspective;
+    d.camera.position = Vec3d(30, -60, 40);
+    d.camera.up = Vec3d(0, 0, 1);
+    RenderScene scene = build_scene(d, std::move(vols));
+    return render_film(scene);
+}
+
+// How two films of the same scene differ, per pixel the largest |difference| over rgba.
+struct FilmDifference {
+    double worst = 0.0, sum = 0.0;  // over pixels of that per-pixel largest
+    double worst_normal = 0.0;      // the normal AOV's largest |difference|
+    size_t covered = 0;             // pixels of `a` with alpha > 0
+    size_t depth_differs = 0;       // pixels whose AOV depth is not the same
+    size_t off = 0;                 // pixels beyond `tolerance` or with another depth
+};
+
+FilmDifference compare_films(const Film& a, const Film& b, double tolerance = 1e-5) {
+    FilmDifference f;
+    for (size_t i = 0; i < a.rgba.size(); ++i) {
+        double d = 0.0;
+        for (int c = 0; c < 4; ++c) d = std::max(d, double(std::abs(a.rgba[i][c] - b.rgba[i][c])));
+        f.worst = std::max(f.worst, d);
+        f.sum += d;
+        for (int c = 0; c < 3; ++c) f.worst_normal = std::max(f.worst_normal, double(std::abs(a.normal[i][c] - b.normal[i][c])));
+        f.covered += a.rgba[i].a > 0.f;
+        f.depth_differs += a.depth[i] != b.depth[i];
+        f.off += d > tolerance || a.depth[i] != b.depth[i];
+    }
+    return f;
+}
+
 }  // namespace
 
 TEST(DvrRender, SphereSilhouetteRadiusWithinHalfAPixel) {
@@ -169,82 +209,54 @@ TEST(DvrRender, CameraInsideTheVolumeStillComposites) {
     EXPECT_NEAR(a, 1.0 - std::pow(0.9, 7.5), 0.02);
 }
 
-// Shaded batches take their gradients from the SIMD kernels (volume/gradient_batch.h: central,
-// Sobel and intermediate differences); with the gradient cache the same blended voxel gradients
-// come point by point from the precomputed ones. Both are the same sum in another order, so the
-// images agree to float rounding: max |difference| 1e-5 in every channel, the AOV depth exactly
-// (the same sample crosses the threshold) and the normals to 1e-5.
 // Unshaded batches (queued visible samples, SIMD materials) against the point-by-point path:
 // the same values stored as u32, which the SIMD kernels do not take. rgba within 1e-5, the AOV
 // depth exact.
 TEST(DvrRender, UnshadedBatchesMatchThePointByPointPath) {
     auto render_as = [&](VoxelType type) {
-        std::vector<Volume> vols;
-        vols.push_back(test_fields::sphere_volume(48, 1.0, 15.0, 3.0, type));
-        SceneDesc d = sphere_scene();
-        d.volumes[0].shading = false;
-        d.volumes[0].opacity = LinearOpacity({{0.f, 0.f, 0.f}, {30.f, 0.f, 0.f}, {100.f, 0.3f, 0.f}});
-        MaterialPoint dark, bright;
-        dark.material.color = Vec3f(0.2f, 0.3f, 0.9f);
-        bright.value = 100.f;
-        bright.material.color = Vec3f(1.f, 0.8f, 0.1f);
-        bright.p = 0.3f;
-        d.volumes[0].material = LinearMaterial({dark, bright});
-        d.camera.projection = Projection::perspective;
-        d.camera.position = Vec3d(30, -60, 40);
-        d.camera.up = Vec3d(0, 0, 1);
-        RenderScene scene = build_scene(d, std::move(vols));
-        return render_film(scene);
+        return render_translucent_sphere(type, [](VolumeDesc& v) {
+            v.shading = false;
+            MaterialPoint dark, bright;
+            dark.material.color = Vec3f(0.2f, 0.3f, 0.9f);
+            bright.value = 100.f;
+            bright.material.color = Vec3f(1.f, 0.8f, 0.1f);
+            bright.p = 0.3f;
+            v.material = LinearMaterial({dark, bright});
+        });
     };
-    const Film batched = render_as(VoxelType::u8), pointwise = render_as(VoxelType::u32);
-    double worst = 0.0;
-    size_t covered = 0;
-    for (size_t i = 0; i < batched.rgba.size(); ++i) {
-        for (int c = 0; c < 4; ++c) worst = std::max(worst, double(std::abs(batched.rgba[i][c] - pointwise.rgba[i][c])));
-        covered += batched.rgba[i].a > 0.f;
-        ASSERT_EQ(batched.depth[i], pointwise.depth[i]) << "pixel " << i;
-    }
-    EXPECT_GT(covered, 2000u) << "the sphere covers the image's centre";
-    EXPECT_LE(worst, 1e-5) << "max |rgba difference|";
+    const FilmDifference f = compare_films(render_as(VoxelType::u8), render_as(VoxelType::u32));
+    EXPECT_GT(f.covered, 2000u) << "the sphere covers the image's centre";
+    EXPECT_EQ(f.depth_differs, 0u) << "pixels with another AOV depth";
+    EXPECT_LE(f.worst, 1e-5) << "max |rgba difference|";
 }
 
+// Shaded batches take their gradients from the SIMD kernels (volume/gradient_batch.h: central,
+// Sobel and intermediate differences); with the gradient cache the same blended voxel gradients
+// come point by point from the precomputed ones. Both are the same sum in another order, so the
+// images agree to float rounding: max |difference| 1e-5 in every channel, the AOV depth exactly
+// (the same sample crosses the threshold) and the normals to 1e-5.
 TEST(DvrRender, ShadedBatchesMatchThePointByPointPath) {
     for (GradientEstimator estimator : {GradientEstimator::central, GradientEstimator::sobel, GradientEstimator::intermediate})
     for (VoxelType type : {VoxelType::u8, VoxelType::u16}) {
         const std::string what = std::string(voxel_type_name(type)) + ", estimator " + std::to_string(int(estimator));
         auto render_with = [&](bool cache) {
-            std::vector<Volume> vols;
-            vols.push_back(test_fields::sphere_volume(48, 1.0, 15.0, 3.0, type));
-            SceneDesc d = sphere_scene();
-            d.volumes[0].opacity = LinearOpacity({{0.f, 0.f, 0.f}, {30.f, 0.f, 0.f}, {100.f, 0.3f, 0.f}});
-            d.volumes[0].sampling.gradient_cache = cache;
-            d.volumes[0].sampling.gradient = estimator;
-            d.camera.projection = Projection::perspective;
-            d.camera.position = Vec3d(30, -60, 40);
-            d.camera.up = Vec3d(0, 0, 1);
-            RenderScene scene = build_scene(d, std::move(vols));
-            return render_film(scene);
+            return render_translucent_sphere(type, [&](VolumeDesc& v) {
+                v.sampling.gradient_cache = cache;
+                v.sampling.gradient = estimator;
+            });
         };
-        const Film batched = render_with(false), cached = render_with(true);
-        double worst = 0.0, worst_normal = 0.0;
-        size_t covered = 0;
-        for (size_t i = 0; i < batched.rgba.size(); ++i) {
-            for (int c = 0; c < 4; ++c) worst = std::max(worst, double(std::abs(batched.rgba[i][c] - cached.rgba[i][c])));
-            covered += batched.rgba[i].a > 0.f;
-            ASSERT_EQ(batched.depth[i], cached.depth[i]) << what << ", pixel " << i;
-            for (int c = 0; c < 3; ++c)
-                worst_normal = std::max(worst_normal, double(std::abs(batched.normal[i][c] - cached.normal[i][c])));
-        }
-        EXPECT_GT(covered, 2000u) << "the sphere covers the image's centre";
-        EXPECT_LE(worst, 1e-5) << what << ": max |rgba difference|";
-        EXPECT_LE(worst_normal, 1e-5) << what << ": max |normal difference|";
+        const FilmDifference f = compare_films(render_with(false), render_with(true));
+        EXPECT_GT(f.covered, 2000u) << "the sphere covers the image's centre";
+        EXPECT_EQ(f.depth_differs, 0u) << what << ": pixels with another AOV depth";
+        EXPECT_LE(f.worst, 1e-5) << what << ": max |rgba difference|";
+        EXPECT_LE(f.worst_normal, 1e-5) << what << ": max |normal difference|";
     }
 }
 
 // The cubic filters' value batches (volume/value_batch.h: TricubicBatch) and nearest's (the
-// Sampler lane by lane) against the point-by-point path: the same values stored as u32, which no kernel takes. Shaded, so the
-// queue's SIMD gradients run on the cubic values' samples too. rgba within 1e-5, the AOV depth
-// exact (the same sample crosses the threshold).
+// Sampler lane by lane) against the point-by-point path: the same values stored as u32, which
+// no kernel takes. Shaded, so the queue's SIMD gradients run on the cubic values' samples too.
+// rgba within 1e-5, the AOV depth exact (the same sample crosses the threshold).
 TEST(DvrRender, CubicAndNearestValueBatchesMatchThePointByPointPath) {
     struct Case {
         Reconstruction filter;
@@ -254,19 +266,12 @@ TEST(DvrRender, CubicAndNearestValueBatchesMatchThePointByPointPath) {
                          Case{Reconstruction::catmull_rom, false}, Case{Reconstruction::nearest, false}}) {
         const std::string what = std::string(name_of(c.filter)) + (c.prefilter ? " prefiltered" : "");
         auto render_as = [&](VoxelType type) {
-            std::vector<Volume> vols;
-            vols.push_back(test_fields::sphere_volume(48, 1.0, 15.0, 3.0, type));
-            SceneDesc d = sphere_scene();
-            d.volumes[0].opacity = LinearOpacity({{0.f, 0.f, 0.f}, {30.f, 0.f, 0.f}, {100.f, 0.3f, 0.f}});
-            d.volumes[0].sampling.reconstruction = c.filter;
-            d.volumes[0].sampling.prefilter = c.prefilter;
-            d.camera.projection = Projection::perspective;
-            d.camera.position = Vec3d(30, -60, 40);
-            d.camera.up = Vec3d(0, 0, 1);
-            RenderScene scene = build_scene(d, std::move(vols));
-            return render_film(scene);
+            return render_translucent_sphere(type, [&](VolumeDesc& v) {
+                v.sampling.reconstruction = c.filter;
+                v.sampling.prefilter = c.prefilter;
+            });
         };
-        const Film batched = render_as(VoxelType::u8), pointwise = render_as(VoxelType::u32);
+        const FilmDifference f = compare_films(render_as(VoxelType::u8), render_as(VoxelType::u32));
         // Natively (FMA contraction on both sides) the kernel's values are the Sampler's bit for
         // bit, so every pixel agrees within 1e-5 and every depth exactly. A build without FMA
         // contraction (portable, the sanitizer build) rounds the Sampler's cubic sums
@@ -275,18 +280,9 @@ TEST(DvrRender, CubicAndNearestValueBatchesMatchThePointByPointPath) {
         // the table) or an opacity across the termination or AOV threshold (one sample's share,
         // a depth step): 11-25 % of the pixels beyond 1e-5 there, the worst 0.07. There only the
         // mean difference is held tight.
-        double worst = 0.0, sum = 0.0;
-        size_t covered = 0, off = 0;
-        for (size_t i = 0; i < batched.rgba.size(); ++i) {
-            double d = 0.0;
-            for (int ch = 0; ch < 4; ++ch) d = std::max(d, double(std::abs(batched.rgba[i][ch] - pointwise.rgba[i][ch])));
-            worst = std::max(worst, d);
-            sum += d;
-            covered += batched.rgba[i].a > 0.f;
-            off += d > 1e-5 || batched.depth[i] != pointwise.depth[i];
-        }
-        EXPECT_GT(covered, 2000u) << what << ": the sphere covers the image's centre";
-        const double mean = sum / double(std::max<size_t>(covered, 1));
+        EXPECT_GT(f.covered, 2000u) << what << ": the sphere covers the image's centre";
+        const size_t covered = f.covered, off = f.off;
+        const double worst = f.worst, mean = f.sum / double(std::max<size_t>(covered, 1));
 #ifdef __FMA__
         EXPECT_LE(worst, 1e-5) << what << ": max |rgba difference|";
         EXPECT_EQ(off, 0u) << what << ": " << off << " of " << covered << " pixels beyond 1e-5 or with another depth";

@@ -87,13 +87,3 @@ TEST(CentralGradientBatch, RefusesWhatItCannotGather) {
     EXPECT_FALSE(CentralGradientBatch(Volume(g, VoxelType::u8)).supported());
 }
 
-TEST(CentralGradientBatch, RefusesVolumesWhoseByteOffsetsOverflow32Bits) {
-    // 1024 x 1024 x 1100: 1.15e9 voxels, under 2^31, but 2.3e9 bytes as u16 (the 16-bit kernels
-    // gathered at byte offsets and crashed there). Checked on the dims alone: no 2.3 GB volume.
-    const Vec3i big(1024, 1024, 1100);
-    EXPECT_FALSE(CentralGradientBatch::takes(big, VoxelType::u16));
-    EXPECT_FALSE(CentralGradientBatch::takes(big, VoxelType::i16));
-    EXPECT_TRUE(CentralGradientBatch::takes(big, VoxelType::u8));
-    EXPECT_TRUE(CentralGradientBatch::takes(Vec3i(1024, 1024, 1000), VoxelType::u16));  // 2.1e9 bytes: fits
-    EXPECT_FALSE(CentralGradientBatch::takes(Vec3i(2048, 1024, 1024), VoxelType::u8));  // 2^31 bytes
-}

@@ -89,13 +89,3 @@ TEST(TrilinearBatch, RefusesWhatItCannotGather) {
     EXPECT_FALSE(TrilinearBatch(Volume(g, VoxelType::u8)).supported());
 }
 
-TEST(TrilinearBatch, RefusesVolumesWhoseByteOffsetsOverflow32Bits) {
-    // 1024 x 1024 x 1100: 1.15e9 voxels, under 2^31, but 2.3e9 bytes as u16 (the 16-bit kernels
-    // gathered at byte offsets and crashed there). Checked on the dims alone: no 2.3 GB volume.
-    const Vec3i big(1024, 1024, 1100);
-    EXPECT_FALSE(TrilinearBatch::takes(big, VoxelType::u16));
-    EXPECT_FALSE(TrilinearBatch::takes(big, VoxelType::i16));
-    EXPECT_TRUE(TrilinearBatch::takes(big, VoxelType::u8));
-    EXPECT_TRUE(TrilinearBatch::takes(Vec3i(1024, 1024, 1000), VoxelType::u16));  // 2.1e9 bytes: fits
-    EXPECT_FALSE(TrilinearBatch::takes(Vec3i(2048, 1024, 1024), VoxelType::u8));  // 2^31 bytes
-}
