@@ -68,24 +68,13 @@ HWY_INLINE void GradientT(const std::byte* data, int nx, int ny, int nz, const f
     const hn::CappedTag<float, CentralGradientBatch::kCapacity> df;
     const hn::RebindToSigned<decltype(df)> di;
     using VF = decltype(hn::Zero(df));
-    using VI = decltype(hn::Zero(di));
     const int lanes = int(hn::Lanes(df));
     const auto sy = hn::Set(di, nx), sz = hn::Set(di, nx * ny), one = hn::Set(di, 1);
     for (int s = 0; s < n; s += lanes) {
-        VI i, j, k;
         VF fx, fy, fz;
-        Axis(df, hn::LoadU(df, x + s), nx, i, fx);
-        Axis(df, hn::LoadU(df, y + s), ny, j, fy);
-        Axis(df, hn::LoadU(df, z + s), nz, k, fz);
         // Away from the faces (Sampler::central_blended's test); face cells read a safe cell.
-        const VI zero = hn::Zero(di), two = hn::Set(di, 2);
-        const auto inside = hn::And(hn::And(hn::And(i > zero, i + two < hn::Set(di, nx)), hn::And(j > zero, j + two < hn::Set(di, ny))),
-                                    hn::And(k > zero, k + two < hn::Set(di, nz)));
-        hn::StoreU(hn::IfThenElseZero(inside, one), di, interior + s);
-        i = hn::IfThenElse(inside, i, one);
-        j = hn::IfThenElse(inside, j, one);
-        k = hn::IfThenElse(inside, k, one);
-        const auto first = k * sz + j * sy + i - one;  // voxel x-1 of the cell's row (y, z)
+        // `first` is voxel x-1 of the cell's row (y, z).
+        const auto first = Place(df, x + s, y + s, z + s, nx, ny, nz, 1, fx, fy, fz, interior + s) - one;
         // r[dy + 1][dz + 1][0..3]: the row at (y + dy, z + dz), dy, dz in -1 .. 2, where used.
         VF r[4][4][4];
         auto row = [&](int dy, int dz) {

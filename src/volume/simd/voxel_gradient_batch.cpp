@@ -118,26 +118,6 @@ HWY_INLINE VF Over52(DF df, VF s) {
 #endif
 }
 
-// The point batch's cells, fractions and `interior` flags: cell c along an axis of n voxels is
-// interior when lo <= c and c + 2 < n; other lanes read the safe cell (lo, lo, lo).
-template <class DF, class VI = hn::Vec<hn::RebindToSigned<DF>>, class VF = hn::Vec<DF>>
-HWY_INLINE VI Place(DF df, const float* x, const float* y, const float* z, int nx, int ny, int nz, int lo, VF& fx,
-                    VF& fy, VF& fz, int32_t* interior) {
-    const hn::RebindToSigned<DF> di;
-    VI i, j, k;
-    Axis(df, hn::LoadU(df, x), nx, i, fx);
-    Axis(df, hn::LoadU(df, y), ny, j, fy);
-    Axis(df, hn::LoadU(df, z), nz, k, fz);
-    const VI low = hn::Set(di, lo), below = hn::Set(di, lo - 1), two = hn::Set(di, 2);  // no >= on integer lanes
-    const auto inside = hn::And(hn::And(hn::And(i > below, i + two < hn::Set(di, nx)), hn::And(j > below, j + two < hn::Set(di, ny))),
-                                hn::And(k > below, k + two < hn::Set(di, nz)));
-    hn::StoreU(hn::IfThenElseZero(inside, hn::Set(di, 1)), di, interior);
-    i = hn::IfThenElse(inside, i, low);
-    j = hn::IfThenElse(inside, j, low);
-    k = hn::IfThenElse(inside, k, low);
-    return k * hn::Set(di, nx * ny) + j * hn::Set(di, nx) + i;  // the cell's voxel
-}
-
 // Sampler::sobel_gradient at the cell's 8 corners, blended. v[z][y][x] is voxel (i-1+x, j-1+y,
 // k-1+z) of cell (i, j, k); corner (cx, cy, cz) is v[cz+1][cy+1][cx+1]. Each sum runs over the
 // Sampler's loop (a outer, b inner) with its weights, so f32 sums round as the Sampler's do when
