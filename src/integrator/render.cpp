@@ -95,7 +95,6 @@ RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, F
     const int tiles_x = (film.width() + ts - 1) / ts, tiles_y = (film.height() + ts - 1) / ts;
     RenderStats stats;
     stats.tiles_total = tiles_x * tiles_y;
-    std::atomic<int> tiles_done{0};
     tbb::enumerable_thread_specific<SampleCounters> counters;
     const double inv_spp = 1.0 / double(samples.end - samples.begin);
     // The denoiser's features are averaged over the samples like colour (anti-aliased, as
@@ -159,55 +158,53 @@ RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, F
         }
     };
 
+    // The pass's work items, rectangles of the film each rendered by one task. The ray caster's
+    // are its tiles. A path tracer's pass takes its 4x4 blocks (in an adaptive pass those with an
+    // active pixel) one by one, so that a pass's end waits for one block rather than one tile (a
+    // pass lasts tens of ms) and the last pixels an adaptive render has left (often a few tiles'
+    // worth) still spread over the threads. Blocks are laid out from each tile's corner either way.
+    struct Rect { int x0, y0, x1, y1; };
+    std::vector<Rect> items;
+    for (int tile = 0; tile < stats.tiles_total; ++tile) {
+        const int x0 = (tile % tiles_x) * ts, y0 = (tile / tiles_x) * ts;
+        const int x1 = std::min(x0 + ts, film.width()), y1 = std::min(y0 + ts, film.height());
+        if (!progressive) {
+            items.push_back({x0, y0, x1, y1});
+            continue;
+        }
+        for (int by = y0; by < y1; by += 4)
+            for (int bx = x0; bx < x1; bx += 4) {
+                const int bx1 = std::min(bx + 4, x1), by1 = std::min(by + 4, y1);
+                bool any = false;
+                for (int y = by; y < by1 && !any; ++y)
+                    for (int x = bx; x < bx1 && !any; ++x) any = !pixels || (*pixels->active)[film.pixel_index(x, y)] != 0;
+                if (any) items.push_back({bx, by, bx1, by1});
+            }
+    }
+    std::atomic<size_t> items_done{0};
     tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
     stats.threads = arena.max_concurrency();
-    if (progressive) {
-        // A path tracer's pass: its blocks (in an adaptive pass those with an active pixel),
-        // each a task of its own, so that a pass's end waits for one block rather than one tile
-        // (a pass lasts tens of ms) and the last pixels an adaptive render has left (often a
-        // few tiles' worth) still spread over the threads.
-        struct Block { int bx, by, x1, y1; };
-        std::vector<Block> blocks;
-        for (int tile = 0; tile < stats.tiles_total; ++tile) {
-            const int x0 = (tile % tiles_x) * ts, y0 = (tile / tiles_x) * ts;
-            const int x1 = std::min(x0 + ts, film.width()), y1 = std::min(y0 + ts, film.height());
-            for (int by = y0; by < y1; by += 4)
-                for (int bx = x0; bx < x1; bx += 4) {
-                    bool any = false;
-                    for (int y = by; y < std::min(by + 4, y1) && !any; ++y)
-                        for (int x = bx; x < std::min(bx + 4, x1) && !any; ++x)
-                            any = !pixels || (*pixels->active)[film.pixel_index(x, y)] != 0;
-                    if (any) blocks.push_back({bx, by, x1, y1});
-                }
-        }
-        std::atomic<size_t> blocks_done{0};
+    // Items [first, last) on this process's threads; a cancel stops taking new ones.
+    auto render_items = [&](size_t first, size_t last) {
         arena.execute([&] {
-            tbb::parallel_for(size_t(0), blocks.size(), [&](size_t k) {
+            tbb::parallel_for(first, last, [&](size_t k) {
                 if (options.cancel && options.cancel->load(std::memory_order_relaxed)) return;
-                render_block(blocks[k].bx, blocks[k].by, blocks[k].x1, blocks[k].y1, counters.local());
-                blocks_done.fetch_add(1, std::memory_order_relaxed);
-            });
-        });
-        const size_t done = blocks_done.load();
-        tiles_done = done == blocks.size() ? stats.tiles_total : int(double(done) / double(blocks.size()) * stats.tiles_total);
-        progress.advance(uint64_t(tiles_done.load()));
-    } else {
-        arena.execute([&] {
-            tbb::parallel_for(tbb::blocked_range<int>(0, stats.tiles_total, 1), [&](const tbb::blocked_range<int>& r) {
+                const Rect& r = items[k];
                 SampleCounters& local = counters.local();
-                for (int tile = r.begin(); tile != r.end(); ++tile) {
-                    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) return;
-                    const int x0 = (tile % tiles_x) * ts, y0 = (tile / tiles_x) * ts;
-                    const int x1 = std::min(x0 + ts, film.width()), y1 = std::min(y0 + ts, film.height());
-                    for (int by = y0; by < y1; by += 4)
-                        for (int bx = x0; bx < x1; bx += 4) render_block(bx, by, x1, y1, local);
-                    tiles_done.fetch_add(1, std::memory_order_relaxed);
-                    progress.advance();
-                }
+                for (int by = r.y0; by < r.y1; by += 4)
+                    for (int bx = r.x0; bx < r.x1; bx += 4) render_block(bx, by, r.x1, r.y1, local);
+                items_done.fetch_add(1, std::memory_order_relaxed);
+                if (!progressive) progress.advance();
             });
         });
-    }
-    stats.tiles_done = tiles_done.load();
+    };
+    render_items(0, items.size());
+    const size_t done = items_done.load();
+    // Progress and the stats count tiles; a pass of blocks counts the share of its blocks done.
+    stats.tiles_done = !progressive ? int(done)
+                       : done == items.size() ? stats.tiles_total
+                                              : int(double(done) / double(items.size()) * stats.tiles_total);
+    if (progressive) progress.advance(uint64_t(stats.tiles_done));
     stats.cancelled = stats.tiles_done < stats.tiles_total;
     for (const SampleCounters& c : counters) stats.counters.add(c);
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
