@@ -15,6 +15,7 @@ option(VOXRAY_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(VOXRAY_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(VOXRAY_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 option(VOXRAY_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
+option(VOXRAY_MPI "Share renders over the ranks of an MPI job (mpirun; docs/distributed.md); used when an MPI is found" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -54,6 +55,19 @@ target_link_libraries(voxray_lib PUBLIC voxray_flags glm::glm TBB::tbb ZLIB::ZLI
                       tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
                       embree tinyobjloader::tinyobjloader hwy::hwy voxray_lib3mf voxray_gdcm voxray_openvdb)
 add_subdirectory(src)
+# MPI through its C API (Open MPI: libopenmpi-dev). Without it voxray is the same program, one
+# process per run (src/distributed/ranks.cpp has both).
+set(VOXRAY_HAVE_MPI OFF)
+if(VOXRAY_MPI)
+  find_package(MPI COMPONENTS C)
+  if(MPI_C_FOUND)
+    set(VOXRAY_HAVE_MPI ON)
+    target_link_libraries(voxray_lib PRIVATE MPI::MPI_C)
+    target_compile_definitions(voxray_lib PRIVATE VOXRAY_HAVE_MPI=1)
+  else()
+    message(STATUS "voxray: no MPI found (Debian: libopenmpi-dev); building without distributed renders")
+  endif()
+endif()
 
 add_executable(voxray src/app/main.cpp)
 target_link_libraries(voxray PRIVATE voxray_lib voxray_app CLI11::CLI11)

@@ -10,6 +10,7 @@ packages=(
   nlohmann-json3-dev zlib1g-dev libnifti2-dev lib3mf-dev libgdcm-dev libgdcm-tools
   libopenvdb-dev libboost-dev python3-openvdb
   libgtest-dev libgmock-dev libbenchmark-dev
+  libopenmpi-dev openmpi-bin
   clang
   chromium
 )

@@ -1,5 +1,5 @@
 # One folder per pipeline stage; each adds its sources to libvoxray.
-foreach(module core colour volume classify shading camera film mesh csg surface voxelize integrator post scene analysis report mill)
+foreach(module core colour volume classify shading camera film mesh csg surface voxelize integrator post scene analysis report mill distributed)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

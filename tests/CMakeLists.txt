@@ -21,6 +21,11 @@ add_test(NAME dicom_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/dicom_cli_t
 add_test(NAME vdb_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/vdb_cli_test.sh $<TARGET_FILE:voxray> ${PROJECT_SOURCE_DIR})
 add_test(NAME resume_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume_cli_test.sh $<TARGET_FILE:voxray> ${PROJECT_SOURCE_DIR})
 set_tests_properties(compare_cli mill_cli porosity_cli thickness_cli dicom_cli vdb_cli resume_cli PROPERTIES TIMEOUT 300)
+# Distributed renders under mpirun (a build with MPI only).
+if(VOXRAY_HAVE_MPI)
+  add_test(NAME mpi_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_cli_test.sh $<TARGET_FILE:voxray> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(mpi_cli PROPERTIES TIMEOUT 600 ENVIRONMENT "${VOXRAY_TEST_ENV}")
+endif()
 
 # The HTML report in a real browser (headless Chromium): every image decodes, no script or
 # console errors, and a screenshot is left in the build dir. The broken variants must fail.

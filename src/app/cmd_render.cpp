@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <unistd.h>
 #include <filesystem>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include "voxray/core/seconds_since.h"
 #include "voxray/integrator/progressive.h"
 #include "voxray/integrator/render.h"
+#include "voxray/distributed/ranks.h"
 #include "voxray/integrator/resume_file.h"
 #include "voxray/scene/scene_fingerprint.h"
 #include "voxray/post/apply_post.h"
@@ -36,6 +38,13 @@ std::atomic<bool> g_cancel{false};
 extern "C" void on_sigint(int) {
     g_cancel.store(true);
     std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
+}
+
+// SIGTERM stops a render as Ctrl-C does: it is how mpirun stops the job when a rank dies or its
+// own Ctrl-C comes, about a second before it kills what is left (docs/distributed.md).
+extern "C" void on_sigterm(int) {
+    g_cancel.store(true);
+    std::signal(SIGTERM, SIG_DFL);
 }
 
 struct RenderArgs {
@@ -115,9 +124,33 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
     // the finished tiles are saved under a .partial name.
     g_cancel = false;
     std::signal(SIGINT, on_sigint);
+    std::signal(SIGTERM, on_sigterm);
+    // Under mpirun every rank runs this command; rank 0 alone writes files and talks.
+    const Ranks& ranks = Ranks::world();
     const auto t_parse = std::chrono::steady_clock::now();
     VolumeReadOptions read_options;
     read_options.memory_cap_bytes = uint64_t(args.max_memory_gib * double(1ull << 30));
+    // Every rank reads the volumes itself: the k ranks on one machine get a k-th of its memory
+    // each, so a scene too large for them is refused before anything is allocated.
+    std::string memory_share;
+    if (ranks.distributed() && ranks.local_size() > 1) {
+        const uint64_t machine = uint64_t(sysconf(_SC_PHYS_PAGES)) * uint64_t(sysconf(_SC_PAGE_SIZE));
+        const uint64_t share = machine / uint64_t(ranks.local_size());
+        if (share < read_options.memory_cap_bytes) {
+            read_options.memory_cap_bytes = share;
+            memory_share = " (the cap of each of the " + std::to_string(ranks.local_size()) +
+                           " ranks on this machine: its memory shared between them; start fewer ranks per machine)";
+        }
+    }
+    // A refusal by the memory cap says when the cap is this machine's share.
+    auto with_memory_share = [&](auto&& make) {
+        try {
+            return make();
+        } catch (const Error& e) {
+            if (memory_share.empty() || std::string(e.what()).find("memory cap") == std::string::npos) throw;
+            throw Error(e.what() + memory_share);
+        }
+    };
     apply_dicom_options(args.dicom, read_options, global.quiet || global.json);
     read_options.grid = args.grid;
     const InputKind kind = args.scene.empty() ? InputKind::scene : input_kind(args.scene);
@@ -128,7 +161,7 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
     std::vector<Volume> volumes;
     std::string auto_text;
     if (kind == InputKind::volume) {
-        volumes.push_back(read_volume(args.scene, read_options));
+        volumes.push_back(with_memory_share([&] { return read_volume(args.scene, read_options); }));
         auto_text = auto_volume_scene(args.scene, volumes.back(), "", integrator);
     } else if (kind == InputKind::mesh) {
         auto_text = auto_mesh_scene(args.scene, "", integrator);
@@ -136,7 +169,7 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
     SceneDesc desc = kind != InputKind::scene ? parse_scene(auto_text, "<automatic scene for " + args.scene + ">", overrides)
                      : args.scene.empty()     ? parse_scene(default_scene_text(), "<default scene>", overrides)
                                               : load_scene_file(args.scene, overrides);
-    if (!args.save_scene.empty()) {
+    if (!args.save_scene.empty() && ranks.root()) {
         const std::string dir = std::filesystem::path(args.save_scene).parent_path().string();
         if (!dir.empty()) std::filesystem::create_directories(dir);
         write_text_atomically(args.save_scene, kind == InputKind::volume
@@ -144,16 +177,18 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
                                                    : auto_mesh_scene(args.scene, dir, integrator));
     }
     const double parse_s = since(t_parse);
-    RenderScene scene = volumes.empty() ? build_scene(desc, read_options) : build_scene(desc, std::move(volumes), nullptr, read_options);
+    RenderScene scene = with_memory_share([&] {
+        return volumes.empty() ? build_scene(desc, read_options) : build_scene(desc, std::move(volumes), nullptr, read_options);
+    });
     // What the scene could only partly build (a broken mesh, an open CSG operand) is said even
     // with --quiet: the picture is not what the scene asked for.
-    if (!global.json)
+    if (!global.json && ranks.root())
         for (const std::string& w : scene.warnings) std::fprintf(stderr, "voxray: warning: %s\n", w.c_str());
     if (g_cancel) {
         std::fprintf(stderr, "voxray: interrupted before rendering; nothing written\n");
         return 130;
     }
-    if (!args.save_volume.empty()) save_classified_volume(scene, args.save_volume);
+    if (!args.save_volume.empty() && ranks.root()) save_classified_volume(scene, args.save_volume);
 
     const bool exr = is_exr(args.output);
     const bool path = desc.render.mode == RayMode::path;
@@ -178,7 +213,7 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
     if (progressive) fingerprint = scene_fingerprint(scene);
     if (!args.resume.empty()) {
         state = read_resume_state(args.resume, fingerprint, film.width(), film.height(), film.aov_words(), aovs.albedo);
-        if (!global.quiet && !global.json)
+        if (!global.quiet && !global.json && ranks.root())
             std::fprintf(stderr, "voxray: continuing %s: %d spp in %d passes, %.1fs so far\n", args.resume.c_str(), state.spp,
                          state.passes, state.seconds);
     }
@@ -187,8 +222,9 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
 
     RenderOptions ropts;
     ropts.threads = args.threads;
-    ropts.quiet = global.quiet || global.json;
+    ropts.quiet = global.quiet || global.json || !ranks.root();
     ropts.cancel = &g_cancel;
+    ropts.ranks = &ranks;
     ropts.budget.seconds = args.time_budget;
     ropts.budget.noise = args.noise_target;
     ropts.budget.adaptive = args.adaptive;
@@ -200,7 +236,7 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
     oopts.exr_half = !path;
     oopts.display = args.display;
     oopts.view = args.view;
-    if (args.checkpoint_seconds > 0) {
+    if (args.checkpoint_seconds > 0 && ranks.root()) {
         ropts.checkpoint_seconds = args.checkpoint_seconds;
         ropts.checkpoint = [&](const ProgressiveState& st) {
             Film copy(film.width(), film.height(), film.aovs());
@@ -215,11 +251,21 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
         throw Error("--time and --noise budget the path tracer's passes (render.mode = \"path\", or --mode path); this scene is ray cast");
     const RenderStats rs = render(scene, film, ropts);
     std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    if (!ranks.root()) return rs.cancelled ? 130 : 0;  // the film is rank 0's to write
     // [[post]] is part of the image the scene describes: every output (EXR colour too) gets it;
     // the AOVs are data and stay as rendered.
     apply_post(desc.post, film);
 
     const std::string out = rs.cancelled ? partial_path(args.output) : args.output;
+    // Said before the file is written: mpirun kills what is left of the job about a second
+    // after stopping it (docs/distributed.md).
+    if (rs.cancelled && ranks.distributed()) {
+        std::string who;
+        for (const int r : rs.unfinished_ranks) who += (who.empty() ? "" : ", ") + std::to_string(r);
+        std::fprintf(stderr, "voxray: the MPI job of %d ranks was stopped (mpirun's Ctrl-C, or a rank that ended)%s; saving what rank 0 has\n",
+                     ranks.size(), who.empty() ? "" : ("; rank " + who + " had tiles out that never came back").c_str());
+    }
     const auto t_write = std::chrono::steady_clock::now();
     // Interrupted before its first pass ended, a path render has nothing to continue: its
     // finished tiles are saved as an image alone (a state of no samples would not resume).
@@ -336,6 +382,8 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
                              f.dims.x, f.dims.y, f.dims.z, double(f.bytes) / (1 << 20), f.state.c_str(), f.seconds);
         }
     }
+    // The other ranks may wait for messages rank 0 will not send: end the job.
+    if (rs.cancelled) Ranks::abort_job(130);
     return rs.cancelled ? 130 : 0;
 }
 

@@ -7,9 +7,27 @@
 
 #include "voxray/app/commands.h"
 #include "voxray/core/error.h"
+#include "voxray/distributed/ranks.h"
+
+namespace {
+
+// An error ends the whole MPI job: the other ranks may be waiting for this one.
+int fail(const char* what) {
+    const voxray::Ranks& ranks = voxray::Ranks::world();
+    if (ranks.distributed()) {
+        std::fprintf(stderr, "voxray: error (%s): %s\n", ranks.label().c_str(), what);
+        voxray::Ranks::abort_job(1);
+    }
+    std::fprintf(stderr, "voxray: error: %s\n", what);
+    return 1;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     using namespace voxray::app;
+    // Under mpirun, this process is one rank of the job (distributed/ranks.h).
+    voxray::Ranks::start(argc, argv);
     CLI::App app{"voxray " VOXRAY_VERSION
                  " - a CPU ray tracer for voxel data with surfaces, that measures what it shows"};
     app.set_version_flag("--version", "voxray " VOXRAY_VERSION);
@@ -32,17 +50,19 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e);
+        const int rc = app.exit(e);
+        voxray::Ranks::stop();  // every rank parses the same line: all end here
+        return rc;
     }
     try {
         for (const Command& c : commands)
-            if (c.sub->parsed()) return c.run();
-    } catch (const voxray::Error& e) {
-        std::fprintf(stderr, "voxray: error: %s\n", e.what());
-        return 1;
+            if (c.sub->parsed()) {
+                const int rc = c.run();
+                voxray::Ranks::stop();
+                return rc;
+            }
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "voxray: error: %s\n", e.what());
-        return 1;
+        return fail(e.what());
     }
     return 1;
 }

@@ -58,4 +58,34 @@ void Film::unpack_aovs(const std::vector<uint32_t>& w) {
     }
 }
 
+int Film::pixel_words() const {
+    return 4 + aov_words() + (m_aovs.albedo ? 3 : 0) + (m_aovs.feature_normal ? 3 : 0) + 1;
+}
+
+void Film::pack_pixel(size_t i, uint32_t* w) const {
+    for (int c = 0; c < 4; ++c) *w++ = bits(rgba[i][c]);
+    if (m_aovs.depth) *w++ = bits(depth[i]);
+    if (m_aovs.normal)
+        for (int c = 0; c < 3; ++c) *w++ = bits(normal[i][c]);
+    if (m_aovs.object_id) *w++ = object_id[i];
+    if (m_aovs.albedo)
+        for (int c = 0; c < 3; ++c) *w++ = bits(albedo[i][c]);
+    if (m_aovs.feature_normal)
+        for (int c = 0; c < 3; ++c) *w++ = bits(feature_normal[i][c]);
+    *w = done[i];
+}
+
+void Film::unpack_pixel(size_t i, const uint32_t* w) {
+    for (int c = 0; c < 4; ++c) rgba[i][c] = from_bits(*w++);
+    if (m_aovs.depth) depth[i] = from_bits(*w++);
+    if (m_aovs.normal)
+        for (int c = 0; c < 3; ++c) normal[i][c] = from_bits(*w++);
+    if (m_aovs.object_id) object_id[i] = *w++;
+    if (m_aovs.albedo)
+        for (int c = 0; c < 3; ++c) albedo[i][c] = from_bits(*w++);
+    if (m_aovs.feature_normal)
+        for (int c = 0; c < 3; ++c) feature_normal[i][c] = from_bits(*w++);
+    done[i] = uint8_t(*w);
+}
+
 }  // namespace voxray

@@ -60,6 +60,14 @@ public:
     std::vector<uint32_t> pack_aovs() const;
     void unpack_aovs(const std::vector<uint32_t>& words);  // throws if the size does not fit
 
+    // Every channel a render pass writes of one pixel (rgba, the AOVs, the denoiser's features
+    // and done; not the variance, which comes from the passes' sums) as pixel_words() 32-bit
+    // words, bit for bit: what the ranks of a distributed render send each other
+    // (distributed/shared_pass.h).
+    int pixel_words() const;
+    void pack_pixel(size_t index, uint32_t* out) const;
+    void unpack_pixel(size_t index, const uint32_t* in);
+
 private:
     int m_width = 0, m_height = 0;
     AovSet m_aovs;

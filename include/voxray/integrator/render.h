@@ -15,6 +15,7 @@
 namespace voxray {
 
 struct ProgressiveState;  // integrator/progressive.h
+class Ranks;              // distributed/ranks.h
 
 // The path tracer's budget (integrator/progressive.h): whole passes until the first of film.spp
 // samples per pixel, `seconds` or an estimated relative error of `noise` is reached.
@@ -49,6 +50,10 @@ struct RenderOptions {
     // the last call (the caller writes the state to disk); not called when 0 or empty.
     double checkpoint_seconds = 0.0;
     std::function<void(const ProgressiveState&)> checkpoint;
+    // The ranks of an MPI job sharing this render (distributed/ranks.h: every rank calls
+    // render() with the same scene and options; rank 0 ends with the film). Null: this process
+    // alone. The film is the same either way, bit for bit.
+    const Ranks* ranks = nullptr;
 };
 
 struct RenderStats {
@@ -62,6 +67,8 @@ struct RenderStats {
     std::vector<PassReport> passes;
     double error_estimate = 0.0;  // the final estimated relative RMSE (NaN: one pass only)
     std::string stopped_by;       // "spp", "time", "noise" or "cancel"
+    // A distributed render cancelled on rank 0: the ranks whose last chunk never came back.
+    std::vector<int> unfinished_ranks;
 };
 
 // Renders into `film` (which fixes the size and the AOVs). Pixels of tiles not rendered

@@ -11,6 +11,7 @@
 #include "../render_pass.h"
 #include "spectral_passes.h"
 #include "voxray/core/error.h"
+#include "voxray/distributed/ranks.h"
 #include "voxray/integrator/progressive.h"
 #include "voxray/scene/scene_palette.h"
 
@@ -124,6 +125,17 @@ int max_samples(const ProgressiveState& st) {
     return n;
 }
 
+// Rank 0's reason to stop ("" to go on) on every rank; "cancel" on rank 0 when `cancel` came
+// before every rank had it (Ranks::broadcast).
+std::string agree_on_stop(const Ranks& ranks, const std::string& reason, const std::atomic<bool>* cancel) {
+    static const char* const kReasons[] = {"", "spp", "noise", "time"};
+    int code = 0;
+    for (int i = 0; i < 4; ++i)
+        if (reason == kReasons[i]) code = i;
+    if (!ranks.broadcast(&code, sizeof code, cancel)) return "cancel";
+    return kReasons[code];
+}
+
 }  // namespace
 
 void resolve_state(const ProgressiveState& state, Film& film) {
@@ -202,6 +214,7 @@ RenderStats render_progressive(const RenderScene& scene, Film& film, const Rende
         if (s.cancelled) {
             // A pass cut short is dropped unless it is all there is (then its tiles are the picture).
             out.cancelled = true;
+            out.unfinished_ranks = s.unfinished_ranks;
             out.tiles_done = pass == 0 ? s.tiles_done : out.tiles_total;
             out.stopped_by = "cancel";
             break;
@@ -232,6 +245,11 @@ RenderStats render_progressive(const RenderScene& scene, Film& film, const Rende
         else if (r.spp >= max_spp) out.stopped_by = "spp";
         else if (!st.adaptive && budget.noise > 0 && std::isfinite(r.error) && r.error <= budget.noise) out.stopped_by = "noise";
         else if (budget.seconds > 0 && r.seconds >= budget.seconds) out.stopped_by = "time";
+        // The ranks of a distributed render go on or stop together, as rank 0 says: the clocks
+        // of a time budget differ between them.
+        if (options.ranks && options.ranks->distributed())
+            out.stopped_by = agree_on_stop(*options.ranks, out.stopped_by, options.cancel);
+        if (out.stopped_by == "cancel") out.cancelled = true;
         if (!out.stopped_by.empty()) break;
         if (options.checkpoint && options.checkpoint_seconds > 0 && r.seconds - last_checkpoint >= options.checkpoint_seconds) {
             options.checkpoint(st);

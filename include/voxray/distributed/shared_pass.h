@@ -1,0 +1,57 @@
+// One pass of a render shared by the ranks of an MPI job (docs/distributed.md). Every rank
+// builds the same scene and enters the pass together; rank 0 hands the pass's work items (the
+// ray caster's tiles, the path tracer's pixel blocks) out on demand, a chunk at a time, to the
+// ranks that ask, and renders chunks itself meanwhile; the workers send each chunk's pixels back
+// with their next request. A pixel's value depends only on the pixel and its sample indices, so
+// whichever rank renders it the film is the one a single process makes, bit for bit.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "voxray/distributed/ranks.h"
+#include "voxray/film/film.h"
+
+namespace voxray {
+
+// Counts a pass keeps per rank (rays, samples, ...), summed over the ranks for rank 0's report.
+inline constexpr int kPassTallies = 8;
+
+struct SharedPassWork {
+    size_t items = 0;
+    size_t chunk = 1;  // items per hand-out
+    // Renders items [first, last) into this rank's film, with all of its threads.
+    std::function<void(size_t first, size_t last)> render;
+    // The film words (Film::pack_pixel) of items [first, last), appended to `out`; and back.
+    std::function<void(size_t first, size_t last, std::vector<uint32_t>& out)> pack;
+    std::function<void(size_t first, size_t last, const uint32_t* words, size_t count)> unpack;
+    // This rank's tallies so far in the pass.
+    std::function<void(uint64_t* tallies)> tally;
+};
+
+struct SharedPassOutcome {
+    // Every item rendered and in rank 0's film. False on rank 0 when `cancel` stopped the pass
+    // (then `unfinished` lists the ranks whose chunks never came back).
+    bool complete = true;
+    std::vector<int> unfinished;
+    uint64_t totals[kPassTallies] = {};  // rank 0: the tallies summed over the ranks
+};
+
+// Runs on every rank at once. On rank 0 a set `cancel` ends the pass without waiting for the
+// others (a signal usually means mpirun is stopping the job, a rank may be gone): rank 0 then
+// must make no further collective call (Ranks::abort_job ends the job).
+SharedPassOutcome run_shared_pass(const Ranks& ranks, const SharedPassWork& work, const std::atomic<bool>* cancel);
+
+// Rank 0's film into every rank's (every channel a pass writes), so that all ranks go on from
+// the same picture (a progressive render's sums, its adaptive decisions), with rank 0's
+// `totals`. False on rank 0 when `cancel` came first (Ranks::broadcast).
+bool share_film(const Ranks& ranks, Film& film, uint64_t (&totals)[kPassTallies], const std::atomic<bool>* cancel);
+
+// Chunks for `items` work items over `ranks`: about 8 hand-outs per rank, so the last chunk to
+// finish is a small share of the pass, and at most `max_items` (messages stay small).
+size_t shared_pass_chunk(size_t items, int ranks, size_t max_items);
+
+}  // namespace voxray

@@ -1,0 +1,1 @@
+target_sources(voxray_tests PRIVATE shared_pass_test.cpp)
