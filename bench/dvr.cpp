@@ -265,7 +265,7 @@ void bench_layout(const Args& a) {
                 Film film(sized.size, sized.size, AovSet{});
                 RenderStats last;
                 Args timed = a;
-                timed.frames = std::max(1, std::min(a.frames, 3));
+                timed.frames = std::max(1, a.frames * 256 / n);  // about as many seconds at every size
                 const double t = median_frame_seconds(scene, timed, film, last);
                 const double rate = double(last.counters.volume_samples) / t;
                 if (n == 128) base_rate[d] = rate;
