@@ -62,8 +62,11 @@ if(VOXRAY_MPI)
   find_package(MPI COMPONENTS C)
   if(MPI_C_FOUND)
     set(VOXRAY_HAVE_MPI ON)
-    target_link_libraries(voxray_lib PRIVATE MPI::MPI_C)
-    target_compile_definitions(voxray_lib PRIVATE VOXRAY_HAVE_MPI=1)
+    # Only ranks.cpp includes mpi.h: its include path and define go to that file alone, so the
+    # rest of the library compiles the same with or without MPI (and ccache keeps its objects).
+    set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/distributed/ranks.cpp PROPERTIES
+                                INCLUDE_DIRECTORIES "${MPI_C_INCLUDE_DIRS}" COMPILE_DEFINITIONS "VOXRAY_HAVE_MPI=1")
+    target_link_libraries(voxray_lib PRIVATE $<LINK_ONLY:MPI::MPI_C>)
   else()
     message(STATUS "voxray: no MPI found (Debian: libopenmpi-dev); building without distributed renders")
   endif()
