@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <sched.h>
 #include <unistd.h>
 #include <filesystem>
 #include <cmath>
@@ -127,6 +128,18 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
     std::signal(SIGTERM, on_sigterm);
     // Under mpirun every rank runs this command; rank 0 alone writes files and talks.
     const Ranks& ranks = Ranks::world();
+    // mpirun binds each rank to one core unless told otherwise, and the rank's threads then
+    // share that core: say so, since every rank is meant to use its share of the machine.
+    if (ranks.root() && std::getenv("OMPI_COMM_WORLD_SIZE") && !global.quiet && !global.json) {
+        cpu_set_t mask;
+        const long machine = sysconf(_SC_NPROCESSORS_ONLN);
+        if (sched_getaffinity(0, sizeof mask, &mask) == 0 && CPU_COUNT(&mask) < machine / std::max(1, ranks.local_size()) &&
+            args.threads != 1)
+            std::fprintf(stderr,
+                         "voxray: warning: mpirun bound rank 0 to %d of this machine's %ld cores; its threads share them. "
+                         "Give mpirun --bind-to none (or --map-by node:PE=N) so each rank's threads get their cores\n",
+                         CPU_COUNT(&mask), machine);
+    }
     const auto t_parse = std::chrono::steady_clock::now();
     VolumeReadOptions read_options;
     read_options.memory_cap_bytes = uint64_t(args.max_memory_gib * double(1ull << 30));
@@ -314,6 +327,11 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
         j["warnings"] = scene.warnings;
         j["seconds"] = {{"parse", parse_s}, {"load", scene.stats.load_seconds}, {"build", scene.stats.build_seconds},
                         {"render", rs.seconds}, {"write", write_s}};
+        if (ranks.distributed())
+            j["distributed"] = {{"ranks", ranks.size()}, {"ranks_on_this_machine", ranks.local_size()},
+                                {"chunks_sent", rs.chunks_sent}, {"serve_seconds", rs.serve_seconds},
+                                {"share_seconds", rs.share_seconds},
+                                {"serve_seconds_per_chunk", rs.chunks_sent ? rs.serve_seconds / double(rs.chunks_sent) : 0.0}};
         j["rays"] = rs.counters.rays;
         j["volume_samples"] = rs.counters.volume_samples;
         j["shaded_samples"] = rs.counters.shaded_samples;

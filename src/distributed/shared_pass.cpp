@@ -29,11 +29,25 @@ void get_range(const uint32_t* w, uint64_t& first, uint64_t& last) {
 bool cancelled(const std::atomic<bool>* cancel) { return cancel && cancel->load(std::memory_order_relaxed); }
 
 SharedPassOutcome serve(const Ranks& ranks, const SharedPassWork& work, const std::atomic<bool>* cancel) {
+    // Guided: chunks of work.chunk items while much is left, then a share of what is left
+    // (half of it over the ranks), down to single items, so the pass's last chunks are short
+    // and no rank waits long at its end for another.
     std::atomic<size_t> next{0};
+    const size_t spread = 2 * size_t(ranks.size());
     auto take = [&](uint64_t& first, uint64_t& last) {
-        first = std::min(next.fetch_add(work.chunk), work.items);
-        last = std::min(first + work.chunk, uint64_t(work.items));
-        return first < last;
+        size_t at = next.load();
+        for (;;) {
+            if (at >= work.items) {
+                first = last = work.items;
+                return false;
+            }
+            const size_t size = std::clamp<size_t>((work.items - at + spread - 1) / spread, 1, std::max<size_t>(1, work.chunk));
+            if (next.compare_exchange_weak(at, at + size)) {
+                first = at;
+                last = at + size;
+                return true;
+            }
+        }
     };
     // Rank 0 renders too, on a thread of its own: this one answers the others.
     std::exception_ptr local_error;
@@ -63,6 +77,7 @@ SharedPassOutcome serve(const Ranks& ranks, const SharedPassWork& work, const st
             if (tag != kRequestTag || bytes < kHeaderWords * 4 || bytes % 4)
                 throw Error("distributed render: rank " + std::to_string(from) + " sent an unexpected message (tag " +
                             std::to_string(tag) + ", " + std::to_string(bytes) + " bytes)");
+            const auto handled = std::chrono::steady_clock::now();
             message.resize(bytes / 4);
             ranks.receive(from, tag, message.data(), bytes);
             uint64_t first, last;
@@ -79,6 +94,8 @@ SharedPassOutcome serve(const Ranks& ranks, const SharedPassWork& work, const st
             }
             put_range(assign, first, last);
             ranks.send(from, kAssignTag, assign, sizeof assign);
+            out.chunks_sent += first < last;
+            out.serve_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - handled).count();
         }
     } catch (...) {
         next = work.items;

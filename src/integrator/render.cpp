@@ -240,8 +240,12 @@ RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, F
             std::copy(std::begin(v), std::end(v), t);
         };
         SharedPassOutcome outcome = run_shared_pass(ranks, work, options.cancel);
+        stats.chunks_sent = outcome.chunks_sent;
+        stats.serve_seconds = outcome.serve_seconds;
         // Every rank goes on from rank 0's film and reports the whole pass's counts.
+        const auto shared = std::chrono::steady_clock::now();
         if (outcome.complete) outcome.complete = share_film(ranks, film, outcome.totals, options.cancel);
+        stats.share_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - shared).count();
         if (outcome.complete) {
             items_done = items.size();
             counters.clear();

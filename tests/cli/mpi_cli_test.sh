@@ -10,8 +10,9 @@ voxray=$1
 src=$2
 source "$(dirname "$0")/check_lib.sh"
 cd "$work"
-# As root mpirun wants --allow-run-as-root; more ranks than cores want --oversubscribe.
-mpi_flags=(--allow-run-as-root --oversubscribe)
+# As root mpirun wants --allow-run-as-root; more ranks than cores want --oversubscribe; each
+# rank's threads want --bind-to none (mpirun binds a rank to one core by default).
+mpi_flags=(--allow-run-as-root --oversubscribe --bind-to none)
 mpi() { local n=$1; shift; mpirun "${mpi_flags[@]}" -np "$n" "$@"; }
 same() { idiff -q -a -fail 0 -failpercent 0 "$1" "$2"; }
 attr() { iinfo -v -a "$1" | sed -n "s/^ *$2: \"\\(.*\\)\"/\\1/p" | head -1; }
@@ -72,7 +73,7 @@ check "Ctrl-C on mpirun exits non-zero (exit $rc)" test $rc -ne 0
 check "rank 0 says where the interrupted render is" grep -q "voxray: interrupted after .* whole passes" int.err
 c=$(attr int.partial.exr voxray:spp)
 check "the interrupted render ($c spp) continues under mpirun -np 2 to $((c + 8)) spp equal to one run" bash -c "
-  mpirun --allow-run-as-root --oversubscribe -np 2 '$voxray' render '$path' ${small[*]} --resume int.partial.exr --spp $((c + 8)) -o int.exr &&
+  mpirun ${mpi_flags[*]} -np 2 '$voxray' render '$path' ${small[*]} --resume int.partial.exr --spp $((c + 8)) -o int.exr &&
   '$voxray' render '$path' ${small[*]} --spp $((c + 8)) -o int-one.exr && idiff -q -a -fail 0 -failpercent 0 int-one.exr int.exr"
 # Every rank reads the volume itself: two ranks on this machine may take half of its memory each.
 # A (sparse) volume of 1 GiB more than half is refused before anything is allocated, with

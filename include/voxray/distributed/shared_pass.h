@@ -22,7 +22,7 @@ inline constexpr int kPassTallies = 8;
 
 struct SharedPassWork {
     size_t items = 0;
-    size_t chunk = 1;  // items per hand-out
+    size_t chunk = 1;  // the most items in one hand-out (fewer towards the pass's end)
     // Renders items [first, last) into this rank's film, with all of its threads.
     std::function<void(size_t first, size_t last)> render;
     // The film words (Film::pack_pixel) of items [first, last), appended to `out`; and back.
@@ -38,6 +38,10 @@ struct SharedPassOutcome {
     bool complete = true;
     std::vector<int> unfinished;
     uint64_t totals[kPassTallies] = {};  // rank 0: the tallies summed over the ranks
+    // Rank 0: the chunks it handed to other ranks, and the time its main thread spent receiving,
+    // unpacking and answering them (the scheduler's cost; its own chunks are rendered meanwhile).
+    uint64_t chunks_sent = 0;
+    double serve_seconds = 0.0;
 };
 
 // Runs on every rank at once. On rank 0 a set `cancel` ends the pass without waiting for the

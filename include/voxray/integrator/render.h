@@ -69,6 +69,10 @@ struct RenderStats {
     std::string stopped_by;       // "spp", "time", "noise" or "cancel"
     // A distributed render cancelled on rank 0: the ranks whose last chunk never came back.
     std::vector<int> unfinished_ranks;
+    // A distributed render, on rank 0: chunks handed to the other ranks, the time its scheduler
+    // spent answering them, and the time sending each pass's film to every rank took.
+    uint64_t chunks_sent = 0;
+    double serve_seconds = 0.0, share_seconds = 0.0;
 };
 
 // Renders into `film` (which fixes the size and the AOVs). Pixels of tiles not rendered

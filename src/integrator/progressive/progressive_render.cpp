@@ -211,6 +211,9 @@ RenderStats render_progressive(const RenderScene& scene, Film& film, const Rende
                                                      integrator.get());
         out.counters.add(s.counters);
         out.threads = s.threads;
+        out.chunks_sent += s.chunks_sent;
+        out.serve_seconds += s.serve_seconds;
+        out.share_seconds += s.share_seconds;
         if (s.cancelled) {
             // A pass cut short is dropped unless it is all there is (then its tiles are the picture).
             out.cancelled = true;
