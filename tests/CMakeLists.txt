@@ -24,7 +24,10 @@ set_tests_properties(compare_cli mill_cli porosity_cli thickness_cli dicom_cli v
 # Distributed renders under mpirun (a build with MPI only).
 if(VOXRAY_HAVE_MPI)
   add_test(NAME mpi_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_cli_test.sh $<TARGET_FILE:voxray> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(mpi_cli PROPERTIES TIMEOUT 600 ENVIRONMENT "${VOXRAY_TEST_ENV}")
+  # Under the sanitizers, without leak checks: Open MPI 4.1 unloads its components at
+  # MPI_Finalize, so the buffers they leave have no module name to suppress them by. The
+  # single-process paths keep their leak checks in the other tests.
+  set_tests_properties(mpi_cli PROPERTIES TIMEOUT 600 ENVIRONMENT "${VOXRAY_TEST_ENV};ASAN_OPTIONS=detect_leaks=0")
 endif()
 
 # The HTML report in a real browser (headless Chromium): every image decodes, no script or
