@@ -27,6 +27,12 @@ rank_pid() {
 path=$src/tests/data/path/heterogeneous.toml
 small=(--set film.width=48 --set film.height=40 --threads 1 -q)
 
+# Commands other than render run on rank 0 alone (N copies would write the same files).
+mpi 2 "$voxray" make-phantom sphere -o sphere.nrrd > phantom.out 2> phantom.err
+check "make-phantom under mpirun -np 2 succeeds and writes once" test $? -eq 0 -a -s sphere.nrrd
+check "it says it runs on rank 0 alone" grep -q "make-phantom runs on rank 0 alone" phantom.err
+check "and only once" test "$(grep -c 'wrote sphere.nrrd' phantom.err)" -eq 1
+
 # The ray caster: the default scene, one pass of tiles.
 check "ray caster, one process" "$voxray" render --width 96 --height 72 --threads 1 -q -o rc.exr
 for n in 1 2 3; do
@@ -45,7 +51,10 @@ check "adaptive, mpirun -np 3" mpi 3 "$voxray" render "$path" "${small[@]}" --sp
 check "adaptive: -np 3 equals one process, bit for bit" same a.exr a3.exr
 
 # A rank killed mid-render (SIGKILL, once checkpoints show whole passes).
-mpirun "${mpi_flags[@]}" -np 3 "$voxray" render "$path" "${small[@]}" --spp 65536 --checkpoint 0.2 -o kill.exr > kill.out 2> kill.err &
+# mpirun kills what is left a second after stopping the job; a loaded machine (CI) may need more
+# for rank 0 to save, as a large image would (docs/distributed.md).
+grace=(--mca odls_base_sigkill_timeout 20)
+mpirun "${mpi_flags[@]}" "${grace[@]}" -np 3 "$voxray" render "$path" "${small[@]}" --spp 65536 --checkpoint 0.2 -o kill.exr > kill.out 2> kill.err &
 job=$!
 check "checkpoints appear while the job renders" until_file kill.partial.exr
 victim=$(rank_pid $job 1)
@@ -63,7 +72,7 @@ check "the saved render ($c spp) continues, in one process, to $((c + 8)) spp eq
   '$voxray' render '$path' ${small[*]} --spp $((c + 8)) -o kill-one.exr && idiff -q -a -fail 0 -failpercent 0 kill-one.exr kill.exr"
 
 # Ctrl-C on mpirun: it stops every rank with SIGTERM, and rank 0 saves as one process does.
-mpirun "${mpi_flags[@]}" -np 2 "$voxray" render "$path" "${small[@]}" --spp 65536 --checkpoint 0.2 -o int.exr > int.out 2> int.err &
+mpirun "${mpi_flags[@]}" "${grace[@]}" -np 2 "$voxray" render "$path" "${small[@]}" --spp 65536 --checkpoint 0.2 -o int.exr > int.out 2> int.err &
 job=$!
 check "checkpoints appear while the job renders" until_file int.partial.exr
 kill -INT $job
