@@ -57,6 +57,11 @@ std::string Ranks::label() const {
 // do), so MPI_THREAD_FUNNELED is all voxray needs.
 void Ranks::start(int& argc, char**& argv) {
     if (g_started || !launched_by_mpi()) return;
+    // Open MPI's shared-memory transport reads large messages straight from the sender's memory
+    // (CMA); a sender that dies mid-message then makes Open MPI abort the receiver too, and rank
+    // 0 could not save the render. Copying through the shared segment fails softly instead.
+    // (setenv's 0: a value the user gave stays.)
+    setenv("OMPI_MCA_btl_vader_single_copy_mechanism", "none", 0);
     int provided = 0;
     check(MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
     g_started = true;
@@ -101,7 +106,8 @@ bool Ranks::broadcast(void* data, size_t bytes, const std::atomic<bool>* cancel)
         }
     for (;;) {
         int done = 0;
-        check(MPI_Testall(int(sends.size()), sends.data(), &done, MPI_STATUSES_IGNORE), "MPI_Testall");
+        // An error here is a rank gone: rank 0 stops as for a cancel and saves what it has.
+        if (MPI_Testall(int(sends.size()), sends.data(), &done, MPI_STATUSES_IGNORE) != MPI_SUCCESS) return false;
         if (done) return true;
         if (cancel && cancel->load(std::memory_order_relaxed)) return false;  // the requests are left: the job ends
         std::this_thread::sleep_for(std::chrono::microseconds(50));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <string>
 #include <thread>
 
 #include "voxray/core/error.h"
@@ -97,6 +98,18 @@ SharedPassOutcome serve(const Ranks& ranks, const SharedPassWork& work, const st
             out.chunks_sent += first < last;
             out.serve_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - handled).count();
         }
+    } catch (const Error& e) {
+        // An MPI error talking to a rank (Ranks' errors start "MPI: "): it is gone, and mpirun is
+        // stopping the job or will. Rank 0 stops as for a cancel, so that it still saves what it
+        // has. Any other error (a malformed chunk) is one.
+        next = work.items;
+        local.join();
+        if (std::string(e.what()).rfind("MPI: ", 0) != 0) throw;
+        if (local_error) std::rethrow_exception(local_error);
+        out.complete = false;
+        for (int r = 1; r < ranks.size(); ++r)
+            if (busy[size_t(r)]) out.unfinished.push_back(r);
+        return out;
     } catch (...) {
         next = work.items;
         local.join();

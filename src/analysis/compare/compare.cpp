@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -231,7 +232,28 @@ CompareResult run_compare(const Volume& volume, const TriangleMesh& mesh_in, con
         iso_index_s = seconds_since(t0);
     };
     if (o.align == Alignment::none) {
-        tbb::parallel_invoke(scan_side, mesh_side);
+        // Each side's error is kept and rethrown once both are done: an exception leaving a
+        // parallel_invoke cancels its task group, and the other side's own parallel loops with
+        // it, which then return with their work half done (a crash, seen under load, when the
+        // scan side refused an iso value while the mesh side was sampling).
+        std::exception_ptr scan_error, mesh_error;
+        tbb::parallel_invoke(
+            [&] {
+                try {
+                    scan_side();
+                } catch (...) {
+                    scan_error = std::current_exception();
+                }
+            },
+            [&] {
+                try {
+                    mesh_side();
+                } catch (...) {
+                    mesh_error = std::current_exception();
+                }
+            });
+        if (scan_error) std::rethrow_exception(scan_error);
+        if (mesh_error) std::rethrow_exception(mesh_error);
     } else {
         scan_side();  // moves the mesh
         mesh_side();
