@@ -1,5 +1,6 @@
 // voxray sweep SCENE --vary KEY=v1,v2 ... -o DIR: speed against accuracy over stage choices
-// (src/analysis/sweep/). Writes DIR/results.csv, DIR/results.json and DIR/pareto.svg.
+// (src/analysis/sweep/). Writes DIR/results.csv, DIR/results.json and DIR/pareto.svg. Under
+// mpirun every rank runs this; the combinations are shared and rank 0 alone writes and talks.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include "voxray/analysis/sweep.h"
 #include "voxray/app/commands.h"
 #include "voxray/core/error.h"
+#include "voxray/distributed/ranks.h"
 
 namespace voxray::app {
 
@@ -19,7 +21,7 @@ struct SweepArgs {
     std::string scene, out_dir;
     std::vector<std::string> vary, sets;
     std::string reference;
-    int reference_spp = 4, repeats = 3;
+    int reference_spp = 4, repeats = 3, threads = 0;
 };
 
 int run_sweep_command(const SweepArgs& args, const GlobalOptions& global) {
@@ -30,9 +32,13 @@ int run_sweep_command(const SweepArgs& args, const GlobalOptions& global) {
     o.reference_exr = args.reference;
     o.reference_spp = args.reference_spp;
     o.repeats = args.repeats;
+    o.threads = args.threads;
     o.quiet = global.quiet || global.json;
-    std::filesystem::create_directories(args.out_dir);
+    const Ranks& ranks = Ranks::world();
+    o.ranks = &ranks;
+    if (ranks.root()) std::filesystem::create_directories(args.out_dir);
     const SweepRun run = run_sweep(o);
+    if (!ranks.root()) return 0;
     const std::filesystem::path dir(args.out_dir);
     write_sweep_csv(run.points, (dir / "results.csv").string());
     write_sweep_json(run.points, run.reference, (dir / "results.json").string());
@@ -72,6 +78,9 @@ Command add_sweep_command(CLI::App& root, GlobalOptions& global) {
         ->check(CLI::Range(1, 65536))->excludes(ref)->capture_default_str();
     sub->add_option("--repeats", args->repeats, "Renders per combination; the median time is kept")
         ->check(CLI::Range(1, 1000))->capture_default_str();
+    sub->add_option("--threads", args->threads,
+                    "Worker threads of each render (0 = all cores; under mpirun give each rank its share)")
+        ->check(CLI::Range(0, 4096))->capture_default_str();
     sub->add_option("-o,--output", args->out_dir, "Output folder")->required();
     sub->add_flag("--json", global.json, "Print results.json on stdout");
     sub->add_flag("-q,--quiet", global.quiet, "No progress output");

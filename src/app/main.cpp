@@ -57,15 +57,16 @@ int main(int argc, char** argv) {
     try {
         for (const Command& c : commands)
             if (c.sub->parsed()) {
-                // Only `render` shares its work over the ranks of an MPI job; any other command
-                // runs on rank 0 alone, so that N copies do not all write the same files.
+                // Only `render` and `sweep` share their work over the ranks of an MPI job; any
+                // other command runs on rank 0 alone, so that N copies do not all write the same files.
                 const voxray::Ranks& ranks = voxray::Ranks::world();
-                if (ranks.distributed() && c.sub->get_name() != "render") {
+                const bool shared = c.sub->get_name() == "render" || c.sub->get_name() == "sweep";
+                if (ranks.distributed() && !shared) {
                     if (!ranks.root()) {
                         voxray::Ranks::stop();
                         return 0;
                     }
-                    std::fprintf(stderr, "voxray: %s runs on rank 0 alone (only render is shared over MPI ranks)\n",
+                    std::fprintf(stderr, "voxray: %s runs on rank 0 alone (only render and sweep are shared over MPI ranks)\n",
                                  c.sub->get_name().c_str());
                 }
                 const int rc = c.run();

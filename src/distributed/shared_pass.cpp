@@ -84,7 +84,7 @@ SharedPassOutcome serve(const Ranks& ranks, const SharedPassWork& work, const st
             uint64_t first, last;
             get_range(message.data(), first, last);
             std::memcpy(&tallies[size_t(from) * kPassTallies], message.data() + kRangeWords, 8 * kPassTallies);
-            if (first < last) work.unpack(first, last, message.data() + kHeaderWords, message.size() - kHeaderWords);
+            if (first < last) work.unpack(first, last, message.data() + kHeaderWords, message.size() - kHeaderWords, from);
             busy[size_t(from)] = 0;
             uint32_t assign[kRangeWords];
             if (take(first, last)) {

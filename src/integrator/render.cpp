@@ -217,7 +217,7 @@ RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, F
                         film.pack_pixel(film.pixel_index(x, y), out.data() + out.size() - words);
                     }
         };
-        work.unpack = [&](size_t first, size_t last, const uint32_t* in, size_t count) {
+        work.unpack = [&](size_t first, size_t last, const uint32_t* in, size_t count, int) {
             size_t expected = 0;
             for (size_t k = first; k < last; ++k)
                 expected += size_t(items[k].x1 - items[k].x0) * size_t(items[k].y1 - items[k].y0) * words;

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Distributed renders under mpirun (docs/distributed.md), on this one machine: the images of
 # `mpirun -np 1`, `-np 2`, `-np 3` and of the plain binary are equal in every bit (idiff -fail 0,
-# every channel of every part) for the ray caster, the path tracer and adaptive sampling; a rank
+# every channel of every part) for the ray caster, the path tracer and adaptive sampling; a sweep's
+# figures equal one process's, its combinations shared by ranks or its frames by tiles; a rank
 # killed mid-render ends the job non-zero, mpirun names it, and rank 0 saves the render so far,
 # which --resume continues to the same bits as one run; Ctrl-C on mpirun does the same.
 #   tests/cli/mpi_cli_test.sh VOXRAY_BINARY SOURCE_DIR
@@ -49,6 +50,32 @@ done
 check "adaptive, one process" "$voxray" render "$path" "${small[@]}" --spp 96 --noise 0.1 --adaptive -o a.exr
 check "adaptive, mpirun -np 3" mpi 3 "$voxray" render "$path" "${small[@]}" --spp 96 --noise 0.1 --adaptive -o a3.exr
 check "adaptive: -np 3 equals one process, bit for bit" same a.exr a3.exr
+
+# Sweeps: with at least as many combinations as ranks each combination is rendered by one rank
+# (handed out by rank 0), with fewer each frame is shared by tiles; either way the reference is
+# shared by tiles, and every figure but the seconds equals one process's, to the last digit.
+same_figures() {  # same_figures DIR_A DIR_B N: N points in each, equal but for their seconds
+  python3 -c '
+import json, sys
+def figures(d):
+    return [(p["settings"], p["rmse"], p["max_abs"], p["mean_de2000"]) for p in json.load(open(d + "/results.json"))["points"]]
+a, b = figures(sys.argv[1]), figures(sys.argv[2])
+assert len(a) == int(sys.argv[3]), f"{len(a)} points, {sys.argv[3]} expected"
+assert a == b, f"{a} != {b}"' "$@"; }
+sweep=(sweep "$path" --set film.width=48 --set film.height=40 --threads 1 --repeats 1)
+check "sweep of 6 combinations, one process" "$voxray" "${sweep[@]}" --reference-spp 64 --vary film.spp=4,8,16 --vary volume.step=0.5,1 -q -o sw1
+check "sweep of 6 combinations, mpirun -np 3" bash -c "mpirun ${mpi_flags[*]} -np 3 '$voxray' ${sweep[*]} --reference-spp 64 --vary film.spp=4,8,16 --vary volume.step=0.5,1 -o sw3 2> sw3.err"
+check "the 6 combinations' figures equal one process's" same_figures sw1 sw3 6
+check "each combination was reported once, with the rank that rendered it" test "$(grep -c '^sweep: [1-6]/6 .* (rank [0-2])$' sw3.err)" -eq 6
+check "ranks other than 0 rendered combinations" grep -q '^sweep: .* (rank [12])$' sw3.err
+check "rank 0 alone wrote the results" test "$(grep -c 'wrote sw3/' sw3.err)" -eq 1
+check "sweep of 2 combinations, one process" "$voxray" "${sweep[@]}" --reference-spp 64 --vary film.spp=4,16 -q -o sw1b
+check "sweep of 2 combinations over 3 ranks (frames shared by tiles)" mpi 3 "$voxray" "${sweep[@]}" --reference-spp 64 --vary film.spp=4,16 -q -o sw3b
+check "the 2 combinations' figures equal one process's" same_figures sw1b sw3b 2
+check "sweep against a reference EXR, mpirun -np 2" bash -c "
+  mpirun ${mpi_flags[*]} -np 2 '$voxray' ${sweep[*]} --vary film.spp=4,8 --reference p.exr -q -o sw2r &&
+  '$voxray' ${sweep[*]} --vary film.spp=4,8 --reference p.exr -q -o sw1r"
+check "its figures equal one process's" same_figures sw1r sw2r 2
 
 # A rank killed mid-render (SIGKILL, once checkpoints show whole passes).
 # mpirun kills what is left a second after stopping the job; a loaded machine (CI) may need more

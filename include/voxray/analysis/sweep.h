@@ -13,6 +13,8 @@
 
 namespace voxray {
 
+class Ranks;  // distributed/ranks.h
+
 // One varied key: "volume.step=0.25,0.5,1" -> {key "volume.step", values {...}}.
 struct SweepAxis {
     std::string key;
@@ -67,7 +69,15 @@ struct SweepOptions {
     std::string reference_exr;              // empty: render one (reference_overrides)
     int reference_spp = 4;
     int repeats = 3;
+    int threads = 0;  // each render's (0: all cores)
     bool quiet = false;
+    // The ranks of an MPI job sharing the sweep (distributed/ranks.h; every rank calls
+    // run_sweep with the same options). With at least as many combinations as ranks, rank 0
+    // hands the combinations out one at a time and each is rendered and timed by one rank;
+    // with fewer, each combination's frames are shared by tiles over all ranks. The reference
+    // is always shared by tiles. Rank 0 ends with every point; the points are the ones one
+    // process makes but for the seconds, which are the rendering rank's. Null: this process alone.
+    const Ranks* ranks = nullptr;
 };
 
 // The self-made reference's film.seed, unlike any scene's default (1).
@@ -80,7 +90,7 @@ inline constexpr uint64_t kSweepReferenceSeed = 1000003;
 std::vector<std::string> sweep_reference_overrides(const SweepOptions& options);
 
 struct SweepRun {
-    std::vector<SweepPoint> points;
+    std::vector<SweepPoint> points;  // on the other ranks of an MPI job: none
     std::string reference;  // what the reference was: a file, or its overrides
 };
 SweepRun run_sweep(const SweepOptions& options);

@@ -25,9 +25,10 @@ struct SharedPassWork {
     size_t chunk = 1;  // the most items in one hand-out (fewer towards the pass's end)
     // Renders items [first, last) into this rank's film, with all of its threads.
     std::function<void(size_t first, size_t last)> render;
-    // The film words (Film::pack_pixel) of items [first, last), appended to `out`; and back.
+    // The results of items [first, last) (a render's film words, Film::pack_pixel), appended to
+    // `out`; and back, on rank 0, from rank `from`.
     std::function<void(size_t first, size_t last, std::vector<uint32_t>& out)> pack;
-    std::function<void(size_t first, size_t last, const uint32_t* words, size_t count)> unpack;
+    std::function<void(size_t first, size_t last, const uint32_t* words, size_t count, int from)> unpack;
     // This rank's tallies so far in the pass.
     std::function<void(uint64_t* tallies)> tally;
 };

@@ -24,7 +24,7 @@ TEST(SharedPass, OneRankRendersEveryItemOnce) {
         for (size_t k = first; k < last; ++k) ++rendered[k];
     };
     work.pack = [](size_t, size_t, std::vector<uint32_t>&) { FAIL() << "one rank sends nothing"; };
-    work.unpack = [](size_t, size_t, const uint32_t*, size_t) { FAIL() << "one rank receives nothing"; };
+    work.unpack = [](size_t, size_t, const uint32_t*, size_t, int) { FAIL() << "one rank receives nothing"; };
     work.tally = [&](uint64_t* t) { t[0] = 37, t[kPassTallies - 1] = 5; };
     SharedPassOutcome out = run_shared_pass(ranks, work, nullptr);
     EXPECT_TRUE(out.complete);
