@@ -18,7 +18,7 @@
 #include "voxray/colour/spectral_sampling.h"
 #include "voxray/core/error.h"
 #include "voxray/core/sobol.h"
-#include "voxray/distributed/shared_pass.h"
+#include "voxray/distributed/shared_film_pass.h"
 #include "voxray/integrator/progressive.h"
 
 namespace voxray {
@@ -165,8 +165,7 @@ RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, F
     // active pixel) one by one, so that a pass's end waits for one block rather than one tile (a
     // pass lasts tens of ms) and the last pixels an adaptive render has left (often a few tiles'
     // worth) still spread over the threads. Blocks are laid out from each tile's corner either way.
-    struct Rect { int x0, y0, x1, y1; };
-    std::vector<Rect> items;
+    std::vector<FilmRect> items;
     for (int tile = 0; tile < stats.tiles_total; ++tile) {
         const int x0 = (tile % tiles_x) * ts, y0 = (tile / tiles_x) * ts;
         const int x1 = std::min(x0 + ts, film.width()), y1 = std::min(y0 + ts, film.height());
@@ -191,7 +190,7 @@ RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, F
         arena.execute([&] {
             tbb::parallel_for(first, last, [&](size_t k) {
                 if (options.cancel && options.cancel->load(std::memory_order_relaxed)) return;
-                const Rect& r = items[k];
+                const FilmRect& r = items[k];
                 SampleCounters& local = counters.local();
                 for (int by = r.y0; by < r.y1; by += 4)
                     for (int bx = r.x0; bx < r.x1; bx += 4) render_block(bx, by, r.x1, r.y1, local);
@@ -201,69 +200,31 @@ RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, F
         });
     };
     if (options.ranks && options.ranks->distributed()) {
-        const Ranks& ranks = *options.ranks;
-        SharedPassWork work;
-        work.items = items.size();
-        // Chunks of at most about a million pixels, so that no message grows large.
-        const size_t item_pixels = progressive ? 16 : size_t(ts) * size_t(ts);
-        work.chunk = shared_pass_chunk(items.size(), ranks.size(), std::max<size_t>(1, (size_t(1) << 20) / item_pixels));
-        work.render = render_items;
-        const size_t words = size_t(film.pixel_words());
-        work.pack = [&](size_t first, size_t last, std::vector<uint32_t>& out) {
-            for (size_t k = first; k < last; ++k)
-                for (int y = items[k].y0; y < items[k].y1; ++y)
-                    for (int x = items[k].x0; x < items[k].x1; ++x) {
-                        out.resize(out.size() + words);
-                        film.pack_pixel(film.pixel_index(x, y), out.data() + out.size() - words);
-                    }
-        };
-        work.unpack = [&](size_t first, size_t last, const uint32_t* in, size_t count, int) {
-            size_t expected = 0;
-            for (size_t k = first; k < last; ++k)
-                expected += size_t(items[k].x1 - items[k].x0) * size_t(items[k].y1 - items[k].y0) * words;
-            if (count != expected)
-                throw Error("distributed render: a chunk of " + std::to_string(count) + " words, " + std::to_string(expected) +
-                            " expected (do all ranks run the same scene and options?)");
-            for (size_t k = first; k < last; ++k)
-                for (int y = items[k].y0; y < items[k].y1; ++y)
-                    for (int x = items[k].x0; x < items[k].x1; ++x, in += words) film.unpack_pixel(film.pixel_index(x, y), in);
-            items_done.fetch_add(last - first, std::memory_order_relaxed);
-            if (!progressive) progress.advance(last - first);
-        };
+        SharedFilmPass pass;
+        pass.render = render_items;
         // This rank's counts so far (the threads' own, summed), for rank 0's totals.
-        work.tally = [&](uint64_t* t) {
+        pass.tally = [&](uint64_t* t) {
             SampleCounters mine;
             for (const SampleCounters& c : counters) mine.add(c);
-            const uint64_t v[] = {mine.rays, mine.volume_samples, mine.shaded_samples, mine.skipped_cells,
-                                  mine.scatter_events, mine.shadow_rays, mine.majorant_violations};
-            static_assert(std::size(v) <= kPassTallies);
-            std::copy(std::begin(v), std::end(v), t);
+            static_assert(SampleCounters::kWords <= kPassTallies);
+            mine.to_words(t);
         };
-        SharedPassOutcome outcome = run_shared_pass(ranks, work, options.cancel);
+        pass.received = [&](size_t count) {
+            items_done.fetch_add(count, std::memory_order_relaxed);
+            if (!progressive) progress.advance(count);
+        };
+        const SharedFilmPassOutcome outcome = run_shared_film_pass(*options.ranks, film, items, pass, options.cancel);
         stats.chunks_sent = outcome.chunks_sent;
         stats.serve_seconds = outcome.serve_seconds;
-        // Every rank goes on from rank 0's film and reports the whole pass's counts.
-        const auto shared = std::chrono::steady_clock::now();
-        if (outcome.complete) outcome.complete = share_film(ranks, film, outcome.totals, options.cancel);
-        stats.share_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - shared).count();
+        stats.share_seconds = outcome.share_seconds;
         if (outcome.complete) {
             items_done = items.size();
             counters.clear();
-            SampleCounters& all = counters.local();
-            const uint64_t* t = outcome.totals;
-            all.rays = t[0], all.volume_samples = t[1], all.shaded_samples = t[2], all.skipped_cells = t[3];
-            all.scatter_events = t[4], all.shadow_rays = t[5], all.majorant_violations = t[6];
+            counters.local() = SampleCounters::from_words(outcome.totals);
         } else {
             stats.unfinished_ranks = outcome.unfinished;
-            // What reached rank 0: the items whose pixels are all there.
-            size_t whole = 0;
-            for (const Rect& r : items) {
-                bool all = true;
-                for (int y = r.y0; y < r.y1 && all; ++y)
-                    for (int x = r.x0; x < r.x1 && all; ++x) all = film.done[film.pixel_index(x, y)] != 0;
-                whole += all;
-            }
-            items_done = std::min(whole, items.size() - 1);  // cancelled: never the whole pass
+            // What reached rank 0: the items whose pixels are all there; cancelled, never the whole pass.
+            items_done = std::min(outcome.whole_items, items.size() - 1);
         }
     } else {
         render_items(0, items.size());

@@ -48,6 +48,20 @@ struct SampleCounters {
         shadow_rays += o.shadow_rays;
         majorant_violations += o.majorant_violations;
     }
+
+    // The counts as words, in a fixed order, and back (a distributed pass sums them over ranks).
+    static constexpr int kWords = 7;
+    void to_words(uint64_t* w) const {
+        const uint64_t v[kWords] = {rays, volume_samples, shaded_samples, skipped_cells,
+                                    scatter_events, shadow_rays, majorant_violations};
+        for (int i = 0; i < kWords; ++i) w[i] = v[i];
+    }
+    static SampleCounters from_words(const uint64_t* w) {
+        SampleCounters c;
+        c.rays = w[0], c.volume_samples = w[1], c.shaded_samples = w[2], c.skipped_cells = w[3];
+        c.scatter_events = w[4], c.shadow_rays = w[5], c.majorant_violations = w[6];
+        return c;
+    }
 };
 
 // Up to 16 coherent camera rays (a 4x4 pixel block, one sample each), each with its own Rng.

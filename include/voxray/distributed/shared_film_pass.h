@@ -1,0 +1,59 @@
+// A render pass shared by the ranks of an MPI job (shared_pass.h) whose work items are
+// rectangles of the film (the ray caster's tiles, the path tracer's pixel blocks): a chunk's
+// pixels travel back to rank 0's film as Film::pack_pixel words, bit for bit, and after a whole
+// pass every rank goes on from rank 0's film and the pass's tallies summed over the ranks.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "voxray/distributed/ranks.h"
+#include "voxray/distributed/shared_pass.h"
+#include "voxray/film/film.h"
+
+namespace voxray {
+
+struct FilmRect {
+    int x0, y0, x1, y1;  // pixels [x0, x1) x [y0, y1)
+    size_t pixels() const { return size_t(x1 - x0) * size_t(y1 - y0); }
+};
+
+// f(pixel index) for every pixel of items [first, last), item by item, row by row.
+template <class F>
+void for_each_pixel(const Film& film, const std::vector<FilmRect>& items, size_t first, size_t last, F&& f) {
+    for (size_t k = first; k < last; ++k)
+        for (int y = items[k].y0; y < items[k].y1; ++y)
+            for (int x = items[k].x0; x < items[k].x1; ++x) f(film.pixel_index(x, y));
+}
+
+struct SharedFilmPass {
+    // Renders items [first, last) into this rank's film, with all of its threads.
+    std::function<void(size_t first, size_t last)> render;
+    // This rank's tallies so far in the pass.
+    std::function<void(uint64_t* tallies)> tally;
+    // Rank 0: `count` items rendered by another rank have reached its film (progress).
+    std::function<void(size_t count)> received;
+};
+
+struct SharedFilmPassOutcome {
+    // Every item in every rank's film and `totals` summed over the ranks. False on rank 0 when
+    // `cancel` stopped the pass: `unfinished` lists the ranks whose chunks never came back, and
+    // `whole_items` counts the items whose pixels are all in rank 0's film.
+    bool complete = true;
+    std::vector<int> unfinished;
+    size_t whole_items = 0;
+    uint64_t totals[kPassTallies] = {};
+    uint64_t chunks_sent = 0;    // rank 0: chunks handed to the other ranks
+    double serve_seconds = 0.0;  // rank 0: its main thread's time answering them
+    double share_seconds = 0.0;  // sending the pass's film to every rank
+};
+
+// Runs on every rank at once, with the same items (run_shared_pass: a set `cancel` ends the
+// pass on rank 0 without waiting for the others). Chunks hold at most about a million pixels.
+SharedFilmPassOutcome run_shared_film_pass(const Ranks& ranks, Film& film, const std::vector<FilmRect>& items,
+                                           const SharedFilmPass& pass, const std::atomic<bool>* cancel);
+
+}  // namespace voxray
