@@ -1,7 +1,6 @@
 #include "voxray/distributed/shared_film_pass.h"
 
 #include <algorithm>
-#include <chrono>
 #include <string>
 
 #include "voxray/core/error.h"
@@ -42,10 +41,7 @@ SharedFilmPassOutcome run_shared_film_pass(const Ranks& ranks, Film& film, const
     out.chunks_sent = shared.chunks_sent;
     out.serve_seconds = shared.serve_seconds;
     out.unfinished = shared.unfinished;
-    // Every rank goes on from rank 0's film and reports the whole pass's counts.
-    const auto t0 = std::chrono::steady_clock::now();
-    out.complete = shared.complete && share_film(ranks, film, shared.totals, cancel);
-    out.share_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out.complete = shared.complete;
     std::copy(std::begin(shared.totals), std::end(shared.totals), out.totals);
     if (out.complete) {
         out.whole_items = items.size();

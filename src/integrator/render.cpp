@@ -60,13 +60,29 @@ PixelSample render_pixel_sample(const RenderScene& scene, const Camera& camera, 
     return integrator.trace(ray, rng, counters);
 }
 
-RenderStats render(const RenderScene& scene, Film& film, const RenderOptions& options) {
-    film.space = scene.desc.film.working_space;
+namespace {
+
+RenderStats render_on_this_rank(const RenderScene& scene, Film& film, const RenderOptions& options) {
     if (renders_progressively(scene.desc)) return render_progressive(scene, film, options);
     if (scene.desc.film.colour == ColourMode::spectral) return render_spectral(scene, film, options);
     Progress progress("render", uint64_t(tile_count(film, options)), "tiles", options.quiet);
     RenderStats stats = render_pass(scene, scene_palette(scene), film, options, SampleRange{0, scene.desc.film.spp}, progress);
     progress.finish();
+    return stats;
+}
+
+}  // namespace
+
+RenderStats render(const RenderScene& scene, Film& film, const RenderOptions& options) {
+    film.space = scene.desc.film.working_space;
+    RenderStats stats = render_on_this_rank(scene, film, options);
+    // A distributed render ends with the whole film on rank 0; the others get it when asked.
+    if (options.film_on_every_rank && options.ranks && options.ranks->distributed() && !stats.cancelled) {
+        const auto t0 = std::chrono::steady_clock::now();
+        uint64_t unused[kPassTallies] = {};
+        if (!share_film(*options.ranks, film, unused, options.cancel)) stats.cancelled = true;
+        stats.share_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
     return stats;
 }
 
@@ -216,7 +232,6 @@ RenderStats render_pass(const RenderScene& scene, const ScenePalette& palette, F
         const SharedFilmPassOutcome outcome = run_shared_film_pass(*options.ranks, film, items, pass, options.cancel);
         stats.chunks_sent = outcome.chunks_sent;
         stats.serve_seconds = outcome.serve_seconds;
-        stats.share_seconds = outcome.share_seconds;
         if (outcome.complete) {
             items_done = items.size();
             counters.clear();

@@ -1,7 +1,8 @@
 // A render pass shared by the ranks of an MPI job (shared_pass.h) whose work items are
 // rectangles of the film (the ray caster's tiles, the path tracer's pixel blocks): a chunk's
-// pixels travel back to rank 0's film as Film::pack_pixel words, bit for bit, and after a whole
-// pass every rank goes on from rank 0's film and the pass's tallies summed over the ranks.
+// pixels travel back to rank 0's film as Film::pack_pixel words, bit for bit. Rank 0 ends the
+// pass with the whole film and the tallies summed over the ranks; the others with their own
+// chunks' pixels (share_film gives them rank 0's when they need it).
 #pragma once
 
 #include <atomic>
@@ -39,7 +40,7 @@ struct SharedFilmPass {
 };
 
 struct SharedFilmPassOutcome {
-    // Every item in every rank's film and `totals` summed over the ranks. False on rank 0 when
+    // Rank 0: every item in its film and `totals` summed over the ranks. False on rank 0 when
     // `cancel` stopped the pass: `unfinished` lists the ranks whose chunks never came back, and
     // `whole_items` counts the items whose pixels are all in rank 0's film.
     bool complete = true;
@@ -48,7 +49,6 @@ struct SharedFilmPassOutcome {
     uint64_t totals[kPassTallies] = {};
     uint64_t chunks_sent = 0;    // rank 0: chunks handed to the other ranks
     double serve_seconds = 0.0;  // rank 0: its main thread's time answering them
-    double share_seconds = 0.0;  // sending the pass's film to every rank
 };
 
 // Runs on every rank at once, with the same items (run_shared_pass: a set `cancel` ends the

@@ -51,9 +51,11 @@ struct RenderOptions {
     double checkpoint_seconds = 0.0;
     std::function<void(const ProgressiveState&)> checkpoint;
     // The ranks of an MPI job sharing this render (distributed/ranks.h: every rank calls
-    // render() with the same scene and options; rank 0 ends with the film). Null: this process
-    // alone. The film is the same either way, bit for bit.
+    // render() with the same scene and options; rank 0 ends with the film, and the others too
+    // with film_on_every_rank). Null: this process alone. The film is the same either way, bit
+    // for bit.
     const Ranks* ranks = nullptr;
+    bool film_on_every_rank = false;
 };
 
 struct RenderStats {
@@ -70,7 +72,8 @@ struct RenderStats {
     // A distributed render cancelled on rank 0: the ranks whose last chunk never came back.
     std::vector<int> unfinished_ranks;
     // A distributed render, on rank 0: chunks handed to the other ranks, the time its scheduler
-    // spent answering them, and the time sending each pass's film to every rank took.
+    // spent answering them, and the time telling every rank what it decided after each pass
+    // (the path tracer's stop and adaptive pixels; the film with film_on_every_rank).
     uint64_t chunks_sent = 0;
     double serve_seconds = 0.0, share_seconds = 0.0;
 };

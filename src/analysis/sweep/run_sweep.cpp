@@ -26,9 +26,10 @@ struct Rendered {
 };
 
 // One cache for the whole sweep: a field the varied keys leave alone is made once. `ranks`:
-// the MPI job's ranks share each frame by tiles (every one of them calls this), or null.
+// the MPI job's ranks share each frame by tiles (every one of them calls this), or null; the
+// film is then rank 0's, or every rank's with `everywhere`.
 Rendered render_with(const SweepOptions& options, const std::vector<std::string>& extra, int repeats, FieldCache& fields,
-                     const Ranks* ranks) {
+                     const Ranks* ranks, bool everywhere = false) {
     std::vector<std::string> overrides = options.base_overrides;
     overrides.insert(overrides.end(), extra.begin(), extra.end());
     const SceneDesc desc = load_scene_file(options.scene, overrides);
@@ -41,6 +42,7 @@ Rendered render_with(const SweepOptions& options, const std::vector<std::string>
         ro.quiet = true;
         ro.threads = options.threads;
         ro.ranks = ranks;
+        ro.film_on_every_rank = everywhere;
         times.push_back(render(scene, out.film, ro).seconds);
     }
     std::sort(times.begin(), times.end());
@@ -99,7 +101,7 @@ SweepRun run_sweep(const SweepOptions& options) {
         const std::vector<std::string> ref = sweep_reference_overrides(options);
         if (talk) std::fprintf(stderr, "sweep: reference %s\n", join(ref).c_str());
         // Shared by tiles: the one frame every rank needs (each compares its own renders with it).
-        reference = render_with(options, ref, 1, fields, ranks).film;
+        reference = render_with(options, ref, 1, fields, ranks, true).film;
         run.reference = "rendered: " + join(ref);
     }
     const auto combos = sweep_combinations(options.axes);
@@ -108,7 +110,7 @@ SweepRun run_sweep(const SweepOptions& options) {
         const Rendered r = render_with(options, combos[i], options.repeats, fields, sharing);
         run.points[i].overrides = combos[i];
         run.points[i].seconds = r.seconds;
-        run.points[i].error = compare_images(r.film, reference);
+        if (!sharing || sharing->root()) run.points[i].error = compare_images(r.film, reference);  // the film is rank 0's
     };
     if (!ranks || combos.size() < size_t(ranks->size())) {
         // One process, or fewer combinations than ranks: each frame shared by all of them.

@@ -125,15 +125,23 @@ int max_samples(const ProgressiveState& st) {
     return n;
 }
 
-// Rank 0's reason to stop ("" to go on) on every rank; "cancel" on rank 0 when `cancel` came
+// What rank 0 decided after a pass, on every rank: its reason to stop ("" to go on) and, for
+// adaptive sampling, the pixels still taking samples (`active`, overwritten on the others). Only
+// rank 0 has the whole pass's pixels and so the sums these come from; the other ranks need no
+// more than this to render their share of the next pass. "cancel" on rank 0 when `cancel` came
 // before every rank had it (Ranks::broadcast).
-std::string agree_on_stop(const Ranks& ranks, const std::string& reason, const std::atomic<bool>* cancel) {
+std::string agree_on_pass(const Ranks& ranks, const std::string& reason, std::vector<uint8_t>* active,
+                          const std::atomic<bool>* cancel) {
     static const char* const kReasons[] = {"", "spp", "noise", "time"};
-    int code = 0;
-    for (int i = 0; i < 4; ++i)
-        if (reason == kReasons[i]) code = i;
-    if (!ranks.broadcast(&code, sizeof code, cancel)) return "cancel";
-    return kReasons[code];
+    std::vector<uint8_t> message(1 + (active ? active->size() : 0), 0);
+    if (ranks.root()) {
+        for (uint8_t i = 0; i < 4; ++i)
+            if (reason == kReasons[i]) message[0] = i;
+        if (active) std::copy(active->begin(), active->end(), message.begin() + 1);
+    }
+    if (!ranks.broadcast(message.data(), message.size(), cancel)) return "cancel";
+    if (!ranks.root() && active) std::copy(message.begin() + 1, message.end(), active->begin());
+    return kReasons[std::min<uint8_t>(message[0], 3)];
 }
 
 }  // namespace
@@ -198,6 +206,10 @@ RenderStats render_progressive(const RenderScene& scene, Film& film, const Rende
     size_t active_count = st.adaptive ? size_t(std::count(st.active.begin(), st.active.end(), uint8_t(1))) : pixels;
     double last_checkpoint = 0.0;
     bool any_samples = st.passes > 0;
+    // In a distributed render rank 0 alone has every pass's pixels: it keeps the sums, decides
+    // and tells the other ranks (agree_on_pass), which keep only the sample indices.
+    const bool distributed = options.ranks && options.ranks->distributed();
+    const bool decides = !distributed || options.ranks->root();
     for (int pass = st.passes; active_count > 0 && st.spp < max_spp; ++pass) {
         // Every pixel never stopped has taken every pass so far: st.spp samples.
         const int spp = st.spp;
@@ -222,8 +234,9 @@ RenderStats render_progressive(const RenderScene& scene, Film& film, const Rende
             out.stopped_by = "cancel";
             break;
         }
-        const HalfBuffers::Estimate estimate = halves.add_pass(target, n, pass & 1, st.adaptive ? &st.active : nullptr);
-        if (pass == 0) st.aovs = film.pack_aovs();
+        HalfBuffers::Estimate estimate;
+        if (decides) estimate = halves.add_pass(target, n, pass & 1, st.adaptive ? &st.active : nullptr);
+        if (pass == 0 && decides) st.aovs = film.pack_aovs();
         any_samples = true;
         st.passes = pass + 1;
         st.spp = spp + n;
@@ -238,7 +251,7 @@ RenderStats render_progressive(const RenderScene& scene, Film& film, const Rende
                 if (st.active[i]) st.next_sample[i] += n;
         }
         if (spectral) spectral->extend_white_balance(st.white_balance, max_samples(st));
-        if (st.adaptive) active_count -= stop_converged(st, budget, mean);
+        if (st.adaptive && decides) active_count -= stop_converged(st, budget, mean);
         r.seconds = seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         st.seconds = r.seconds;
         out.passes.push_back(r);
@@ -248,10 +261,14 @@ RenderStats render_progressive(const RenderScene& scene, Film& film, const Rende
         else if (r.spp >= max_spp) out.stopped_by = "spp";
         else if (!st.adaptive && budget.noise > 0 && std::isfinite(r.error) && r.error <= budget.noise) out.stopped_by = "noise";
         else if (budget.seconds > 0 && r.seconds >= budget.seconds) out.stopped_by = "time";
-        // The ranks of a distributed render go on or stop together, as rank 0 says: the clocks
-        // of a time budget differ between them.
-        if (options.ranks && options.ranks->distributed())
-            out.stopped_by = agree_on_stop(*options.ranks, out.stopped_by, options.cancel);
+        // The ranks of a distributed render go on or stop together, as rank 0 says (the clocks
+        // of a time budget differ between them), with the same pixels.
+        if (distributed) {
+            const auto shared = std::chrono::steady_clock::now();
+            out.stopped_by = agree_on_pass(*options.ranks, out.stopped_by, st.adaptive ? &st.active : nullptr, options.cancel);
+            out.share_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - shared).count();
+            if (st.adaptive && !decides) active_count = size_t(std::count(st.active.begin(), st.active.end(), uint8_t(1)));
+        }
         if (out.stopped_by == "cancel") out.cancelled = true;
         if (!out.stopped_by.empty()) break;
         if (options.checkpoint && options.checkpoint_seconds > 0 && r.seconds - last_checkpoint >= options.checkpoint_seconds) {
