@@ -62,6 +62,11 @@ void Ranks::start(int& argc, char**& argv) {
     // 0 could not save the render. Copying through the shared segment fails softly instead.
     // (setenv's 0: a value the user gave stays.)
     setenv("OMPI_MCA_btl_vader_single_copy_mechanism", "none", 0);
+    // A rank waiting for a message (a worker for its next chunk, every rank for rank 0's word
+    // after a pass) spins in Open MPI's progress loop; yielding there lets rank 0's threads, and
+    // a worker's own, have the core (Open MPI yields by itself only when it counts more ranks
+    // than cores, not more threads).
+    setenv("OMPI_MCA_mpi_yield_when_idle", "1", 0);
     int provided = 0;
     check(MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
     g_started = true;

@@ -34,6 +34,8 @@ SharedFilmPassOutcome run_shared_film_pass(const Ranks& ranks, Film& film, const
             film.unpack_pixel(i, in);
             in += words;
         });
+    };
+    work.finished = [&](size_t first, size_t last, int) {
         if (pass.received) pass.received(last - first);
     };
     SharedPassOutcome shared = run_shared_pass(ranks, work, cancel);

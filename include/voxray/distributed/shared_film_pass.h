@@ -35,7 +35,8 @@ struct SharedFilmPass {
     std::function<void(size_t first, size_t last)> render;
     // This rank's tallies so far in the pass.
     std::function<void(uint64_t* tallies)> tally;
-    // Rank 0: `count` items rendered by another rank have reached its film (progress).
+    // Rank 0: another rank has rendered `count` items (progress; their pixels reach rank 0's film
+    // when that rank is done with the pass).
     std::function<void(size_t count)> received;
 };
 

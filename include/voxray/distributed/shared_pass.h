@@ -1,8 +1,9 @@
 // One pass of a render shared by the ranks of an MPI job (docs/distributed.md). Every rank
 // builds the same scene and enters the pass together; rank 0 hands the pass's work items (the
 // ray caster's tiles, the path tracer's pixel blocks) out on demand, a chunk at a time, to the
-// ranks that ask, and renders chunks itself meanwhile; the workers send each chunk's pixels back
-// with their next request. A pixel's value depends only on the pixel and its sample indices, so
+// ranks that ask, and renders chunks itself meanwhile; a worker's next request says which chunk
+// it finished, and when the pass is handed out it sends the results of all its chunks at once.
+// A pixel's value depends only on the pixel and its sample indices, so
 // whichever rank renders it the film is the one a single process makes, bit for bit.
 #pragma once
 
@@ -23,24 +24,31 @@ inline constexpr int kPassTallies = 8;
 struct SharedPassWork {
     size_t items = 0;
     size_t chunk = 1;  // the most items in one hand-out (fewer towards the pass's end)
+    // The requests a worker keeps unanswered, i.e. the chunks it may hold: with 2 the next one is
+    // there when it finishes one (rank 0 answers late when its threads share busy cores); 1 for
+    // items long enough that holding one back would unbalance the end (a sweep's combinations).
+    int requests_ahead = 2;
     // Renders items [first, last) into this rank's film, with all of its threads.
     std::function<void(size_t first, size_t last)> render;
     // The results of items [first, last) (a render's film words, Film::pack_pixel), appended to
-    // `out`; and back, on rank 0, from rank `from`.
+    // `out`; and back, on rank 0, from rank `from`, once that rank is done with the pass.
     std::function<void(size_t first, size_t last, std::vector<uint32_t>& out)> pack;
     std::function<void(size_t first, size_t last, const uint32_t* words, size_t count, int from)> unpack;
+    // Rank 0, optional: rank `from` has rendered items [first, last) (their results come later).
+    std::function<void(size_t first, size_t last, int from)> finished;
     // This rank's tallies so far in the pass.
     std::function<void(uint64_t* tallies)> tally;
 };
 
 struct SharedPassOutcome {
     // Every item rendered and in rank 0's film. False on rank 0 when `cancel` stopped the pass
-    // (then `unfinished` lists the ranks whose chunks never came back).
+    // (then `unfinished` lists the ranks whose results never came back: their chunks of the
+    // pass are missing from rank 0's film).
     bool complete = true;
     std::vector<int> unfinished;
     uint64_t totals[kPassTallies] = {};  // rank 0: the tallies summed over the ranks
-    // Rank 0: the chunks it handed to other ranks, and the time its main thread spent receiving,
-    // unpacking and answering them (the scheduler's cost; its own chunks are rendered meanwhile).
+    // Rank 0: the chunks it handed to other ranks, and the time its main thread spent answering
+    // them and unpacking their results (the scheduler's cost; its own chunks render meanwhile).
     uint64_t chunks_sent = 0;
     double serve_seconds = 0.0;
 };

@@ -129,6 +129,7 @@ SweepRun run_sweep(const SweepOptions& options) {
         SharedPassWork work;
         work.items = combos.size();
         work.chunk = 1;
+        work.requests_ahead = 1;  // a combination takes far longer than asking for the next
         work.render = [&](size_t first, size_t last) {
             for (size_t i = first; i < last; ++i) {
                 measure(i, nullptr);
@@ -145,8 +146,10 @@ SweepRun run_sweep(const SweepOptions& options) {
             for (size_t i = first; i < last; ++i, in += kPointWords) {
                 unpack_point(in, run.points[i]);
                 run.points[i].overrides = combos[i];
-                done(i, from);
             }
+        };
+        work.finished = [&](size_t first, size_t last, int from) {
+            for (size_t i = first; i < last; ++i) done(i, from);
         };
         run_shared_pass(*ranks, work, nullptr);
         if (!ranks->root()) {
