@@ -25,7 +25,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 width=${VOXRAY_BENCH_WIDTH:-256} height=${VOXRAY_BENCH_HEIGHT:-192} spp=${VOXRAY_BENCH_SPP:-128}
 args=(render "$scene" --set film.width=$width --set film.height=$height --spp $spp -q --json -o "$work/out.exr")
-sweep=(sweep "$scene" --set film.width=128 --set film.height=96 --reference-spp 64 --vary film.spp=8,16,24,32
+sweep=(sweep "$scene" --set film.width=256 --set film.height=192 --reference-spp 64 --vary film.spp=8,16,24,32
        --vary volume.step=0.5,1 --repeats 1 -q -o "$work/sweep")
 
 # label ranks threads: one JSON per run in $work/label.json (ranks 0 = no mpirun)
@@ -112,7 +112,7 @@ configs = [("plain-1", 1, 1), ("plain-all", 1, cores), ("mpi-2", 2, max(1, cores
 sweeps = {label: [float(x) for x in open(f"{work}/sweep-{label}.txt").read().split()] for label, _, _ in configs}
 one, all_cores = statistics.median(sweeps["plain-1"]), statistics.median(sweeps["plain-all"])
 if not as_json:
-    print(f"\nbench/mpi: sweep of 8 combinations (128x96, spp 8-32 x 2 steps, reference 64 spp), seconds of the whole command")
+    print(f"\nbench/mpi: sweep of 8 combinations (256x192, spp 8-32 x 2 steps, reference 64 spp), seconds of the whole command")
     print(f"{'config':<12} {'ranks':>5} {'threads':>7} {'sweep s':>9} {'runs':>20} {'speed-up':>8} {'eff/core':>8} {'vs 1 proc':>9}")
 for label, ranks, th in configs:
     t = statistics.median(sweeps[label])
