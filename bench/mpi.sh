@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # bench/mpi.sh BUILD_DIR [RUNS]: strong scaling of a path-traced still and of a sweep over MPI
-# ranks on this machine (docs/distributed.md). Renders tests/data/path/heterogeneous.toml (256x192, 128 spp)
+# ranks on this machine (docs/distributed.md). Renders tests/data/path/heterogeneous.toml (640x480, 32 spp)
 # as one process with 1 thread and with all cores, and under mpirun with 1, 2 and 3 ranks; the
 # configurations with more ranks x threads than cores are marked oversubscribed. Per
 # configuration: the median render time of RUNS (default 3), the speed-up over one thread, the
 # efficiency per core used (speed-up / min(ranks x threads, cores)) and against the one-process
 # render on all cores (the target: >= 0.9 with ranks x threads = cores), rank 0's time answering
-# the chunks (per chunk) and telling the ranks its decision after each pass. Then the same for
+# the chunks (per chunk, and in all: receiving the workers' pixels, i.e. gathering the film),
+# telling the ranks its decision after each pass, and writing the image. Then the same for
 # `voxray sweep` of 8 combinations of that scene (wall-clock time of the whole command: the
 # reference, shared by tiles, and the combinations, one per rank at a time). Prints tables, and
 # JSON lines with --json. VOXRAY_BENCH_WIDTH / _HEIGHT / _SPP change the still's size and samples.
@@ -23,7 +24,7 @@ command -v mpirun >/dev/null || { echo "bench/mpi: mpirun not found (Debian: ope
 mpi_flags=(--allow-run-as-root --oversubscribe --bind-to none)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-width=${VOXRAY_BENCH_WIDTH:-256} height=${VOXRAY_BENCH_HEIGHT:-192} spp=${VOXRAY_BENCH_SPP:-128}
+width=${VOXRAY_BENCH_WIDTH:-640} height=${VOXRAY_BENCH_HEIGHT:-480} spp=${VOXRAY_BENCH_SPP:-32}
 args=(render "$scene" --set film.width=$width --set film.height=$height --spp $spp -q --json -o "$work/out.exr")
 sweep=(sweep "$scene" --set film.width=256 --set film.height=192 --reference-spp 64 --vary film.spp=8,16,24,32
        --vary volume.step=0.5,1 --repeats 1 -q -o "$work/sweep")
@@ -80,15 +81,16 @@ for label, ranks, threads in configs:
     runs = documents(open(f"{work}/{label}.json").read())
     t = statistics.median(r["seconds"]["render"] for r in runs)
     d = [r.get("distributed", {}) for r in runs]
-    rows[label] = (ranks, threads, t, [r["seconds"]["render"] for r in runs], d)
+    rows[label] = (ranks, threads, t, [r["seconds"]["render"] for r in runs], d,
+                   statistics.median(r["seconds"]["write"] for r in runs))
 one = rows["plain-1"][2]
 all_cores = rows["plain-all"][2]
 if not as_json:
     print(f"bench/mpi: path-traced still, {width}x{height}, {spp} spp, {cores} cores, median of {len(rows['plain-1'][3])} runs")
     print(f"{'config':<12} {'ranks':>5} {'threads':>7} {'render s':>9} {'runs':>20} {'speed-up':>8} {'eff/core':>8} "
-          f"{'vs 1 proc':>9} {'chunks':>7} {'serve ms/chunk':>14} {'share s':>8}")
+          f"{'vs 1 proc':>9} {'chunks':>7} {'serve ms/chunk':>14} {'gather s':>8} {'share s':>8} {'write s':>8}")
 for label, ranks, threads in configs:
-    r, th, t, all_t, d = rows[label]
+    r, th, t, all_t, d, write = rows[label]
     used = min(ranks * th, cores)
     speedup = one / t
     eff = speedup / used
@@ -96,16 +98,19 @@ for label, ranks, threads in configs:
     chunks = statistics.median(x.get("chunks_sent", 0) for x in d)
     per_chunk = statistics.median(x.get("serve_seconds_per_chunk", 0) for x in d) * 1e3
     share = statistics.median(x.get("share_seconds", 0) for x in d)
+    gather = statistics.median(x.get("serve_seconds", 0) for x in d)
     over = ranks * th > cores
     if as_json:
         print(json.dumps({"bench": "mpi", "config": label, "ranks": ranks, "threads": th, "cores": cores,
                           "oversubscribed": over, "render_s": t, "runs_s": all_t, "speedup_vs_1_thread": speedup,
                           "efficiency_per_core": eff, "vs_one_process_all_cores": vs_proc, "chunks_sent": chunks,
-                          "serve_ms_per_chunk": per_chunk, "share_s": share}))
+                          "serve_ms_per_chunk": per_chunk, "gather_s": gather, "share_s": share,
+                          "write_s": write}))
     else:
         runs_s = ",".join(f"{x:.2f}" for x in all_t)
         print(f"{label:<12} {ranks:>5} {th:>7} {t:>9.3f} {runs_s:>20} {speedup:>8.2f} {eff:>8.2f} "
-              f"{vs_proc:>9.2f} {chunks:>7.0f} {per_chunk:>14.3f} {share:>8.3f}" + ("  (oversubscribed)" if over else ""))
+              f"{vs_proc:>9.2f} {chunks:>7.0f} {per_chunk:>14.3f} {gather:>8.3f} {share:>8.3f} {write:>8.3f}"
+              + ("  (oversubscribed)" if over else ""))
 
 # The sweep's table.
 configs = [("plain-1", 1, 1), ("plain-all", 1, cores), ("mpi-2", 2, max(1, cores // 2)), ("mpi-3", 3, 1)]
