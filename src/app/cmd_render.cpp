@@ -15,6 +15,7 @@
 
 #include "voxray/app/commands.h"
 #include "dicom_options.h"
+#include "rank_memory_share.h"
 #include "voxray/core/progress.h"
 #include "voxray/film/image_output.h"
 #include "voxray/core/seconds_since.h"
@@ -143,27 +144,7 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
     const auto t_parse = std::chrono::steady_clock::now();
     VolumeReadOptions read_options;
     read_options.memory_cap_bytes = uint64_t(args.max_memory_gib * double(1ull << 30));
-    // Every rank reads the volumes itself: the k ranks on one machine get a k-th of its memory
-    // each, so a scene too large for them is refused before anything is allocated.
-    std::string memory_share;
-    if (ranks.distributed() && ranks.local_size() > 1) {
-        const uint64_t machine = uint64_t(sysconf(_SC_PHYS_PAGES)) * uint64_t(sysconf(_SC_PAGE_SIZE));
-        const uint64_t share = machine / uint64_t(ranks.local_size());
-        if (share < read_options.memory_cap_bytes) {
-            read_options.memory_cap_bytes = share;
-            memory_share = " (the cap of each of the " + std::to_string(ranks.local_size()) +
-                           " ranks on this machine: its memory shared between them; start fewer ranks per machine)";
-        }
-    }
-    // A refusal by the memory cap says when the cap is this machine's share.
-    auto with_memory_share = [&](auto&& make) {
-        try {
-            return make();
-        } catch (const Error& e) {
-            if (memory_share.empty() || std::string(e.what()).find("memory cap") == std::string::npos) throw;
-            throw Error(e.what() + memory_share);
-        }
-    };
+    const RankMemoryShare with_memory_share(ranks, read_options.memory_cap_bytes);
     apply_dicom_options(args.dicom, read_options, global.quiet || global.json);
     read_options.grid = args.grid;
     const InputKind kind = args.scene.empty() ? InputKind::scene : input_kind(args.scene);

@@ -12,6 +12,7 @@
 #include "voxray/app/commands.h"
 #include "voxray/core/error.h"
 #include "voxray/distributed/ranks.h"
+#include "rank_memory_share.h"
 
 namespace voxray::app {
 
@@ -22,6 +23,7 @@ struct SweepArgs {
     std::vector<std::string> vary, sets;
     std::string reference;
     int reference_spp = 4, repeats = 3, threads = 0;
+    double max_memory_gib = 16.0;
 };
 
 int run_sweep_command(const SweepArgs& args, const GlobalOptions& global) {
@@ -34,10 +36,12 @@ int run_sweep_command(const SweepArgs& args, const GlobalOptions& global) {
     o.repeats = args.repeats;
     o.threads = args.threads;
     o.quiet = global.quiet || global.json;
+    o.memory_cap_bytes = uint64_t(args.max_memory_gib * double(uint64_t(1) << 30));
     const Ranks& ranks = Ranks::world();
     o.ranks = &ranks;
+    const RankMemoryShare with_memory_share(ranks, o.memory_cap_bytes);
     if (ranks.root()) std::filesystem::create_directories(args.out_dir);
-    const SweepRun run = run_sweep(o);
+    const SweepRun run = with_memory_share([&] { return run_sweep(o); });
     if (!ranks.root()) return 0;
     const std::filesystem::path dir(args.out_dir);
     write_sweep_csv(run.points, (dir / "results.csv").string());
@@ -81,6 +85,8 @@ Command add_sweep_command(CLI::App& root, GlobalOptions& global) {
     sub->add_option("--threads", args->threads,
                     "Worker threads of each render (0 = all cores; under mpirun give each rank its share)")
         ->check(CLI::Range(0, 4096))->capture_default_str();
+    sub->add_option("--max-memory", args->max_memory_gib, "Refuse volumes larger than this many GiB")
+        ->check(CLI::PositiveNumber)->capture_default_str();
     sub->add_option("-o,--output", args->out_dir, "Output folder")->required();
     sub->add_flag("--json", global.json, "Print results.json on stdout");
     sub->add_flag("-q,--quiet", global.quiet, "No progress output");

@@ -126,5 +126,11 @@ rc=$?
 check "a volume over a rank's share of the memory is refused (exit $rc)" test $rc -ne 0
 check "the refusal says it is each rank's share" grep -q "the cap of each of the 2 ranks on this machine" big.err
 check "and no image is written" test ! -e big.png
+printf '[[volume]]\nfile = "big.nhdr"\n' > big.toml
+mpi 2 "$voxray" sweep big.toml --vary film.spp=1,2 --max-memory 100000 -q -o big-sweep > big.out 2> big-sweep.err
+rc=$?
+check "a sweep of it is refused too (exit $rc), saying it is each rank's share" bash -c "
+  test $rc -ne 0 && grep -q 'the cap of each of the 2 ranks on this machine' big-sweep.err"
+check "and writes no results" test ! -e big-sweep/results.csv
 rm -f big.raw
 finish_checks mpi_cli

@@ -70,6 +70,7 @@ struct SweepOptions {
     int reference_spp = 4;
     int repeats = 3;
     int threads = 0;  // each render's (0: all cores)
+    uint64_t memory_cap_bytes = uint64_t(16) << 30;  // refuse volumes larger than this
     bool quiet = false;
     // The ranks of an MPI job sharing the sweep (distributed/ranks.h; every rank calls
     // run_sweep with the same options). With at least as many combinations as ranks, rank 0

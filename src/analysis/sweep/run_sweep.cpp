@@ -33,7 +33,9 @@ Rendered render_with(const SweepOptions& options, const std::vector<std::string>
     std::vector<std::string> overrides = options.base_overrides;
     overrides.insert(overrides.end(), extra.begin(), extra.end());
     const SceneDesc desc = load_scene_file(options.scene, overrides);
-    const RenderScene scene = build_scene(desc, VolumeReadOptions{}, &fields);
+    VolumeReadOptions read_options;
+    read_options.memory_cap_bytes = options.memory_cap_bytes;
+    const RenderScene scene = build_scene(desc, read_options, &fields);
     Rendered out;
     std::vector<double> times;
     for (int r = 0; r < std::max(1, repeats); ++r) {
