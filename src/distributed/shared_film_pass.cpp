@@ -38,13 +38,8 @@ SharedFilmPassOutcome run_shared_film_pass(const Ranks& ranks, Film& film, const
     work.finished = [&](size_t first, size_t last, int) {
         if (pass.received) pass.received(last - first);
     };
-    SharedPassOutcome shared = run_shared_pass(ranks, work, cancel);
     SharedFilmPassOutcome out;
-    out.chunks_sent = shared.chunks_sent;
-    out.serve_seconds = shared.serve_seconds;
-    out.unfinished = shared.unfinished;
-    out.complete = shared.complete;
-    std::copy(std::begin(shared.totals), std::end(shared.totals), out.totals);
+    static_cast<SharedPassOutcome&>(out) = run_shared_pass(ranks, work, cancel);
     if (out.complete) {
         out.whole_items = items.size();
     } else {
@@ -55,6 +50,18 @@ SharedFilmPassOutcome run_shared_film_pass(const Ranks& ranks, Film& film, const
         }
     }
     return out;
+}
+
+bool share_film(const Ranks& ranks, Film& film, const std::atomic<bool>* cancel) {
+    if (!ranks.distributed()) return true;
+    const size_t n = film.rgba.size(), w = size_t(film.pixel_words());
+    std::vector<uint32_t> words(n * w);
+    if (ranks.root())
+        for (size_t i = 0; i < n; ++i) film.pack_pixel(i, words.data() + i * w);
+    if (!ranks.broadcast(words.data(), words.size() * 4, cancel)) return false;
+    if (!ranks.root())
+        for (size_t i = 0; i < n; ++i) film.unpack_pixel(i, words.data() + i * w);
+    return true;
 }
 
 }  // namespace voxray

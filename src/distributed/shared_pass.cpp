@@ -229,22 +229,6 @@ SharedPassOutcome run_shared_pass(const Ranks& ranks, const SharedPassWork& work
     return {};
 }
 
-bool share_film(const Ranks& ranks, Film& film, uint64_t (&totals)[kPassTallies], const std::atomic<bool>* cancel) {
-    if (!ranks.distributed()) return true;
-    const size_t n = film.rgba.size(), w = size_t(film.pixel_words());
-    std::vector<uint32_t> words(n * w + 2 * kPassTallies);
-    if (ranks.root()) {
-        for (size_t i = 0; i < n; ++i) film.pack_pixel(i, words.data() + i * w);
-        std::memcpy(words.data() + n * w, totals, sizeof totals);
-    }
-    if (!ranks.broadcast(words.data(), words.size() * 4, cancel)) return false;
-    if (!ranks.root()) {
-        for (size_t i = 0; i < n; ++i) film.unpack_pixel(i, words.data() + i * w);
-        std::memcpy(totals, words.data() + n * w, sizeof totals);
-    }
-    return true;
-}
-
 size_t shared_pass_chunk(size_t items, int ranks, size_t max_items) {
     const size_t even = (items + size_t(8 * std::max(1, ranks)) - 1) / size_t(8 * std::max(1, ranks));
     return std::clamp<size_t>(even, 1, std::max<size_t>(1, max_items));

@@ -79,8 +79,7 @@ RenderStats render(const RenderScene& scene, Film& film, const RenderOptions& op
     // A distributed render ends with the whole film on rank 0; the others get it when asked.
     if (options.film_on_every_rank && options.ranks && options.ranks->distributed() && !stats.cancelled) {
         const auto t0 = std::chrono::steady_clock::now();
-        uint64_t unused[kPassTallies] = {};
-        if (!share_film(*options.ranks, film, unused, options.cancel)) stats.cancelled = true;
+        if (!share_film(*options.ranks, film, options.cancel)) stats.cancelled = true;
         stats.share_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
     return stats;

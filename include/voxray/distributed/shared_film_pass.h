@@ -40,17 +40,17 @@ struct SharedFilmPass {
     std::function<void(size_t count)> received;
 };
 
-struct SharedFilmPassOutcome {
-    // Rank 0: every item in its film and `totals` summed over the ranks. False on rank 0 when
-    // `cancel` stopped the pass: `unfinished` lists the ranks whose chunks never came back, and
-    // `whole_items` counts the items whose pixels are all in rank 0's film.
-    bool complete = true;
-    std::vector<int> unfinished;
+// run_shared_pass's outcome (on rank 0: every item in its film and the totals summed over the
+// ranks, or the ranks whose chunks never came back), and the items whose pixels are all in rank
+// 0's film: every one unless `cancel` stopped the pass.
+struct SharedFilmPassOutcome : SharedPassOutcome {
     size_t whole_items = 0;
-    uint64_t totals[kPassTallies] = {};
-    uint64_t chunks_sent = 0;    // rank 0: chunks handed to the other ranks
-    double serve_seconds = 0.0;  // rank 0: its main thread's time answering them
 };
+
+// Rank 0's film into every rank's (every channel a pass writes), for the ranks that need the
+// whole picture (a sweep's reference). False on rank 0 when `cancel` came first
+// (Ranks::broadcast).
+bool share_film(const Ranks& ranks, Film& film, const std::atomic<bool>* cancel);
 
 // Runs on every rank at once, with the same items (run_shared_pass: a set `cancel` ends the
 // pass on rank 0 without waiting for the others). Chunks hold at most about a million pixels.

@@ -58,11 +58,6 @@ struct SharedPassOutcome {
 // must make no further collective call (Ranks::abort_job ends the job).
 SharedPassOutcome run_shared_pass(const Ranks& ranks, const SharedPassWork& work, const std::atomic<bool>* cancel);
 
-// Rank 0's film into every rank's (every channel a pass writes), so that all ranks go on from
-// the same picture (a progressive render's sums, its adaptive decisions), with rank 0's
-// `totals`. False on rank 0 when `cancel` came first (Ranks::broadcast).
-bool share_film(const Ranks& ranks, Film& film, uint64_t (&totals)[kPassTallies], const std::atomic<bool>* cancel);
-
 // Chunks for `items` work items over `ranks`: about 8 hand-outs per rank, so the last chunk to
 // finish is a small share of the pass, and at most `max_items` (messages stay small).
 size_t shared_pass_chunk(size_t items, int ranks, size_t max_items);

@@ -108,9 +108,9 @@ SweepRun run_sweep(const SweepOptions& options) {
     }
     const auto combos = sweep_combinations(options.axes);
     run.points.resize(combos.size());
+    for (size_t i = 0; i < combos.size(); ++i) run.points[i].overrides = combos[i];
     auto measure = [&](size_t i, const Ranks* sharing) {
         const Rendered r = render_with(options, combos[i], options.repeats, fields, sharing);
-        run.points[i].overrides = combos[i];
         run.points[i].seconds = r.seconds;
         if (!sharing || sharing->root()) run.points[i].error = compare_images(r.film, reference);  // the film is rank 0's
     };
@@ -145,10 +145,7 @@ SweepRun run_sweep(const SweepOptions& options) {
             if (count != (last - first) * kPointWords)
                 throw Error("distributed sweep: " + std::to_string(count) + " words for " + std::to_string(last - first) +
                             " combinations (do all ranks run the same sweep?)");
-            for (size_t i = first; i < last; ++i, in += kPointWords) {
-                unpack_point(in, run.points[i]);
-                run.points[i].overrides = combos[i];
-            }
+            for (size_t i = first; i < last; ++i, in += kPointWords) unpack_point(in, run.points[i]);
         };
         work.finished = [&](size_t first, size_t last, int from) {
             for (size_t i = first; i < last; ++i) done(i, from);

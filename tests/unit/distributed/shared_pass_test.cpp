@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "voxray/distributed/shared_film_pass.h"
 #include "voxray/distributed/shared_pass.h"
 
 namespace voxray {
@@ -35,7 +36,7 @@ TEST(SharedPass, OneRankRendersEveryItemOnce) {
     // Sharing the film and a broadcast leave one rank's values as they are.
     Film film(3, 2, AovSet{});
     film.rgba[4] = Vec4f(0.5f);
-    EXPECT_TRUE(share_film(ranks, film, out.totals, nullptr));
+    EXPECT_TRUE(share_film(ranks, film, nullptr));
     EXPECT_EQ(film.rgba[4], Vec4f(0.5f));
     int value = 7;
     EXPECT_TRUE(ranks.broadcast(&value, sizeof value));
