@@ -354,7 +354,7 @@ int run_render(RenderArgs args, const GlobalOptions& global) {
             std::fprintf(stderr,
                          "phases   parse %.3fs  load %.3fs  build %.3fs  render %.3fs  write %.3fs\n"
                          "rays     %llu (%.2f M/s)\n"
-                         "samples  %llu (%.1f M/s), shaded %llu, macrocells skipped %llu\n"
+                         "samples  %llu (%.1f M/s), shaded %llu, skipped as empty %llu (cells walked, or DVR points scanned)\n"
                          "memory   peak %.1f MiB (volumes %.1f MiB, fields %.1f MiB, macrocells %.2f MiB)\n",
                          s["parse"].get<double>(), s["load"].get<double>(), s["build"].get<double>(),
                          s["render"].get<double>(), s["write"].get<double>(),

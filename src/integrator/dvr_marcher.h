@@ -115,47 +115,52 @@ public:
         ctx.white = m_white;
         bool alive = true;
         auto visit = [&](size_t cell, float, float) { return m_obj.occupied[cell] != 0; };
-        if (m_values.supported()) {
-            SampleBatch b;
+        if (m_values.supported() && !m_obj.occupied_samples.empty()) {
+            // Occupied points come from the scan (volume/occupied_samples.h) in ray order and are
+            // reconstructed a batch at a time.
+            OccupiedSamples::Points b;
+            alignas(64) float f[ValueBatch::kCapacity];
             VisibleQueue q;
             q.alpha = st.alpha;
-            auto flush = [&] {
-                // The points of the batch's t at once (a loop the compiler vectorises; the walk
-                // stores t alone), the lanes past n repeating the last: the kernel reads whole vectors.
-                for (int i = b.n; i < ValueBatch::kCapacity; ++i) b.t[i] = b.t[b.n - 1];
-                for (int i = 0; i < ValueBatch::kCapacity; ++i) {
-                    b.x[i] = part.o.x + b.t[i] * part.d.x;
-                    b.y[i] = part.o.y + b.t[i] * part.d.y;
-                    b.z[i] = part.o.z + b.t[i] * part.d.z;
-                }
+            auto flush = [&](int n) {
+                // The lanes past n repeat the last point: the kernel reads whole vectors.
+                for (int i = n; i < ValueBatch::kCapacity; ++i) b.x[i] = b.x[n - 1], b.y[i] = b.y[n - 1], b.z[i] = b.z[n - 1];
                 if (m_prefetch.enabled()) {
                     // The cells of the next batch if the ray goes on through occupied cells,
                     // fetched while this one is classified and shaded. Every other sample: at
                     // half a voxel apart, neighbours mostly share a cell.
                     const float ahead = float(ValueBatch::kCapacity) * m_frame.dt;
-                    for (int i = 0; i < ValueBatch::kCapacity; i += 2) m_prefetch(part.at(b.t[i] + ahead));
+                    for (int i = 0; i < n; i += 2) m_prefetch(part.at(b.t[i] + ahead));
                 }
-                m_values(b.x, b.y, b.z, b.n, b.f);
-                if (m_shaded_batches || m_unshaded_batches) {
-                    alive = queue_visible(ray, b, q, ctx, st, out, samples, shaded, visibility);
-                    b.n = 0;
-                    return alive;
-                }
-                for (int i = 0; i < b.n && alive; ++i) {
+                m_values(b.x, b.y, b.z, n, f);
+                if (m_shaded_batches || m_unshaded_batches)
+                    return alive = queue_visible(ray, b, f, n, q, ctx, st, out, samples, shaded, visibility);
+                for (int i = 0; i < n && alive; ++i) {
                     const Vec3f p(b.x[i], b.y[i], b.z[i]);
-                    alive = take_sample(ray, b.t[i], b.f[i], [&] { return m_sampler.locate(p); }, ctx, st, out, samples, shaded,
+                    alive = take_sample(ray, b.t[i], f[i], [&] { return m_sampler.locate(p); }, ctx, st, out, samples, shaded,
                                         visibility);
                 }
-                b.n = 0;
                 return alive;
             };
-            auto sample = [&](float t, const Vec3f&) {
-                b.t[b.n] = t;
-                return ++b.n < ValueBatch::kCapacity || flush();
-            };
-            counters.skipped_cells += march_ray(m_obj.macrocells, part, m_frame.dt, jitter, visit, sample, m_fine);
-            if (alive && b.n > 0) flush();
+            const OccupiedSamples::Ray scan_ray{part.o, part.d, m_frame.dt, jitter, part.iv.t1};
+            const long long k_first = (long long)std::ceil(part.iv.t0 / m_frame.dt - jitter);
+            long long k = k_first, handed = 0;
+            for (bool more = true; alive;) {
+                if (more) more = m_obj.occupied_samples(scan_ray, k, b);
+                if (b.n >= ValueBatch::kCapacity) {
+                    handed += ValueBatch::kCapacity;
+                    flush(ValueBatch::kCapacity);
+                    b.drop_front(ValueBatch::kCapacity);
+                } else if (!more) {
+                    handed += b.n;
+                    if (b.n > 0) flush(b.n);
+                    break;
+                }
+            }
+            if (!alive) handed += b.n;  // the points scanned ahead of the termination
             if (alive && q.n > 0) shade_visible(ray, q, ctx, st, out, shaded, visibility);
+            const long long passed = std::min(k, OccupiedSamples::last_index(scan_ray) + 1) - k_first;
+            counters.skipped_cells += uint64_t(std::max(passed - handed, 0LL));
         } else {
             auto sample = [&](float t, const Vec3f& p) {
                 const Located at = m_sampler.locate(p);
@@ -241,16 +246,6 @@ private:
         return intersect(m_occupied_box, Ray{r.o, r.d}, r.iv.t0, r.iv.t1);
     }
 
-    // Points of one ray waiting for the SIMD reconstruction, in ray order.
-    struct SampleBatch {
-        alignas(64) float t[ValueBatch::kCapacity];
-        alignas(64) float x[ValueBatch::kCapacity];
-        alignas(64) float y[ValueBatch::kCapacity];
-        alignas(64) float z[ValueBatch::kCapacity];
-        alignas(64) float f[ValueBatch::kCapacity];
-        int n = 0;
-    };
-
     // Everything a sample does after its opacity value f is known: classification, material,
     // shading, compositing, the AOV. `at()` gives the located sample, asked for only when the
     // sample needs it (a gradient classifier, or a visible sample). False once terminated.
@@ -330,14 +325,15 @@ private:
     // gradient and shading kernels run on full vectors across value batches. False once
     // terminated (the queue is then shaded already).
     template <class Visibility>
-    bool queue_visible(const Ray& ray, const SampleBatch& b, VisibleQueue& q, ShadingContext& ctx, CompositeState& st,
-                       PixelSample& out, uint64_t& samples, uint64_t& shaded, const Visibility& visibility) const {
-        for (int i = 0; i < b.n; ++i) {
+    bool queue_visible(const Ray& ray, const OccupiedSamples::Points& b, const float* f, int n, VisibleQueue& q,
+                       ShadingContext& ctx, CompositeState& st, PixelSample& out, uint64_t& samples, uint64_t& shaded,
+                       const Visibility& visibility) const {
+        for (int i = 0; i < n; ++i) {
             ++samples;
-            const float a = value_opacity(b.f[i]);
+            const float a = value_opacity(f[i]);
             if (a <= 0.f) continue;
             q.x[q.n] = b.x[i], q.y[q.n] = b.y[i], q.z[q.n] = b.z[i];
-            q.t[q.n] = b.t[i], q.f[q.n] = b.f[i], q.a[q.n] = a;
+            q.t[q.n] = b.t[i], q.f[q.n] = f[i], q.a[q.n] = a;
             ++q.n;
             q.alpha += (1.f - q.alpha) * a;
             const bool terminated = !(q.alpha < m_obj.termination);

@@ -397,12 +397,14 @@ RenderScene build_scene_from(const SceneDesc& desc, std::vector<Volume> volumes,
             }
             scene.stats.object_bytes += obj.objects->size_bytes();
         }
+        if (desc.render.mode == RayMode::dvr) obj.occupied_samples = occupied_samples_of(obj);
         const Bounds3f b = visible_bounds(obj);
         scene.bounds.expand(b.lo);
         scene.bounds.expand(b.hi);
         scene.stats.volume_bytes += obj.volume.size_bytes();
         scene.stats.acceleration_bytes +=
-            obj.macrocells.size_bytes() + obj.occupied.size() + obj.fine_cells.size_bytes() + obj.fine_occupied.size();
+            obj.macrocells.size_bytes() + obj.occupied.size() + obj.fine_cells.size_bytes() + obj.fine_occupied.size() +
+            obj.occupied_samples.size_bytes();
     }
 
     if (desc.has_surfaces()) {
@@ -451,6 +453,23 @@ void aim_camera(RenderScene& scene, const SceneDesc& view) {
     scene.desc.auto_view_dir = view.auto_view_dir;
     scene.camera = view.camera;
     place_camera(scene.desc, scene.bounds, scene.camera);
+}
+
+OccupiedSamples occupied_samples_of(const VolumeObject& obj) {
+    if (obj.fine_occupied.empty())
+        return OccupiedSamples(obj.occupied, obj.macrocells.cells(), MacrocellGrid::kCellSize, obj.volume.dims());
+    constexpr int R = MacrocellGrid::kCellSize / MacrocellGrid::kFineCellSize;
+    const Vec3i fine = obj.fine_cells.cells(), macro = obj.macrocells.cells();
+    std::vector<uint8_t> occupied(obj.fine_occupied.size(), 0);
+    for (int z = 0; z < fine.z; ++z)
+        for (int y = 0; y < fine.y; ++y)
+            for (int x = 0; x < fine.x; ++x) {
+                const size_t i = obj.fine_cells.cell_index(x, y, z);
+                const size_t m = obj.macrocells.cell_index(std::min(x / R, macro.x - 1), std::min(y / R, macro.y - 1),
+                                                           std::min(z / R, macro.z - 1));
+                occupied[i] = obj.fine_occupied[i] && obj.occupied[m] ? 1 : 0;
+            }
+    return OccupiedSamples(occupied, fine, MacrocellGrid::kFineCellSize, obj.volume.dims());
 }
 
 }  // namespace voxray

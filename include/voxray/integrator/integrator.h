@@ -32,7 +32,7 @@ struct SampleCounters {
     uint64_t rays = 0;
     uint64_t volume_samples = 0;     // reconstructions + classifications
     uint64_t shaded_samples = 0;     // of those, samples that were shaded (gradient computed)
-    uint64_t skipped_cells = 0;      // macrocells skipped as empty
+    uint64_t skipped_cells = 0;      // empty space: cells the walks skip, or points the DVR scan passes over
     // The path tracer: scattering events (volume and surface), shadow rays, and tentative
     // collisions where sigma_t exceeded its majorant (a broken bound; must stay 0).
     uint64_t scatter_events = 0;

@@ -12,6 +12,7 @@
 #include "voxray/surface/surface_scene.h"
 #include "voxray/volume/fields/field_cache.h"
 #include "voxray/volume/macrocell_grid.h"
+#include "voxray/volume/occupied_samples.h"
 #include "voxray/integrator/medium_grids.h"
 #include "voxray/shading/lights/make_path_lights.h"
 
@@ -55,6 +56,11 @@ struct VolumeObject {
     // occupancy. Built for DVR on the volume's own values; empty otherwise (one level).
     MacrocellGrid fine_cells;
     std::vector<uint8_t> fine_occupied;
+    // The DVR marcher's scan of sample points against the finest occupancy (fine cells where
+    // built, macrocells otherwise) with its leaps (volume/occupied_samples.h). Built for DVR from
+    // `occupied` and `fine_occupied` (occupied_samples_of): rebuild it when they change. Empty:
+    // the marcher walks the cells instead.
+    OccupiedSamples occupied_samples;
     float step_voxels = 0.5f;
     // The length (mm) over which a classifier's alpha is the opacity (opacity_unit_distance;
     // the smallest spacing by default). A ray-caster step of dt mm sees 1 - (1 - alpha)^(dt/l),
@@ -80,6 +86,11 @@ struct VolumeObject {
     // The path tracer's medium (majorants, pre-classified sigma_t); built for mode = "path" only.
     std::shared_ptr<const MediumGrids> medium;
 };
+
+// The DVR marcher's scan grid of a volume (VolumeObject::occupied_samples): its fine cells, each
+// occupied only where its macrocell is too (the walk samples a fine cell only then), or its
+// macrocells when it has no fine level.
+OccupiedSamples occupied_samples_of(const VolumeObject& obj);
 
 struct BuildStats {
     double load_seconds = 0.0;   // reading or generating volumes

@@ -168,9 +168,24 @@ TEST(DvrRender, EmptySpaceSkippingChangesNothing) {
                                           obj.occupied[obj.macrocells.cell_index(x / 2, y / 2, z / 2)] != 0;
     ASSERT_GT(empty, 0u) << "the test needs empty macrocells to skip";
     ASSERT_GT(fine_empty_in_occupied, 0u) << "the test needs empty fine cells inside occupied macrocells";
+    // The walk over the cells (what the marcher does without the scan grid) finds the same
+    // image: where its crossing times and the scan's cells round differently at a face, the
+    // sample one takes and the other skips is transparent. Not bit for bit: the points' fused
+    // multiply-adds need not round alike in both.
+    ASSERT_FALSE(obj.occupied_samples.empty()) << "a DVR scene builds the scan grid";
+    obj.occupied_samples = OccupiedSamples{};
+    uint64_t walk_samples = 0;
+    const Film walk = render_counting(walk_samples);
+    float walk_error = 0.f;
+    for (size_t i = 0; i < walk.rgba.size(); ++i) 
+        for (int c = 0; c < 4; ++c) walk_error = std::max(walk_error, std::abs(walk.rgba[i][c] - two_level.rgba[i][c]));
+    EXPECT_LT(walk_error, 1e-6f) << "max abs difference, scan against the walk";
+    EXPECT_NEAR(double(walk_samples), double(two_level_samples), 1e-3 * double(two_level_samples));
     obj.fine_occupied.clear();  // the macrocells alone
+    obj.occupied_samples = occupied_samples_of(obj);
     const Film one_level = render_counting(one_level_samples);
     std::fill(obj.occupied.begin(), obj.occupied.end(), 1);  // no skipping
+    obj.occupied_samples = occupied_samples_of(obj);
     const Film full = render_counting(all_samples);
     EXPECT_LT(two_level_samples, one_level_samples);
     EXPECT_LT(one_level_samples, all_samples);

@@ -1,0 +1,183 @@
+// The SIMD kernel of OccupiedSamples, compiled once per instruction set by Highway's
+// foreach_target (this file includes itself) and chosen at run time by HWY_DYNAMIC_DISPATCH.
+#ifndef HWY_WANT_AVX3_DL
+#define HWY_WANT_AVX3_DL
+#endif
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "volume/simd/occupied_samples.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "voxray/volume/occupied_samples.h"
+
+// Defined once, before the per-target namespaces (this file is included once per target).
+#ifndef VOXRAY_OCCUPIED_SAMPLES_GRID
+#define VOXRAY_OCCUPIED_SAMPLES_GRID
+namespace voxray {
+struct ScanGrid {
+    const uint8_t* distance;  // OccupiedSamples::distances()
+    int cx, cy, cz;           // cells per axis
+    int nx, ny, nz;           // voxels per axis
+    int shift;                // log2 of the cell size
+};
+
+}  // namespace voxray
+#endif
+
+HWY_BEFORE_NAMESPACE();
+namespace voxray {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+// One axis of the cell a point's reconstruction reads: Sampler's cell min(int(clamp(x)), n - 2),
+// then the occupancy cell holding it.
+template <class DF, class VF = hn::Vec<DF>>
+HWY_INLINE hn::Vec<hn::RebindToSigned<DF>> CellOf(DF df, VF x, int n, int cells, int shift) {
+    const hn::RebindToSigned<DF> di;
+    x = hn::Min(hn::Max(x, hn::Zero(df)), hn::Set(df, float(n - 1)));
+    const auto voxel = hn::Min(hn::ConvertTo(di, x), hn::Set(di, n - 2));
+    return hn::Min(hn::ShiftRightSame(voxel, shift), hn::Set(di, cells - 1));
+}
+
+bool ScanOccupied(const ScanGrid& grid, const OccupiedSamples::Ray& ray, long long& k_io, OccupiedSamples::Points& out) {
+    // Locals, not the references: the stores into `out` could alias them, and reloading k and the
+    // grid after every vector's stores would chain the vectors through memory.
+    const ScanGrid g = grid;
+    long long k = k_io;
+    const hn::CappedTag<float, OccupiedSamples::kBatch> df;
+    const hn::RebindToSigned<decltype(df)> di;
+    const int lanes = int(hn::Lanes(df));
+    const auto ox = hn::Set(df, ray.o.x), oy = hn::Set(df, ray.o.y), oz = hn::Set(df, ray.o.z);
+    const auto dx = hn::Set(df, ray.d.x), dy = hn::Set(df, ray.d.y), dz = hn::Set(df, ray.d.z);
+    const auto jitter = hn::Set(df, ray.jitter), dt = hn::Set(df, ray.dt), t1 = hn::Set(df, ray.t1);
+    const auto iota = hn::Iota(df, 0.f);
+    const auto row = hn::Set(di, g.cx), slice = hn::Set(di, g.cx * g.cy), low_byte = hn::Set(di, 0xFF);
+    const int32_t* words = reinterpret_cast<const int32_t*>(g.distance);
+    // A leap from a point in a cell at distance L >= 2: every point within (L - 1) C voxels of it
+    // along each axis lies in a cell within L - 1 of its own, so empty. The ray moves
+    // max_i |d_i| voxels per millimetre along its fastest axis; one voxel is kept back against
+    // the rounding of t and of the points.
+    const float fastest = std::max(std::max(std::abs(ray.d.x), std::abs(ray.d.y)), std::abs(ray.d.z));
+    const float points_per_voxel = fastest > 0.f ? 1.f / (fastest * ray.dt) : 0.f;
+    const float cell = float(1 << g.shift);
+    int n = out.n;
+    while (n < OccupiedSamples::kBatch) {
+        // t_k = (k + jitter) dt as the walk computes it: float(k) + i is exact for the k a ray has.
+        const auto t = hn::Mul(hn::Add(hn::Add(hn::Set(df, float(k)), iota), jitter), dt);
+        const auto valid = hn::Le(t, t1);
+        const auto x = hn::MulAdd(t, dx, ox), y = hn::MulAdd(t, dy, oy), z = hn::MulAdd(t, dz, oz);
+        const auto at = hn::Add(hn::Add(hn::Mul(CellOf(df, z, g.nz, g.cz, g.shift), slice),
+                                          hn::Mul(CellOf(df, y, g.ny, g.cy, g.shift), row)),
+                                  CellOf(df, x, g.nx, g.cx, g.shift));
+        const auto distance = hn::And(hn::GatherOffset(di, words, at), low_byte);
+        const auto take = hn::And(valid, hn::RebindMask(df, hn::Eq(distance, hn::Zero(di))));
+        const int taken = int(hn::CountTrue(df, take));
+        if (taken > 0) {
+            hn::StoreU(hn::Compress(t, take), df, out.t + n);
+            hn::StoreU(hn::Compress(x, take), df, out.x + n);
+            hn::StoreU(hn::Compress(y, take), df, out.y + n);
+            hn::StoreU(hn::Compress(z, take), df, out.z + n);
+            n += taken;
+        }
+        k += lanes;
+        if (!hn::AllTrue(df, valid)) {
+            out.n = n;
+            k_io = k;
+            return false;
+        }
+        const int last = hn::ExtractLane(distance, size_t(lanes - 1));
+        if (last >= 2) k += (long long)((float(last - 1) * cell - 1.f) * points_per_voxel);
+    }
+    out.n = n;
+    k_io = k;
+    return true;
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace voxray
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace voxray {
+
+HWY_EXPORT(ScanOccupied);
+
+namespace {
+
+// Two raster passes of the 26-neighbour chamfer with unit weights, exact for the chessboard
+// metric (Rosenfeld & Pfaltz, "Distance functions on digital pictures", 1968): the forward pass
+// takes the 13 neighbours already visited in x-fastest order, the backward pass the other 13.
+void chessboard_distances(const Vec3i& cells, uint8_t* d) {
+    const int nx = cells.x, ny = cells.y, nz = cells.z;
+    auto at = [&](int x, int y, int z) -> uint8_t& { return d[(size_t(z) * size_t(ny) + size_t(y)) * size_t(nx) + size_t(x)]; };
+    auto pass = [&](int sign) {
+        for (int zi = 0; zi < nz; ++zi)
+            for (int yi = 0; yi < ny; ++yi)
+                for (int xi = 0; xi < nx; ++xi) {
+                    const int x = sign > 0 ? xi : nx - 1 - xi, y = sign > 0 ? yi : ny - 1 - yi, z = sign > 0 ? zi : nz - 1 - zi;
+                    int best = at(x, y, z);
+                    if (best <= 1) continue;
+                    for (int dz = -1; dz <= 0; ++dz)
+                        for (int dy = -1; dy <= 1; ++dy)
+                            for (int dx = -1; dx <= 1; ++dx) {
+                                // The neighbours before (x, y, z) in this pass's order.
+                                if (dz == 0 && (dy > 0 || (dy == 0 && dx >= 0))) continue;
+                                const int qx = x + sign * dx, qy = y + sign * dy, qz = z + sign * dz;
+                                if (qx < 0 || qy < 0 || qz < 0 || qx >= nx || qy >= ny || qz >= nz) continue;
+                                best = std::min(best, int(at(qx, qy, qz)) + 1);
+                            }
+                    at(x, y, z) = uint8_t(std::min(best, 255));
+                }
+    };
+    pass(+1);
+    pass(-1);
+}
+
+}  // namespace
+
+OccupiedSamples::OccupiedSamples(const std::vector<uint8_t>& occupied, const Vec3i& cells, int cell_size, const Vec3i& dims)
+    : m_cells(cells), m_dims(dims) {
+    if (cells.x < 1 || cells.y < 1 || cells.z < 1 || occupied.size() != size_t(cells.x) * size_t(cells.y) * size_t(cells.z) ||
+        cell_size <= 0 || (cell_size & (cell_size - 1)) != 0 || dims.x < 2 || dims.y < 2 || dims.z < 2)
+        return;
+    // Cell indices are 32-bit lanes.
+    if (double(cells.x) * cells.y * cells.z >= 2147483000.0) return;
+    while ((1 << m_shift) < cell_size) ++m_shift;
+    m_count = occupied.size();
+    m_distance.assign(m_count + sizeof(int32_t), 0);
+    for (size_t c = 0; c < m_count; ++c) m_distance[c] = occupied[c] ? 0 : 255;
+    chessboard_distances(cells, m_distance.data());
+}
+
+bool OccupiedSamples::operator()(const Ray& ray, long long& k, Points& out) const {
+    const ScanGrid g{m_distance.data(), m_cells.x, m_cells.y, m_cells.z, m_dims.x, m_dims.y, m_dims.z, m_shift};
+    return HWY_DYNAMIC_DISPATCH(ScanOccupied)(g, ray, k, out);
+}
+
+long long OccupiedSamples::last_index(const Ray& ray) {
+    const float estimate = ray.t1 / ray.dt - ray.jitter;
+    if (!(std::abs(estimate) < 1e15f)) return estimate > 0.f ? (1LL << 50) : -(1LL << 50);
+    auto t_of = [&](long long k) { return (float(k) + ray.jitter) * ray.dt; };
+    long long k = (long long)std::floor(estimate);
+    while (t_of(k + 1) <= ray.t1) ++k;
+    while (!(t_of(k) <= ray.t1)) --k;
+    return k;
+}
+
+void OccupiedSamples::Points::drop_front(int count) {
+    const int rest = n - count;
+    if (rest > 0) {
+        std::memmove(t, t + count, sizeof(float) * size_t(rest));
+        std::memmove(x, x + count, sizeof(float) * size_t(rest));
+        std::memmove(y, y + count, sizeof(float) * size_t(rest));
+        std::memmove(z, z + count, sizeof(float) * size_t(rest));
+    }
+    n = std::max(rest, 0);
+}
+
+}  // namespace voxray
+#endif  // HWY_ONCE
