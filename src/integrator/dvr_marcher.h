@@ -154,6 +154,7 @@ public:
                 } else if (!more) {
                     handed += b.n;
                     if (b.n > 0) flush(b.n);
+                    b.n = 0;
                     break;
                 }
             }
