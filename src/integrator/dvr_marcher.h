@@ -118,6 +118,7 @@ public:
         if (m_values.supported() && !m_obj.occupied_samples.empty()) {
             // Occupied points come from the scan (volume/occupied_samples.h) in ray order and are
             // reconstructed a batch at a time.
+            static_assert(OccupiedSamples::kBatch == ValueBatch::kCapacity, "the scan fills value batches");
             OccupiedSamples::Points b;
             alignas(64) float f[ValueBatch::kCapacity];
             VisibleQueue q;
