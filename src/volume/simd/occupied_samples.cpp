@@ -44,8 +44,8 @@ HWY_INLINE hn::Vec<hn::RebindToSigned<DF>> CellOf(DF df, VF x, int n, int cells,
 }
 
 bool ScanOccupied(const ScanGrid& grid, const OccupiedSamples::Ray& ray, long long& k_io, OccupiedSamples::Points& out) {
-    // Locals, not the references: the stores into `out` could alias them, and reloading k and the
-    // grid after every vector's stores would chain the vectors through memory.
+    // Locals, not the references: the stores into `out` could alias them, and the compiler would
+    // reload k and the grid after every vector's stores.
     const ScanGrid g = grid;
     long long k = k_io;
     const hn::CappedTag<float, OccupiedSamples::kBatch> df;
