@@ -170,8 +170,10 @@ TEST(DvrRender, EmptySpaceSkippingChangesNothing) {
     ASSERT_GT(fine_empty_in_occupied, 0u) << "the test needs empty fine cells inside occupied macrocells";
     // The walk over the cells (what the marcher does without the scan grid) finds the same
     // image: where its crossing times and the scan's cells round differently at a face, the
-    // sample one takes and the other skips is transparent. Not bit for bit: the points' fused
-    // multiply-adds need not round alike in both.
+    // sample one takes and the other skips is transparent. Not bit for bit: the scan places its
+    // points with fused multiply-adds, the walk as the compiler contracts o + t d or not (not in
+    // the sanitizer build). An ulp of position (1.5e-5 voxel here) moves a value on the sphere's
+    // 3-voxel edge by about 1e-3 and an alpha by about 5e-6: the bound is 1e-5.
     ASSERT_FALSE(obj.occupied_samples.empty()) << "a DVR scene builds the scan grid";
     obj.occupied_samples = OccupiedSamples{};
     uint64_t walk_samples = 0;
@@ -179,7 +181,7 @@ TEST(DvrRender, EmptySpaceSkippingChangesNothing) {
     float walk_error = 0.f;
     for (size_t i = 0; i < walk.rgba.size(); ++i) 
         for (int c = 0; c < 4; ++c) walk_error = std::max(walk_error, std::abs(walk.rgba[i][c] - two_level.rgba[i][c]));
-    EXPECT_LT(walk_error, 1e-6f) << "max abs difference, scan against the walk";
+    EXPECT_LT(walk_error, 1e-5f) << "max abs difference, scan against the walk";
     EXPECT_NEAR(double(walk_samples), double(two_level_samples), 1e-3 * double(two_level_samples));
     obj.fine_occupied.clear();  // the macrocells alone
     obj.occupied_samples = occupied_samples_of(obj);
