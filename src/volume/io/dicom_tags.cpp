@@ -227,6 +227,14 @@ DicomFileHeader read_dicom_header(const std::string& file) {
     h.description = text(ds, kDescription).value_or("");
     h.modality = text(ds, kModality).value_or("");
     h.photometric = text(ds, kPhotometric).value_or("MONOCHROME2");
+    // GDCM asserts on geometry and rescale elements whose explicit VR is not DS (its
+    // ImageHelper reads them as decimal strings): refuse them here.
+    for (const TagName* t : {&kPixelSpacing, &kThickness, &kBetween, &kPosition, &kOrientation, &kSlope, &kIntercept})
+        if (const gdcm::DataElement* de = find(ds, *t)) {
+            const gdcm::VR vr = de->GetVR();
+            if (vr != gdcm::VR::DS && vr != gdcm::VR::INVALID && vr != gdcm::VR::UN)
+                p.fail(tag_text(*t) + " is encoded as " + gdcm::VR::GetVRString(vr) + "; the standard says DS (decimal string)");
+        }
     const int rows = p.need_us(ds, kRows), columns = p.need_us(ds, kColumns);
     if (rows <= 0 || columns <= 0)
         p.fail("image size " + std::to_string(columns) + " x " + std::to_string(rows) + " (Columns x Rows) is empty");
