@@ -2,6 +2,8 @@
 #include <bit>
 #include <chrono>
 
+#include <tbb/parallel_for.h>
+
 #include "build_fields.h"
 #include "build_surfaces.h"
 #include "voxray/scene/render_scene.h"
@@ -458,18 +460,25 @@ void aim_camera(RenderScene& scene, const SceneDesc& view) {
 OccupiedSamples occupied_samples_of(const VolumeObject& obj) {
     if (obj.fine_occupied.empty())
         return OccupiedSamples(obj.occupied, obj.macrocells.cells(), MacrocellGrid::kCellSize, obj.volume.dims());
-    constexpr int R = MacrocellGrid::kCellSize / MacrocellGrid::kFineCellSize;
+    constexpr int per_fine = MacrocellGrid::kFineCellSize / kScanCellSize;
+    constexpr int per_macro = MacrocellGrid::kCellSize / kScanCellSize;
+    static_assert(MacrocellGrid::kFineCellSize % kScanCellSize == 0, "scan cells tile a fine cell");
+    std::vector<uint8_t> occupied = MacrocellGrid::occupancy(obj.volume, obj.sampling, obj.sampling_data.get(), kScanCellSize,
+                                                             [&](float a, float b) { return obj.opacity.max_alpha(a, b); });
+    const Vec3i cells = MacrocellGrid::cells_for(obj.volume.dims(), kScanCellSize);
     const Vec3i fine = obj.fine_cells.cells(), macro = obj.macrocells.cells();
-    std::vector<uint8_t> occupied(obj.fine_occupied.size(), 0);
-    for (int z = 0; z < fine.z; ++z)
-        for (int y = 0; y < fine.y; ++y)
-            for (int x = 0; x < fine.x; ++x) {
-                const size_t i = obj.fine_cells.cell_index(x, y, z);
-                const size_t m = obj.macrocells.cell_index(std::min(x / R, macro.x - 1), std::min(y / R, macro.y - 1),
-                                                           std::min(z / R, macro.z - 1));
-                occupied[i] = obj.fine_occupied[i] && obj.occupied[m] ? 1 : 0;
+    tbb::parallel_for(0, cells.z, [&](int z) {
+        for (int y = 0; y < cells.y; ++y)
+            for (int x = 0; x < cells.x; ++x) {
+                uint8_t& o = occupied[(size_t(z) * size_t(cells.y) + size_t(y)) * size_t(cells.x) + size_t(x)];
+                const size_t f = obj.fine_cells.cell_index(std::min(x / per_fine, fine.x - 1), std::min(y / per_fine, fine.y - 1),
+                                                           std::min(z / per_fine, fine.z - 1));
+                const size_t m = obj.macrocells.cell_index(std::min(x / per_macro, macro.x - 1),
+                                                           std::min(y / per_macro, macro.y - 1), std::min(z / per_macro, macro.z - 1));
+                o = o && obj.fine_occupied[f] && obj.occupied[m] ? 1 : 0;
             }
-    return OccupiedSamples(occupied, fine, MacrocellGrid::kFineCellSize, obj.volume.dims());
+    });
+    return OccupiedSamples(occupied, cells, kScanCellSize, obj.volume.dims());
 }
 
 }  // namespace voxray

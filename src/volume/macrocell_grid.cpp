@@ -34,17 +34,18 @@ void box_range(const T* data, const Vec3i& dims, Vec3i lo, Vec3i hi, float& out_
 
 }  // namespace
 
-MacrocellGrid::MacrocellGrid(const Volume& volume, const SamplingDesc& sampling, const SamplingData* data, int cell_size)
-    : m_cell_size(std::max(1, cell_size)) {
-    const Vec3i dims = volume.dims();
-    const int C = m_cell_size;
+Vec3i MacrocellGrid::cells_for(const Vec3i& dims, int cell_size) {
+    const int C = std::max(1, cell_size);
     // Cells cover sample intervals, of which there are dims-1 per axis (at least one cell).
     auto count = [&](int n) { return std::max(1, (n - 1 + C - 1) / C); };
-    m_cells = Vec3i(count(dims.x), count(dims.y), count(dims.z));
-    const size_t n = size_t(m_cells.x) * m_cells.y * m_cells.z;
-    m_min.assign(n, std::numeric_limits<float>::infinity());
-    m_max.assign(n, -std::numeric_limits<float>::infinity());
+    return Vec3i(count(dims.x), count(dims.y), count(dims.z));
+}
 
+void MacrocellGrid::for_each_cell_bounds(const Volume& volume, const SamplingDesc& sampling, const SamplingData* data,
+                                         int cell_size, const std::function<void(size_t, float, float)>& cell) {
+    const Vec3i dims = volume.dims();
+    const int C = std::max(1, cell_size);
+    const Vec3i cells = cells_for(dims, C);
     const bool cubic = sampling.reconstruction == Reconstruction::tricubic_bspline ||
                        sampling.reconstruction == Reconstruction::catmull_rom;
     const int margin = cubic ? 1 : 0;  // voxels the filter reads beyond the cell
@@ -58,9 +59,9 @@ MacrocellGrid::MacrocellGrid(const Volume& volume, const SamplingDesc& sampling,
     visit_voxel_type(volume.type(), [&](auto tag) {
         using T = decltype(tag);
         const T* voxels = volume.data<T>();
-        tbb::parallel_for(0, m_cells.z, [&](int cz) {
-            for (int cy = 0; cy < m_cells.y; ++cy)
-                for (int cx = 0; cx < m_cells.x; ++cx) {
+        tbb::parallel_for(0, cells.z, [&](int cz) {
+            for (int cy = 0; cy < cells.y; ++cy)
+                for (int cx = 0; cx < cells.x; ++cx) {
                     const Vec3i lo = Vec3i(cx, cy, cz) * C - margin, hi = Vec3i(cx, cy, cz) * C + C + margin;
                     float a, b;
                     if (coefficients) box_range(coefficients, dims, lo, hi, a, b);
@@ -70,12 +71,30 @@ MacrocellGrid::MacrocellGrid(const Volume& volume, const SamplingDesc& sampling,
                         a -= w;
                         b += w;
                     }
-                    const size_t c = cell_index(cx, cy, cz);
-                    m_min[c] = a;
-                    m_max[c] = b;
+                    cell((size_t(cz) * size_t(cells.y) + size_t(cy)) * size_t(cells.x) + size_t(cx), a, b);
                 }
         });
     });
+}
+
+MacrocellGrid::MacrocellGrid(const Volume& volume, const SamplingDesc& sampling, const SamplingData* data, int cell_size)
+    : m_cells(cells_for(volume.dims(), cell_size)), m_cell_size(std::max(1, cell_size)) {
+    const size_t n = size_t(m_cells.x) * m_cells.y * m_cells.z;
+    m_min.assign(n, std::numeric_limits<float>::infinity());
+    m_max.assign(n, -std::numeric_limits<float>::infinity());
+    for_each_cell_bounds(volume, sampling, data, m_cell_size, [&](size_t c, float a, float b) {
+        m_min[c] = a;
+        m_max[c] = b;
+    });
+}
+
+std::vector<uint8_t> MacrocellGrid::occupancy(const Volume& volume, const SamplingDesc& sampling, const SamplingData* data,
+                                              int cell_size, const std::function<float(float, float)>& max_alpha) {
+    const Vec3i cells = cells_for(volume.dims(), cell_size);
+    std::vector<uint8_t> occ(size_t(cells.x) * cells.y * cells.z, 0);
+    for_each_cell_bounds(volume, sampling, data, cell_size,
+                         [&](size_t c, float a, float b) { occ[c] = a <= b && max_alpha(a, b) > 0.f ? 1 : 0; });
+    return occ;
 }
 
 }  // namespace voxray

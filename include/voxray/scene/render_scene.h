@@ -56,10 +56,11 @@ struct VolumeObject {
     // occupancy. Built for DVR on the volume's own values; empty otherwise (one level).
     MacrocellGrid fine_cells;
     std::vector<uint8_t> fine_occupied;
-    // The DVR marcher's scan of sample points against the finest occupancy (fine cells where
-    // built, macrocells otherwise) with its leaps (volume/occupied_samples.h). Built for DVR from
-    // `occupied` and `fine_occupied` (occupied_samples_of): rebuild it when they change. Empty:
-    // the marcher walks the cells instead.
+    // The DVR marcher's scan of sample points against the finest occupancy (kScanCellSize cells
+    // where the fine level is built, macrocells otherwise) with its leaps
+    // (volume/occupied_samples.h). Built for DVR from the classification, `occupied` and
+    // `fine_occupied` (occupied_samples_of): rebuild it when they change. Empty: the marcher
+    // walks the cells instead.
     OccupiedSamples occupied_samples;
     float step_voxels = 0.5f;
     // The length (mm) over which a classifier's alpha is the opacity (opacity_unit_distance;
@@ -87,9 +88,15 @@ struct VolumeObject {
     std::shared_ptr<const MediumGrids> medium;
 };
 
-// The DVR marcher's scan grid of a volume (VolumeObject::occupied_samples): its fine cells, each
-// occupied only where its macrocell is too (the walk samples a fine cell only then), or its
-// macrocells when it has no fine level.
+// The cells of the DVR scan when the volume has a fine level. Half a fine cell: on the cranium CT
+// the 2-voxel cells leave 28 % fewer points to reconstruct than 4-voxel ones (13.6 against 18.9
+// per ray, 61 % of them visible against 44 %) for 8 % off a frame; single voxels gain 2 % more for
+// 8 times the memory (a byte per voxel) and the build.
+inline constexpr int kScanCellSize = 2;
+
+// The DVR marcher's scan grid of a volume (VolumeObject::occupied_samples): with a fine level,
+// kScanCellSize cells classified from the volume, each occupied only where its fine cell and
+// macrocell are too (so edits to those still count); its macrocells when it has no fine level.
 OccupiedSamples occupied_samples_of(const VolumeObject& obj);
 
 struct BuildStats {

@@ -14,6 +14,7 @@
 // at random points of every cell against these bounds.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "voxray/core/math.h"
@@ -62,7 +63,19 @@ public:
 
     size_t size_bytes() const { return (m_min.size() + m_max.size()) * sizeof(float); }
 
+    // The occupancy a grid of `cell_size` would give, without keeping its bounds (the DVR scan's
+    // small cells: a float pair per 8 voxels is more than the flags are worth). Same cells,
+    // bounds and flags as MacrocellGrid(volume, sampling, data, cell_size).occupancy(max_alpha).
+    static std::vector<uint8_t> occupancy(const Volume& volume, const SamplingDesc& sampling, const SamplingData* data,
+                                          int cell_size, const std::function<float(float, float)>& max_alpha);
+    // The cells per axis of a grid of `cell_size` over `dims` voxels.
+    static Vec3i cells_for(const Vec3i& dims, int cell_size);
+
 private:
+    // Calls cell(index, min, max) for every cell, parallel over slabs of cells.
+    static void for_each_cell_bounds(const Volume& volume, const SamplingDesc& sampling, const SamplingData* data,
+                                     int cell_size, const std::function<void(size_t, float, float)>& cell);
+
     Vec3i m_cells{0};
     int m_cell_size = kCellSize;
     std::vector<float> m_min, m_max;

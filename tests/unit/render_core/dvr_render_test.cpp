@@ -136,9 +136,9 @@ TEST(DvrRender, SphereShadingFollowsLambertsCosine) {
     EXPECT_EQ(film.object_id[0], 0u);
 }
 
-// Skipping never changes a pixel: the image with both levels of empty-space skipping (8^3
-// macrocells, then 4^3 cells inside them), with the macrocells alone, and with no skipping at
-// all are bit-identical, and each level saves samples.
+// Skipping never changes a pixel: the image with the finest skipping (the scan's 2^3 cells, or
+// the walk's 8^3 macrocells and 4^3 cells inside them), with the macrocells alone, and with no
+// skipping at all are bit-identical, and each finer level saves samples.
 TEST(DvrRender, EmptySpaceSkippingChangesNothing) {
     std::vector<Volume> vols;
     vols.push_back(test_fields::sphere_volume(48, 1.0, 15.0, 3.0, VoxelType::u8));
@@ -169,8 +169,8 @@ TEST(DvrRender, EmptySpaceSkippingChangesNothing) {
     ASSERT_GT(empty, 0u) << "the test needs empty macrocells to skip";
     ASSERT_GT(fine_empty_in_occupied, 0u) << "the test needs empty fine cells inside occupied macrocells";
     // The walk over the cells (what the marcher does without the scan grid) finds the same
-    // image: where its crossing times and the scan's cells round differently at a face, the
-    // sample one takes and the other skips is transparent. Not bit for bit: the scan places its
+    // image from more samples: the points it takes in fine cells and the scan leaves out (their
+    // 2^3 cells are empty) are transparent. Not bit for bit: the scan places its
     // points with fused multiply-adds, the walk as the compiler contracts o + t d or not (not in
     // the sanitizer build). An ulp of position (1.5e-5 voxel here) moves a value on the sphere's
     // 3-voxel edge by about 1e-3 and an alpha by about 5e-6: the bound is 1e-5.
@@ -182,7 +182,7 @@ TEST(DvrRender, EmptySpaceSkippingChangesNothing) {
     for (size_t i = 0; i < walk.rgba.size(); ++i) 
         for (int c = 0; c < 4; ++c) walk_error = std::max(walk_error, std::abs(walk.rgba[i][c] - two_level.rgba[i][c]));
     EXPECT_LT(walk_error, 1e-5f) << "max abs difference, scan against the walk";
-    EXPECT_NEAR(double(walk_samples), double(two_level_samples), 1e-3 * double(two_level_samples));
+    EXPECT_LT(two_level_samples, walk_samples) << "the scan's smaller cells leave out transparent points";
     obj.fine_occupied.clear();  // the macrocells alone
     obj.occupied_samples = occupied_samples_of(obj);
     const Film one_level = render_counting(one_level_samples);

@@ -8,6 +8,7 @@
 #include "../render_core/ray_mode_util.h"
 #include "every_filter.h"
 #include "voxray/core/rng.h"
+#include "voxray/classify/linear_opacity.h"
 #include "voxray/volume/macrocell_grid.h"
 #include "voxray/volume/sampler.h"
 
@@ -37,7 +38,7 @@ double worst_excess(const Volume& v, const SamplingDesc& desc, const SamplingDat
                     int per_cell) {
     const Sampler<uint8_t> sampler(v, desc, data);
     const Vec3i n = cells.cells();
-    const float C = float(MacrocellGrid::kCellSize);
+    const float C = float(cells.cell_size());
     const Vec3f top = Vec3f(v.dims() - 1);
     Rng rng(7, 0, 0);
     double worst = 0.0;
@@ -63,12 +64,34 @@ double worst_excess(const Volume& v, const SamplingDesc& desc, const SamplingDat
 
 TEST(MacrocellBounds, HoldForEveryReconstructionFilter) {
     const Volume v = sparse_spikes(Vec3i(33, 27, 20), 3);
-    for (const FilterCase& fc : every_reconstruction_filter()) {
-        const auto data = prepare_sampling(v, fc.desc);
-        const MacrocellGrid cells(v, fc.desc, data.get());
-        // Float rounding of the filter sums only: far below a grey level.
-        EXPECT_LE(worst_excess(v, fc.desc, data.get(), cells, 300), 1e-3) << fc.name;
-    }
+    for (const FilterCase& fc : every_reconstruction_filter())
+        for (int size : {MacrocellGrid::kCellSize, 2}) {  // the macrocells and the DVR scan's cells
+            const auto data = prepare_sampling(v, fc.desc);
+            const MacrocellGrid cells(v, fc.desc, data.get(), size);
+            // Float rounding of the filter sums only: far below a grey level.
+            EXPECT_LE(worst_excess(v, fc.desc, data.get(), cells, size == 2 ? 40 : 300), 1e-3) << fc.name << ", cells of " << size;
+        }
+}
+
+// The occupancy computed without keeping the bounds (the DVR scan's cells) is the grid's, flag
+// for flag, for every filter and cell size (the odd dims leave partial cells at the far faces).
+TEST(MacrocellBounds, OccupancyWithoutTheGridIsTheGrids) {
+    const Volume v = sparse_spikes(Vec3i(33, 27, 20), 5);
+    const LinearOpacity opacity({{0.f, 0.f, 0.f}, {120.f, 0.f, 0.f}, {255.f, 0.5f, 0.f}});
+    auto max_alpha = [&](float lo, float hi) { return opacity.max_alpha(lo, hi); };
+    for (const FilterCase& fc : every_reconstruction_filter())
+        for (int size : {1, 2, 3, 4, 8}) {
+            const auto data = prepare_sampling(v, fc.desc);
+            const MacrocellGrid cells(v, fc.desc, data.get(), size);
+            const std::vector<uint8_t> expected = cells.occupancy(max_alpha);
+            EXPECT_EQ(MacrocellGrid::cells_for(v.dims(), size), cells.cells()) << fc.name << ", cells of " << size;
+            const std::vector<uint8_t> occupied = MacrocellGrid::occupancy(v, fc.desc, data.get(), size, max_alpha);
+            size_t set = 0;
+            for (uint8_t o : expected) set += o;
+            EXPECT_GT(set, 0u) << "the spikes make some cells visible";
+            if (size <= 4) EXPECT_LT(set, expected.size()) << "and leave others empty";  // 8^3 cells all hold spikes
+            EXPECT_EQ(occupied, expected) << fc.name << ", cells of " << size;
+        }
 }
 
 // The bound of the cell's own voxels -- what the grid used for every filter before -- misses what
