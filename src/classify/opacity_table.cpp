@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "voxray/core/error.h"
@@ -30,6 +31,12 @@ OpacityTable::OpacityTable(const OpacityClassifier& classifier, float ratio, flo
             if (!(std::abs(table - corrected(x0 + q * width)) <= kTolerance)) m_exact[size_t(i)] = 1;
         }
     }
+    // The batch lookup's form of the same table: one gather less per lane, and the exact bins
+    // flagged by the NaN they give.
+    m_slope.resize(size_t(kBins));
+    for (int i = 0; i < kBins; ++i)
+        m_slope[size_t(i)] = m_exact[size_t(i)] ? std::numeric_limits<float>::quiet_NaN()
+                                                : m_alpha[size_t(i) + 1] - m_alpha[size_t(i)];
 }
 
 int OpacityTable::exact_bins() const { return int(std::accumulate(m_exact.begin(), m_exact.end(), 0)); }

@@ -5,6 +5,8 @@
 // from surfaces) or nothing; it is a template parameter so the volume-only path pays nothing.
 #pragma once
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <optional>
 #include <type_traits>
@@ -282,7 +284,7 @@ private:
                                           GradientOf&& gradient_of, ShadingContext& ctx, CompositeState& st,
                                           PixelSample& out, uint64_t& shaded, const Visibility& visibility) const {
         const Material m = m_material(mv);
-        const bool need_gradient = m_obj.shading || (!st.aov_set && st.alpha + (1.f - st.alpha) * a >= m_aov_threshold);
+        const bool need_gradient = m_obj.shading || (!st.aov_set && composite_alpha(st.alpha, a) >= m_aov_threshold);
         if (need_gradient && !have_gradient) gradient = gradient_of();
         Vec3f c;
         if (m_obj.shading) {
@@ -296,12 +298,18 @@ private:
         return accumulate(t, a, c, gradient, st, out);
     }
 
+    // The ray's opacity after a sample of opacity a: alpha + (1 - alpha) a, as one fused
+    // multiply-add whose only input from the previous sample is alpha (the queue's termination
+    // test runs along this chain, sample after sample). Every prediction of accumulate()'s
+    // alpha uses it, so they agree with it exactly.
+    [[gnu::always_inline]] static float composite_alpha(float alpha, float a) { return std::fma(alpha, 1.f - a, a); }
+
     // A visible sample's shaded colour c into the ray: depth cue, compositing, the AOV.
     [[gnu::always_inline]] bool accumulate(float t, float a, Vec3f c, const Vec3f& gradient, CompositeState& st,
                                            PixelSample& out) const {
         if (m_cue.mode != DepthCueMode::none) c = apply_depth_cue(m_cue, m_background, c, t);
         st.color += (1.f - st.alpha) * a * c;
-        st.alpha += (1.f - st.alpha) * a;
+        st.alpha = composite_alpha(st.alpha, a);
         if (!st.aov_set && st.alpha >= m_aov_threshold) {
             st.aov_set = true;
             out.depth = t;
@@ -315,46 +323,81 @@ private:
     // Visible samples of one ray waiting for their gradients and shading (shaded batches), in
     // ray order. `alpha` is the ray's opacity once they are composited: the compositing's alpha
     // needs nothing but the samples' opacities, so the termination is known before they are.
+    // Room for one shading batch short of a sample and a whole value batch of visible ones.
     struct VisibleQueue {
-        alignas(64) float x[GradientBatch::kCapacity], y[GradientBatch::kCapacity], z[GradientBatch::kCapacity];
-        float t[GradientBatch::kCapacity], f[GradientBatch::kCapacity], a[GradientBatch::kCapacity];
+        static constexpr int kCapacity = GradientBatch::kCapacity + ValueBatch::kCapacity;
+        alignas(64) float x[kCapacity], y[kCapacity], z[kCapacity];
+        alignas(64) float t[kCapacity], f[kCapacity], a[kCapacity];
         int n = 0;
         float alpha = 0.f;
+        // Drops the first `count` samples (composited), keeping the rest in order. A whole
+        // shading batch is dropped but for the last one: the rest fits in one fixed-size copy.
+        void drop_front(int count) {
+            n -= count;
+            if (n <= 0) {
+                n = 0;
+                return;
+            }
+            static_assert(kCapacity == 2 * GradientBatch::kCapacity, "the rest of a full batch fits below it");
+            for (float* v : {x, y, z, t, f, a})
+                for (int i = 0; i < GradientBatch::kCapacity; ++i) v[i] = v[i + count];
+        }
     };
 
-    // Shaded batches (m_shaded_batches): the opacities of a value batch's samples, up to the
-    // termination; the visible ones join the queue, which is shaded whenever it is full, so the
-    // gradient and shading kernels run on full vectors across value batches. False once
-    // terminated (the queue is then shaded already).
+    // Shaded and unshaded batches: the opacities of a value batch's samples at once (the table's
+    // SIMD lookup, the classifier where the table does not cover a value), the visible ones
+    // appended to the queue (in order, without a branch per sample), then the ray's opacity along
+    // them up to the termination. The queue is composited (shaded first when the volume is)
+    // whenever it holds a shading batch, so the gradient and shading kernels run on full vectors
+    // across value batches. False once terminated (the queue is then composited already).
     template <class Visibility>
     bool queue_visible(const Ray& ray, const OccupiedSamples::Points& b, const float* f, int n, VisibleQueue& q,
                        ShadingContext& ctx, CompositeState& st, PixelSample& out, uint64_t& samples, uint64_t& shaded,
                        const Visibility& visibility) const {
-        for (int i = 0; i < n; ++i) {
-            ++samples;
-            const float a = value_opacity(f[i]);
-            if (a <= 0.f) continue;
-            q.x[q.n] = b.x[i], q.y[q.n] = b.y[i], q.z[q.n] = b.z[i];
-            q.t[q.n] = b.t[i], q.f[q.n] = f[i], q.a[q.n] = a;
-            ++q.n;
-            q.alpha += (1.f - q.alpha) * a;
-            const bool terminated = !(q.alpha < m_obj.termination);
-            if (terminated || q.n == GradientBatch::kCapacity) shade_visible(ray, q, ctx, st, out, shaded, visibility);
-            if (terminated) return false;
+        static_assert(OpacityTable::kBatch == ValueBatch::kCapacity, "one table lookup per value batch");
+        alignas(64) float a[OpacityTable::kBatch];
+        alignas(64) int8_t index[VisibleQueue::kCapacity];  // a visible sample's place in the batch
+        for (uint32_t exact = m_table.lookup(f, n, a); exact != 0; exact &= exact - 1) {
+            const int i = std::countr_zero(exact);
+            a[i] = correct_opacity(m_obj.opacity(f[i], 0.f), m_step_ratio);
         }
+        const int first = q.n;
+        int m = first;
+        for (int i = 0; i < n; ++i) {
+            q.x[m] = b.x[i], q.y[m] = b.y[i], q.z[m] = b.z[i];
+            q.t[m] = b.t[i], q.f[m] = f[i], q.a[m] = a[i];
+            index[m] = int8_t(i);
+            m += a[i] > 0.f ? 1 : 0;
+        }
+        float alpha = q.alpha;
+        for (int i = first; i < m; ++i) {
+            alpha = composite_alpha(alpha, q.a[i]);
+            if (!(alpha < m_obj.termination)) {
+                samples += uint64_t(index[i]) + 1;  // the samples up to the termination, as take_sample counts them
+                q.n = i + 1;  // the samples beyond the termination are dropped
+                q.alpha = alpha;
+                while (q.n > 0) shade_visible(ray, q, ctx, st, out, shaded, visibility);
+                return false;
+            }
+        }
+        samples += uint64_t(n);
+        q.n = m;
+        q.alpha = alpha;
+        while (q.n >= GradientBatch::kCapacity) shade_visible(ray, q, ctx, st, out, shaded, visibility);
         return true;
     }
 
-    // The queued samples' gradients at once (SIMD), their Blinn-Phong colours at once
+    // The first shading batch of the queue (up to GradientBatch::kCapacity samples), composited
+    // and dropped: their gradients at once (SIMD), their Blinn-Phong colours at once
     // (shading/blinn_phong_batch.h), and their compositing in order: the samples, values and
     // order of take_sample, gradients and colours to float rounding.
     template <class Visibility>
     void shade_visible(const Ray& ray, VisibleQueue& q, ShadingContext& ctx, CompositeState& st, PixelSample& out,
                        uint64_t& shaded, const Visibility& visibility) const {
         constexpr int N = GradientBatch::kCapacity;
-        const int nv = q.n;
+        const int nv = std::min(q.n, N);
         if (nv == 0) return;
-        if (!m_obj.shading) return composite_unshaded(q, st, out);
+        if (!m_obj.shading) return composite_unshaded(q, nv, st, out);
         alignas(64) float gx[N], gy[N], gz[N];
         alignas(64) int32_t inside[N];
         for (int m = nv; m < N; ++m) q.x[m] = q.x[nv - 1], q.y[m] = q.y[nv - 1], q.z[m] = q.z[nv - 1];
@@ -402,13 +445,12 @@ private:
         CompositeState local = st;
         for (int m = 0; m < nv; ++m) accumulate(q.t[m], q.a[m], sb.color(m), Vec3f(sb.gx[m], sb.gy[m], sb.gz[m]), local, out);
         st = local;
-        q.n = 0;
+        q.drop_front(nv);
     }
 
-    // The queued samples unshaded: their colours as seen in unit white light (composite), the
+    // The first nv queued samples unshaded, composited and dropped: their colours as seen in unit white light (composite), the
     // gradient only at the sample that sets the AOV.
-    void composite_unshaded(VisibleQueue& q, CompositeState& st, PixelSample& out) const {
-        const int nv = q.n;
+    void composite_unshaded(VisibleQueue& q, int nv, CompositeState& st, PixelSample& out) const {
         MaterialLanes materials;
         if (m_materials_batch.supported()) {
             m_materials_batch(q.f, nv, materials);
@@ -418,13 +460,13 @@ private:
         CompositeState local = st;
         for (int m = 0; m < nv; ++m) {
             Vec3f gradient(0.f);
-            if (!local.aov_set && local.alpha + (1.f - local.alpha) * q.a[m] >= m_aov_threshold)
+            if (!local.aov_set && composite_alpha(local.alpha, q.a[m]) >= m_aov_threshold)
                 gradient = opacity_gradient(m_sampler.locate(Vec3f(q.x[m], q.y[m], q.z[m])));
             const Vec3f c = Vec3f(materials.red[m], materials.green[m], materials.blue[m]) * m_white;
             accumulate(q.t[m], q.a[m], c, gradient, local, out);
         }
         st = local;
-        q.n = 0;
+        q.drop_front(nv);
     }
 
     // A value-only classifier's step-corrected alpha: from the table where it covers f.

@@ -45,13 +45,27 @@ public:
         alpha = m_alpha[size_t(i)] + w * (m_alpha[size_t(i) + 1] - m_alpha[size_t(i)]);
         return true;
     }
+    // lookup() for f[0..n), n <= kBatch, with SIMD: alpha[i] as lookup() gives it (the same
+    // float operations), or 0 where lookup() would say false; bit i of the result is set there,
+    // for the caller to ask the classifier. f and alpha hold whole vectors: up to kBatch entries
+    // are read and written (entries past n are meaningless).
+    static constexpr int kBatch = 16;
+    uint32_t lookup(const float* f, int n, float* alpha) const;
     // How many bins need the exact classifier (for tests and --stats).
     int exact_bins() const;
+
+    // What the SIMD kernel reads.
+    struct View {
+        float lo, hi, scale;
+        const float* alpha;  // kBins + 1
+        const float* slope;  // kBins: alpha[i + 1] - alpha[i], NaN where the bin is exact
+    };
 
 private:
     float m_lo = 0.f, m_hi = -1.f, m_scale = 0.f;
     std::vector<float> m_alpha;    // kBins + 1 corrected alphas
     std::vector<uint8_t> m_exact;  // per bin: 1 = evaluate the classifier
+    std::vector<float> m_slope;    // View::slope
 };
 
 }  // namespace voxray
