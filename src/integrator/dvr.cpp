@@ -19,16 +19,33 @@ public:
     const char* name() const override { return "dvr"; }
 
     PixelSample trace(const Ray& ray, Rng& rng, SampleCounters& counters) const override {
+        return trace_from(ray, m_marcher.index_ray(ray), -kInfinity, rng, counters);
+    }
+
+    // A tile's rays start where the tile's scan finds the first cell any of them may see
+    // (DvrMarcher::bundle_start): the same image, without each ray scanning the empty space
+    // before it.
+    void trace_packet(const RayPacket& packet, PixelSample* out, SampleCounters& counters) const override {
+        IndexRay r[RayPacket::kSize];
+        for (int i = 0; i < packet.count; ++i) r[i] = m_marcher.index_ray(packet.rays[i]);
+        const float start = m_marcher.bundle_start(r, packet.count);
+        for (int i = 0; i < packet.count; ++i) out[i] = trace_from(packet.rays[i], r[i], start, *packet.rngs[i], counters);
+    }
+
+private:
+    // The ray's samples from t = start on (those before are transparent).
+    PixelSample trace_from(const Ray& ray, const IndexRay& r, float start, Rng& rng, SampleCounters& counters) const {
         PixelSample out;
         ++counters.rays;
-        const IndexRay r = m_marcher.index_ray(ray);
         if (r.iv.empty()) return out;
         const float jitter = m_marcher.object().jitter ? rng.uniform() : 0.f;
         CompositeState st;
-        m_marcher.integrate(ray, r, r.iv, jitter, st, out, counters, NoShadows{});
+        const Interval seg{std::max(r.iv.t0, start), r.iv.t1};
+        if (!seg.empty()) m_marcher.integrate(ray, r, seg, jitter, st, out, counters, NoShadows{});
         out.rgba = Vec4f(st.color, st.alpha);
         return out;
     }
+
 
 private:
     DvrMarcher<T> m_marcher;

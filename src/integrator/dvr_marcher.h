@@ -178,6 +178,46 @@ public:
         return alive;
     }
 
+    // Where the rays r[0..n) of a camera tile may first meet an occupied cell of the scan grid:
+    // every sample of every one of them before the returned t is transparent, so each may start
+    // there with the same image (the samples skipped have alpha 0). +infinity when none meets
+    // one, -infinity without a scan grid. One scan along one of the rays (a vector per 8 voxels,
+    // with leaps) for the tile, where every ray would otherwise scan the empty space before it
+    // alone: the other rays stay within R voxels of that ray's points, so the scan looks for
+    // cells within margin ceil((R + 1) / C) of an occupied one (OccupiedSamples::first_near_occupied).
+    float bundle_start(const IndexRay* r, int n) const {
+        if (m_obj.occupied_samples.empty()) return -kInfinity;
+        Interval span[RayPacket::kSize];
+        int probe = -1;
+        float lo = kInfinity, hi = -kInfinity;
+        for (int i = 0; i < n && i < RayPacket::kSize; ++i) {
+            span[i] = r[i].iv.empty() ? Interval{} : clip_to_occupied(r[i]);
+            if (span[i].empty()) continue;
+            lo = std::min(lo, span[i].t0);
+            hi = std::max(hi, span[i].t1);
+            // A ray near the tile's middle (a 4x4 block in rows) keeps R small.
+            if (probe < 0 || ((i == 5 || i == 6 || i == 9 || i == 10) && !(probe == 5 || probe == 6 || probe == 9 || probe == 10)))
+                probe = i;
+        }
+        if (probe < 0) return kInfinity;
+        const Vec3f o = r[probe].o, d = r[probe].d;
+        auto chebyshev = [](const Vec3f& v) { return std::max(std::max(std::abs(v.x), std::abs(v.y)), std::abs(v.z)); };
+        // |p_i(t) - p(t_k)| <= |o_i - o| + |t| |d_i - d| + |t - t_k| |d|, with |t - t_k| <= dt.
+        const float reach = std::max(std::abs(lo), std::abs(hi));
+        float R = 0.f;
+        for (int i = 0; i < n && i < RayPacket::kSize; ++i)
+            if (!span[i].empty()) R = std::max(R, chebyshev(r[i].o - o) + reach * chebyshev(r[i].d - d));
+        R += m_frame.dt * chebyshev(d) + 1e-3f * (1.f + reach * chebyshev(d));  // and float rounding
+        const float C = float(m_obj.occupied_samples.cell_size());
+        const float cells = std::ceil((R + 1.f) / C);
+        if (!(cells < 64.f)) return -kInfinity;  // rays this far apart: each scans alone
+        const OccupiedSamples::Ray probe_ray{o, d, m_frame.dt, 0.f, hi};
+        const long long k0 = (long long)std::floor(lo / m_frame.dt);
+        const long long k = m_obj.occupied_samples.first_near_occupied(probe_ray, k0, int(cells));
+        if (k > OccupiedSamples::last_index(probe_ray)) return kInfinity;
+        return k == k0 ? -kInfinity : float(k - 1) * m_frame.dt;
+    }
+
     // Light transmitted through the classified volume along [seg.t0, seg.t1] of a shadow ray:
     // prod(1 - alpha) of the opacity-corrected samples, stopped once below 1 %.
     float transmittance(const IndexRay& r, Interval seg, SampleCounters& counters) const {

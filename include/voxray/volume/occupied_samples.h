@@ -74,6 +74,14 @@ public:
     // with t <= ray.t1 was looked at).
     bool operator()(const Ray& ray, long long& k, Points& out) const;
 
+    // The index of the first point from k on whose cell lies within `margin` cells (chessboard)
+    // of an occupied one, or last_index(ray) + 1 when none does. The points before it are
+    // certified empty with room to spare: every point within margin C - 1 voxels of one of them
+    // (along each axis) lies in an empty cell, so rays that stay that close to this one (a camera
+    // tile around one of its rays) can start there (DvrMarcher::bundle_start). Leaps like the scan.
+    long long first_near_occupied(const Ray& ray, long long k, int margin) const;
+    int cell_size() const { return 1 << m_shift; }
+
 private:
     std::vector<uint8_t> m_distance;  // distances(), padded: the kernel reads a 32-bit word at each cell
     Vec3i m_cells{0}, m_dims{0};

@@ -43,37 +43,52 @@ HWY_INLINE hn::Vec<hn::RebindToSigned<DF>> CellOf(DF df, VF x, int n, int cells,
     return hn::Min(hn::ShiftRightSame(voxel, shift), hn::Set(di, cells - 1));
 }
 
-bool ScanOccupied(const ScanGrid& grid, const OccupiedSamples::Ray& ray, long long& k_io, OccupiedSamples::Points& out) {
+// The vector of the ray's points from index k on: t_k = (k + jitter) dt as the walk computes it
+// (float(k) + i is exact for the k a ray has), which of them exist (t <= t1), their positions,
+// and the distance byte of each one's cell, read with one gather.
+template <class DF, class VF = hn::Vec<DF>, class VI = hn::Vec<hn::RebindToSigned<DF>>>
+HWY_INLINE VI PointsAt(DF df, const ScanGrid& g, const OccupiedSamples::Ray& ray, long long k, VF& t, hn::Mask<DF>& valid,
+                       VF& x, VF& y, VF& z) {
+    const hn::RebindToSigned<DF> di;
+    t = hn::Mul(hn::Add(hn::Add(hn::Set(df, float(k)), hn::Iota(df, 0.f)), hn::Set(df, ray.jitter)), hn::Set(df, ray.dt));
+    valid = hn::Le(t, hn::Set(df, ray.t1));
+    x = hn::MulAdd(t, hn::Set(df, ray.d.x), hn::Set(df, ray.o.x));
+    y = hn::MulAdd(t, hn::Set(df, ray.d.y), hn::Set(df, ray.o.y));
+    z = hn::MulAdd(t, hn::Set(df, ray.d.z), hn::Set(df, ray.o.z));
+    const auto at = hn::Add(hn::Add(hn::Mul(CellOf(df, z, g.nz, g.cz, g.shift), hn::Set(di, g.cx * g.cy)),
+                                      hn::Mul(CellOf(df, y, g.ny, g.cy, g.shift), hn::Set(di, g.cx))),
+                              CellOf(df, x, g.nx, g.cx, g.shift));
+    return hn::And(hn::GatherOffset(di, reinterpret_cast<const int32_t*>(g.distance), at), hn::Set(di, 0xFF));
+}
+
+// A leap from a point in a cell at distance L >= 2: every point within (L - 1) C voxels of it
+// along each axis lies in a cell within L - 1 of its own, so empty. The ray moves max_i |d_i|
+// voxels per millimetre along its fastest axis; one voxel is kept back against the rounding of
+// t and of the points. leap(L) is the number of points to pass over (0 below 2).
+struct Leap {
+    float points_per_voxel, cell;
+    Leap(const ScanGrid& g, const OccupiedSamples::Ray& ray) : cell(float(1 << g.shift)) {
+        const float fastest = std::max(std::max(std::abs(ray.d.x), std::abs(ray.d.y)), std::abs(ray.d.z));
+        points_per_voxel = fastest > 0.f ? 1.f / (fastest * ray.dt) : 0.f;
+    }
+    long long operator()(int L) const { return L >= 2 ? (long long)((float(L - 1) * cell - 1.f) * points_per_voxel) : 0; }
+};
+
+bool ScanOccupied(const ScanGrid& grid, const OccupiedSamples::Ray& ray_in, long long& k_io, OccupiedSamples::Points& out) {
     // Locals, not the references: the stores into `out` could alias them, and the compiler would
-    // reload k and the grid after every vector's stores.
+    // reload k, the ray and the grid after every vector's stores.
     const ScanGrid g = grid;
+    const OccupiedSamples::Ray ray = ray_in;
     long long k = k_io;
     const hn::CappedTag<float, OccupiedSamples::kBatch> df;
     const hn::RebindToSigned<decltype(df)> di;
     const int lanes = int(hn::Lanes(df));
-    const auto ox = hn::Set(df, ray.o.x), oy = hn::Set(df, ray.o.y), oz = hn::Set(df, ray.o.z);
-    const auto dx = hn::Set(df, ray.d.x), dy = hn::Set(df, ray.d.y), dz = hn::Set(df, ray.d.z);
-    const auto jitter = hn::Set(df, ray.jitter), dt = hn::Set(df, ray.dt), t1 = hn::Set(df, ray.t1);
-    const auto iota = hn::Iota(df, 0.f);
-    const auto row = hn::Set(di, g.cx), slice = hn::Set(di, g.cx * g.cy), low_byte = hn::Set(di, 0xFF);
-    const int32_t* words = reinterpret_cast<const int32_t*>(g.distance);
-    // A leap from a point in a cell at distance L >= 2: every point within (L - 1) C voxels of it
-    // along each axis lies in a cell within L - 1 of its own, so empty. The ray moves
-    // max_i |d_i| voxels per millimetre along its fastest axis; one voxel is kept back against
-    // the rounding of t and of the points.
-    const float fastest = std::max(std::max(std::abs(ray.d.x), std::abs(ray.d.y)), std::abs(ray.d.z));
-    const float points_per_voxel = fastest > 0.f ? 1.f / (fastest * ray.dt) : 0.f;
-    const float cell = float(1 << g.shift);
+    const Leap leap(g, ray);
     int n = out.n;
     while (n < OccupiedSamples::kBatch) {
-        // t_k = (k + jitter) dt as the walk computes it: float(k) + i is exact for the k a ray has.
-        const auto t = hn::Mul(hn::Add(hn::Add(hn::Set(df, float(k)), iota), jitter), dt);
-        const auto valid = hn::Le(t, t1);
-        const auto x = hn::MulAdd(t, dx, ox), y = hn::MulAdd(t, dy, oy), z = hn::MulAdd(t, dz, oz);
-        const auto at = hn::Add(hn::Add(hn::Mul(CellOf(df, z, g.nz, g.cz, g.shift), slice),
-                                          hn::Mul(CellOf(df, y, g.ny, g.cy, g.shift), row)),
-                                  CellOf(df, x, g.nx, g.cx, g.shift));
-        const auto distance = hn::And(hn::GatherOffset(di, words, at), low_byte);
+        hn::Vec<decltype(df)> t, x, y, z;
+        hn::Mask<decltype(df)> valid;
+        const auto distance = PointsAt(df, g, ray, k, t, valid, x, y, z);
         const auto take = hn::And(valid, hn::RebindMask(df, hn::Eq(distance, hn::Zero(di))));
         const int taken = int(hn::CountTrue(df, take));
         if (taken > 0) {
@@ -89,12 +104,31 @@ bool ScanOccupied(const ScanGrid& grid, const OccupiedSamples::Ray& ray, long lo
             k_io = k;
             return false;
         }
-        const int last = hn::ExtractLane(distance, size_t(lanes - 1));
-        if (last >= 2) k += (long long)((float(last - 1) * cell - 1.f) * points_per_voxel);
+        k += leap(hn::ExtractLane(distance, size_t(lanes - 1)));
     }
     out.n = n;
     k_io = k;
     return true;
+}
+
+long long SeekNearOccupied(const ScanGrid& g, const OccupiedSamples::Ray& ray, long long k, int margin) {
+    const hn::CappedTag<float, OccupiedSamples::kBatch> df;
+    const hn::RebindToSigned<decltype(df)> di;
+    const int lanes = int(hn::Lanes(df));
+    const Leap leap(g, ray);
+    for (;;) {
+        hn::Vec<decltype(df)> t, x, y, z;
+        hn::Mask<decltype(df)> valid;
+        const auto distance = PointsAt(df, g, ray, k, t, valid, x, y, z);
+        const auto hit = hn::And(valid, hn::RebindMask(df, hn::Lt(distance, hn::Set(di, margin + 1))));
+        const intptr_t first = hn::FindFirstTrue(df, hit);
+        if (first >= 0) return k + first;
+        if (!hn::AllTrue(df, valid)) return k + lanes;  // past the end: the caller clamps to last_index + 1
+        k += lanes;
+        // The scan's leap with the margin taken off the distance: the points leapt over are
+        // then as far from occupied cells as the ones looked at.
+        k += leap(hn::ExtractLane(distance, size_t(lanes - 1)) - margin);
+    }
 }
 
 }  // namespace HWY_NAMESPACE
@@ -105,6 +139,7 @@ HWY_AFTER_NAMESPACE();
 namespace voxray {
 
 HWY_EXPORT(ScanOccupied);
+HWY_EXPORT(SeekNearOccupied);
 
 namespace {
 
@@ -156,6 +191,13 @@ OccupiedSamples::OccupiedSamples(const std::vector<uint8_t>& occupied, const Vec
 bool OccupiedSamples::operator()(const Ray& ray, long long& k, Points& out) const {
     const ScanGrid g{m_distance.data(), m_cells.x, m_cells.y, m_cells.z, m_dims.x, m_dims.y, m_dims.z, m_shift};
     return HWY_DYNAMIC_DISPATCH(ScanOccupied)(g, ray, k, out);
+}
+
+long long OccupiedSamples::first_near_occupied(const Ray& ray, long long k, int margin) const {
+    const long long end = last_index(ray) + 1;
+    if (k >= end) return end;
+    const ScanGrid g{m_distance.data(), m_cells.x, m_cells.y, m_cells.z, m_dims.x, m_dims.y, m_dims.z, m_shift};
+    return std::min(HWY_DYNAMIC_DISPATCH(SeekNearOccupied)(g, ray, k, std::max(margin, 0)), end);
 }
 
 long long OccupiedSamples::last_index(const Ray& ray) {

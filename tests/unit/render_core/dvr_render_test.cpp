@@ -6,6 +6,8 @@
 
 #include "test_volumes.h"
 #include "voxray/camera/camera.h"
+#include "voxray/core/rng.h"
+#include "voxray/integrator/integrator.h"
 #include "voxray/integrator/render.h"
 #include "voxray/scene/render_scene.h"
 
@@ -195,6 +197,76 @@ TEST(DvrRender, EmptySpaceSkippingChangesNothing) {
         ASSERT_EQ(two_level.rgba[i], full.rgba[i]) << "pixel " << i << ": two levels against no skipping";
         ASSERT_EQ(one_level.rgba[i], full.rgba[i]) << "pixel " << i << ": macrocells against no skipping";
         ASSERT_EQ(two_level.depth[i], full.depth[i]) << "pixel " << i;
+    }
+}
+
+// A camera tile's rays start where one scan for the whole tile finds the first cell any of them
+// may see (DvrMarcher::bundle_start): each pixel must be what the ray traced alone gives, bit for
+// bit, also for rays that pass a small blob between others, jittered, in perspective and
+// orthographic views, and in a small image (wide tiles, a large margin). The tiles must start
+// their rays late somewhere: they then pass over fewer points one by one.
+TEST(DvrRender, TileStartChangesNoPixel) {
+    struct View {
+        Projection projection;
+        int image;
+        Vec3d position;
+    };
+    const View views[] = {{Projection::perspective, 96, Vec3d(70, -90, 60)},
+                          {Projection::orthographic, 64, Vec3d(0, -100, 20)},
+                          {Projection::perspective, 12, Vec3d(-60, 40, 90)}};
+    // Small blobs strewn through the volume, with empty space around and between them.
+    std::vector<Volume> vols;
+    vols.push_back(test_fields::sample_field(40, 1.0, VoxelType::u8, [](const Vec3d& p) {
+        double v = 0.0;
+        for (int i = 0; i < 9; ++i) {
+            const Vec3d c(-14.0 + 3.5 * i, 12.0 * std::sin(1.7 * i), 10.0 * std::cos(2.3 * i));
+            v = std::max(v, 100.0 * std::max(0.0, 1.0 - glm::length(p - c) / (3.0 + 0.8 * (i % 3))));
+        }
+        return v;
+    }));
+    for (const View& view : views) {
+        SceneDesc d = sphere_scene();
+        d.film.width = d.film.height = view.image;
+        d.camera.projection = view.projection;
+        d.camera.position = view.position;
+        d.camera.look_at = Vec3d(0.0);
+        d.camera.up = Vec3d(0, 0, 1);
+        d.camera.view_height = 50.0;
+        d.volumes[0].jitter = true;
+        d.volumes[0].opacity = LinearOpacity({{0.f, 0.f, 0.f}, {20.f, 0.f, 0.f}, {100.f, 0.4f, 0.f}});
+        std::vector<Volume> copy;
+        copy.push_back(vols[0]);
+        const RenderScene scene = build_scene(d, std::move(copy));
+        const Camera camera(scene.camera, view.image, view.image);
+        const std::unique_ptr<Integrator> integrator = make_integrator(scene, camera);
+        SampleCounters tiles, alone;
+        int visible = 0;
+        for (int by = 0; by < view.image; by += 4)
+            for (int bx = 0; bx < view.image; bx += 4) {
+                RayPacket packet;
+                std::vector<Rng> rngs, again;
+                rngs.reserve(16), again.reserve(16);
+                for (int y = by; y < by + 4; ++y)
+                    for (int x = bx; x < bx + 4; ++x) {
+                        const uint64_t pixel = uint64_t(y) * uint64_t(view.image) + uint64_t(x);
+                        rngs.emplace_back(3, pixel, 0);
+                        again.emplace_back(3, pixel, 0);
+                        packet.rays[packet.count] = camera.generate(float(x) + 0.5f, float(y) + 0.5f);
+                        packet.rngs[packet.count] = &rngs.back();
+                        ++packet.count;
+                    }
+                PixelSample out[RayPacket::kSize];
+                integrator->trace_packet(packet, out, tiles);
+                for (int i = 0; i < packet.count; ++i) {
+                    const PixelSample one = integrator->trace(packet.rays[i], again[size_t(i)], alone);
+                    ASSERT_EQ(out[i].rgba, one.rgba) << "image " << view.image << ", tile " << bx << " " << by << ", ray " << i;
+                    ASSERT_EQ(out[i].depth, one.depth) << "image " << view.image << ", tile " << bx << " " << by << ", ray " << i;
+                    visible += one.rgba.a > 0.f ? 1 : 0;
+                }
+            }
+        EXPECT_GT(visible, view.image * view.image / 30) << "image " << view.image << ": the blobs are in view";
+        EXPECT_EQ(tiles.volume_samples, alone.volume_samples) << "image " << view.image;
+        if (view.image > 12) EXPECT_LT(tiles.skipped_cells, alone.skipped_cells) << "image " << view.image << ": no tile started late";
     }
 }
 

@@ -169,6 +169,51 @@ TEST(OccupiedSamples, DistancesAreTheChessboardDistancesToTheNearestOccupiedCell
     EXPECT_EQ(*std::min_element(none.distances().begin(), none.distances().end()), 255);
 }
 
+// first_near_occupied against the definition, point by point: the first point whose cell is
+// within `margin` cells (chessboard) of an occupied cell, or last_index + 1. Its leaps over far
+// cells must never pass such a point, for any margin, cell size and ray.
+TEST(OccupiedSamples, FirstNearOccupiedIsTheFirstPointThatClose) {
+    std::mt19937 rng(1225);
+    std::uniform_real_distribution<float> u(0.f, 1.f);
+    int found = 0, none = 0, leapt = 0;
+    for (int cell_size : {2, 4}) {
+        for (int trial = 0; trial < 4; ++trial) {
+            const Vec3i dims(50 + trial * 11, 41 + trial * 3, 29 + trial * 9);
+            const Grid g = blob_grid(rng, dims, cell_size, 6 + 3 * trial);
+            const OccupiedSamples scan(g.occupied, g.cells, cell_size, dims);
+            const auto distance = scan.distances();
+            for (int ray = 0; ray < 300; ++ray) {
+                OccupiedSamples::Ray r;
+                r.o = Vec3f(u(rng) * float(dims.x - 1), u(rng) * float(dims.y - 1), u(rng) * float(dims.z - 1));
+                Vec3f d(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f);
+                if (ray % 5 == 0) d = Vec3f(0.f, ray % 2 ? 1.f : -1.f, 0.f);
+                r.d = glm::normalize(d) * Vec3f(0.8f, 1.f, 1.3f);
+                r.dt = 0.25f + 0.5f * u(rng);
+                r.jitter = 0.f;
+                r.t1 = 90.f * u(rng);
+                const int margin = ray % 4;
+                const long long k0 = (long long)std::floor(-1.f / r.dt);
+                long long want = OccupiedSamples::last_index(r) + 1;
+                for (long long k = k0; k < want; ++k) {
+                    const float t = float(k) * r.dt;
+                    const float x = std::fma(t, r.d.x, r.o.x), y = std::fma(t, r.d.y, r.o.y), z = std::fma(t, r.d.z, r.o.z);
+                    const size_t c = g.index(cell_of(x, dims.x, g.cells.x, cell_size), cell_of(y, dims.y, g.cells.y, cell_size),
+                                             cell_of(z, dims.z, g.cells.z, cell_size));
+                    if (distance[c] <= margin) want = k;
+                }
+                const long long got = scan.first_near_occupied(r, k0, margin);
+                ASSERT_EQ(got, want) << "cell size " << cell_size << " trial " << trial << " ray " << ray << " margin " << margin;
+                if (want > OccupiedSamples::last_index(r)) ++none;
+                else ++found;
+                leapt += want - k0 > 40 ? 1 : 0;
+            }
+        }
+    }
+    EXPECT_GT(found, 300);
+    EXPECT_GT(none, 100);
+    EXPECT_GT(leapt, 200) << "long empty stretches before the first near point, where the leaps count";
+}
+
 TEST(OccupiedSamples, RefusesGridsThatDoNotFit) {
     EXPECT_TRUE(OccupiedSamples(std::vector<uint8_t>(7), Vec3i(2, 2, 2), 4, Vec3i(9, 9, 9)).empty());  // too few flags
     EXPECT_TRUE(OccupiedSamples(std::vector<uint8_t>(8), Vec3i(2, 2, 2), 3, Vec3i(9, 9, 9)).empty());  // not a power of two
