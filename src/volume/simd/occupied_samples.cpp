@@ -33,14 +33,16 @@ namespace voxray {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// One axis of the cell a point's reconstruction reads: Sampler's cell min(int(clamp(x)), n - 2),
-// then the occupancy cell holding it.
+// One axis of the cell a point's reconstruction reads: Sampler's cell min(int(clamp(x, 0, n - 1)),
+// n - 2), then the occupancy cell holding it, min(voxel >> shift, cells - 1). For x >= 0 that is
+// min(int(x / C), (n - 2) >> shift, cells - 1) (floor(floor(x) / C) = floor(x / C)), and x / C is
+// exact (C a power of two); a negative x truncates to 0 or below, where max(0) puts it: four
+// operations where the clamps in that order take six.
 template <class DF, class VF = hn::Vec<DF>>
 HWY_INLINE hn::Vec<hn::RebindToSigned<DF>> CellOf(DF df, VF x, int n, int cells, int shift) {
     const hn::RebindToSigned<DF> di;
-    x = hn::Min(hn::Max(x, hn::Zero(df)), hn::Set(df, float(n - 1)));
-    const auto voxel = hn::Min(hn::ConvertTo(di, x), hn::Set(di, n - 2));
-    return hn::Min(hn::ShiftRightSame(voxel, shift), hn::Set(di, cells - 1));
+    const auto c = hn::ConvertTo(di, hn::Mul(x, hn::Set(df, 1.f / float(1 << shift))));
+    return hn::Min(hn::Max(c, hn::Zero(di)), hn::Set(di, std::min((n - 2) >> shift, cells - 1)));
 }
 
 // The vector of the ray's points from index k on: t_k = (k + jitter) dt as the walk computes it
