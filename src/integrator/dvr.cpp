@@ -19,35 +19,31 @@ public:
     const char* name() const override { return "dvr"; }
 
     PixelSample trace(const Ray& ray, Rng& rng, SampleCounters& counters) const override {
-        return trace_from(ray, m_marcher.index_ray(ray), -kInfinity, rng, counters);
+        return trace_from(ray, m_marcher.index_ray(ray), nullptr, rng, counters);
     }
 
-    // A tile's rays start where the tile's scan finds the first cell any of them may see
-    // (DvrMarcher::bundle_start): the same image, without each ray scanning the empty space
-    // before it.
+    // A tile's rays scan only where one scan for the tile finds cells any of them may see
+    // (DvrMarcher::tile_spans): the same image, without each ray scanning the empty space before
+    // and between them alone.
     void trace_packet(const RayPacket& packet, PixelSample* out, SampleCounters& counters) const override {
         IndexRay r[RayPacket::kSize];
         for (int i = 0; i < packet.count; ++i) r[i] = m_marcher.index_ray(packet.rays[i]);
-        const float start = m_marcher.bundle_start(r, packet.count);
-        for (int i = 0; i < packet.count; ++i) out[i] = trace_from(packet.rays[i], r[i], start, *packet.rngs[i], counters);
+        TileSpans spans = m_marcher.tile_spans(r, packet.count);
+        for (int i = 0; i < packet.count; ++i) out[i] = trace_from(packet.rays[i], r[i], &spans, *packet.rngs[i], counters);
     }
 
 private:
-    // The ray's samples from t = start on (those before are transparent).
-    PixelSample trace_from(const Ray& ray, const IndexRay& r, float start, Rng& rng, SampleCounters& counters) const {
+    PixelSample trace_from(const Ray& ray, const IndexRay& r, TileSpans* spans, Rng& rng, SampleCounters& counters) const {
         PixelSample out;
         ++counters.rays;
         if (r.iv.empty()) return out;
         const float jitter = m_marcher.object().jitter ? rng.uniform() : 0.f;
         CompositeState st;
-        const Interval seg{std::max(r.iv.t0, start), r.iv.t1};
-        if (!seg.empty()) m_marcher.integrate(ray, r, seg, jitter, st, out, counters, NoShadows{});
+        m_marcher.integrate(ray, r, r.iv, jitter, st, out, counters, NoShadows{}, spans);
         out.rgba = Vec4f(st.color, st.alpha);
         return out;
     }
 
-
-private:
     DvrMarcher<T> m_marcher;
 };
 

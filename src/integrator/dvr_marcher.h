@@ -14,6 +14,7 @@
 
 #include "field_probe.h"
 #include "ray_march.h"
+#include "tile_spans.h"
 #include "voxray/classify/linear_material_batch.h"
 #include "voxray/classify/opacity_table.h"
 #include "voxray/integrator/depth_cue.h"
@@ -106,7 +107,7 @@ public:
     // SIMD gradients (volume/gradient_batch.h) and shading.
     template <class Visibility>
     bool integrate(const Ray& ray, const IndexRay& r, Interval seg, float jitter, CompositeState& st, PixelSample& out,
-                   SampleCounters& counters, const Visibility& visibility) const {
+                   SampleCounters& counters, const Visibility& visibility, TileSpans* spans = nullptr) const {
         IndexRay part = r;
         part.iv.t0 = std::max(r.iv.t0, seg.t0);
         part.iv.t1 = std::min(r.iv.t1, seg.t1);
@@ -145,11 +146,32 @@ public:
                 }
                 return alive;
             };
-            const OccupiedSamples::Ray scan_ray{part.o, part.d, m_frame.dt, jitter, part.iv.t1};
-            const long long k_first = (long long)std::ceil(part.iv.t0 / m_frame.dt - jitter);
+            const OccupiedSamples::Ray whole{part.o, part.d, m_frame.dt, jitter, part.iv.t1};
+            OccupiedSamples::Ray scan_ray = whole;
+            auto first_index = [&](float t) { return (long long)std::ceil(t / m_frame.dt - jitter); };
+            const long long k_first = first_index(part.iv.t0);
             long long k = k_first, handed = 0;
-            for (bool more = true; alive;) {
+            // With a tile's spans the scan runs inside them only (the samples between are
+            // transparent), carrying its batch across.
+            bool more = true;
+            if (spans && spans->active()) {
+                const Interval s = spans->next_after(part.iv.t0);
+                more = !s.empty() && s.t0 <= part.iv.t1;
+                if (more) {
+                    k = std::max(k, first_index(s.t0));
+                    scan_ray.t1 = std::min(s.t1, part.iv.t1);
+                }
+            }
+            for (; alive;) {
                 if (more) more = m_obj.occupied_samples(scan_ray, k, b);
+                if (!more && spans && spans->active() && scan_ray.t1 < part.iv.t1) {
+                    const Interval s = spans->next_after(scan_ray.t1);
+                    if (!s.empty() && s.t0 <= part.iv.t1) {
+                        k = std::max(k, first_index(s.t0));
+                        scan_ray.t1 = std::min(s.t1, part.iv.t1);
+                        more = true;
+                    }
+                }
                 if (b.n >= ValueBatch::kCapacity) {
                     handed += ValueBatch::kCapacity;
                     flush(ValueBatch::kCapacity);
@@ -163,7 +185,7 @@ public:
             }
             if (!alive) handed += b.n;  // the points scanned ahead of the termination
             if (alive && q.n > 0) shade_visible(ray, q, ctx, st, out, shaded, visibility);
-            const long long passed = std::min(k, OccupiedSamples::last_index(scan_ray) + 1) - k_first;
+            const long long passed = std::min(k, OccupiedSamples::last_index(whole) + 1) - k_first;
             counters.skipped_cells += uint64_t(std::max(passed - handed, 0LL));
         } else {
             auto sample = [&](float t, const Vec3f& p) {
@@ -178,15 +200,16 @@ public:
         return alive;
     }
 
-    // Where the rays r[0..n) of a camera tile may first meet an occupied cell of the scan grid:
-    // every sample of every one of them before the returned t is transparent, so each may start
-    // there with the same image (the samples skipped have alpha 0). +infinity when none meets
-    // one, -infinity without a scan grid. One scan along one of the rays (a vector per 8 voxels,
-    // with leaps) for the tile, where every ray would otherwise scan the empty space before it
-    // alone: the other rays stay within R voxels of that ray's points, so the scan looks for
-    // cells within margin ceil((R + 1) / C) of an occupied one (OccupiedSamples::first_near_occupied).
-    float bundle_start(const IndexRay* r, int n) const {
-        if (m_obj.occupied_samples.empty()) return -kInfinity;
+    // The stretches where the rays r[0..n) of a camera tile may meet occupied cells of the scan
+    // grid (integrator/tile_spans.h): outside them every sample of every one of them is
+    // transparent, so each ray scans only inside them, with the same image (the samples left out
+    // have alpha 0). One scan along one of the rays serves the tile, where every ray would
+    // otherwise scan the empty space before and between the cells alone. The other rays stay
+    // within R voxels of that ray's points, so the spans hold the points within
+    // margin ceil((R + 1) / C) cells of an occupied one. Inactive without a scan grid or for rays
+    // too far apart.
+    TileSpans tile_spans(const IndexRay* r, int n) const {
+        if (m_obj.occupied_samples.empty()) return {};
         Interval span[RayPacket::kSize];
         int probe = -1;
         float lo = kInfinity, hi = -kInfinity;
@@ -199,7 +222,8 @@ public:
             if (probe < 0 || ((i == 5 || i == 6 || i == 9 || i == 10) && !(probe == 5 || probe == 6 || probe == 9 || probe == 10)))
                 probe = i;
         }
-        if (probe < 0) return kInfinity;
+        // No ray meets the occupied box: a probe that finds nothing.
+        if (probe < 0) return TileSpans(m_obj.occupied_samples, OccupiedSamples::Ray{Vec3f(0.f), Vec3f(1.f), m_frame.dt, 0.f, -1.f}, 0, 0);
         const Vec3f o = r[probe].o, d = r[probe].d;
         auto chebyshev = [](const Vec3f& v) { return std::max(std::max(std::abs(v.x), std::abs(v.y)), std::abs(v.z)); };
         // |p_i(t) - p(t_k)| <= |o_i - o| + |t| |d_i - d| + |t - t_k| |d|, with |t - t_k| <= dt.
@@ -208,14 +232,10 @@ public:
         for (int i = 0; i < n && i < RayPacket::kSize; ++i)
             if (!span[i].empty()) R = std::max(R, chebyshev(r[i].o - o) + reach * chebyshev(r[i].d - d));
         R += m_frame.dt * chebyshev(d) + 1e-3f * (1.f + reach * chebyshev(d));  // and float rounding
-        const float C = float(m_obj.occupied_samples.cell_size());
-        const float cells = std::ceil((R + 1.f) / C);
-        if (!(cells < 64.f)) return -kInfinity;  // rays this far apart: each scans alone
-        const OccupiedSamples::Ray probe_ray{o, d, m_frame.dt, 0.f, hi};
+        const float cells = std::ceil((R + 1.f) / float(m_obj.occupied_samples.cell_size()));
+        if (!(cells < 64.f)) return {};  // rays this far apart: each scans alone
         const long long k0 = (long long)std::floor(lo / m_frame.dt);
-        const long long k = m_obj.occupied_samples.first_near_occupied(probe_ray, k0, int(cells));
-        if (k > OccupiedSamples::last_index(probe_ray)) return kInfinity;
-        return k == k0 ? -kInfinity : float(k - 1) * m_frame.dt;
+        return TileSpans(m_obj.occupied_samples, OccupiedSamples::Ray{o, d, m_frame.dt, 0.f, hi}, k0, int(cells));
     }
 
     // Light transmitted through the classified volume along [seg.t0, seg.t1] of a shadow ray:

@@ -78,11 +78,16 @@ public:
     // of an occupied one, or last_index(ray) + 1 when none does. The points before it are
     // certified empty with room to spare: every point within margin C - 1 voxels of one of them
     // (along each axis) lies in an empty cell, so rays that stay that close to this one (a camera
-    // tile around one of its rays) can start there (DvrMarcher::bundle_start). Leaps like the scan.
+    // tile around one of its rays) can skip them (integrator/tile_spans.h). Leaps like the scan.
     long long first_near_occupied(const Ray& ray, long long k, int margin) const;
+    // The index of the first point from k on whose cell is more than `margin` cells from every
+    // occupied one (where such a bundle's rays see nothing again), or last_index(ray) + 1.
+    long long first_far_from_occupied(const Ray& ray, long long k, int margin) const;
     int cell_size() const { return 1 << m_shift; }
 
 private:
+    long long seek(const Ray& ray, long long k, int margin, bool near) const;
+
     std::vector<uint8_t> m_distance;  // distances(), padded: the kernel reads a 32-bit word at each cell
     Vec3i m_cells{0}, m_dims{0};
     int m_shift = 0;

@@ -113,23 +113,26 @@ bool ScanOccupied(const ScanGrid& grid, const OccupiedSamples::Ray& ray_in, long
     return true;
 }
 
-long long SeekNearOccupied(const ScanGrid& g, const OccupiedSamples::Ray& ray, long long k, int margin) {
+// The first point from k on whose cell is within `margin` of an occupied one (near) or beyond it
+// (!near), or a k past the ray's end.
+long long SeekOccupied(const ScanGrid& g, const OccupiedSamples::Ray& ray, long long k, int margin, bool near) {
     const hn::CappedTag<float, OccupiedSamples::kBatch> df;
     const hn::RebindToSigned<decltype(df)> di;
     const int lanes = int(hn::Lanes(df));
     const Leap leap(g, ray);
+    const auto beyond = hn::Set(di, margin + 1);
     for (;;) {
         hn::Vec<decltype(df)> t, x, y, z;
         hn::Mask<decltype(df)> valid;
         const auto distance = PointsAt(df, g, ray, k, t, valid, x, y, z);
-        const auto hit = hn::And(valid, hn::RebindMask(df, hn::Lt(distance, hn::Set(di, margin + 1))));
-        const intptr_t first = hn::FindFirstTrue(df, hit);
+        const auto close = hn::RebindMask(df, hn::Lt(distance, beyond));
+        const intptr_t first = hn::FindFirstTrue(df, hn::And(valid, near ? close : hn::Not(close)));
         if (first >= 0) return k + first;
         if (!hn::AllTrue(df, valid)) return k + lanes;  // past the end: the caller clamps to last_index + 1
         k += lanes;
-        // The scan's leap with the margin taken off the distance: the points leapt over are
-        // then as far from occupied cells as the ones looked at.
-        k += leap(hn::ExtractLane(distance, size_t(lanes - 1)) - margin);
+        // Looking for a near point: the scan's leap with the margin taken off the distance, so
+        // the points leapt over are as far from occupied cells as the ones looked at.
+        if (near) k += leap(hn::ExtractLane(distance, size_t(lanes - 1)) - margin);
     }
 }
 
@@ -141,7 +144,7 @@ HWY_AFTER_NAMESPACE();
 namespace voxray {
 
 HWY_EXPORT(ScanOccupied);
-HWY_EXPORT(SeekNearOccupied);
+HWY_EXPORT(SeekOccupied);
 
 namespace {
 
@@ -195,11 +198,14 @@ bool OccupiedSamples::operator()(const Ray& ray, long long& k, Points& out) cons
     return HWY_DYNAMIC_DISPATCH(ScanOccupied)(g, ray, k, out);
 }
 
-long long OccupiedSamples::first_near_occupied(const Ray& ray, long long k, int margin) const {
+long long OccupiedSamples::first_near_occupied(const Ray& ray, long long k, int margin) const { return seek(ray, k, margin, true); }
+long long OccupiedSamples::first_far_from_occupied(const Ray& ray, long long k, int margin) const { return seek(ray, k, margin, false); }
+
+long long OccupiedSamples::seek(const Ray& ray, long long k, int margin, bool near) const {
     const long long end = last_index(ray) + 1;
     if (k >= end) return end;
     const ScanGrid g{m_distance.data(), m_cells.x, m_cells.y, m_cells.z, m_dims.x, m_dims.y, m_dims.z, m_shift};
-    return std::min(HWY_DYNAMIC_DISPATCH(SeekNearOccupied)(g, ray, k, std::max(margin, 0)), end);
+    return std::min(HWY_DYNAMIC_DISPATCH(SeekOccupied)(g, ray, k, std::max(margin, 0), near), end);
 }
 
 long long OccupiedSamples::last_index(const Ray& ray) {

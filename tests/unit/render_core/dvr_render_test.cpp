@@ -200,11 +200,11 @@ TEST(DvrRender, EmptySpaceSkippingChangesNothing) {
     }
 }
 
-// A camera tile's rays start where one scan for the whole tile finds the first cell any of them
-// may see (DvrMarcher::bundle_start): each pixel must be what the ray traced alone gives, bit for
-// bit, also for rays that pass a small blob between others, jittered, in perspective and
-// orthographic views, and in a small image (wide tiles, a large margin). The tiles must start
-// their rays late somewhere: they then pass over fewer points one by one.
+// A camera tile's rays scan only the spans where one scan for the whole tile finds cells any of
+// them may see (integrator/tile_spans.h): each pixel must be what the ray traced alone gives, bit
+// for bit, also for rays that pass a small blob between others, jittered, in perspective and
+// orthographic views, and in a small image (wide tiles, a large margin). The spans must leave
+// points out somewhere: the tile's rays then pass over fewer points one by one.
 TEST(DvrRender, TileStartChangesNoPixel) {
     struct View {
         Projection projection;

@@ -171,8 +171,9 @@ TEST(OccupiedSamples, DistancesAreTheChessboardDistancesToTheNearestOccupiedCell
 
 // first_near_occupied against the definition, point by point: the first point whose cell is
 // within `margin` cells (chessboard) of an occupied cell, or last_index + 1. Its leaps over far
-// cells must never pass such a point, for any margin, cell size and ray.
-TEST(OccupiedSamples, FirstNearOccupiedIsTheFirstPointThatClose) {
+// cells must never pass such a point, for any margin, cell size and ray. And
+// first_far_from_occupied from there: the first point beyond the margin again.
+TEST(OccupiedSamples, FirstNearAndFirstFarAreThePointsTheDefinitionGives) {
     std::mt19937 rng(1225);
     std::uniform_real_distribution<float> u(0.f, 1.f);
     int found = 0, none = 0, leapt = 0;
@@ -203,6 +204,16 @@ TEST(OccupiedSamples, FirstNearOccupiedIsTheFirstPointThatClose) {
                 }
                 const long long got = scan.first_near_occupied(r, k0, margin);
                 ASSERT_EQ(got, want) << "cell size " << cell_size << " trial " << trial << " ray " << ray << " margin " << margin;
+                // And from there the first point that is not near (first_far_from_occupied).
+                long long want_far = OccupiedSamples::last_index(r) + 1;
+                for (long long k = want; k < want_far; ++k) {
+                    const float t = float(k) * r.dt;
+                    const float x = std::fma(t, r.d.x, r.o.x), y = std::fma(t, r.d.y, r.o.y), z = std::fma(t, r.d.z, r.o.z);
+                    const size_t c = g.index(cell_of(x, dims.x, g.cells.x, cell_size), cell_of(y, dims.y, g.cells.y, cell_size),
+                                             cell_of(z, dims.z, g.cells.z, cell_size));
+                    if (distance[c] > margin) want_far = k;
+                }
+                ASSERT_EQ(scan.first_far_from_occupied(r, want, margin), want_far) << "ray " << ray << " margin " << margin;
                 if (want > OccupiedSamples::last_index(r)) ++none;
                 else ++found;
                 leapt += want - k0 > 40 ? 1 : 0;
