@@ -194,25 +194,22 @@ TEST(OccupiedSamples, FirstNearAndFirstFarAreThePointsTheDefinitionGives) {
                 r.t1 = 90.f * u(rng);
                 const int margin = ray % 4;
                 const long long k0 = (long long)std::floor(-1.f / r.dt);
-                long long want = OccupiedSamples::last_index(r) + 1;
-                for (long long k = k0; k < want; ++k) {
-                    const float t = float(k) * r.dt;
-                    const float x = std::fma(t, r.d.x, r.o.x), y = std::fma(t, r.d.y, r.o.y), z = std::fma(t, r.d.z, r.o.z);
-                    const size_t c = g.index(cell_of(x, dims.x, g.cells.x, cell_size), cell_of(y, dims.y, g.cells.y, cell_size),
-                                             cell_of(z, dims.z, g.cells.z, cell_size));
-                    if (distance[c] <= margin) want = k;
-                }
+                // The first point from k on whose cell's distance is near (<= margin) or not.
+                auto first_point = [&](long long k, bool near) {
+                    for (const long long end = OccupiedSamples::last_index(r) + 1; k < end; ++k) {
+                        const float t = float(k) * r.dt;
+                        const float x = std::fma(t, r.d.x, r.o.x), y = std::fma(t, r.d.y, r.o.y), z = std::fma(t, r.d.z, r.o.z);
+                        const size_t c = g.index(cell_of(x, dims.x, g.cells.x, cell_size), cell_of(y, dims.y, g.cells.y, cell_size),
+                                                 cell_of(z, dims.z, g.cells.z, cell_size));
+                        if ((distance[c] <= margin) == near) return k;
+                    }
+                    return OccupiedSamples::last_index(r) + 1;
+                };
+                const long long want = first_point(k0, true);
                 const long long got = scan.first_near_occupied(r, k0, margin);
                 ASSERT_EQ(got, want) << "cell size " << cell_size << " trial " << trial << " ray " << ray << " margin " << margin;
                 // And from there the first point that is not near (first_far_from_occupied).
-                long long want_far = OccupiedSamples::last_index(r) + 1;
-                for (long long k = want; k < want_far; ++k) {
-                    const float t = float(k) * r.dt;
-                    const float x = std::fma(t, r.d.x, r.o.x), y = std::fma(t, r.d.y, r.o.y), z = std::fma(t, r.d.z, r.o.z);
-                    const size_t c = g.index(cell_of(x, dims.x, g.cells.x, cell_size), cell_of(y, dims.y, g.cells.y, cell_size),
-                                             cell_of(z, dims.z, g.cells.z, cell_size));
-                    if (distance[c] > margin) want_far = k;
-                }
+                const long long want_far = first_point(want, false);
                 ASSERT_EQ(scan.first_far_from_occupied(r, want, margin), want_far) << "ray " << ray << " margin " << margin;
                 if (want > OccupiedSamples::last_index(r)) ++none;
                 else ++found;
