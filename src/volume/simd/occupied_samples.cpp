@@ -220,7 +220,12 @@ long long OccupiedSamples::last_index(const Ray& ray) {
 
 void OccupiedSamples::Points::drop_front(int count) {
     const int rest = n - count;
-    if (rest > 0) {
+    if (rest > 0 && count == kBatch) {
+        // The marcher's case, a batch taken: the rest fits one fixed-size copy (no memmove call).
+        static_assert(kCapacity == 2 * kBatch, "the rest of a batch lies within one batch");
+        for (float* v : {t, x, y, z})
+            for (int i = 0; i < kBatch; ++i) v[i] = v[i + kBatch];
+    } else if (rest > 0) {
         std::memmove(t, t + count, sizeof(float) * size_t(rest));
         std::memmove(x, x + count, sizeof(float) * size_t(rest));
         std::memmove(y, y + count, sizeof(float) * size_t(rest));
