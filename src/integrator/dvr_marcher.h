@@ -146,8 +146,10 @@ public:
                 }
                 return alive;
             };
+            // Both built from the values (a copy of one into the other would be a vector load of
+            // its just-stored floats: a store-forwarding stall per ray).
             const OccupiedSamples::Ray whole{part.o, part.d, m_frame.dt, jitter, part.iv.t1};
-            OccupiedSamples::Ray scan_ray = whole;
+            OccupiedSamples::Ray scan_ray{part.o, part.d, m_frame.dt, jitter, part.iv.t1};
             auto first_index = [&](float t) { return (long long)std::ceil(t / m_frame.dt - jitter); };
             const long long k_first = first_index(part.iv.t0);
             long long k = k_first, handed = 0;
