@@ -104,7 +104,9 @@ public:
     // values, samples are reconstructed in batches (volume/value_batch.h) and then composited
     // one by one, in order; a batch's samples beyond the termination are reconstructed and
     // dropped. Shaded batches go further: the visible samples queue up across value batches for
-    // SIMD gradients (volume/gradient_batch.h) and shading.
+    // SIMD gradients (volume/gradient_batch.h) and shading. `spans`: the ray's camera tile's
+    // (tile_spans), outside which its samples are known to be transparent; the batched scan
+    // then looks at the points inside them only. Null: none.
     template <class Visibility>
     bool integrate(const Ray& ray, const IndexRay& r, Interval seg, float jitter, CompositeState& st, PixelSample& out,
                    SampleCounters& counters, const Visibility& visibility, TileSpans* spans = nullptr) const {
@@ -382,10 +384,10 @@ private:
         return st.alpha < m_obj.termination;
     }
 
-    // Visible samples of one ray waiting for their gradients and shading (shaded batches), in
-    // ray order. `alpha` is the ray's opacity once they are composited: the compositing's alpha
-    // needs nothing but the samples' opacities, so the termination is known before they are.
-    // Room for one shading batch short of a sample and a whole value batch of visible ones.
+    // Visible samples of one ray waiting for their gradients and shading (or their unshaded
+    // compositing), in ray order. `alpha` is the ray's opacity once they are composited: the
+    // compositing's alpha needs nothing but the samples' opacities, so the termination is known
+    // before they are. Room for a shading batch short of a sample and a whole value batch.
     struct VisibleQueue {
         static constexpr int kCapacity = GradientBatch::kCapacity + ValueBatch::kCapacity;
         alignas(64) float x[kCapacity], y[kCapacity], z[kCapacity];
@@ -510,8 +512,8 @@ private:
         q.drop_front(nv);
     }
 
-    // The first nv queued samples unshaded, composited and dropped: their colours as seen in unit white light (composite), the
-    // gradient only at the sample that sets the AOV.
+    // The first nv queued samples unshaded, composited and dropped: their colours as seen in unit
+    // white light (composite), the gradient only at the sample that sets the AOV.
     void composite_unshaded(VisibleQueue& q, int nv, CompositeState& st, PixelSample& out) const {
         MaterialLanes materials;
         if (m_materials_batch.supported()) {
