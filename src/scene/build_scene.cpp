@@ -461,24 +461,33 @@ OccupiedSamples occupied_samples_of(const VolumeObject& obj) {
     if (obj.fine_occupied.empty())
         return OccupiedSamples(obj.occupied, obj.macrocells.cells(), MacrocellGrid::kCellSize, obj.volume.dims());
     constexpr int per_fine = MacrocellGrid::kFineCellSize / kScanCellSize;
-    constexpr int per_macro = MacrocellGrid::kCellSize / kScanCellSize;
+    constexpr int R = MacrocellGrid::kCellSize / MacrocellGrid::kFineCellSize;
     static_assert(MacrocellGrid::kFineCellSize % kScanCellSize == 0, "scan cells tile a fine cell");
-    std::vector<uint8_t> occupied = MacrocellGrid::occupancy(obj.volume, obj.sampling, obj.sampling_data.get(), kScanCellSize,
-                                                             [&](float a, float b) { return obj.opacity.max_alpha(a, b); });
-    const Vec3i cells = MacrocellGrid::cells_for(obj.volume.dims(), kScanCellSize);
+    // The fine cells occupied where their macrocell is too (the walk samples a fine cell only then).
     const Vec3i fine = obj.fine_cells.cells(), macro = obj.macrocells.cells();
-    tbb::parallel_for(0, cells.z, [&](int z) {
-        for (int y = 0; y < cells.y; ++y)
-            for (int x = 0; x < cells.x; ++x) {
-                uint8_t& o = occupied[(size_t(z) * size_t(cells.y) + size_t(y)) * size_t(cells.x) + size_t(x)];
-                const size_t f = obj.fine_cells.cell_index(std::min(x / per_fine, fine.x - 1), std::min(y / per_fine, fine.y - 1),
-                                                           std::min(z / per_fine, fine.z - 1));
-                const size_t m = obj.macrocells.cell_index(std::min(x / per_macro, macro.x - 1),
-                                                           std::min(y / per_macro, macro.y - 1), std::min(z / per_macro, macro.z - 1));
-                o = o && obj.fine_occupied[f] && obj.occupied[m] ? 1 : 0;
+    std::vector<uint8_t> fine_occupied(obj.fine_occupied.size(), 0);
+    tbb::parallel_for(0, fine.z, [&](int z) {
+        for (int y = 0; y < fine.y; ++y)
+            for (int x = 0; x < fine.x; ++x) {
+                const size_t i = obj.fine_cells.cell_index(x, y, z);
+                const size_t m = obj.macrocells.cell_index(std::min(x / R, macro.x - 1), std::min(y / R, macro.y - 1),
+                                                           std::min(z / R, macro.z - 1));
+                fine_occupied[i] = obj.fine_occupied[i] && obj.occupied[m] ? 1 : 0;
             }
     });
-    return OccupiedSamples(occupied, cells, kScanCellSize, obj.volume.dims());
+    // The scan's cells classified from the volume, inside occupied fine cells only (a scan cell
+    // lies in one fine cell, whose bounds hold its own), and their distances bounded from the fine
+    // cells' (an eighth of the cells for the chamfer passes).
+    auto parent = [&](const Vec3i& c) {
+        return obj.fine_cells.cell_index(std::min(c.x / per_fine, fine.x - 1), std::min(c.y / per_fine, fine.y - 1),
+                                         std::min(c.z / per_fine, fine.z - 1));
+    };
+    const std::vector<uint8_t> occupied = MacrocellGrid::occupancy(
+        obj.volume, obj.sampling, obj.sampling_data.get(), kScanCellSize,
+        [&](float a, float b) { return obj.opacity.max_alpha(a, b); }, [&](const Vec3i& c) { return fine_occupied[parent(c)] != 0; });
+    const OccupiedSamples coarse(fine_occupied, fine, MacrocellGrid::kFineCellSize, obj.volume.dims());
+    return OccupiedSamples(occupied, MacrocellGrid::cells_for(obj.volume.dims(), kScanCellSize), kScanCellSize, obj.volume.dims(),
+                           coarse);
 }
 
 }  // namespace voxray

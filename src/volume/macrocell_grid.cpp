@@ -42,7 +42,8 @@ Vec3i MacrocellGrid::cells_for(const Vec3i& dims, int cell_size) {
 }
 
 void MacrocellGrid::for_each_cell_bounds(const Volume& volume, const SamplingDesc& sampling, const SamplingData* data,
-                                         int cell_size, const std::function<void(size_t, float, float)>& cell) {
+                                         int cell_size, const std::function<void(size_t, float, float)>& cell,
+                                         const std::function<bool(const Vec3i& cell)>& only) {
     const Vec3i dims = volume.dims();
     const int C = std::max(1, cell_size);
     const Vec3i cells = cells_for(dims, C);
@@ -62,6 +63,7 @@ void MacrocellGrid::for_each_cell_bounds(const Volume& volume, const SamplingDes
         tbb::parallel_for(0, cells.z, [&](int cz) {
             for (int cy = 0; cy < cells.y; ++cy)
                 for (int cx = 0; cx < cells.x; ++cx) {
+                    if (only && !only(Vec3i(cx, cy, cz))) continue;
                     const Vec3i lo = Vec3i(cx, cy, cz) * C - margin, hi = Vec3i(cx, cy, cz) * C + C + margin;
                     float a, b;
                     if (coefficients) box_range(coefficients, dims, lo, hi, a, b);
@@ -89,11 +91,13 @@ MacrocellGrid::MacrocellGrid(const Volume& volume, const SamplingDesc& sampling,
 }
 
 std::vector<uint8_t> MacrocellGrid::occupancy(const Volume& volume, const SamplingDesc& sampling, const SamplingData* data,
-                                              int cell_size, const std::function<float(float, float)>& max_alpha) {
+                                              int cell_size, const std::function<float(float, float)>& max_alpha,
+                                              const std::function<bool(const Vec3i& cell)>& only) {
     const Vec3i cells = cells_for(volume.dims(), cell_size);
     std::vector<uint8_t> occ(size_t(cells.x) * cells.y * cells.z, 0);
-    for_each_cell_bounds(volume, sampling, data, cell_size,
-                         [&](size_t c, float a, float b) { occ[c] = a <= b && max_alpha(a, b) > 0.f ? 1 : 0; });
+    for_each_cell_bounds(
+        volume, sampling, data, cell_size, [&](size_t c, float a, float b) { occ[c] = a <= b && max_alpha(a, b) > 0.f ? 1 : 0; },
+        only);
     return occ;
 }
 

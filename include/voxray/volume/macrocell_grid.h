@@ -66,15 +66,19 @@ public:
     // The occupancy a grid of `cell_size` would give, without keeping its bounds (the DVR scan's
     // small cells: a float pair per 8 voxels is more than the flags are worth). Same cells,
     // bounds and flags as MacrocellGrid(volume, sampling, data, cell_size).occupancy(max_alpha).
+    // With `only`, the cells it rejects are left empty without reading their voxels (the scan's
+    // cells inside fine cells already known to be empty).
     static std::vector<uint8_t> occupancy(const Volume& volume, const SamplingDesc& sampling, const SamplingData* data,
-                                          int cell_size, const std::function<float(float, float)>& max_alpha);
+                                          int cell_size, const std::function<float(float, float)>& max_alpha,
+                                          const std::function<bool(const Vec3i& cell)>& only = {});
     // The cells per axis of a grid of `cell_size` over `dims` voxels.
     static Vec3i cells_for(const Vec3i& dims, int cell_size);
 
 private:
     // Calls cell(index, min, max) for every cell, parallel over slabs of cells.
     static void for_each_cell_bounds(const Volume& volume, const SamplingDesc& sampling, const SamplingData* data,
-                                     int cell_size, const std::function<void(size_t, float, float)>& cell);
+                                     int cell_size, const std::function<void(size_t, float, float)>& cell,
+                                     const std::function<bool(const Vec3i& cell)>& only = {});
 
     Vec3i m_cells{0};
     int m_cell_size = kCellSize;

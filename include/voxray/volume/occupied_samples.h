@@ -57,11 +57,18 @@ public:
     // non-zero where the classification can be visible, on a grid of `dims` voxels. Empty (and
     // unusable) when the sizes disagree or the cells overflow 32-bit indices.
     OccupiedSamples(const std::vector<uint8_t>& occupied, const Vec3i& cells, int cell_size, const Vec3i& dims);
+    // The same occupancy with distances bounded from below by `coarse`'s (a grid of the same
+    // voxels whose cells are a multiple of these and hold every occupied one of them): no
+    // chamfer pass over the small cells (at 512^3 and 2-voxel cells it took 1.5 s of scene
+    // build), leaps and tile margins a little shorter near the data. Empty when they disagree.
+    OccupiedSamples(const std::vector<uint8_t>& occupied, const Vec3i& cells, int cell_size, const Vec3i& dims,
+                    const OccupiedSamples& coarse);
 
     bool empty() const { return m_count == 0; }
     size_t size_bytes() const { return m_distance.size(); }
     // Per cell, x fastest: min(255, chessboard distance in cells to the nearest occupied cell),
-    // 0 on occupied cells, 255 everywhere when none is (cells outside the grid count as empty).
+    // 0 on occupied cells, 255 everywhere when none is (cells outside the grid count as empty);
+    // with a coarse grid, a lower bound of it.
     std::span<const uint8_t> distances() const { return {m_distance.data(), m_count}; }
 
     // The index of the ray's last point: the largest k with (k + jitter) dt <= t1, as the scan

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <cstring>
 
+#include <tbb/parallel_for.h>
+
 #include "voxray/volume/occupied_samples.h"
 
 // Defined once, before the per-target namespaces (this file is included once per target).
@@ -191,6 +193,36 @@ OccupiedSamples::OccupiedSamples(const std::vector<uint8_t>& occupied, const Vec
     m_distance.assign(m_count + sizeof(int32_t), 0);
     for (size_t c = 0; c < m_count; ++c) m_distance[c] = occupied[c] ? 0 : 255;
     chessboard_distances(cells, m_distance.data());
+}
+
+OccupiedSamples::OccupiedSamples(const std::vector<uint8_t>& occupied, const Vec3i& cells, int cell_size, const Vec3i& dims,
+                                 const OccupiedSamples& coarse)
+    : m_cells(cells), m_dims(dims) {
+    if (cells.x < 1 || cells.y < 1 || cells.z < 1 || occupied.size() != size_t(cells.x) * size_t(cells.y) * size_t(cells.z) ||
+        cell_size <= 0 || (cell_size & (cell_size - 1)) != 0 || dims.x < 2 || dims.y < 2 || dims.z < 2 || coarse.empty() ||
+        coarse.m_dims != dims || coarse.cell_size() <= cell_size || coarse.cell_size() % cell_size != 0)
+        return;
+    if (double(cells.x) * cells.y * cells.z >= 2147483000.0) return;
+    while ((1 << m_shift) < cell_size) ++m_shift;
+    m_count = occupied.size();
+    m_distance.assign(m_count + sizeof(int32_t), 0);
+    // A coarse cell at distance D >= 1 has no occupied coarse cell within D - 1 of it, so its
+    // fine cells have no occupied fine cell within (D - 1) R of them (R fine cells per coarse
+    // one): their distance is at least (D - 1) R + 1. An empty fine cell in an occupied coarse
+    // cell is at least 1 away.
+    const int R = coarse.cell_size() / cell_size;
+    const Vec3i cc = coarse.m_cells;
+    tbb::parallel_for(0, cells.z, [&](int z) {
+        for (int y = 0; y < cells.y; ++y)
+            for (int x = 0; x < cells.x; ++x) {
+                const size_t c = (size_t(z) * size_t(cells.y) + size_t(y)) * size_t(cells.x) + size_t(x);
+                const size_t parent = (size_t(std::min(z / R, cc.z - 1)) * size_t(cc.y) + size_t(std::min(y / R, cc.y - 1))) *
+                                          size_t(cc.x) +
+                                      size_t(std::min(x / R, cc.x - 1));
+                const int D = coarse.m_distance[parent];
+                m_distance[c] = occupied[c] ? 0 : uint8_t(std::min(255, D == 0 ? 1 : (D - 1) * R + 1));
+            }
+    });
 }
 
 bool OccupiedSamples::operator()(const Ray& ray, long long& k, Points& out) const {

@@ -222,6 +222,53 @@ TEST(OccupiedSamples, FirstNearAndFirstFarAreThePointsTheDefinitionGives) {
     EXPECT_GT(leapt, 200) << "long empty stretches before the first near point, where the leaps count";
 }
 
+// Distances bounded from a coarse grid's (what the scene builds for its 2-voxel scan cells, from
+// the 4-voxel fine cells): 0 exactly on the occupied cells, never above the exact chessboard
+// distance elsewhere, and a scan with them hands out exactly the brute force's points.
+TEST(OccupiedSamples, DistancesFromACoarseGridAreLowerBoundsAndScanTheSame) {
+    std::mt19937 rng(2412);
+    std::uniform_real_distribution<float> u(0.f, 1.f);
+    for (int trial = 0; trial < 4; ++trial) {
+        const Vec3i dims(45 + trial * 7, 38 + trial * 5, 27 + trial * 3);
+        const Grid fine = blob_grid(rng, dims, 2, 8 + 4 * trial);
+        // The coarse grid: 4-voxel cells occupied wherever one of their 2-voxel cells is.
+        Grid coarse{dims, Vec3i(0), 4, {}};
+        for (int a = 0; a < 3; ++a) coarse.cells[a] = std::max(1, (dims[a] - 1 + 3) / 4);
+        coarse.occupied.assign(size_t(coarse.cells.x) * coarse.cells.y * coarse.cells.z, 0);
+        for (int z = 0; z < fine.cells.z; ++z)
+            for (int y = 0; y < fine.cells.y; ++y)
+                for (int x = 0; x < fine.cells.x; ++x)
+                    if (fine.occupied[fine.index(x, y, z)]) coarse.occupied[coarse.index(x / 2, y / 2, z / 2)] = 1;
+        const OccupiedSamples coarse_scan(coarse.occupied, coarse.cells, 4, dims);
+        const OccupiedSamples exact(fine.occupied, fine.cells, 2, dims), bounded(fine.occupied, fine.cells, 2, dims, coarse_scan);
+        ASSERT_FALSE(bounded.empty());
+        int below = 0;
+        for (size_t c = 0; c < fine.occupied.size(); ++c) {
+            ASSERT_EQ(bounded.distances()[c] == 0, fine.occupied[c] != 0) << "cell " << c;
+            ASSERT_LE(bounded.distances()[c], exact.distances()[c]) << "cell " << c;
+            below += bounded.distances()[c] < exact.distances()[c] ? 1 : 0;
+        }
+        EXPECT_GT(below, 0) << "the bound is not the exact distance everywhere (else the test shows nothing)";
+        for (int ray = 0; ray < 300; ++ray) {
+            OccupiedSamples::Ray r;
+            r.o = Vec3f(u(rng) * float(dims.x - 1), u(rng) * float(dims.y - 1), u(rng) * float(dims.z - 1));
+            r.d = glm::normalize(Vec3f(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f));
+            r.dt = 0.3f + 0.4f * u(rng);
+            r.jitter = u(rng);
+            r.t1 = 70.f * u(rng);
+            const long long k = (long long)std::ceil(-1.f / r.dt - r.jitter);
+            uint64_t looked_at = 0, skipped = 0;
+            const std::vector<Point> want = brute_force(fine, r, k, looked_at), got = scanned(bounded, r, k, skipped);
+            ASSERT_EQ(got.size(), want.size()) << "trial " << trial << " ray " << ray;
+            for (size_t i = 0; i < want.size(); ++i) ASSERT_EQ(got[i].t, want[i].t) << "point " << i << " of ray " << ray;
+        }
+    }
+    // A coarse grid that is not one refuses: its cells must be a multiple of these.
+    const Vec3i dims(9, 9, 9);
+    const OccupiedSamples same(std::vector<uint8_t>(64, 1), Vec3i(4, 4, 4), 2, dims);
+    EXPECT_TRUE(OccupiedSamples(std::vector<uint8_t>(64, 1), Vec3i(4, 4, 4), 2, dims, same).empty());
+}
+
 TEST(OccupiedSamples, RefusesGridsThatDoNotFit) {
     EXPECT_TRUE(OccupiedSamples(std::vector<uint8_t>(7), Vec3i(2, 2, 2), 4, Vec3i(9, 9, 9)).empty());  // too few flags
     EXPECT_TRUE(OccupiedSamples(std::vector<uint8_t>(8), Vec3i(2, 2, 2), 3, Vec3i(9, 9, 9)).empty());  // not a power of two
