@@ -73,6 +73,21 @@ std::vector<Point> scanned(const OccupiedSamples& scan, const OccupiedSamples::R
     return out;
 }
 
+// From a point of the grid in a random direction, with anisotropic index steps (a direction per
+// millimetre in index space need not be unit length); every seventh along an axis.
+OccupiedSamples::Ray random_ray(std::mt19937& rng, const Vec3i& dims, int ray) {
+    std::uniform_real_distribution<float> u(0.f, 1.f);
+    OccupiedSamples::Ray r;
+    r.o = Vec3f(u(rng) * float(dims.x - 1), u(rng) * float(dims.y - 1), u(rng) * float(dims.z - 1));
+    Vec3f d(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f);
+    if (ray % 7 == 0) d = Vec3f(ray % 2 ? 1.f : -1.f, 0.f, 0.f);
+    r.d = glm::normalize(d) * Vec3f(1.f, 1.25f, 0.6f);
+    r.dt = 0.2f + 0.6f * u(rng);
+    r.jitter = u(rng);
+    r.t1 = 80.f * u(rng);
+    return r;
+}
+
 TEST(OccupiedSamples, HandsOutExactlyTheOccupiedPointsInRayOrder) {
     std::mt19937 rng(20261225);
     std::uniform_real_distribution<float> u(0.f, 1.f);
@@ -84,17 +99,7 @@ TEST(OccupiedSamples, HandsOutExactlyTheOccupiedPointsInRayOrder) {
             const OccupiedSamples scan(g.occupied, g.cells, cell_size, dims);
             ASSERT_FALSE(scan.empty());
             for (int ray = 0; ray < 400; ++ray) {
-                // From a point of the grid in a random direction, with anisotropic index steps
-                // (a direction per millimetre in index space need not be unit length).
-                OccupiedSamples::Ray r;
-                r.o = Vec3f(u(rng) * float(dims.x - 1), u(rng) * float(dims.y - 1), u(rng) * float(dims.z - 1));
-                Vec3f d(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f);
-                if (ray % 7 == 0) d = Vec3f(ray % 2 ? 1.f : -1.f, 0.f, 0.f);  // along an axis
-                d = glm::normalize(d) * Vec3f(1.f, 1.25f, 0.6f);
-                r.d = d;
-                r.dt = 0.2f + 0.6f * u(rng);
-                r.jitter = u(rng);
-                r.t1 = 80.f * u(rng);
+                const OccupiedSamples::Ray r = random_ray(rng, dims, ray);
                 const long long k = (long long)std::ceil(-2.f / r.dt - r.jitter);
                 uint64_t looked_at = 0, skipped = 0;
                 const std::vector<Point> want = brute_force(g, r, k, looked_at), got = scanned(scan, r, k, skipped);
@@ -250,12 +255,7 @@ TEST(OccupiedSamples, DistancesFromACoarseGridAreLowerBoundsAndScanTheSame) {
         }
         EXPECT_GT(below, 0) << "the bound is not the exact distance everywhere (else the test shows nothing)";
         for (int ray = 0; ray < 300; ++ray) {
-            OccupiedSamples::Ray r;
-            r.o = Vec3f(u(rng) * float(dims.x - 1), u(rng) * float(dims.y - 1), u(rng) * float(dims.z - 1));
-            r.d = glm::normalize(Vec3f(u(rng) - 0.5f, u(rng) - 0.5f, u(rng) - 0.5f));
-            r.dt = 0.3f + 0.4f * u(rng);
-            r.jitter = u(rng);
-            r.t1 = 70.f * u(rng);
+            const OccupiedSamples::Ray r = random_ray(rng, dims, ray);
             const long long k = (long long)std::ceil(-1.f / r.dt - r.jitter);
             uint64_t looked_at = 0, skipped = 0;
             const std::vector<Point> want = brute_force(fine, r, k, looked_at), got = scanned(bounded, r, k, skipped);
