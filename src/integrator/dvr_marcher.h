@@ -157,25 +157,19 @@ public:
             long long k = k_first, handed = 0;
             // With a tile's spans the scan runs inside them only (the samples between are
             // transparent), carrying its batch across.
-            bool more = true;
-            if (spans && spans->active()) {
-                const Interval s = spans->next_after(part.iv.t0);
-                more = !s.empty() && s.t0 <= part.iv.t1;
-                if (more) {
-                    k = std::max(k, first_index(s.t0));
-                    scan_ray.t1 = std::min(s.t1, part.iv.t1);
-                }
-            }
+            // Moves the scan to the tile's next span after t; false when none is left on the ray.
+            auto enter_span_after = [&](float t) {
+                const Interval s = spans->next_after(t);
+                if (s.empty() || s.t0 > part.iv.t1) return false;
+                k = std::max(k, first_index(s.t0));
+                scan_ray.t1 = std::min(s.t1, part.iv.t1);
+                return true;
+            };
+            const bool tiled = spans && spans->active();
+            bool more = !tiled || enter_span_after(part.iv.t0);
             for (; alive;) {
                 if (more) more = m_obj.occupied_samples(scan_ray, k, b);
-                if (!more && spans && spans->active() && scan_ray.t1 < part.iv.t1) {
-                    const Interval s = spans->next_after(scan_ray.t1);
-                    if (!s.empty() && s.t0 <= part.iv.t1) {
-                        k = std::max(k, first_index(s.t0));
-                        scan_ray.t1 = std::min(s.t1, part.iv.t1);
-                        more = true;
-                    }
-                }
+                if (!more && tiled && scan_ray.t1 < part.iv.t1) more = enter_span_after(scan_ray.t1);
                 if (b.n >= ValueBatch::kCapacity) {
                     handed += ValueBatch::kCapacity;
                     flush(ValueBatch::kCapacity);

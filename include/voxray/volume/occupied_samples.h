@@ -93,6 +93,8 @@ public:
     int cell_size() const { return 1 << m_shift; }
 
 private:
+    // Whether the sizes agree and the cells fit 32-bit indices (else the grid stays empty).
+    static bool fits(const std::vector<uint8_t>& occupied, const Vec3i& cells, int cell_size, const Vec3i& dims);
     long long seek(const Ray& ray, long long k, int margin, bool near) const;
 
     std::vector<uint8_t> m_distance;  // distances(), padded: the kernel reads a 32-bit word at each cell

@@ -181,13 +181,15 @@ void chessboard_distances(const Vec3i& cells, uint8_t* d) {
 
 }  // namespace
 
+bool OccupiedSamples::fits(const std::vector<uint8_t>& occupied, const Vec3i& cells, int cell_size, const Vec3i& dims) {
+    return cells.x >= 1 && cells.y >= 1 && cells.z >= 1 && occupied.size() == size_t(cells.x) * size_t(cells.y) * size_t(cells.z) &&
+           cell_size > 0 && (cell_size & (cell_size - 1)) == 0 && dims.x >= 2 && dims.y >= 2 && dims.z >= 2 &&
+           double(cells.x) * cells.y * cells.z < 2147483000.0;  // cell indices are 32-bit lanes
+}
+
 OccupiedSamples::OccupiedSamples(const std::vector<uint8_t>& occupied, const Vec3i& cells, int cell_size, const Vec3i& dims)
     : m_cells(cells), m_dims(dims) {
-    if (cells.x < 1 || cells.y < 1 || cells.z < 1 || occupied.size() != size_t(cells.x) * size_t(cells.y) * size_t(cells.z) ||
-        cell_size <= 0 || (cell_size & (cell_size - 1)) != 0 || dims.x < 2 || dims.y < 2 || dims.z < 2)
-        return;
-    // Cell indices are 32-bit lanes.
-    if (double(cells.x) * cells.y * cells.z >= 2147483000.0) return;
+    if (!fits(occupied, cells, cell_size, dims)) return;
     while ((1 << m_shift) < cell_size) ++m_shift;
     m_count = occupied.size();
     m_distance.assign(m_count + sizeof(int32_t), 0);
@@ -198,11 +200,9 @@ OccupiedSamples::OccupiedSamples(const std::vector<uint8_t>& occupied, const Vec
 OccupiedSamples::OccupiedSamples(const std::vector<uint8_t>& occupied, const Vec3i& cells, int cell_size, const Vec3i& dims,
                                  const OccupiedSamples& coarse)
     : m_cells(cells), m_dims(dims) {
-    if (cells.x < 1 || cells.y < 1 || cells.z < 1 || occupied.size() != size_t(cells.x) * size_t(cells.y) * size_t(cells.z) ||
-        cell_size <= 0 || (cell_size & (cell_size - 1)) != 0 || dims.x < 2 || dims.y < 2 || dims.z < 2 || coarse.empty() ||
-        coarse.m_dims != dims || coarse.cell_size() <= cell_size || coarse.cell_size() % cell_size != 0)
+    if (!fits(occupied, cells, cell_size, dims) || coarse.empty() || coarse.m_dims != dims || coarse.cell_size() <= cell_size ||
+        coarse.cell_size() % cell_size != 0)
         return;
-    if (double(cells.x) * cells.y * cells.z >= 2147483000.0) return;
     while ((1 << m_shift) < cell_size) ++m_shift;
     m_count = occupied.size();
     m_distance.assign(m_count + sizeof(int32_t), 0);
