@@ -9,6 +9,8 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include "core/simd/truncate-inl.h"
+
 #include "voxray/classify/opacity_table.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -29,8 +31,8 @@ uint32_t LookupOpacities(const OpacityTable::View& t, const float* HWY_RESTRICT 
         const auto inside = hn::And(hn::Ge(v, lo), hn::Le(v, hi));
         const auto x = hn::Mul(hn::Sub(v, lo), scale);
         // Lanes outside the range still gather: their bin is clamped into the table (a NaN or
-        // huge x converts to INT_MIN or INT_MAX).
-        const auto bin = hn::Max(hn::Min(hn::ConvertTo(di, x), last_bin), hn::Zero(di));
+        // huge x converts to INT_MIN, or INT_MAX off x86).
+        const auto bin = hn::Max(hn::Min(TruncateToIndex(df, x), last_bin), hn::Zero(di));
         const auto a0 = hn::GatherIndex(df, t.alpha, bin);
         const auto slope = hn::GatherIndex(df, t.slope, bin);
         const auto w = hn::Sub(x, hn::ConvertTo(df, bin));

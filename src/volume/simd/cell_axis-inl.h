@@ -13,6 +13,8 @@
 
 #include <cstdint>
 
+#include "core/simd/truncate-inl.h"
+
 HWY_BEFORE_NAMESPACE();
 namespace voxray {
 namespace HWY_NAMESPACE {
@@ -23,7 +25,7 @@ template <class DF, class VF = hn::Vec<DF>, class VI = hn::Vec<hn::RebindToSigne
 HWY_INLINE void Axis(DF df, VF x, int n, VI& cell, VF& frac) {
     const hn::RebindToSigned<DF> di;
     x = hn::Min(hn::Max(x, hn::Zero(df)), hn::Set(df, float(n - 1)));
-    cell = hn::Min(hn::ConvertTo(di, x), hn::Set(di, n - 2));
+    cell = hn::Min(TruncateToIndex(df, x), hn::Set(di, n - 2));  // x in range: clamped above
     frac = x - hn::ConvertTo(df, cell);
 }
 

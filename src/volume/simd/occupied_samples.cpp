@@ -8,6 +8,8 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include "core/simd/truncate-inl.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -43,7 +45,7 @@ namespace hn = hwy::HWY_NAMESPACE;
 template <class DF, class VF = hn::Vec<DF>>
 HWY_INLINE hn::Vec<hn::RebindToSigned<DF>> CellOf(DF df, VF x, int n, int cells, int shift) {
     const hn::RebindToSigned<DF> di;
-    const auto c = hn::ConvertTo(di, hn::Mul(x, hn::Set(df, 1.f / float(1 << shift))));
+    const auto c = TruncateToIndex(df, hn::Mul(x, hn::Set(df, 1.f / float(1 << shift))));
     return hn::Min(hn::Max(c, hn::Zero(di)), hn::Set(di, std::min((n - 2) >> shift, cells - 1)));
 }
 
