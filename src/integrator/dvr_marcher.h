@@ -15,6 +15,7 @@
 #include "field_probe.h"
 #include "ray_march.h"
 #include "tile_spans.h"
+#include "visible_samples.h"
 #include "voxray/classify/linear_material_batch.h"
 #include "voxray/classify/opacity_table.h"
 #include "voxray/integrator/depth_cue.h"
@@ -414,19 +415,14 @@ private:
                        const Visibility& visibility) const {
         static_assert(OpacityTable::kBatch == ValueBatch::kCapacity, "one table lookup per value batch");
         alignas(64) float a[OpacityTable::kBatch];
-        alignas(64) int8_t index[VisibleQueue::kCapacity];  // a visible sample's place in the batch
+        alignas(64) int32_t index[VisibleQueue::kCapacity];  // a visible sample's place in the batch
         for (uint32_t exact = m_table.lookup(f, n, a); exact != 0; exact &= exact - 1) {
             const int i = std::countr_zero(exact);
             a[i] = correct_opacity(m_obj.opacity(f[i], 0.f), m_step_ratio);
         }
         const int first = q.n;
-        int m = first;
-        for (int i = 0; i < n; ++i) {
-            q.x[m] = b.x[i], q.y[m] = b.y[i], q.z[m] = b.z[i];
-            q.t[m] = b.t[i], q.f[m] = f[i], q.a[m] = a[i];
-            index[m] = int8_t(i);
-            m += a[i] > 0.f ? 1 : 0;
-        }
+        static_assert(VisibleQueue::kCapacity >= GradientBatch::kCapacity + 16, "room for a whole vector's stores");
+        const int m = append_visible(BatchLanes{b.x, b.y, b.z, b.t, f, a}, n, QueueLanes{q.x, q.y, q.z, q.t, q.f, q.a, index}, first);
         float alpha = q.alpha;
         for (int i = first; i < m; ++i) {
             alpha = composite_alpha(alpha, q.a[i]);
