@@ -33,10 +33,13 @@ OpacityTable::OpacityTable(const OpacityClassifier& classifier, float ratio, flo
     }
     // The batch lookup's form of the same table: one gather less per lane, and the exact bins
     // flagged by the NaN they give.
-    m_slope.resize(size_t(kBins));
-    for (int i = 0; i < kBins; ++i)
-        m_slope[size_t(i)] = m_exact[size_t(i)] ? std::numeric_limits<float>::quiet_NaN()
-                                                : m_alpha[size_t(i) + 1] - m_alpha[size_t(i)];
+    // The SIMD lookup's pairs: a bin's alpha and slope in one 64-bit word.
+    m_pairs.resize(2 * size_t(kBins));
+    for (int i = 0; i < kBins; ++i) {
+        m_pairs[2 * size_t(i)] = m_alpha[size_t(i)];
+        m_pairs[2 * size_t(i) + 1] = m_exact[size_t(i)] ? std::numeric_limits<float>::quiet_NaN()
+                                                        : m_alpha[size_t(i) + 1] - m_alpha[size_t(i)];
+    }
 }
 
 int OpacityTable::exact_bins() const { return int(std::accumulate(m_exact.begin(), m_exact.end(), 0)); }

@@ -86,6 +86,12 @@ public:
         }
         if (!m_classifier_needs_gradient && !m_opacity_probe)
             m_table = OpacityTable(obj.opacity, m_step_ratio, float(obj.volume.min_value()), float(obj.volume.max_value()));
+        // Trilinear values through the table straight into the queue, in one kernel.
+        if (const TrilinearBatch* trilinear = m_values.trilinear(); trilinear && !m_table.empty()) {
+            m_fused_grid = trilinear->grid();
+            m_fused_table = m_table.view();
+            m_fused = true;
+        }
     }
 
     // m_fine points into m_fine_full: the marcher stays where it was built.
@@ -139,9 +145,9 @@ public:
                     const float ahead = float(ValueBatch::kCapacity) * m_frame.dt;
                     for (int i = 0; i < n; i += 2) m_prefetch(part.at(b.t[i] + ahead));
                 }
-                m_values(b.x, b.y, b.z, n, f);
                 if (m_shaded_batches || m_unshaded_batches)
-                    return alive = queue_visible(ray, b, f, n, q, ctx, st, out, samples, shaded, visibility);
+                    return alive = queue_visible(ray, b, n, q, ctx, st, out, samples, shaded, visibility);
+                m_values(b.x, b.y, b.z, n, f);
                 for (int i = 0; i < n && alive; ++i) {
                     const Vec3f p(b.x[i], b.y[i], b.z[i]);
                     alive = take_sample(ray, b.t[i], f[i], [&] { return m_sampler.locate(p); }, ctx, st, out, samples, shaded,
@@ -403,26 +409,43 @@ private:
         }
     };
 
-    // Shaded and unshaded batches: the opacities of a value batch's samples at once (the table's
-    // SIMD lookup, the classifier where the table does not cover a value), the visible ones
-    // appended to the queue (in order, without a branch per sample), then the ray's opacity along
+    // Shaded and unshaded batches: the values of a batch's points and their opacities at once
+    // (the reconstruction kernel, the table's SIMD lookup, the classifier where the table does not
+    // cover a value; one fused kernel where it can, integrator/visible_samples.h), the visible ones
+    // appended to the queue (in order, with compress-stores), then the ray's opacity along
     // them up to the termination. The queue is composited (shaded first when the volume is)
     // whenever it holds a shading batch, so the gradient and shading kernels run on full vectors
     // across value batches. False once terminated (the queue is then composited already).
     template <class Visibility>
-    bool queue_visible(const Ray& ray, const OccupiedSamples::Points& b, const float* f, int n, VisibleQueue& q,
-                       ShadingContext& ctx, CompositeState& st, PixelSample& out, uint64_t& samples, uint64_t& shaded,
+    bool queue_visible(const Ray& ray, const OccupiedSamples::Points& b, int n, VisibleQueue& q, ShadingContext& ctx,
+                       CompositeState& st, PixelSample& out, uint64_t& samples, uint64_t& shaded,
                        const Visibility& visibility) const {
         static_assert(OpacityTable::kBatch == ValueBatch::kCapacity, "one table lookup per value batch");
-        alignas(64) float a[OpacityTable::kBatch];
+        alignas(64) float f[ValueBatch::kCapacity], a[OpacityTable::kBatch];
         alignas(64) int32_t index[VisibleQueue::kCapacity];  // a visible sample's place in the batch
-        for (uint32_t exact = m_table.lookup(f, n, a); exact != 0; exact &= exact - 1) {
-            const int i = std::countr_zero(exact);
-            a[i] = correct_opacity(m_obj.opacity(f[i], 0.f), m_step_ratio);
-        }
+        auto ask_classifier = [&](uint32_t uncovered) {
+            for (; uncovered != 0; uncovered &= uncovered - 1) {
+                const int i = std::countr_zero(uncovered);
+                a[i] = correct_opacity(m_obj.opacity(f[i], 0.f), m_step_ratio);
+            }
+        };
         const int first = q.n;
         static_assert(VisibleQueue::kCapacity >= GradientBatch::kCapacity + 16, "room for a whole vector's stores");
-        const int m = append_visible(BatchLanes{b.x, b.y, b.z, b.t, f, a}, n, QueueLanes{q.x, q.y, q.z, q.t, q.f, q.a, index}, first);
+        const QueueLanes to{q.x, q.y, q.z, q.t, q.f, q.a, index};
+        const BatchLanes batch{b.x, b.y, b.z, b.t, f, a};
+        int m;
+        if (m_fused) {
+            const ClassifiedLanes r = classify_and_append(m_fused_grid, m_fused_table, PointLanes{b.x, b.y, b.z, b.t}, n, f, a, to, first);
+            m = r.end;
+            if (r.first_left < n) {
+                ask_classifier(r.uncovered);
+                m = append_visible(batch, r.first_left, n, to, m);
+            }
+        } else {
+            m_values(b.x, b.y, b.z, n, f);
+            ask_classifier(m_table.lookup(f, n, a));
+            m = append_visible(batch, 0, n, to, first);
+        }
         float alpha = q.alpha;
         for (int i = first; i < m; ++i) {
             alpha = composite_alpha(alpha, q.a[i]);
@@ -558,6 +581,9 @@ private:
     float m_step_ratio;  // step / opacity unit distance: the exponent of the opacity correction
     std::optional<FieldProbe> m_opacity_probe, m_material_probe;
     OpacityTable m_table;  // empty: every sample asks the classifier
+    bool m_fused = false;  // queue_visible's values, opacities and queue in one kernel, from:
+    TrilinearBatch::Grid m_fused_grid{};
+    OpacityTable::View m_fused_table{};
     Bounds3f m_occupied_box;  // rays are clipped to it
     std::vector<uint8_t> m_fine_full;  // FineCells::full
     CellPrefetch m_prefetch;           // hints for volumes larger than the caches

@@ -54,18 +54,21 @@ public:
     // How many bins need the exact classifier (for tests and --stats).
     int exact_bins() const;
 
-    // What the SIMD kernel reads.
+    // What the SIMD kernel reads (also the ray caster's fused sample kernel,
+    // integrator/visible_samples.h). Only when !empty().
     struct View {
         float lo, hi, scale;
-        const float* alpha;  // kBins + 1
-        const float* slope;  // kBins: alpha[i + 1] - alpha[i], NaN where the bin is exact
+        // kBins pairs (alpha[i], slope[i]), slope[i] = alpha[i + 1] - alpha[i], NaN where the bin
+        // is exact: one 64-bit gather per lane reads both.
+        const float* pairs;
     };
+    View view() const { return View{m_lo, m_hi, m_scale, m_pairs.data()}; }
 
 private:
     float m_lo = 0.f, m_hi = -1.f, m_scale = 0.f;
     std::vector<float> m_alpha;    // kBins + 1 corrected alphas
     std::vector<uint8_t> m_exact;  // per bin: 1 = evaluate the classifier
-    std::vector<float> m_slope;    // View::slope
+    std::vector<float> m_pairs;    // View::pairs
 };
 
 }  // namespace voxray

@@ -40,6 +40,15 @@ public:
     // The instruction set the dispatcher chose on this CPU ("AVX3", "AVX2", "SSE4", ...).
     static const char* target_name();
 
+    // What the kernel reads, for kernels that reconstruct on the way to more (the ray caster's
+    // fused sample kernel, integrator/visible_samples.h). Only when supported().
+    struct Grid {
+        const std::byte* data;
+        VoxelType type;
+        int nx, ny, nz;
+    };
+    Grid grid() const { return Grid{m_data, m_type, m_nx, m_ny, m_nz}; }
+
 private:
     const std::byte* m_data = nullptr;
     VoxelType m_type = VoxelType::u8;

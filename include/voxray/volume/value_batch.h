@@ -53,6 +53,8 @@ public:
     }
 
     bool supported() const { return m_trilinear.supported() || m_cubic.supported() || bool(m_lane_by_lane); }
+    // The trilinear kernel when that is the reconstruction, else null.
+    const TrilinearBatch* trilinear() const { return m_trilinear.supported() ? &m_trilinear : nullptr; }
 
     // values[i]: the reconstructed value at (x[i], y[i], z[i]) in index space, for i < n.
     // Entries up to kCapacity are read as points (the caller pads them with an in-grid point).

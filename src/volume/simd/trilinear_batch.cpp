@@ -10,7 +10,7 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
-#include "volume/simd/cell_axis-inl.h"
+#include "volume/simd/trilinear-inl.h"
 
 #include <cstdint>
 
@@ -21,56 +21,14 @@ namespace voxray {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// The voxel at `index` and its +x neighbour, as floats. Integer types come from one 32-bit word
-// per lane: its low bytes hold the voxel, the next ones the neighbour (little-endian).
-template <class T, class DF, class VI = hn::Vec<hn::RebindToSigned<DF>>, class VF = hn::Vec<DF>>
-HWY_INLINE void EdgePair(DF df, const std::byte* data, VI index, VF& a, VF& b) {
-    const hn::RebindToSigned<DF> di;
-    if constexpr (sizeof(T) == 4) {  // f32: two gathers
-        const float* f = reinterpret_cast<const float*>(data);
-        a = hn::GatherIndex(df, f, index);
-        b = hn::GatherIndex(df, f, index + hn::Set(di, 1));
-    } else {
-        const auto offsets = sizeof(T) == 1 ? index : hn::ShiftLeft<1>(index);
-        const auto w = hn::GatherOffset(di, reinterpret_cast<const int32_t*>(data), offsets);
-        if constexpr (std::is_same_v<T, uint8_t>) {
-            a = hn::ConvertTo(df, hn::And(w, hn::Set(di, 0xFF)));
-            b = hn::ConvertTo(df, hn::And(hn::ShiftRight<8>(w), hn::Set(di, 0xFF)));
-        } else if constexpr (std::is_same_v<T, uint16_t>) {
-            a = hn::ConvertTo(df, hn::And(w, hn::Set(di, 0xFFFF)));
-            b = hn::ConvertTo(df, hn::And(hn::ShiftRight<16>(w), hn::Set(di, 0xFFFF)));
-        } else {  // int16: arithmetic shifts sign-extend both halves
-            a = hn::ConvertTo(df, hn::ShiftRight<16>(hn::ShiftLeft<16>(w)));
-            b = hn::ConvertTo(df, hn::ShiftRight<16>(w));
-        }
-    }
-}
-
 template <class T>
 HWY_INLINE void TrilinearT(const std::byte* data, int nx, int ny, int nz, const float* HWY_RESTRICT x,
                            const float* HWY_RESTRICT y, const float* HWY_RESTRICT z, int n, float* HWY_RESTRICT out) {
     // At most kCapacity lanes: the caller's arrays hold that many points.
     const hn::CappedTag<float, TrilinearBatch::kCapacity> df;
-    const hn::RebindToSigned<decltype(df)> di;
     const int lanes = int(hn::Lanes(df));
-    const auto sy = hn::Set(di, nx), sz = hn::Set(di, nx * ny);
-    for (int s = 0; s < n; s += lanes) {
-        hn::Vec<decltype(di)> i, j, k;
-        hn::Vec<decltype(df)> fx, fy, fz;
-        Axis(df, hn::LoadU(df, x + s), nx, i, fx);
-        Axis(df, hn::LoadU(df, y + s), ny, j, fy);
-        Axis(df, hn::LoadU(df, z + s), nz, k, fz);
-        const auto base = k * sz + j * sy + i;
-        hn::Vec<decltype(df)> a00, b00, a10, b10, a01, b01, a11, b11;
-        EdgePair<T>(df, data, base, a00, b00);
-        EdgePair<T>(df, data, base + sy, a10, b10);
-        EdgePair<T>(df, data, base + sz, a01, b01);
-        EdgePair<T>(df, data, base + sy + sz, a11, b11);
-        const auto c00 = Lerp<decltype(df)>(a00, b00, fx), c10 = Lerp<decltype(df)>(a10, b10, fx);
-        const auto c01 = Lerp<decltype(df)>(a01, b01, fx), c11 = Lerp<decltype(df)>(a11, b11, fx);
-        const auto v = Lerp<decltype(df)>(Lerp<decltype(df)>(c00, c10, fy), Lerp<decltype(df)>(c01, c11, fy), fz);
-        hn::StoreU(v, df, out + s);
-    }
+    for (int s = 0; s < n; s += lanes)
+        hn::StoreU(TrilinearAt<T>(df, data, nx, ny, nz, hn::LoadU(df, x + s), hn::LoadU(df, y + s), hn::LoadU(df, z + s)), df, out + s);
 }
 
 void TrilinearU8(const std::byte* data, int nx, int ny, int nz, const float* x, const float* y, const float* z, int n,
