@@ -96,14 +96,13 @@ bool ScanOccupied(const ScanGrid& grid, const OccupiedSamples::Ray& ray_in, long
         hn::Mask<decltype(df)> valid;
         const auto distance = PointsAt(df, g, ray, k, t, valid, x, y, z);
         const auto take = hn::And(valid, hn::RebindMask(df, hn::Eq(distance, hn::Zero(di))));
-        const int taken = int(hn::CountTrue(df, take));
-        if (taken > 0) {
-            hn::StoreU(hn::Compress(t, take), df, out.t + n);
-            hn::StoreU(hn::Compress(x, take), df, out.x + n);
-            hn::StoreU(hn::Compress(y, take), df, out.y + n);
-            hn::StoreU(hn::Compress(z, take), df, out.z + n);
-            n += taken;
-        }
+        // Stored whatever the count: a branch on it would be mispredicted at every other vector
+        // near a surface, and the next vector's gather would wait for this one's.
+        hn::StoreU(hn::Compress(t, take), df, out.t + n);
+        hn::StoreU(hn::Compress(x, take), df, out.x + n);
+        hn::StoreU(hn::Compress(y, take), df, out.y + n);
+        hn::StoreU(hn::Compress(z, take), df, out.z + n);
+        n += int(hn::CountTrue(df, take));
         k += lanes;
         if (!hn::AllTrue(df, valid)) {
             out.n = n;
