@@ -33,6 +33,10 @@ HWY_INLINE VF TableOpacity(DF df, const OpacityTable::View& t, VF v, hn::Mask<DF
     // Lanes outside the range still gather: their bin is clamped into the table (a NaN or
     // huge x converts to INT_MIN, or INT_MAX off x86).
     const auto bin = hn::Max(hn::Min(TruncateToIndex(df, x), hn::Set(di, OpacityTable::kBins - 1)), hn::Zero(di));
+#if HWY_TARGET == HWY_SCALAR  // one lane: the pair's two floats by two loads
+    const auto a0 = hn::GatherIndex(df, t.pairs, hn::ShiftLeft<1>(bin));
+    const auto slope = hn::GatherIndex(df, t.pairs, hn::Add(hn::ShiftLeft<1>(bin), hn::Set(di, 1)));
+#else
     // Both halves of the bins' pairs, back in the values' order.
     const hn::Repartition<int64_t, decltype(di)> dq;
     const hn::Half<decltype(di)> dh;
@@ -41,6 +45,7 @@ HWY_INLINE VF TableOpacity(DF df, const OpacityTable::View& t, VF v, hn::Mask<DF
     const auto high_lanes = hn::BitCast(df, hn::GatherIndex(dq, pairs, hn::PromoteTo(dq, hn::UpperHalf(dh, bin))));
     const auto a0 = hn::ConcatEven(df, high_lanes, low_lanes);
     const auto slope = hn::ConcatOdd(df, high_lanes, low_lanes);
+#endif
     const auto w = hn::Sub(x, hn::ConvertTo(df, bin));
     covered = hn::AndNot(hn::IsNaN(slope), inside);
     return hn::IfThenElseZero(covered, hn::MulAdd(w, slope, a0));

@@ -22,7 +22,9 @@ template <class DF, class VF = hn::Vec<DF>>
 HWY_INLINE hn::Vec<hn::RebindToSigned<DF>> TruncateToIndex(DF df, VF x) {
     const hn::RebindToSigned<DF> di;
 #if HWY_ARCH_X86 && (HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL)
-    if constexpr (hn::MaxLanes(df) == 16) return hn::Vec<decltype(di)>{_mm512_cvttps_epi32(x.raw)};
+    // The zero-masking form: GCC 12 warns that the plain one's undefined pass-through "may be used
+    // uninitialized" (a false positive of the intrinsic's header at -O2).
+    if constexpr (hn::MaxLanes(df) == 16) return hn::Vec<decltype(di)>{_mm512_maskz_cvttps_epi32(__mmask16(0xFFFF), x.raw)};
 #endif
 #if HWY_ARCH_X86 && HWY_TARGET <= HWY_AVX2
     if constexpr (hn::MaxLanes(df) == 8) return hn::Vec<decltype(di)>{_mm256_cvttps_epi32(x.raw)};
