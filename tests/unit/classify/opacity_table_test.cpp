@@ -8,6 +8,7 @@
 #include <limits>
 #include <random>
 
+#include "../simd_targets_test_util.h"
 #include "voxray/classify/opacity_table.h"
 #include "voxray/core/error.h"
 #include "voxray/integrator/opacity_correction.h"
@@ -86,39 +87,41 @@ TEST(OpacityTable, GradientClassifiersHaveNoTable) {
 // contracts it), 0 and the lane's bit where it does not (outside the range, NaN, exact bins),
 // for every batch length, with the values beyond n ignored.
 TEST(OpacityTable, BatchLookupIsTheValueByValueLookup) {
-    const LinearOpacity linear({{40.f, 0.f, 0.f}, {90.f, 0.3f, 0.5f}, {180.f, 0.8f, 0.f}});
-    const OpacityClassifier c(linear);
-    const OpacityTable table(c, 0.5f, 0.f, 255.f);
-    std::mt19937 rng(11);
-    std::uniform_real_distribution<float> u(-20.f, 275.f);
-    const float specials[] = {std::numeric_limits<float>::quiet_NaN(), 0.f, 255.f, 40.f, 90.f, 180.f,
-                              std::nextafter(255.f, 1e30f), -0.f, 1e30f, -1e30f};
-    size_t covered = 0, uncovered = 0;
-    for (int round = 0; round < 4000; ++round) {
-        const int n = 1 + round % OpacityTable::kBatch;
-        alignas(64) float f[OpacityTable::kBatch], alpha[OpacityTable::kBatch];
-        for (int i = 0; i < OpacityTable::kBatch; ++i) f[i] = round % 3 == 0 && i % 4 == 1 ? specials[(round + i) % 10] : u(rng);
-        const uint32_t bits = table.lookup(f, n, alpha);
-        EXPECT_EQ(bits >> n, 0u) << "no bits beyond n = " << n;
-        for (int i = 0; i < n; ++i) {
-            float expected = 0.f;
-            const bool in_table = table.lookup(f[i], expected);
-            ASSERT_EQ(((bits >> i) & 1u) != 0, !in_table) << "f = " << f[i];
-            if (in_table) {
-                ++covered;
-                ASSERT_NEAR(alpha[i], expected, 2e-7f) << "f = " << f[i];
-            } else {
-                ++uncovered;
-                ASSERT_EQ(alpha[i], 0.f) << "f = " << f[i];
+    test::for_each_simd_target([&] {
+        const LinearOpacity linear({{40.f, 0.f, 0.f}, {90.f, 0.3f, 0.5f}, {180.f, 0.8f, 0.f}});
+        const OpacityClassifier c(linear);
+        const OpacityTable table(c, 0.5f, 0.f, 255.f);
+        std::mt19937 rng(11);
+        std::uniform_real_distribution<float> u(-20.f, 275.f);
+        const float specials[] = {std::numeric_limits<float>::quiet_NaN(), 0.f, 255.f, 40.f, 90.f, 180.f,
+                                  std::nextafter(255.f, 1e30f), -0.f, 1e30f, -1e30f};
+        size_t covered = 0, uncovered = 0;
+        for (int round = 0; round < 4000; ++round) {
+            const int n = 1 + round % OpacityTable::kBatch;
+            alignas(64) float f[OpacityTable::kBatch], alpha[OpacityTable::kBatch];
+            for (int i = 0; i < OpacityTable::kBatch; ++i) f[i] = round % 3 == 0 && i % 4 == 1 ? specials[(round + i) % 10] : u(rng);
+            const uint32_t bits = table.lookup(f, n, alpha);
+            EXPECT_EQ(bits >> n, 0u) << "no bits beyond n = " << n;
+            for (int i = 0; i < n; ++i) {
+                float expected = 0.f;
+                const bool in_table = table.lookup(f[i], expected);
+                ASSERT_EQ(((bits >> i) & 1u) != 0, !in_table) << "f = " << f[i];
+                if (in_table) {
+                    ++covered;
+                    ASSERT_NEAR(alpha[i], expected, 2e-7f) << "f = " << f[i];
+                } else {
+                    ++uncovered;
+                    ASSERT_EQ(alpha[i], 0.f) << "f = " << f[i];
+                }
             }
         }
-    }
-    EXPECT_GT(covered, 20000u);
-    EXPECT_GT(uncovered, 2000u) << "values outside the range, NaN and exact bins were tried";
-    // A constant volume has no table: every lane is the classifier's.
-    const OpacityTable flat(OpacityClassifier(LinearOpacity({{0.f, 0.f, 0.f}, {10.f, 1.f, 0.f}})), 1.f, 5.f, 5.f);
-    alignas(64) float f[OpacityTable::kBatch] = {5.f}, alpha[OpacityTable::kBatch];
-    EXPECT_EQ(flat.lookup(f, 3, alpha), 7u);
+        EXPECT_GT(covered, 20000u);
+        EXPECT_GT(uncovered, 2000u) << "values outside the range, NaN and exact bins were tried";
+        // A constant volume has no table: every lane is the classifier's.
+        const OpacityTable flat(OpacityClassifier(LinearOpacity({{0.f, 0.f, 0.f}, {10.f, 1.f, 0.f}})), 1.f, 5.f, 5.f);
+        alignas(64) float f[OpacityTable::kBatch] = {5.f}, alpha[OpacityTable::kBatch];
+        EXPECT_EQ(flat.lookup(f, 3, alpha), 7u);
+    });
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include <random>
 #include <vector>
 
+#include "../simd_targets_test_util.h"
 #include "../volume/sampling_test_util.h"
 #include "integrator/visible_samples.h"
 #include "voxray/classify/linear_opacity.h"
@@ -25,41 +26,43 @@ namespace voxray {
 namespace {
 
 TEST(VisibleSamples, AppendsTheLanesWithPositiveOpacityInOrder) {
-    std::mt19937 rng(20261225);
-    std::uniform_real_distribution<float> value(-100.f, 100.f);
-    const float specials[] = {0.f, -0.f, -0.25f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::denorm_min(), 1.f};
-    int checked = 0;
-    for (int round = 0; round < 200; ++round)
-        for (int n = 0; n <= 16; ++n)
-            for (int at = 0; at < 16; at += 5) {
-                alignas(64) float x[16], y[16], z[16], t[16], f[16], a[16];
-                for (int i = 0; i < 16; ++i) {
-                    x[i] = value(rng), y[i] = value(rng), z[i] = value(rng), t[i] = value(rng), f[i] = value(rng);
-                    const unsigned pick = rng() % 10;
-                    a[i] = pick < 6 ? specials[pick] : std::abs(value(rng)) / 100.f;
+    test::for_each_simd_target([&] {
+        std::mt19937 rng(20261225);
+        std::uniform_real_distribution<float> value(-100.f, 100.f);
+        const float specials[] = {0.f, -0.f, -0.25f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::denorm_min(), 1.f};
+        int checked = 0;
+        for (int round = 0; round < 200; ++round)
+            for (int n = 0; n <= 16; ++n)
+                for (int at = 0; at < 16; at += 5) {
+                    alignas(64) float x[16], y[16], z[16], t[16], f[16], a[16];
+                    for (int i = 0; i < 16; ++i) {
+                        x[i] = value(rng), y[i] = value(rng), z[i] = value(rng), t[i] = value(rng), f[i] = value(rng);
+                        const unsigned pick = rng() % 10;
+                        a[i] = pick < 6 ? specials[pick] : std::abs(value(rng)) / 100.f;
+                    }
+                    alignas(64) float qx[32], qy[32], qz[32], qt[32], qf[32], qa[32];
+                    alignas(64) int32_t index[32];
+                    for (float* q : {qx, qy, qz, qt, qf, qa})
+                        for (int i = 0; i < 32; ++i) q[i] = -1e30f;
+                    for (int i = 0; i < 32; ++i) index[i] = -7;
+                    const int end = append_visible(BatchLanes{x, y, z, t, f, a}, 0, n, QueueLanes{qx, qy, qz, qt, qf, qa, index}, at);
+                    int m = at;
+                    for (int i = 0; i < n; ++i) {
+                        if (!(a[i] > 0.f)) continue;
+                        ASSERT_LT(m, end) << "n " << n << " at " << at << ": sample " << i << " (a = " << a[i] << ") left out";
+                        EXPECT_EQ(index[m], i);
+                        EXPECT_EQ(std::memcmp(&qa[m], &a[i], sizeof(float)), 0) << "a of sample " << i;
+                        EXPECT_TRUE(qx[m] == x[i] && qy[m] == y[i] && qz[m] == z[i] && qt[m] == t[i] && qf[m] == f[i])
+                            << "n " << n << " at " << at << ": sample " << i << " moved to " << m << " with other values";
+                        ++m;
+                        ++checked;
+                    }
+                    ASSERT_EQ(end, m) << "n " << n << " at " << at << ": more samples appended than are visible";
+                    for (int i = 0; i < at; ++i)
+                        ASSERT_TRUE(qx[i] == -1e30f && qa[i] == -1e30f && index[i] == -7) << "entry " << i << " before `at` changed";
                 }
-                alignas(64) float qx[32], qy[32], qz[32], qt[32], qf[32], qa[32];
-                alignas(64) int32_t index[32];
-                for (float* q : {qx, qy, qz, qt, qf, qa})
-                    for (int i = 0; i < 32; ++i) q[i] = -1e30f;
-                for (int i = 0; i < 32; ++i) index[i] = -7;
-                const int end = append_visible(BatchLanes{x, y, z, t, f, a}, 0, n, QueueLanes{qx, qy, qz, qt, qf, qa, index}, at);
-                int m = at;
-                for (int i = 0; i < n; ++i) {
-                    if (!(a[i] > 0.f)) continue;
-                    ASSERT_LT(m, end) << "n " << n << " at " << at << ": sample " << i << " (a = " << a[i] << ") left out";
-                    EXPECT_EQ(index[m], i);
-                    EXPECT_EQ(std::memcmp(&qa[m], &a[i], sizeof(float)), 0) << "a of sample " << i;
-                    EXPECT_TRUE(qx[m] == x[i] && qy[m] == y[i] && qz[m] == z[i] && qt[m] == t[i] && qf[m] == f[i])
-                        << "n " << n << " at " << at << ": sample " << i << " moved to " << m << " with other values";
-                    ++m;
-                    ++checked;
-                }
-                ASSERT_EQ(end, m) << "n " << n << " at " << at << ": more samples appended than are visible";
-                for (int i = 0; i < at; ++i)
-                    ASSERT_TRUE(qx[i] == -1e30f && qa[i] == -1e30f && index[i] == -7) << "entry " << i << " before `at` changed";
-            }
-    EXPECT_GT(checked, 20000);  // the specials leave about 40 % of the lanes visible
+        EXPECT_GT(checked, 20000);  // the specials leave about 40 % of the lanes visible
+    });
 }
 
 // One fused call against the stages one after another, then the caller's completion of the lanes
@@ -119,12 +122,14 @@ void check_fused_against_stages(VoxelType type, uint64_t seed, int& covered_batc
 }
 
 TEST(VisibleSamples, ClassifyAndAppendIsTheStagesOneAfterAnother) {
-    int covered = 0, uncovered = 0;
-    for (VoxelType type : {VoxelType::u8, VoxelType::u16, VoxelType::i16, VoxelType::f32})
-        for (uint64_t seed = 1; seed <= 3; ++seed) check_fused_against_stages(type, seed, covered, uncovered);
-    // Both paths of the caller were taken.
-    EXPECT_GT(covered, 200);
-    EXPECT_GT(uncovered, 200);
+    test::for_each_simd_target([&] {
+        int covered = 0, uncovered = 0;
+        for (VoxelType type : {VoxelType::u8, VoxelType::u16, VoxelType::i16, VoxelType::f32})
+            for (uint64_t seed = 1; seed <= 3; ++seed) check_fused_against_stages(type, seed, covered, uncovered);
+        // Both paths of the caller were taken.
+        EXPECT_GT(covered, 200);
+        EXPECT_GT(uncovered, 200);
+    });
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include <cmath>
 
+#include "../simd_targets_test_util.h"
 #include "sampling_test_util.h"
 #include "voxray/core/rng.h"
 #include "voxray/volume/central_gradient_batch.h"
@@ -74,9 +75,11 @@ void check(VoxelType type, uint64_t seed) {
 }  // namespace
 
 TEST(CentralGradientBatch, MatchesTheSamplerInsideAndFlagsTheFaceCells) {
-    check<uint8_t>(VoxelType::u8, 1);
-    check<uint16_t>(VoxelType::u16, 2);
-    check<int16_t>(VoxelType::i16, 3);
+    test::for_each_simd_target([] {
+        check<uint8_t>(VoxelType::u8, 1);
+        check<uint16_t>(VoxelType::u16, 2);
+        check<int16_t>(VoxelType::i16, 3);
+    });
 }
 
 TEST(CentralGradientBatch, RefusesWhatItCannotGather) {

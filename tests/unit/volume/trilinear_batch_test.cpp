@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "../simd_targets_test_util.h"
 #include "sampling_test_util.h"
 #include "voxray/core/rng.h"
 #include "voxray/volume/sampler.h"
@@ -63,20 +64,22 @@ double worst_relative_difference(const Volume& v, uint64_t seed) {
 }  // namespace
 
 TEST(TrilinearBatch, MatchesTheSamplerForEveryTypeItTakes) {
-    // Odd dims: rows do not end on a vector boundary, and the last voxel's word reaches into
-    // the buffer's padding.
-    const Vec3i dims(13, 7, 5);
-    const double tolerance = std::ldexp(1.0, -20);
-    const double u8 = worst_relative_difference<uint8_t>(test::random_voxels(VoxelType::u8, dims, 1), 11);
-    const double u16 = worst_relative_difference<uint16_t>(test::random_voxels(VoxelType::u16, dims, 2), 12);
-    const double i16 = worst_relative_difference<int16_t>(test::random_voxels(VoxelType::i16, dims, 3), 13);
-    const double f32 = worst_relative_difference<float>(test::random_voxels(VoxelType::f32, dims, 4), 14);
-    std::printf("SIMD target %s; worst difference to the sampler over the largest |voxel|: u8 %.3g, u16 %.3g, i16 %.3g, f32 %.3g\n",
-                TrilinearBatch::target_name(), u8, u16, i16, f32);
-    EXPECT_LE(u8, tolerance);
-    EXPECT_LE(u16, tolerance);
-    EXPECT_LE(i16, tolerance);
-    EXPECT_LE(f32, tolerance);
+    test::for_each_simd_target([&] {
+        // Odd dims: rows do not end on a vector boundary, and the last voxel's word reaches into
+        // the buffer's padding.
+        const Vec3i dims(13, 7, 5);
+        const double tolerance = std::ldexp(1.0, -20);
+        const double u8 = worst_relative_difference<uint8_t>(test::random_voxels(VoxelType::u8, dims, 1), 11);
+        const double u16 = worst_relative_difference<uint16_t>(test::random_voxels(VoxelType::u16, dims, 2), 12);
+        const double i16 = worst_relative_difference<int16_t>(test::random_voxels(VoxelType::i16, dims, 3), 13);
+        const double f32 = worst_relative_difference<float>(test::random_voxels(VoxelType::f32, dims, 4), 14);
+        std::printf("SIMD target %s; worst difference to the sampler over the largest |voxel|: u8 %.3g, u16 %.3g, i16 %.3g, f32 %.3g\n",
+                    TrilinearBatch::target_name(), u8, u16, i16, f32);
+        EXPECT_LE(u8, tolerance);
+        EXPECT_LE(u16, tolerance);
+        EXPECT_LE(i16, tolerance);
+        EXPECT_LE(f32, tolerance);
+    });
 }
 
 TEST(TrilinearBatch, RefusesWhatItCannotGather) {

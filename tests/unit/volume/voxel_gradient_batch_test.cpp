@@ -21,16 +21,11 @@
 #include <cstdio>
 #include <vector>
 
+#include "../simd_targets_test_util.h"
 #include "sampling_test_util.h"
 #include "voxray/core/rng.h"
 #include "voxray/volume/sampler.h"
 #include "voxray/volume/voxel_gradient_batch.h"
-
-// As in the kernels (trilinear_batch.cpp): without it Highway 1.0.3 stops on -march=native.
-#ifndef HWY_WANT_AVX3_DL
-#define HWY_WANT_AVX3_DL
-#endif
-#include <hwy/targets.h>
 
 using namespace voxray;
 
@@ -166,16 +161,13 @@ void check_type(VoxelType type, uint64_t seed) {
 }  // namespace
 
 TEST(VoxelGradientBatch, MatchesTheSamplerInsideAndFlagsTheFaceCells) {
-    for (int64_t target : hwy::SupportedAndGeneratedTargets()) {
-        hwy::SetSupportedTargetsForTest(target);
-        SCOPED_TRACE(hwy::TargetName(target));
+    test::for_each_simd_target([] {
         std::printf("VoxelGradientBatch on %s:\n", VoxelGradientBatch::target_name());
         check_type<uint8_t>(VoxelType::u8, 1);
         check_type<uint16_t>(VoxelType::u16, 2);
         check_type<int16_t>(VoxelType::i16, 3);
         check_type<float>(VoxelType::f32, 4);
-    }
-    hwy::SetSupportedTargetsForTest(0);  // back to the CPU's best
+    });
 }
 
 // What Over52 in the kernel relies on: with fused multiply-add, s hi + RN(s lo), the reciprocal
