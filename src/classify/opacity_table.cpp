@@ -31,9 +31,8 @@ OpacityTable::OpacityTable(const OpacityClassifier& classifier, float ratio, flo
             if (!(std::abs(table - corrected(x0 + q * width)) <= kTolerance)) m_exact[size_t(i)] = 1;
         }
     }
-    // The batch lookup's form of the same table: one gather less per lane, and the exact bins
-    // flagged by the NaN they give.
-    // The SIMD lookup's pairs: a bin's alpha and slope in one 64-bit word.
+    // The SIMD lookup's form of the same table: a bin's alpha and slope side by side (one 64-bit
+    // gather per lane reads both), the exact bins flagged by the NaN slope they give.
     m_pairs.resize(2 * size_t(kBins));
     for (int i = 0; i < kBins; ++i) {
         m_pairs[2 * size_t(i)] = m_alpha[size_t(i)];

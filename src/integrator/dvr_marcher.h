@@ -90,7 +90,6 @@ public:
         if (const TrilinearBatch* trilinear = m_values.trilinear(); trilinear && !m_table.empty()) {
             m_fused_grid = trilinear->grid();
             m_fused_table = m_table.view();
-            m_fused = true;
         }
     }
 
@@ -426,7 +425,7 @@ private:
         auto ask_classifier = [&](uint32_t uncovered) {
             for (; uncovered != 0; uncovered &= uncovered - 1) {
                 const int i = std::countr_zero(uncovered);
-                a[i] = correct_opacity(m_obj.opacity(f[i], 0.f), m_step_ratio);
+                a[i] = classifier_opacity(f[i]);
             }
         };
         const int first = q.n;
@@ -434,7 +433,7 @@ private:
         const QueueLanes to{q.x, q.y, q.z, q.t, q.f, q.a, index};
         const BatchLanes batch{b.x, b.y, b.z, b.t, f, a};
         int m;
-        if (m_fused) {
+        if (m_fused_grid.data) {
             const ClassifiedLanes r = classify_and_append(m_fused_grid, m_fused_table, PointLanes{b.x, b.y, b.z, b.t}, n, f, a, to, first);
             m = r.end;
             if (r.first_left < n) {
@@ -550,8 +549,10 @@ private:
     [[gnu::always_inline]] float value_opacity(float f) const {
         float a;
         if (m_table.lookup(f, a)) return a;
-        return correct_opacity(m_obj.opacity(f, 0.f), m_step_ratio);
+        return classifier_opacity(f);
     }
+    // The same from the classifier itself, where the table does not cover f.
+    float classifier_opacity(float f) const { return correct_opacity(m_obj.opacity(f, 0.f), m_step_ratio); }
 
     // The value the opacity classifier reads, its world gradient, and the value the material
     // reads (`own` is the opacity's value, reused when both read the volume itself).
@@ -581,7 +582,7 @@ private:
     float m_step_ratio;  // step / opacity unit distance: the exponent of the opacity correction
     std::optional<FieldProbe> m_opacity_probe, m_material_probe;
     OpacityTable m_table;  // empty: every sample asks the classifier
-    bool m_fused = false;  // queue_visible's values, opacities and queue in one kernel, from:
+    // queue_visible's values, opacities and queue in one kernel, from these (data null: not).
     TrilinearBatch::Grid m_fused_grid{};
     OpacityTable::View m_fused_table{};
     Bounds3f m_occupied_box;  // rays are clipped to it

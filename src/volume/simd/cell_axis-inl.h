@@ -13,7 +13,7 @@
 
 #include <cstdint>
 
-#include "core/simd/truncate-inl.h"
+#include "core/simd/lanes-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace voxray {

@@ -9,6 +9,7 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
+#include "core/simd/lanes-inl.h"
 #include "volume/simd/cell_axis-inl.h"
 
 #include <cstdint>
@@ -33,21 +34,9 @@ HWY_INLINE void Row(DF df, const std::byte* data, VI first, VF v[4]) {
         v[2] = hn::ConvertTo(df, hn::And(hn::ShiftRight<16>(w), byte));
         v[3] = hn::ConvertTo(df, hn::And(hn::ShiftRight<24>(w), byte));
     } else {
-        const auto offset = hn::ShiftLeft<1>(first);
-#if HWY_TARGET == HWY_SCALAR  // one lane: no halves to split the offsets into
-        const auto w0 = hn::GatherOffset(di, words, offset);
-        const auto w1 = hn::GatherOffset(di, words, offset + hn::Set(di, 4));
-#else
-        // The row's eight bytes as one 64-bit word per lane: half the loads of two 32-bit
-        // gathers, then the words' low and high halves back in the points' order.
-        const hn::Repartition<int64_t, decltype(di)> dq;
-        const hn::Half<decltype(di)> dh;
-        const int64_t* quads = reinterpret_cast<const int64_t*>(data);
-        const auto lo = hn::BitCast(di, hn::GatherOffset(dq, quads, hn::PromoteTo(dq, hn::LowerHalf(dh, offset))));
-        const auto hi = hn::BitCast(di, hn::GatherOffset(dq, quads, hn::PromoteTo(dq, hn::UpperHalf(dh, offset))));
-        const auto w0 = hn::ConcatEven(di, hi, lo);
-        const auto w1 = hn::ConcatOdd(di, hi, lo);
-#endif
+        // The row's eight bytes: the voxels x-1, x as one word, x+1, x+2 as the next.
+        hn::Vec<decltype(di)> w0, w1;
+        GatherWordPairs(di, data, hn::ShiftLeft<1>(first), w0, w1);
         if constexpr (std::is_same_v<T, uint16_t>) {
             const auto half = hn::Set(di, 0xFFFF);
             v[0] = hn::ConvertTo(df, hn::And(w0, half));

@@ -8,7 +8,7 @@
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 #include <hwy/highway.h>
 
-#include "core/simd/truncate-inl.h"
+#include "core/simd/lanes-inl.h"
 
 #include <algorithm>
 #include <cmath>
